@@ -1,0 +1,28 @@
+# One CMake project, two trees:
+#   build/native   host build: protocol codecs, firmware native port + unit tests, host, hil_sim
+#   build/firmware cross build (cmake/arm-none-eabi.cmake): the foot firmware ELF
+cmake_minimum_required(VERSION 3.20)
+project(sensorized_feet C CXX ASM)
+
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+include(project_options)   # sf_project_warnings(), sf_add_test()
+include(protocol_codegen)  # generated C codecs from protocol/foot_bus.dbc
+
+enable_testing()
+add_subdirectory(protocol)
+foreach(stage firmware host hil_sim)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()

@@ -1,0 +1,54 @@
+# The one entry point. `make help` lists the targets.
+SHELL := /bin/bash
+.DEFAULT_GOAL := build
+ROOT := $(CURDIR)
+PY := $(ROOT)/.venv/bin/python
+NATIVE := build/native
+CROSS := build/firmware
+JOBS ?= $(shell nproc)
+
+# Paths found by tools/deps.sh (MuJoCo, cmeel prefix, Unicorn). On a fresh machine the file is
+# missing: make builds it with deps.sh, then restarts and reads it.
+.deps/env.mk: tools/deps.sh tools/requirements.txt
+	@bash tools/deps.sh
+include .deps/env.mk
+
+CMAKE_COMMON := -G Ninja -DSF_PYTHON=$(PY)
+NATIVE_ARGS := $(CMAKE_COMMON) -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=$(CMEEL_PREFIX) \
+  -DMUJOCO_DIR=$(MUJOCO_DIR) -DUNICORN_DIR=$(UNICORN_DIR)
+CROSS_ARGS := $(CMAKE_COMMON) -DCMAKE_BUILD_TYPE=MinSizeRel \
+  -DCMAKE_TOOLCHAIN_FILE=$(ROOT)/cmake/arm-none-eabi.cmake
+
+.PHONY: help deps build firmware test run bench clean
+
+help: ## list every target with one line each
+	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-z-]+):.*## (.*)/  make \1\t\2/' | expand -t 20
+
+deps: ## install what is missing (Debian packages, .venv, MuJoCo 2.2.2, Pinocchio, Unicorn); quick when present
+	@bash tools/deps.sh
+
+$(NATIVE)/build.ninja: deps
+	@cmake -S . -B $(NATIVE) $(NATIVE_ARGS) >/dev/null
+	@ln -sf $(NATIVE)/compile_commands.json compile_commands.json
+
+$(CROSS)/build.ninja: deps
+	@cmake -S . -B $(CROSS) $(CROSS_ARGS) >/dev/null
+
+build: deps $(NATIVE)/build.ninja firmware ## build the native tree (host, bench, tests) and the firmware
+	@cmake --build $(NATIVE) -j $(JOBS)
+
+firmware: deps $(CROSS)/build.ninja ## cross-build build/firmware/foot.elf (+ .bin, .map) and print its size
+	@cmake --build $(CROSS) -j $(JOBS)
+	@if [ -f $(CROSS)/foot.elf ]; then arm-none-eabi-size $(CROSS)/foot.elf; fi
+
+test: build ## run the whole test bench: unit, protocol vectors, HIL; ends with "N passed, N failed"
+	@$(PY) tools/run_tests.py --native $(NATIVE)
+
+run: build ## the main job: the bench's default scenario (V planks) with both controllers
+	@$(PY) tools/run.py
+
+bench: build ## run the benchmarks; JSON lines on stdout and in out/bench/results.jsonl
+	@$(PY) tools/bench.py --native $(NATIVE) --cross $(CROSS)
+
+clean: ## remove build/ and out/ (keeps .venv and .deps)
+	rm -rf build out compile_commands.json
