@@ -1,0 +1,154 @@
+// The emulated foot MCU: an STM32G474-class Cortex-M4F running the unmodified firmware ELF
+// (as flashed into a target image by tools/flash) on Unicorn, with register-level models of
+// the peripherals the firmware's stm32g4 port uses and of the two MPU-9250 IMUs and the
+// ADS131M06 strain-gauge ADC wired to it as in firmware/BOARD.md.
+//
+// Time is virtual: one instruction = one core cycle at 170 MHz (the M4 with zero-wait flash
+// through the ART accelerator runs most instructions in one cycle; loads, branches and
+// divisions take more, so this model is a lower bound of the silicon's count). `wfi` skips to
+// the next wake event. Nothing reads the wall clock, so equal inputs give equal outputs.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sf::emu {
+
+// True physical quantities at one IMU, in the frame of the body it sits on.
+struct ImuTruth {
+  std::array<double, 3> specific_force_mps2{0.0, 0.0, 9.80665};  // a - g, what an ideal accel reads
+  std::array<double, 3> angular_rate_radps{0.0, 0.0, 0.0};
+  double temperature_c = 25.0;
+};
+
+// Everything the foot's sensors measure. wrench at the ankle centre in the foot frame:
+// Fx, Fy, Fz [N], Mx, My, Mz [Nm]; the ADC model turns it into bridge codes through the
+// inverse of the calibration in the target's config page.
+struct SensorTruth {
+  ImuTruth sole, shank;
+  std::array<double, 6> wrench{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+};
+
+// One CAN FD frame as it leaves or enters FDCAN1. flags: bit 0 BRS, bit 1 ESI (as in Linux
+// struct canfd_frame); FD format is implied. t_ns: virtual time the frame left the MCU
+// (TX) or is delivered to it (RX).
+struct CanFdFrame {
+  uint32_t id = 0;  // 11-bit standard identifier
+  uint8_t len = 0;  // 0..64 bytes (a valid CAN FD length)
+  uint8_t flags = 0;
+  uint8_t data[64] = {};
+  uint64_t t_ns = 0;
+};
+constexpr uint8_t kCanFdFlagBrs = 0x01;
+constexpr uint8_t kCanFdFlagEsi = 0x02;
+
+enum class Imu { sole = 0, shank = 1 };
+enum class SpiBus { spi1_imus = 0, spi2_adc = 1 };
+
+// Bad image file, bad ELF content, or a Unicorn failure.
+class EmuError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// An access to a register (or address) no model implements: reported, counted, read as 0.
+struct UnmodelledAccess {
+  uint32_t address = 0;
+  uint32_t pc = 0;
+  uint32_t value = 0;  // written value (writes only)
+  uint8_t size = 0;    // bytes
+  bool write = false;
+};
+
+struct Counters {
+  uint64_t cycles = 0;            // virtual core cycles since power-on (== instructions)
+  uint64_t wfi_sleeps = 0;        // wfi executed
+  uint64_t resets = 0;            // every reset: power-on, watchdog, software, injected
+  uint64_t watchdog_resets = 0;   // IWDG expiries
+  uint64_t software_resets = 0;   // SCB AIRCR.SYSRESETREQ
+  uint64_t lockups = 0;           // bus faults / invalid instructions that stopped the core
+  uint64_t unmodelled_accesses = 0;
+  uint64_t can_tx_frames = 0;
+  uint64_t can_rx_frames = 0;     // delivered into RX FIFO 0
+  uint64_t can_rx_lost = 0;       // arrived with FIFO 0 full (message lost, RF0L)
+  uint64_t can_rx_filtered = 0;   // rejected by the ID filters
+  uint64_t spi_bytes[2] = {0, 0};
+  uint64_t spi_bit_errors = 0;    // injected MISO bit flips
+  uint64_t adc_crc_errors = 0;    // injected output CRC corruptions
+  uint64_t flash_erases = 0;      // pages erased by the firmware through the FLASH controller
+  uint64_t flash_programs = 0;    // double words programmed
+  // Awake time between two sleeps (one loop pass), in cycles, over the last stats window.
+  uint64_t awake_periods = 0;
+  double awake_cycles_mean = 0.0;
+  uint64_t awake_cycles_max = 0;
+};
+
+// What the core did when it stopped for good (lockup); empty while running.
+struct LockupInfo {
+  bool locked = false;
+  uint32_t pc = 0;
+  std::string reason;
+};
+
+class FootMcu {
+ public:
+  struct Options {
+    uint64_t seed = 1;              // sensor noise PRNG; equal seeds give equal runs
+    bool persist_flash = true;      // write flash changes the firmware makes back to the image
+    bool report_unmodelled = true;  // print each distinct unmodelled access to stderr once
+    double sensor_noise_scale = 1.0;  // 0 = noiseless sensors (tests of exactness only)
+  };
+
+  // Loads the target image (512 KiB flash image incl. config page, as tools/flash writes it)
+  // and powers on: the core boots from the vector table at 0x0800_0000.
+  explicit FootMcu(const std::string& image_path);
+  FootMcu(const std::string& image_path, const Options& options);
+  ~FootMcu();
+  FootMcu(const FootMcu&) = delete;
+  FootMcu& operator=(const FootMcu&) = delete;
+
+  // Sensor inputs from now on (held constant until the next call).
+  void set_truth(const SensorTruth& truth);
+
+  // Runs the firmware until virtual time t_ns (no-op if already there). Advancing several
+  // MCUs in lockstep: call each with the same t_ns in steps of at most kMaxQuantumNs.
+  void run_until(uint64_t t_ns);
+  uint64_t now_ns() const;
+
+  // Frames the firmware transmitted, oldest first; false when none is left.
+  bool pop_tx(CanFdFrame& frame);
+  // A frame on the bus for this MCU; it reaches FDCAN1 (filters, RX FIFO 0) at
+  // max(frame.t_ns, now_ns()).
+  void push_rx(const CanFdFrame& frame);
+
+  // Fault injection (all off at power-on; they survive MCU resets).
+  void inject_imu_wrong_id(Imu imu, uint8_t who_am_i);   // WHO_AM_I reads this value
+  void clear_imu_wrong_id(Imu imu);
+  void inject_imu_stuck(Imu imu, bool stuck);            // data registers freeze
+  void inject_imu_saturation(Imu imu, bool saturated);   // accel and gyro at + full scale
+  void inject_adc_stuck(bool stuck);                     // conversions repeat the last codes
+  void inject_adc_saturation(bool saturated);            // all channels at + full scale
+  void inject_spi_bit_errors(SpiBus bus, double per_bit_probability);  // MISO bit flips
+  void inject_adc_crc_errors(double per_frame_probability);  // corrupts the output CRC word
+  void inject_reset();  // pulls nRST: the MCU reboots from flash at the current time
+
+  const Counters& counters() const;
+  const std::vector<UnmodelledAccess>& unmodelled_accesses() const;  // first 256 distinct
+  const LockupInfo& lockup() const;
+  // Bytes of the emulated flash (what a reboot would boot), 512 KiB from 0x0800_0000.
+  const std::vector<uint8_t>& flash() const;
+
+  static constexpr uint64_t kCoreClockHz = 170'000'000;
+  static constexpr uint64_t kMaxQuantumNs = 100'000;  // lockstep quantum upper bound
+
+  class Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sf::emu
