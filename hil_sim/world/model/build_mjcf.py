@@ -1,0 +1,250 @@
+#!/usr/bin/env python3
+"""Builds the bench's MuJoCo 2.2.2 model (MJCF) of ANYmal C with sensorized feet.
+
+Inputs: the installed ANYmal C URDF (example-robot-data) for kinematics, masses, inertias and
+collision primitives, and hil_sim/world/robot/anymal_sf.yaml for everything the URDF does not
+know (the sensorized foot, motors, physics step). Nothing of the third-party robot is committed:
+this runs at build time and writes the model into the build tree.
+
+The URDF tree becomes nested MJCF bodies (fixed joints = bodies without joints, fused by the
+compiler), the base gets a free joint, each point-foot sphere is replaced by the passive
+universal ankle (pitch then roll) carrying the 100 x 60 mm sole, and the model gets IMU and
+F/T sites with MuJoCo sensors and one torque motor per drive, named like the drive's joint.
+The terrain is not part of this file: the bench replaces the `<!-- SF_TERRAIN -->` marker in
+the world body with the scenario's terrain.
+"""
+import argparse
+import math
+import pathlib
+import sys
+import xml.etree.ElementTree as ET
+
+import numpy
+import yaml
+
+TERRAIN_MARKER = "SF_TERRAIN"
+
+
+def fmt(values):
+    return " ".join(f"{v:.9g}" for v in values)
+
+
+def origin_attrs(elem):
+    """pos/euler of a URDF <origin> (rpy = fixed-axis XYZ, matching eulerseq="XYZ")."""
+    attrs = {}
+    origin = elem.find("origin") if elem is not None else None
+    if origin is not None:
+        xyz = [float(v) for v in origin.get("xyz", "0 0 0").split()]
+        rpy = [float(v) for v in origin.get("rpy", "0 0 0").split()]
+        if any(xyz):
+            attrs["pos"] = fmt(xyz)
+        if any(rpy):
+            attrs["euler"] = fmt(rpy)
+    return attrs
+
+
+def box_inertia(mass, sx, sy, sz):
+    """Diagonal inertia of a solid box of full sizes sx, sy, sz."""
+    return [mass / 12.0 * (sy * sy + sz * sz), mass / 12.0 * (sx * sx + sz * sz),
+            mass / 12.0 * (sx * sx + sy * sy)]
+
+
+class Converter:
+    def __init__(self, urdf_root, params):
+        self.links = {l.get("name"): l for l in urdf_root.findall("link")}
+        self.children = {}
+        for j in urdf_root.findall("joint"):
+            self.children.setdefault(j.find("parent").get("link"), []).append(j)
+        self.params = params
+        legs = params["urdf"]["legs"]
+        self.foot_links = {f"{leg}_{params['urdf']['foot_frame']}": leg for leg in legs}
+        self.point_foot_r = float(params["urdf"]["point_foot_geom_radius_m"])
+        self.replaced_point_feet = 0
+
+    def add_inertial(self, body, link):
+        inertial = link.find("inertial")
+        if inertial is None:
+            return
+        mass = float(inertial.find("mass").get("value"))
+        if mass <= 0.0:
+            return  # frame-only links: nothing to add (the compiler fuses them)
+        i = inertial.find("inertia")
+        full = [float(i.get(k, "0")) for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")]
+        xx, yy, zz, xy, xz, yz = full
+        if min(numpy.linalg.eigvalsh([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])) <= 0.0:
+            # ANYmal C's "hatch" has products equal to its moments (not a physical inertia);
+            # keep its principal moments, as a 142 g lid's products do not matter here.
+            print(f"build_mjcf: link {link.get('name')}: inertia not positive definite, "
+                  "using its diagonal", file=sys.stderr)
+            full = [xx, yy, zz, 0.0, 0.0, 0.0]
+        attrs = dict(pos="0 0 0")  # MJCF requires pos on <inertial>
+        attrs.update(origin_attrs(inertial))
+        ET.SubElement(body, "inertial", dict(attrs, mass=f"{mass:.9g}", fullinertia=fmt(full)))
+
+    def add_collisions(self, body, link):
+        for n, col in enumerate(link.findall("collision")):
+            geo = col.find("geometry")
+            attrs = dict(origin_attrs(col), name=f"{link.get('name')}_col{n}")
+            if geo.find("box") is not None:
+                size = [float(v) / 2.0 for v in geo.find("box").get("size").split()]
+                attrs.update(type="box", size=fmt(size))
+            elif geo.find("cylinder") is not None:
+                c = geo.find("cylinder")
+                attrs.update(type="cylinder",
+                             size=fmt([float(c.get("radius")), float(c.get("length")) / 2.0]))
+            elif geo.find("sphere") is not None:
+                r = float(geo.find("sphere").get("radius"))
+                if link.get("name") in self.foot_links and abs(r - self.point_foot_r) < 1e-9:
+                    self.replaced_point_feet += 1
+                    continue  # the point foot: replaced by the sensorized foot
+                attrs.update(type="sphere", size=fmt([r]))
+            else:
+                raise SystemExit(f"build_mjcf: link {link.get('name')}: unsupported collision "
+                                 "geometry (only box, cylinder, sphere)")
+            ET.SubElement(body, "geom", attrs)
+
+    def add_link(self, parent_elem, link_name, joint=None):
+        link = self.links[link_name]
+        attrs = {"name": link_name}
+        if joint is not None:
+            attrs.update(origin_attrs(joint))
+        body = ET.SubElement(parent_elem, "body", attrs)
+        if joint is None:
+            ET.SubElement(body, "freejoint", name="base")
+        elif joint.get("type") == "revolute":
+            lim = joint.find("limit")
+            ET.SubElement(body, "joint", {
+                "name": joint.get("name"), "type": "hinge",
+                "axis": joint.find("axis").get("xyz"), "limited": "true",
+                "range": fmt([float(lim.get("lower")), float(lim.get("upper"))])})
+        elif joint.get("type") != "fixed":
+            raise SystemExit(f"build_mjcf: joint {joint.get('name')}: type "
+                             f"{joint.get('type')} not supported")
+        self.add_inertial(body, link)
+        self.add_collisions(body, link)
+        if link_name in self.foot_links:
+            self.add_sensorized_foot(body, self.foot_links[link_name])
+        for child in self.children.get(link_name, []):
+            self.add_link(body, child.find("child").get("link"), child)
+        return body
+
+    def add_sensorized_foot(self, foot_body, leg):
+        """Ankle (pitch about S y, then roll about A x) and sole below the URDF foot frame."""
+        f = self.params["foot"]
+        sole, ankle = f["sole"], f["ankle"]
+        centre = [float(v) for v in f["ankle_center_in_foot_frame_m"]]
+        length, width = (float(v) for v in sole["size_m"])
+        thick = float(sole["thickness_m"])
+        bottom = float(sole["bottom_below_ankle_m"])
+        sole_z = -(bottom - thick / 2.0)  # sole box centre below the ankle centre
+
+        # Rigid with the shank: F/T sensor, shank PCB (a small static body, fused by the compiler).
+        part = ET.SubElement(foot_body, "body", name=f"{leg}_foot_shank_part", pos=fmt(centre))
+        m = float(f["shank_part_mass_kg"])
+        ET.SubElement(part, "inertial", pos="0 0 0.03", mass=f"{m:.9g}",
+                      diaginertia=fmt(box_inertia(m, 0.04, 0.04, 0.06)))
+        shank_imu = [c + float(v) for c, v in zip(centre, f["imu_shank_in_shank_m"])]
+        ET.SubElement(foot_body, "site", name=f"{leg}_shank_imu", pos=fmt(shank_imu),
+                      size="0.005")
+
+        deg = math.pi / 180.0
+        cross = ET.SubElement(foot_body, "body", name=f"{leg}_ankle", pos=fmt(centre))
+        ET.SubElement(cross, "joint", {
+            "name": f"{leg}_ANKLE_PITCH", "type": "hinge", "axis": "0 1 0", "limited": "true",
+            "range": fmt([float(v) * deg for v in ankle["pitch_range_deg"]]),
+            "stiffness": f"{float(ankle['pitch_stiffness_nm_per_rad']):.9g}",
+            "damping": f"{float(ankle['pitch_damping_nms_per_rad']):.9g}",
+            "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0"})
+        m = float(f["cross_mass_kg"])
+        ET.SubElement(cross, "inertial", pos="0 0 0", mass=f"{m:.9g}",
+                      diaginertia=fmt(box_inertia(m, 0.03, 0.03, 0.03)))
+        ET.SubElement(cross, "site", name=f"{leg}_ft", pos="0 0 0", size="0.005")
+
+        sole_body = ET.SubElement(cross, "body", name=f"{leg}_sole", pos="0 0 0")
+        ET.SubElement(sole_body, "joint", {
+            "name": f"{leg}_ANKLE_ROLL", "type": "hinge", "axis": "1 0 0", "limited": "true",
+            "range": fmt([float(v) * deg for v in ankle["roll_range_deg"]]),
+            "stiffness": f"{float(ankle['roll_stiffness_nm_per_rad']):.9g}",
+            "damping": f"{float(ankle['roll_damping_nms_per_rad']):.9g}",
+            "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0"})
+        m = float(f["sole_part_mass_kg"])
+        ET.SubElement(sole_body, "inertial", pos=fmt([0, 0, sole_z]), mass=f"{m:.9g}",
+                      diaginertia=fmt(box_inertia(m, length, width, thick)))
+        ET.SubElement(sole_body, "geom", {
+            "name": f"{leg}_sole", "type": "box", "class": "sole",
+            "pos": fmt([0, 0, sole_z]), "size": fmt([length / 2, width / 2, thick / 2]),
+            "friction": fmt([float(sole["friction_default"]), 0.005, 0.0001])})
+        ET.SubElement(sole_body, "site", name=f"{leg}_foot_frame", pos="0 0 0", size="0.005")
+        ET.SubElement(sole_body, "site", name=f"{leg}_sole_imu",
+                      pos=fmt(f["imu_sole_in_foot_m"]), size="0.005")
+
+
+def build(urdf_path, params):
+    urdf = ET.parse(urdf_path).getroot()
+    conv = Converter(urdf, params)
+    sim = params["simulation"]
+    mj = ET.Element("mujoco", model="anymal_c_sensorized_feet")
+    ET.SubElement(mj, "compiler", angle="radian", eulerseq="XYZ", fusestatic="true",
+                  inertiafromgeom="false", discardvisual="true",
+                  balanceinertia="true")  # some URDF camera inertias violate A + B >= C
+    ET.SubElement(mj, "option", timestep=f"{float(sim['timestep_s']):.9g}",
+                  integrator=str(sim["integrator"]),
+                  gravity=fmt([0, 0, -float(sim["gravity_mps2"])]))
+    ET.SubElement(mj, "size", nconmax="400", njmax="1200")
+    default = ET.SubElement(mj, "default")
+    # Robot geoms collide with the terrain only (contype 1 / conaffinity 0 against the
+    # terrain's 0 / 1): legs may pass through each other, as ANYmal's self-collision
+    # avoidance is not part of the bench.
+    ET.SubElement(default, "geom", contype="1", conaffinity="0", condim="3")
+    sole_default = ET.SubElement(default, "default", {"class": "sole"})
+    ET.SubElement(sole_default, "geom", condim="4")
+    terrain_default = ET.SubElement(default, "default", {"class": "terrain"})
+    ET.SubElement(terrain_default, "geom", contype="0", conaffinity="1", condim="3")
+
+    world = ET.SubElement(mj, "worldbody")
+    world.append(ET.Comment(f" {TERRAIN_MARKER} "))
+    roots = set(conv.links) - {j.find("child").get("link") for js in conv.children.values()
+                               for j in js}
+    if roots != {"base"}:
+        raise SystemExit(f"build_mjcf: expected the URDF root link 'base', found {sorted(roots)}")
+    conv.add_link(world, "base")
+    legs = params["urdf"]["legs"]
+    if conv.replaced_point_feet != len(legs):
+        raise SystemExit(f"build_mjcf: replaced {conv.replaced_point_feet} point feet, "
+                         f"expected {len(legs)}")
+
+    limit = float(params["actuators"]["torque_limit_nm"])
+    act = ET.SubElement(mj, "actuator")
+    for leg in legs:
+        for joint in params["urdf"]["joints"]:
+            name = f"{leg}_{joint}"
+            ET.SubElement(act, "motor", name=name, joint=name, gear="1", ctrllimited="true",
+                          ctrlrange=fmt([-limit, limit]))
+    sensors = ET.SubElement(mj, "sensor")
+    for leg in legs:
+        for imu in ("sole_imu", "shank_imu"):
+            ET.SubElement(sensors, "accelerometer", name=f"{leg}_{imu}_acc", site=f"{leg}_{imu}")
+            ET.SubElement(sensors, "gyro", name=f"{leg}_{imu}_gyro", site=f"{leg}_{imu}")
+        ET.SubElement(sensors, "force", name=f"{leg}_ankle_force", site=f"{leg}_ft")
+        ET.SubElement(sensors, "torque", name=f"{leg}_ankle_torque", site=f"{leg}_ft")
+    ET.indent(mj)
+    return ET.tostring(mj, encoding="unicode")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--urdf", required=True, type=pathlib.Path)
+    parser.add_argument("--params", required=True, type=pathlib.Path)
+    parser.add_argument("--out", required=True, type=pathlib.Path)
+    args = parser.parse_args()
+    params = yaml.safe_load(args.params.read_text())
+    text = build(args.urdf, params)
+    tmp = args.out.with_suffix(".tmp")
+    tmp.write_text("<!-- generated by hil_sim/world/model/build_mjcf.py; do not edit -->\n"
+                   + text + "\n")
+    tmp.replace(args.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
