@@ -1,0 +1,34 @@
+# Host controller: CAN link, foot driver, drift correction, hierarchical WBC, footd daemon.
+if(CMAKE_CROSSCOMPILING)
+  return()
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GTest REQUIRED)
+
+# Binaries run straight from the build tree and from `make test` without LD_LIBRARY_PATH:
+# the cmeel prefix's lib folder goes into the rpath of every host target.
+foreach(prefix ${CMAKE_PREFIX_PATH})
+  list(APPEND SF_HOST_RPATH ${prefix}/lib)
+endforeach()
+
+function(sf_host_target target)
+  sf_project_warnings(${target})
+  set_target_properties(${target} PROPERTIES BUILD_RPATH "${SF_HOST_RPATH}")
+endfunction()
+
+function(sf_host_gtest name)
+  add_executable(${name} ${ARGN})
+  sf_host_target(${name})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  sf_add_test(${name} LABEL unit KIND gtest)
+endfunction()
+
+# --- CAN links (SocketCAN, bench transport) ---------------------------------------------
+add_library(sf_host_link STATIC src/link/socketcan_link.cpp src/link/bench_link.cpp
+  src/link/errno_name.cpp)
+target_include_directories(sf_host_link PUBLIC include)
+sf_host_target(sf_host_link)
+
+sf_host_gtest(host_test_link tests/test_link.cpp)
+target_link_libraries(host_test_link PRIVATE sf_host_link)
