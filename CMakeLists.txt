@@ -21,7 +21,12 @@ include(protocol_codegen)  # generated C codecs from protocol/foot_bus.dbc
 
 enable_testing()
 add_subdirectory(protocol)
-foreach(stage firmware host hil_sim)
+if(CMAKE_CROSSCOMPILING)
+  set(SF_STAGES firmware)            # the cross tree builds only what runs on the foot MCU
+else()
+  set(SF_STAGES firmware host hil_sim)
+endif()
+foreach(stage ${SF_STAGES})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

@@ -61,6 +61,12 @@ CMEEL_PREFIX="$VENV/lib/python3.11/site-packages/cmeel.prefix"
 [ -f "$CMEEL_PREFIX/share/example-robot-data/robots/anymal_c_simple_description/urdf/anymal.urdf" ] \
   || fail "ANYmal C URDF not found in example-robot-data"
 
+step "project python path"
+# The project's own Python packages (protocol/python, tools) are importable from the venv.
+pth="$VENV/lib/python3.11/site-packages/sensorized_feet.pth"
+want=$(printf '%s\n%s\n' "$ROOT/protocol/python" "$ROOT/tools")
+[ "$(cat "$pth" 2>/dev/null)" = "$want" ] || printf '%s\n' "$want" > "$pth"
+
 step "unicorn"
 UNICORN_DIR=$("$VENV/bin/python" -c 'import unicorn, os; print(os.path.dirname(unicorn.__file__))') \
   || fail "python package unicorn not importable"

@@ -1,0 +1,151 @@
+#!/usr/bin/env python3
+"""Generates ``foot_bus_msgtable.{h,c}`` from the DBC: one table row per message (ID, name,
+length, signal names/units/limits) with generic decode/encode functions that call the
+cantools-generated pack/unpack of ``foot_bus.c``. Build-time output, never committed.
+
+The generic functions let the protocol layer, the vector tests and loggers handle any
+message by its ID without hand-written per-message code.
+"""
+import argparse
+import pathlib
+import re
+
+import cantools
+
+
+def snake(name):
+    """cantools' own C identifier conversion (camel case and digits to snake case)."""
+    from cantools.database.can.c_source import camel_to_snake_case
+    return camel_to_snake_case(name)
+
+
+def c_string(text):
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def generate(dbc_path, out_dir, prefix):
+    db = cantools.database.load_file(dbc_path)
+    h, c = [], []
+    h.append(f"""/* Generated from {pathlib.Path(dbc_path).name} by protocol/codegen/gen_msgtable.py. Do not edit. */
+#ifndef {prefix.upper()}_MSGTABLE_H
+#define {prefix.upper()}_MSGTABLE_H
+#include <stddef.h>
+#include <stdint.h>
+#ifdef __cplusplus
+extern "C" {{
+#endif
+
+typedef struct {{
+    const char *name;
+    const char *unit;
+    double minimum; /* physical, from the DBC */
+    double maximum;
+    double scale;
+    double offset;
+    uint8_t is_float;
+}} sf_signal_info_t;
+
+typedef struct {{
+    uint32_t frame_id;
+    const char *name;
+    uint8_t length;     /* bytes, a CAN FD DLC length */
+    uint8_t signal_count;
+    uint32_t rate_hz;   /* nominal rate (SF_RateHz), 0 = on event */
+    const sf_signal_info_t *signals;
+    /* Unpacks a frame and writes the physical value of every signal, in DBC order.
+     * Returns 0, or -1 when len is shorter than the message. */
+    int (*decode)(const uint8_t *data, size_t len, double *values);
+    /* Encodes physical values (rounded to the nearest raw step) and packs the frame.
+     * Returns the frame length, or -1 when size is too small. */
+    int (*encode)(const double *values, uint8_t *data, size_t size);
+}} sf_msg_info_t;
+
+#define SF_MSG_COUNT {len(db.messages)}u
+#define SF_MSG_MAX_SIGNALS {max(len(m.signals) for m in db.messages)}u
+extern const sf_msg_info_t sf_msg_table[SF_MSG_COUNT];
+/* The table row of a frame ID, or NULL for an ID not in the DBC. */
+const sf_msg_info_t *sf_msg_find(uint32_t frame_id);
+
+#ifdef __cplusplus
+}}
+#endif
+#endif
+""")
+    c.append(f"""/* Generated from {pathlib.Path(dbc_path).name} by protocol/codegen/gen_msgtable.py. Do not edit. */
+#include "{prefix}_msgtable.h"
+#include <math.h>
+#include "{prefix}.h"
+
+/* Nearest raw step; values outside the raw type wrap like the generated encoders. */
+static double sf_raw(double phys, double scale, double offset)
+{{
+    return floor((phys - offset) / scale + 0.5);
+}}
+""")
+    rows = []
+    for m in sorted(db.messages, key=lambda m: m.frame_id):
+        ms = f"{prefix}_{snake(m.name)}"
+        sigs = []
+        for s in m.signals:
+            mn = s.minimum if s.minimum is not None else 0.0
+            mx = s.maximum if s.maximum is not None else 0.0
+            sigs.append(f"    {{{c_string(s.name)}, {c_string(s.unit or '')}, {mn!r}, {mx!r}, "
+                        f"{float(s.scale)!r}, {float(s.offset)!r}, {1 if s.is_float else 0}}},")
+        c.append(f"static const sf_signal_info_t {ms}_signals[] = {{\n" + "\n".join(sigs) + "\n};")
+        dec = [f"static int {ms}_decode(const uint8_t *data, size_t len, double *values)", "{",
+               f"    struct {ms}_t msg;",
+               f"    if (len < {m.length}u || {ms}_unpack(&msg, data, len) != 0) {{", "        return -1;", "    }"]
+        enc = [f"static int {ms}_encode(const double *values, uint8_t *data, size_t size)", "{",
+               f"    struct {ms}_t msg;", f"    {ms}_init(&msg);"]
+        for i, s in enumerate(m.signals):
+            field = snake(s.name)
+            if s.is_float:
+                dec.append(f"    values[{i}] = (double)msg.{field};")
+                enc.append(f"    msg.{field} = (float)values[{i}];")
+            else:
+                ctype = ("int" if s.is_signed else "uint") + str(8 if s.length <= 8 else 16 if s.length <= 16 else 32 if s.length <= 32 else 64) + "_t"
+                dec.append(f"    values[{i}] = (double)msg.{field} * {float(s.scale)!r} + {float(s.offset)!r};")
+                enc.append(f"    msg.{field} = ({ctype})(int64_t)sf_raw(values[{i}], {float(s.scale)!r}, {float(s.offset)!r});")
+        dec += ["    return 0;", "}"]
+        enc += [f"    return {ms}_pack(data, &msg, size);", "}"]
+        c.append("\n".join(dec))
+        c.append("\n".join(enc))
+        rate = m.dbc.attributes.get("SF_RateHz").value if m.dbc and "SF_RateHz" in m.dbc.attributes else 0
+        rows.append(f"    {{0x{m.frame_id:03X}u, {c_string(m.name)}, {m.length}u, {len(m.signals)}u, {rate}u, "
+                    f"{ms}_signals, {ms}_decode, {ms}_encode}},")
+    c.append("const sf_msg_info_t sf_msg_table[SF_MSG_COUNT] = {\n" + "\n".join(rows) + "\n};")
+    c.append("""
+const sf_msg_info_t *sf_msg_find(uint32_t frame_id)
+{
+    size_t lo = 0u, hi = SF_MSG_COUNT; /* the table is sorted by frame ID */
+    while (lo < hi) {
+        const size_t mid = lo + (hi - lo) / 2u;
+        if (sf_msg_table[mid].frame_id == frame_id) {
+            return &sf_msg_table[mid];
+        }
+        if (sf_msg_table[mid].frame_id < frame_id) {
+            lo = mid + 1u;
+        } else {
+            hi = mid;
+        }
+    }
+    return NULL;
+}
+""")
+    out = pathlib.Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{prefix}_msgtable.h").write_text("\n".join(h))
+    (out / f"{prefix}_msgtable.c").write_text("\n\n".join(c))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("dbc")
+    parser.add_argument("out_dir")
+    parser.add_argument("--prefix", default="foot_bus")
+    args = parser.parse_args()
+    generate(args.dbc, args.out_dir, args.prefix)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,125 @@
+#!/usr/bin/env python3
+"""Writes protocol/vectors/vectors.json: golden frames (bytes plus decoded physical values)
+for every message of the DBC, and sequences that exercise the counter wrap-around and every
+decode error. Deterministic (fixed seed). Rerun after a DBC change and commit the result:
+
+    .venv/bin/python protocol/codegen/make_vectors.py
+
+The C (cmocka), C++ (GoogleTest) and Python (pytest) vector tests all check this file.
+"""
+import json
+import math
+import pathlib
+import random
+import struct
+import sys
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "python"))
+from sf_protocol import Codec  # noqa: E402
+from sf_protocol.e2e import e2e_protect  # noqa: E402
+
+OUT = pathlib.Path(__file__).resolve().parents[1] / "vectors" / "vectors.json"
+JSON_SAFE_MAX = 2 ** 52  # physical values travel as JSON doubles
+
+
+def raw_limits(sig):
+    bits = sig.length
+    lo_t, hi_t = (-(2 ** (bits - 1)), 2 ** (bits - 1) - 1) if sig.is_signed else (0, 2 ** bits - 1)
+    lo = math.ceil((sig.minimum - sig.offset) / sig.scale - 1e-9)
+    hi = math.floor((sig.maximum - sig.offset) / sig.scale + 1e-9)
+    return max(lo, lo_t, -JSON_SAFE_MAX), min(hi, hi_t, JSON_SAFE_MAX)
+
+
+def random_values(msg, rng):
+    values = {}
+    for sig in msg.signals:
+        if sig.name in ("E2eCounter", "E2eCrc"):
+            continue
+        if sig.is_float:
+            values[sig.name] = struct.unpack("<f", struct.pack("<f", rng.uniform(-1e3, 1e3)))[0]
+        else:
+            lo, hi = raw_limits(sig)
+            values[sig.name] = rng.randint(lo, hi) * sig.scale + sig.offset
+    return values
+
+
+def frame(codec, can_id, data, expect, values=None):
+    entry = {"id": can_id, "data": bytes(data).hex(), "expect": expect}
+    if values is not None:
+        entry["values"] = values
+    return entry
+
+
+def ok_frame(codec, name, values, counter):
+    msg = codec.message(name)
+    data = codec.encode(name, values, counter)
+    _, decoded = Codec(codec.dbc_path).decode(msg.frame_id, data)
+    return frame(codec, msg.frame_id, data, "ok", decoded)
+
+
+def main():
+    codec = Codec()
+    rng = random.Random(20200501)
+    cases = []
+    for msg in sorted(codec.db.messages, key=lambda m: m.frame_id):
+        counter = rng.randint(0, 255)
+        cases.append({"name": f"{msg.name}/random", "frames": [
+            ok_frame(codec, msg.name, random_values(msg, rng), counter)]})
+
+    state = codec.message("FootState_LF")
+    base = random_values(state, rng)
+    base.update({"SoleQuat_W": 1.0, "SoleQuat_X": 0.0, "SoleQuat_Y": 0.0, "SoleQuat_Z": 0.0,
+                 "Contact": 1, "OrientationValid": 1, "WrenchValid": 1})
+    seq = lambda counters: [ok_frame(codec, "FootState_LF", base, c) for c in counters]
+
+    cases.append({"name": "counter/wrap_around", "frames": seq([253, 254, 255, 0, 1])})
+    cases.append({"name": "counter/lost_frames_accepted", "frames": seq([10, 12, 16])})
+    rep = seq([5, 5])
+    rep[1]["expect"] = "repeated"
+    rep[1].pop("values")
+    cases.append({"name": "counter/repeated", "frames": rep})
+    jump = seq([5, 20, 21])
+    jump[1]["expect"] = "counter_jump"
+    jump[1].pop("values")
+    cases.append({"name": "counter/jump_then_resync", "frames": jump})
+
+    good = bytearray(codec.encode("FootState_LF", base, 42))
+    bad = bytearray(good)
+    bad[20] ^= 0x10
+    cases.append({"name": "error/bad_crc", "frames": [frame(codec, state.frame_id, bad, "crc")]})
+    wrong_id = 0x022  # same bytes under RF's ID: the CRC covers the ID
+    cases.append({"name": "error/crc_covers_id", "frames": [frame(codec, wrong_id, good, "crc")]})
+    cases.append({"name": "error/wrong_length", "frames": [
+        frame(codec, state.frame_id, good[:32], "length")]})
+    cases.append({"name": "error/unknown_id", "frames": [frame(codec, 0x7FF, good[:8], "unknown_id")]})
+
+    contact = state.get_signal_by_name("Contact")
+    raw = bytearray(good)
+    bitpos = contact.start
+    raw[bitpos // 8] |= 0x3 << (bitpos % 8)  # Contact = 3: not a defined state
+    cases.append({"name": "error/range_enum", "frames": [
+        frame(codec, state.frame_id, e2e_protect(state.frame_id, raw, 43), "range")]})
+    qw = state.get_signal_by_name("SoleQuat_W")
+    raw = bytearray(good)
+    raw[qw.start // 8: qw.start // 8 + 2] = struct.pack("<h", -32768)  # |q_w| > 1
+    cases.append({"name": "error/range_quaternion", "frames": [
+        frame(codec, state.frame_id, e2e_protect(state.frame_id, raw, 44), "range")]})
+    preq = codec.message("ParamRequest_LF")
+    data = bytearray(codec.encode("ParamRequest_LF", {"Op": 1, "ParamId": 3, "Value": 0.0}, 1))
+    val = preq.get_signal_by_name("Value")
+    data[val.start // 8: val.start // 8 + 4] = struct.pack("<f", float("nan"))
+    cases.append({"name": "error/range_float_nan", "frames": [
+        frame(codec, preq.frame_id, e2e_protect(preq.frame_id, data, 2), "range")]})
+
+    doc = {"dbc": "protocol/foot_bus.dbc",
+           "e2e": "byte 0 counter, bytes 1-2 CRC-16/CCITT-FALSE LE over id_lo, id_hi, byte 0, bytes 3..",
+           "expect_values": "physical values; compare with tolerance 1e-9 relative",
+           "cases": cases}
+    tmp = OUT.with_suffix(".tmp")
+    tmp.write_text(json.dumps(doc, indent=1) + "\n")
+    tmp.replace(OUT)
+    print(f"wrote {OUT} ({len(cases)} cases)")
+
+
+if __name__ == "__main__":
+    main()
