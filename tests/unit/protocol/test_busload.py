@@ -24,5 +24,5 @@ def test_streaming_leaves_headroom_and_full_raw_on_all_feet_does_not_fit():
 def test_frame_time_grows_with_length_and_falls_with_data_rate():
     assert busload.frame_time_s(48) > busload.frame_time_s(8)
     assert busload.frame_time_s(48, data_bps=2e6) > busload.frame_time_s(48, data_bps=5e6)
-    # classic-rate sanity: an 8-byte FD frame at 1/1 Mbit/s lasts roughly 100 us
-    assert 80e-6 < busload.frame_time_s(8, 1e6, 1e6) < 130e-6
+    # without rate switching an 8-byte FD frame is 34 + 112 bits worst case: 146 us at 1 Mbit/s
+    assert abs(busload.frame_time_s(8, 1e6, 1e6) - 146e-6) < 1e-9
