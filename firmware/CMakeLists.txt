@@ -1,0 +1,50 @@
+# Foot MCU firmware. Two trees (see the top-level CMakeLists.txt):
+#   native: the portable library on the `native` HAL port + cmocka unit tests
+#   cross:  foot.elf (+ foot.bin, foot.map) on the `stm32g4` port, linked at 0x0800_0000
+set(FOOT_SOURCES
+  src/app.c
+)
+set(FOOT_FW_VERSION_MAJOR 0)
+set(FOOT_FW_VERSION_MINOR 1)
+set(FOOT_FW_VERSION_PATCH 0)
+
+# Headers (HAL interface, drivers, app) shared by the core and both ports.
+add_library(foot_headers INTERFACE)
+target_include_directories(foot_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(foot_headers INTERFACE
+  FOOT_FW_VERSION_MAJOR=${FOOT_FW_VERSION_MAJOR}
+  FOOT_FW_VERSION_MINOR=${FOOT_FW_VERSION_MINOR}
+  FOOT_FW_VERSION_PATCH=${FOOT_FW_VERSION_PATCH})
+
+# Portable drivers and application; they call the HAL, which the port provides.
+add_library(foot_core STATIC ${FOOT_SOURCES})
+target_link_libraries(foot_core PUBLIC foot_headers)
+sf_project_warnings(foot_core)
+
+if(CMAKE_CROSSCOMPILING)
+  # The port's objects go straight into the ELF so the core's HAL calls always resolve.
+  set(FOOT_LD ${CMAKE_CURRENT_SOURCE_DIR}/hal/stm32g4/foot.ld)
+  add_executable(foot src/main.c hal/stm32g4/startup.c
+    hal/stm32g4/system.c hal/stm32g4/spi.c hal/stm32g4/fdcan.c hal/stm32g4/flash.c)
+  target_include_directories(foot PRIVATE hal/stm32g4)
+  target_link_libraries(foot PRIVATE foot_core m)
+  sf_project_warnings(foot)
+  target_link_options(foot PRIVATE -T${FOOT_LD} -Wl,-Map=${CMAKE_BINARY_DIR}/foot.map
+    -Wl,--print-memory-usage)
+  set_target_properties(foot PROPERTIES SUFFIX .elf LINK_DEPENDS ${FOOT_LD}
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  find_program(FOOT_NM arm-none-eabi-nm REQUIRED)
+  add_custom_command(TARGET foot POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DNM=${FOOT_NM} -DELF=$<TARGET_FILE:foot>
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_elf.cmake
+    COMMAND ${CMAKE_OBJCOPY} -O binary $<TARGET_FILE:foot> ${CMAKE_BINARY_DIR}/foot.bin
+    BYPRODUCTS ${CMAKE_BINARY_DIR}/foot.bin ${CMAKE_BINARY_DIR}/foot.map
+    COMMENT "foot.elf: no-heap check, foot.bin")
+else()
+  add_library(foot_hal_native STATIC hal/native/hal_native.c)
+  target_include_directories(foot_hal_native PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hal/native)
+  target_link_libraries(foot_hal_native PUBLIC foot_headers)
+  sf_project_warnings(foot_hal_native)
+  target_link_libraries(foot_core PUBLIC foot_hal_native)
+  add_subdirectory(tests)
+endif()

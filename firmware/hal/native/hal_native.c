@@ -1,0 +1,190 @@
+/* `native` HAL port: the board simulated in plain C for host unit tests. */
+#include <string.h>
+
+#include "foot_native.h"
+
+typedef struct {
+  foot_native_spi_model model;
+  bool attached;
+  bool fail;
+} spi_slot;
+
+static struct {
+  spi_slot spi[FOOT_SPI_DEVICE_COUNT];
+  bool pins[FOOT_PIN_COUNT];
+  uint64_t time_us;
+  uint32_t cycles;
+  uint32_t cycles_per_read;
+  foot_native_tick_hook hook;
+  void *hook_ctx;
+  foot_can_frame rx[FOOT_NATIVE_CAN_QUEUE], tx[FOOT_NATIVE_CAN_QUEUE];
+  size_t rx_head, rx_count, tx_head, tx_count;
+  int node;
+  foot_can_counters can;
+  uint8_t flash[FOOT_NATIVE_FLASH_BYTES];
+  bool flash_fail_next;
+  uint32_t wd_kicks, wd_timeout_ms, reboots;
+} board;
+
+void foot_native_reset(void) {
+  memset(&board, 0, sizeof board);
+  memset(board.flash, 0xFF, sizeof board.flash);
+  board.cycles_per_read = 100;
+  board.node = -1;
+  board.pins[FOOT_PIN_ADC_DRDY] = true;
+  board.pins[FOOT_PIN_ADC_SYNC_RESET] = true;
+}
+
+void foot_native_attach_spi(foot_spi_device dev, const foot_native_spi_model *model) {
+  board.spi[dev].model = *model;
+  board.spi[dev].attached = true;
+}
+
+void foot_native_spi_fail(foot_spi_device dev, bool fail) { board.spi[dev].fail = fail; }
+void foot_native_set_pin(foot_pin pin, bool level_high) { board.pins[pin] = level_high; }
+bool foot_native_pin(foot_pin pin) { return board.pins[pin]; }
+
+void foot_native_set_tick_hook(foot_native_tick_hook hook, void *ctx) {
+  board.hook = hook;
+  board.hook_ctx = ctx;
+}
+
+void foot_native_advance_us(uint64_t dt_us) { board.time_us += dt_us; }
+void foot_native_set_cycles_per_read(uint32_t cycles) { board.cycles_per_read = cycles; }
+
+void foot_hal_init(void) {}
+
+foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
+                                      const uint8_t *tx, uint8_t *rx, size_t len) {
+  if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
+  spi_slot *s = &board.spi[dev];
+  if (s->fail) return FOOT_HAL_TIMEOUT;
+  if (s->attached && s->model.select) s->model.select(s->model.ctx, true);
+  for (size_t i = 0; i < len; ++i) {
+    uint8_t mosi = tx ? tx[i] : 0u;
+    /* An absent device leaves MISO floating high: reads return 0xFF. */
+    uint8_t miso = s->attached ? s->model.exchange(s->model.ctx, mosi, speed) : 0xFFu;
+    if (rx) rx[i] = miso;
+  }
+  if (s->attached && s->model.select) s->model.select(s->model.ctx, false);
+  return FOOT_HAL_OK;
+}
+
+bool foot_hal_gpio_read(foot_pin pin) { return pin < FOOT_PIN_COUNT && board.pins[pin]; }
+
+void foot_hal_gpio_write(foot_pin pin, bool level_high) {
+  if (pin != FOOT_PIN_ADC_DRDY && pin < FOOT_PIN_COUNT) board.pins[pin] = level_high;
+}
+
+uint64_t foot_hal_time_us(void) { return board.time_us; }
+void foot_hal_delay_us(uint32_t us) { board.time_us += us; }
+
+uint32_t foot_hal_wait_tick(void) {
+  board.time_us = (board.time_us / 1000u + 1u) * 1000u;
+  if (board.hook) board.hook(board.hook_ctx, board.time_us);
+  return 1;
+}
+
+uint32_t foot_hal_cycles(void) {
+  board.cycles += board.cycles_per_read;
+  return board.cycles;
+}
+
+static bool filter_accepts(uint32_t id) {
+  uint32_t node = id & 0xFu;
+  return board.node >= 0 && id <= 0x7FFu && (node == (uint32_t)board.node || node == 0xFu);
+}
+
+foot_hal_status foot_hal_can_init(uint8_t node_id) {
+  board.node = node_id;
+  board.rx_count = board.tx_count = 0;
+  return FOOT_HAL_OK;
+}
+
+foot_hal_status foot_hal_can_send(const foot_can_frame *frame) {
+  if (frame->len > FOOT_CAN_MAX_LEN || frame->id > 0x7FFu) return FOOT_HAL_BAD_ARG;
+  if (board.tx_count == FOOT_NATIVE_CAN_QUEUE) {
+    board.can.tx_dropped++;
+    return FOOT_HAL_BUSY;
+  }
+  board.tx[(board.tx_head + board.tx_count++) % FOOT_NATIVE_CAN_QUEUE] = *frame;
+  return FOOT_HAL_OK;
+}
+
+bool foot_hal_can_receive(foot_can_frame *frame) {
+  if (board.rx_count == 0) return false;
+  *frame = board.rx[board.rx_head];
+  board.rx_head = (board.rx_head + 1u) % FOOT_NATIVE_CAN_QUEUE;
+  board.rx_count--;
+  return true;
+}
+
+void foot_hal_can_counters(foot_can_counters *out) { *out = board.can; }
+
+bool foot_native_can_push_rx(const foot_can_frame *frame) {
+  if (!filter_accepts(frame->id)) return false;
+  if (board.rx_count == FOOT_NATIVE_CAN_QUEUE) {
+    board.can.rx_overflow++;
+    return false;
+  }
+  board.rx[(board.rx_head + board.rx_count++) % FOOT_NATIVE_CAN_QUEUE] = *frame;
+  return true;
+}
+
+bool foot_native_can_pop_tx(foot_can_frame *frame) {
+  if (board.tx_count == 0) return false;
+  *frame = board.tx[board.tx_head];
+  board.tx_head = (board.tx_head + 1u) % FOOT_NATIVE_CAN_QUEUE;
+  board.tx_count--;
+  return true;
+}
+
+size_t foot_native_can_tx_pending(void) { return board.tx_count; }
+int foot_native_can_node(void) { return board.node; }
+
+uint8_t *foot_native_flash(uint32_t addr) { return &board.flash[addr - FOOT_NATIVE_FLASH_BASE]; }
+void foot_native_flash_fail_next(void) { board.flash_fail_next = true; }
+
+static bool flash_range_ok(uint32_t addr, size_t len) {
+  /* Same rule as the stm32g4 port: only bank 2 (staging area, config page) is writable. */
+  return addr >= 0x08040000u && addr + len <= FOOT_NATIVE_FLASH_BASE + FOOT_NATIVE_FLASH_BYTES;
+}
+
+static bool consume_failure(void) {
+  bool f = board.flash_fail_next;
+  board.flash_fail_next = false;
+  return f;
+}
+
+foot_hal_status foot_hal_flash_erase_page(uint32_t addr) {
+  if (!flash_range_ok(addr, FOOT_FLASH_PAGE_BYTES) || addr % FOOT_FLASH_PAGE_BYTES != 0u) {
+    return FOOT_HAL_BAD_ARG;
+  }
+  if (consume_failure()) return FOOT_HAL_HW_ERROR;
+  memset(foot_native_flash(addr), 0xFF, FOOT_FLASH_PAGE_BYTES);
+  return FOOT_HAL_OK;
+}
+
+foot_hal_status foot_hal_flash_program(uint32_t addr, const void *data, size_t len) {
+  if (!flash_range_ok(addr, len) || addr % 8u != 0u) return FOOT_HAL_BAD_ARG;
+  if (consume_failure()) return FOOT_HAL_HW_ERROR;
+  size_t padded = (len + 7u) & ~(size_t)7u;
+  uint8_t *dst = foot_native_flash(addr);
+  /* Silicon refuses (PROGERR) to program a double word that is not erased. */
+  for (size_t i = 0; i < padded; ++i) {
+    if (dst[i] != 0xFFu) return FOOT_HAL_HW_ERROR;
+  }
+  memcpy(dst, data, len);
+  return FOOT_HAL_OK;
+}
+
+void foot_hal_flash_read(uint32_t addr, void *out, size_t len) {
+  memcpy(out, foot_native_flash(addr), len);
+}
+
+void foot_hal_watchdog_start(uint32_t timeout_ms) { board.wd_timeout_ms = timeout_ms; }
+void foot_hal_watchdog_kick(void) { board.wd_kicks++; }
+uint32_t foot_native_watchdog_kicks(void) { return board.wd_kicks; }
+uint32_t foot_native_watchdog_timeout_ms(void) { return board.wd_timeout_ms; }
+void foot_hal_reboot(void) { board.reboots++; }
+uint32_t foot_native_reboots(void) { return board.reboots; }

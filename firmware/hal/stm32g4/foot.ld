@@ -1,0 +1,44 @@
+/* Foot firmware memory map (BOARD.md): application in flash bank 1 below the update
+ * staging area, SRAM1+SRAM2 contiguous. No heap section: nothing may call malloc. */
+ENTRY(foot_reset_handler)
+
+MEMORY
+{
+  FLASH (rx) : ORIGIN = 0x08000000, LENGTH = 256K
+  RAM (rwx)  : ORIGIN = 0x20000000, LENGTH = 96K
+}
+
+STACK_BYTES = 4K;
+
+SECTIONS
+{
+  .isr_vector : { KEEP(*(.isr_vector)) } > FLASH
+  .text : {
+    *(.text .text.*)
+    *(.rodata .rodata.*)
+    . = ALIGN(4);
+  } > FLASH
+  .ARM.exidx : { *(.ARM.exidx*) } > FLASH
+  _sidata = LOADADDR(.data);
+  .data : {
+    . = ALIGN(4);
+    _sdata = .;
+    *(.data .data.*)
+    . = ALIGN(4);
+    _edata = .;
+  } > RAM AT > FLASH
+  .bss (NOLOAD) : {
+    . = ALIGN(4);
+    _sbss = .;
+    *(.bss .bss.*)
+    *(COMMON)
+    . = ALIGN(4);
+    _ebss = .;
+  } > RAM
+  /* The stack is reserved as a section so `size` counts it in the RAM budget. */
+  .stack (NOLOAD) : {
+    . = ALIGN(8);
+    . = . + STACK_BYTES;
+    _estack = .;
+  } > RAM
+}

@@ -1,0 +1,96 @@
+/* Hardware abstraction of the foot controller board (BOARD.md).
+ * Drivers and application code see only this interface; the `stm32g4` port implements it
+ * at register level, the `native` port implements it for host unit tests with scripted
+ * devices. Every call that can fail returns a foot_hal_status. */
+#ifndef FOOT_HAL_H
+#define FOOT_HAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+typedef enum {
+  FOOT_HAL_OK = 0,
+  FOOT_HAL_TIMEOUT = -1,   /* a peripheral flag did not come up in time */
+  FOOT_HAL_BUSY = -2,      /* queue full, try again next tick */
+  FOOT_HAL_BAD_ARG = -3,   /* address/length/alignment not allowed */
+  FOOT_HAL_HW_ERROR = -4,  /* the peripheral reported an error (flash SR, bus-off, ...) */
+} foot_hal_status;
+
+/* SPI devices: each maps to a bus (SPI1 for both IMUs, SPI2 for the ADC) and a chip select. */
+typedef enum {
+  FOOT_SPI_IMU_SOLE = 0,
+  FOOT_SPI_IMU_SHANK = 1,
+  FOOT_SPI_ADC = 2,
+  FOOT_SPI_DEVICE_COUNT = 3,
+} foot_spi_device;
+
+/* MPU-9250 registers must be accessed at <= 1 MHz, sensor data may be read at <= 20 MHz. */
+typedef enum {
+  FOOT_SPI_SLOW = 0, /* fPCLK/256 = 664 kHz */
+  FOOT_SPI_FAST = 1, /* fPCLK/16 = 10.6 MHz */
+} foot_spi_speed;
+
+typedef enum {
+  FOOT_PIN_ADC_DRDY = 0,       /* input, active low */
+  FOOT_PIN_ADC_SYNC_RESET = 1, /* output, active low */
+  FOOT_PIN_LED = 2,            /* output */
+  FOOT_PIN_COUNT = 3,
+} foot_pin;
+
+#define FOOT_CAN_MAX_LEN 64u
+
+typedef struct {
+  uint32_t id;  /* 11-bit standard identifier */
+  uint8_t len;  /* payload bytes, one of the CAN FD lengths 0..8,12,16,20,24,32,48,64 */
+  uint8_t data[FOOT_CAN_MAX_LEN];
+} foot_can_frame;
+
+typedef struct {
+  uint32_t tx_dropped;   /* frames refused because the TX queue was full */
+  uint32_t rx_overflow;  /* RX FIFO0 message lost events seen */
+  uint32_t bus_off;      /* bus-off events (recovered by leaving init mode) */
+} foot_can_counters;
+
+/* Board bring-up: clocks, pins, SPI buses, SysTick, cycle counter. */
+void foot_hal_init(void);
+
+/* Full-duplex transfer of len bytes with the device's chip select held low throughout.
+ * rx may be NULL when the answer is not needed. */
+foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
+                                      const uint8_t *tx, uint8_t *rx, size_t len);
+
+bool foot_hal_gpio_read(foot_pin pin);
+void foot_hal_gpio_write(foot_pin pin, bool level_high);
+
+/* Monotonic time since boot in microseconds (64-bit, never wraps in practice). */
+uint64_t foot_hal_time_us(void);
+/* Busy-waits at least us microseconds (only for short datasheet delays). */
+void foot_hal_delay_us(uint32_t us);
+/* Sleeps until the next 1 ms scheduler tick. Returns the number of ticks that elapsed
+ * since the previous call (1 normally; more means the loop overran). */
+uint32_t foot_hal_wait_tick(void);
+/* Free-running core cycle counter (DWT CYCCNT on the MCU), wraps at 2^32. */
+uint32_t foot_hal_cycles(void);
+
+/* CAN FD with bit-rate switching. The acceptance filter passes only identifiers whose
+ * node nibble (id & 0xF) is node_id or 0xF (broadcast). */
+foot_hal_status foot_hal_can_init(uint8_t node_id);
+foot_hal_status foot_hal_can_send(const foot_can_frame *frame);
+bool foot_hal_can_receive(foot_can_frame *frame);
+void foot_hal_can_counters(foot_can_counters *out);
+
+/* Flash: erase whole 2 KiB pages, program in 8-byte aligned double words. */
+#define FOOT_FLASH_PAGE_BYTES 2048u
+foot_hal_status foot_hal_flash_erase_page(uint32_t addr);
+foot_hal_status foot_hal_flash_program(uint32_t addr, const void *data, size_t len);
+void foot_hal_flash_read(uint32_t addr, void *out, size_t len);
+
+/* Independent watchdog: once started it cannot be stopped; kick at least every timeout. */
+void foot_hal_watchdog_start(uint32_t timeout_ms);
+void foot_hal_watchdog_kick(void);
+
+/* System reset (SCB AIRCR.SYSRESETREQ). Does not return on the MCU. */
+void foot_hal_reboot(void);
+
+#endif

@@ -1,0 +1,11 @@
+# Native unit tests of the firmware (cmocka), one file per module.
+find_library(CMOCKA_LIBRARY cmocka REQUIRED)
+find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
+
+function(foot_test name)
+  add_executable(${name} ${name}.c ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE foot_core ${CMOCKA_LIBRARY} m)
+  sf_project_warnings(${name})
+  sf_add_test(${name} LABEL unit KIND cmocka)
+endfunction()
