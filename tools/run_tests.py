@@ -15,6 +15,7 @@ import xml.etree.ElementTree as ET
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 STAGES = ("unit", "vectors", "hil")
+PYTEST_FOLDERS = {"unit": "unit", "vectors": "protocol", "hil": "hil"}  # under tests/
 
 
 def count_junit(path):
@@ -61,7 +62,7 @@ def run_ctest(native, label, results):
 
 
 def run_pytest(stage, out):
-    folder = ROOT / "tests" / stage
+    folder = ROOT / "tests" / PYTEST_FOLDERS[stage]
     if not any(folder.rglob("test_*.py")):
         return 0, 0, 0
     xml = out / f"pytest-{stage}.xml"
