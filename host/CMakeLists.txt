@@ -32,3 +32,12 @@ sf_host_target(sf_host_link)
 
 sf_host_gtest(host_test_link tests/test_link.cpp)
 target_link_libraries(host_test_link PRIVATE sf_host_link)
+
+# --- estimation: drift correction (eq. 3-6), surface frames, plane fit --------------------
+add_library(sf_host_estimation STATIC src/estimation/drift_correction.cpp src/estimation/plane_fit.cpp)
+target_include_directories(sf_host_estimation PUBLIC include)
+target_link_libraries(sf_host_estimation PUBLIC Eigen3::Eigen)
+sf_host_target(sf_host_estimation)
+
+sf_host_gtest(host_test_estimation tests/test_estimation.cpp)
+target_link_libraries(host_test_estimation PRIVATE sf_host_estimation)
