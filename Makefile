@@ -22,7 +22,7 @@ CROSS_ARGS := $(CMAKE_COMMON) -DCMAKE_BUILD_TYPE=MinSizeRel \
 .PHONY: help deps build firmware test run bench clean
 
 help: ## list every target with one line each
-	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-z-]+):.*## (.*)/  make \1\t\2/' | expand -t 20
+	@grep -hE '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-z-]+):.*## (.*)/  make \1\t\2/' | expand -t 20
 
 deps: ## install what is missing (Debian packages, .venv, MuJoCo 2.2.2, Pinocchio, Unicorn); quick when present
 	@bash tools/deps.sh
