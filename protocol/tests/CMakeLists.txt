@@ -26,3 +26,15 @@ target_link_libraries(protocol_vectors_cpp_test PRIVATE sf_protocol GTest::gtest
   nlohmann_json::nlohmann_json)
 sf_project_warnings(protocol_vectors_cpp_test)
 sf_add_test(protocol_vectors_cpp_test LABEL vectors KIND gtest)
+
+# The decoder under AddressSanitizer/UBSan: its own copy of the sources, instrumented.
+add_executable(protocol_robustness_test test_decode_robustness.c
+  ${CMAKE_SOURCE_DIR}/protocol/c/e2e.c ${CMAKE_SOURCE_DIR}/protocol/c/frame.c
+  ${SF_GEN_DIR}/foot_bus.c ${SF_GEN_DIR}/foot_bus_msgtable.c)
+target_include_directories(protocol_robustness_test PRIVATE ${CMAKE_SOURCE_DIR}/protocol/c/include
+  ${SF_GEN_DIR})
+target_compile_options(protocol_robustness_test PRIVATE -fsanitize=address,undefined
+  -fno-sanitize-recover=all -fno-omit-frame-pointer)
+target_link_options(protocol_robustness_test PRIVATE -fsanitize=address,undefined)
+target_link_libraries(protocol_robustness_test PRIVATE PkgConfig::CMOCKA m)
+sf_add_test(protocol_robustness_test LABEL unit KIND cmocka)
