@@ -6,8 +6,8 @@ collision primitives, and hil_sim/world/robot/anymal_sf.yaml for everything the 
 know (the sensorized foot, motors, physics step). Nothing of the third-party robot is committed:
 this runs at build time and writes the model into the build tree.
 
-The URDF tree becomes nested MJCF bodies (fixed joints = bodies without joints, fused by the
-compiler), the base gets a free joint, each point-foot sphere is replaced by the passive
+The URDF tree becomes nested MJCF bodies (fixed joints = bodies without joints, then fused into
+their parents), the base gets a free joint, each point-foot sphere is replaced by the passive
 universal ankle (pitch then roll) carrying the 100 x 60 mm sole, and the model gets IMU and
 F/T sites with MuJoCo sensors and one torque motor per drive, named like the drive's joint.
 The terrain is not part of this file: the bench replaces the `<!-- SF_TERRAIN -->` marker in
@@ -23,6 +23,10 @@ import numpy
 import yaml
 
 TERRAIN_MARKER = "SF_TERRAIN"
+# Ankle end stops: metal on metal, so much stiffer than MuJoCo's default soft limit (which
+# lets a loaded sole on its edge pass the stop by 10 deg and more).
+LIMIT_SOLREF = "0.004 1"
+LIMIT_SOLIMP = "0.95 0.99 0.001"
 
 
 def fmt(values):
@@ -67,7 +71,7 @@ class Converter:
             return
         mass = float(inertial.find("mass").get("value"))
         if mass <= 0.0:
-            return  # frame-only links: nothing to add (the compiler fuses them)
+            return  # frame-only links: nothing to add
         i = inertial.find("inertia")
         full = [float(i.get(k, "0")) for k in ("ixx", "iyy", "izz", "ixy", "ixz", "iyz")]
         xx, yy, zz, xy, xz, yz = full
@@ -138,7 +142,7 @@ class Converter:
         bottom = float(sole["bottom_below_ankle_m"])
         sole_z = -(bottom - thick / 2.0)  # sole box centre below the ankle centre
 
-        # Rigid with the shank: F/T sensor, shank PCB (a small static body, fused by the compiler).
+        # Rigid with the shank: F/T sensor, shank PCB (a static body, fused into the shank).
         part = ET.SubElement(foot_body, "body", name=f"{leg}_foot_shank_part", pos=fmt(centre))
         m = float(f["shank_part_mass_kg"])
         ET.SubElement(part, "inertial", pos="0 0 0.03", mass=f"{m:.9g}",
@@ -154,7 +158,8 @@ class Converter:
             "range": fmt([float(v) * deg for v in ankle["pitch_range_deg"]]),
             "stiffness": f"{float(ankle['pitch_stiffness_nm_per_rad']):.9g}",
             "damping": f"{float(ankle['pitch_damping_nms_per_rad']):.9g}",
-            "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0"})
+            "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0",
+            "solreflimit": LIMIT_SOLREF, "solimplimit": LIMIT_SOLIMP})
         m = float(f["cross_mass_kg"])
         ET.SubElement(cross, "inertial", pos="0 0 0", mass=f"{m:.9g}",
                       diaginertia=fmt(box_inertia(m, 0.03, 0.03, 0.03)))
@@ -166,7 +171,8 @@ class Converter:
             "range": fmt([float(v) * deg for v in ankle["roll_range_deg"]]),
             "stiffness": f"{float(ankle['roll_stiffness_nm_per_rad']):.9g}",
             "damping": f"{float(ankle['roll_damping_nms_per_rad']):.9g}",
-            "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0"})
+            "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0",
+            "solreflimit": LIMIT_SOLREF, "solimplimit": LIMIT_SOLIMP})
         m = float(f["sole_part_mass_kg"])
         ET.SubElement(sole_body, "inertial", pos=fmt([0, 0, sole_z]), mass=f"{m:.9g}",
                       diaginertia=fmt(box_inertia(m, length, width, thick)))
@@ -179,12 +185,98 @@ class Converter:
                       pos=fmt(f["imu_sole_in_foot_m"]), size="0.005")
 
 
+def frame(elem):
+    """(R, p) of an element's pos + euler (fixed-axis XYZ) / quat (w x y z) attributes."""
+    p = numpy.array([float(v) for v in elem.get("pos", "0 0 0").split()])
+    if elem.get("quat") is not None:
+        w, x, y, z = (float(v) for v in elem.get("quat").split())
+        r = numpy.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                         [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    else:
+        roll, pitch, yaw = (float(v) for v in elem.get("euler", "0 0 0").split())
+        cr, sr, cp, sp = math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch)
+        cy, sy = math.cos(yaw), math.sin(yaw)
+        rx = numpy.array([[1, 0, 0], [0, cr, -sr], [0, sr, cr]])
+        ry = numpy.array([[cp, 0, sp], [0, 1, 0], [-sp, 0, cp]])
+        rz = numpy.array([[cy, -sy, 0], [sy, cy, 0], [0, 0, 1]])
+        r = rz @ ry @ rx
+    return r, p
+
+
+def set_frame(elem, r, p):
+    elem.attrib.pop("euler", None)
+    elem.set("pos", fmt(p))
+    # rotation matrix -> quaternion (w x y z), numerically safe branch
+    t = numpy.trace(r)
+    if t > 0:
+        s = math.sqrt(t + 1.0) * 2
+        q = [0.25 * s, (r[2, 1] - r[1, 2]) / s, (r[0, 2] - r[2, 0]) / s, (r[1, 0] - r[0, 1]) / s]
+    else:
+        i = int(numpy.argmax(numpy.diag(r)))
+        j, k = (i + 1) % 3, (i + 2) % 3
+        s = math.sqrt(1.0 + r[i, i] - r[j, j] - r[k, k]) * 2
+        q = [0.0] * 4
+        q[0] = (r[k, j] - r[j, k]) / s
+        q[1 + i] = 0.25 * s
+        q[1 + j] = (r[j, i] + r[i, j]) / s
+        q[1 + k] = (r[k, i] + r[i, k]) / s
+    if abs(q[0] - 1.0) > 1e-12:
+        elem.set("quat", fmt(q))
+    else:
+        elem.attrib.pop("quat", None)
+
+
+def inertia_matrix(inertial):
+    if inertial.get("fullinertia") is not None:
+        xx, yy, zz, xy, xz, yz = (float(v) for v in inertial.get("fullinertia").split())
+        return numpy.array([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
+    return numpy.diag([float(v) for v in inertial.get("diaginertia").split()])
+
+
+def fuse_static_bodies(body):
+    """Merges every body without a joint into its parent (as MuJoCo's fusestatic does for
+    URDF): fewer bodies make each step cheaper. Geoms and sites keep their world pose; the
+    inertials of one body are combined about their common centre of mass."""
+    for child in list(body.findall("body")):
+        fuse_static_bodies(child)
+        if child.find("joint") is not None or child.find("freejoint") is not None:
+            continue
+        rb, pb = frame(child)
+        for elem in list(child):
+            r, p = frame(elem)
+            set_frame(elem, rb @ r, rb @ p + pb)
+            if elem.tag == "inertial":  # keep its tensor in the parent's axes
+                i = rb @ r @ inertia_matrix(elem) @ (rb @ r).T
+                elem.attrib.pop("quat", None)
+                elem.attrib.pop("diaginertia", None)
+                elem.set("fullinertia", fmt([i[0, 0], i[1, 1], i[2, 2], i[0, 1], i[0, 2],
+                                             i[1, 2]]))
+            body.append(elem)
+        body.remove(child)
+    inertials = body.findall("inertial")
+    if len(inertials) > 1:
+        masses = [float(e.get("mass")) for e in inertials]
+        total = sum(masses)
+        coms = [frame(e)[1] for e in inertials]
+        com = sum(m * c for m, c in zip(masses, coms)) / total
+        tensor = numpy.zeros((3, 3))
+        for e, m, c in zip(inertials, masses, coms):
+            r = frame(e)[0]
+            d = c - com
+            tensor += r @ inertia_matrix(e) @ r.T + m * (d @ d * numpy.eye(3) - numpy.outer(d, d))
+            body.remove(e)
+        body.insert(0, ET.Element("inertial", pos=fmt(com), mass=f"{total:.9g}",
+                                  fullinertia=fmt([tensor[0, 0], tensor[1, 1], tensor[2, 2],
+                                                   tensor[0, 1], tensor[0, 2], tensor[1, 2]])))
+
+
 def build(urdf_path, params):
     urdf = ET.parse(urdf_path).getroot()
     conv = Converter(urdf, params)
     sim = params["simulation"]
     mj = ET.Element("mujoco", model="anymal_c_sensorized_feet")
-    ET.SubElement(mj, "compiler", angle="radian", eulerseq="XYZ", fusestatic="true",
+    ET.SubElement(mj, "compiler", angle="radian", eulerseq="XYZ",
                   inertiafromgeom="false", discardvisual="true",
                   balanceinertia="true")  # some URDF camera inertias violate A + B >= C
     ET.SubElement(mj, "option", timestep=f"{float(sim['timestep_s']):.9g}",
@@ -197,7 +289,7 @@ def build(urdf_path, params):
     # avoidance is not part of the bench.
     ET.SubElement(default, "geom", contype="1", conaffinity="0", condim="3")
     sole_default = ET.SubElement(default, "default", {"class": "sole"})
-    ET.SubElement(sole_default, "geom", condim="4")
+    ET.SubElement(sole_default, "geom", condim="3")
     terrain_default = ET.SubElement(default, "default", {"class": "terrain"})
     ET.SubElement(terrain_default, "geom", contype="0", conaffinity="1", condim="3")
 
@@ -207,7 +299,8 @@ def build(urdf_path, params):
                                for j in js}
     if roots != {"base"}:
         raise SystemExit(f"build_mjcf: expected the URDF root link 'base', found {sorted(roots)}")
-    conv.add_link(world, "base")
+    base = conv.add_link(world, "base")
+    fuse_static_bodies(base)
     legs = params["urdf"]["legs"]
     if conv.replaced_point_feet != len(legs):
         raise SystemExit(f"build_mjcf: replaced {conv.replaced_point_feet} point feet, "

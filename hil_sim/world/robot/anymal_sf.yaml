@@ -43,5 +43,5 @@ foot:
 
 simulation:
   timestep_s: 0.0005               # physics step: 0.5 ms (5 steps per 400 Hz control tick)
-  integrator: implicit
+  integrator: Euler               # semi-implicit; joint damping is integrated implicitly
   gravity_mps2: 9.80665
