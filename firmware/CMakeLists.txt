@@ -3,6 +3,10 @@
 #   cross:  foot.elf (+ foot.bin, foot.map) on the `stm32g4` port, linked at 0x0800_0000
 set(FOOT_SOURCES
   src/app.c
+  src/config.c
+  src/crc32.c
+  src/mpu9250.c
+  src/ads131m06.c
 )
 set(FOOT_FW_VERSION_MAJOR 0)
 set(FOOT_FW_VERSION_MINOR 1)
@@ -18,7 +22,7 @@ target_compile_definitions(foot_headers INTERFACE
 
 # Portable drivers and application; they call the HAL, which the port provides.
 add_library(foot_core STATIC ${FOOT_SOURCES})
-target_link_libraries(foot_core PUBLIC foot_headers)
+target_link_libraries(foot_core PUBLIC foot_headers sf_protocol)
 sf_project_warnings(foot_core)
 
 if(CMAKE_CROSSCOMPILING)

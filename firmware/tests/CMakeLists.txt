@@ -9,3 +9,6 @@ function(foot_test name)
   sf_project_warnings(${name})
   sf_add_test(${name} LABEL unit KIND cmocka)
 endfunction()
+
+foot_test(test_mpu9250 model_mpu9250.c)
+foot_test(test_ads131m06 model_ads131m06.c)

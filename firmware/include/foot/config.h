@@ -1,0 +1,60 @@
+/* Node configuration and F/T calibration stored in the last flash page (BOARD.md, layout
+ * version 1). A page that is erased, has the wrong magic, version or length, a bad CRC or
+ * an implausible value is rejected; the firmware then runs on built-in defaults and
+ * raises the config fault flag. */
+#ifndef FOOT_CONFIG_H
+#define FOOT_CONFIG_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "foot/hal.h"
+
+#define FOOT_CONFIG_ADDR 0x0807F800u
+#define FOOT_CONFIG_MAGIC 0x46435346u /* "FSCF" in memory order */
+#define FOOT_CONFIG_VERSION 1u
+#define FOOT_CONFIG_PAYLOAD_BYTES 180u
+#define FOOT_CONFIG_PAGE_BYTES (8u + FOOT_CONFIG_PAYLOAD_BYTES + 4u)
+#define FOOT_NODE_LF 1u
+#define FOOT_NODE_RH 4u
+
+typedef struct {
+  uint8_t node_id;             /* 1 LF, 2 RF, 3 LH, 4 RH */
+  float cal[36];               /* C, row-major: N and Nm per normalised bridge unit */
+  float bridge_offset[6];      /* x0, normalised units */
+  float contact_on_n;          /* normal force rising above it: stance */
+  float contact_off_n;         /* falling below it: swing */
+} foot_config;
+
+typedef enum {
+  FOOT_CONFIG_OK = 0,
+  FOOT_CONFIG_ERASED,
+  FOOT_CONFIG_BAD_MAGIC,
+  FOOT_CONFIG_BAD_VERSION,
+  FOOT_CONFIG_BAD_LENGTH,
+  FOOT_CONFIG_BAD_CRC,
+  FOOT_CONFIG_BAD_VALUE, /* node ID out of 1..4, non-finite number, off >= on threshold */
+} foot_config_status;
+
+/* Node 1, nominal calibration: C = diag(800, 800, 2000, 20, 20, 20), i.e. the sensor range
+ * (400 N, 400 N, 1000 N, 10 Nm) at half of the ADC full scale; x0 = 0; thresholds 40/20 N. */
+void foot_config_defaults(foot_config *cfg);
+
+bool foot_config_valid(const foot_config *cfg);
+
+/* Parses a page image (len bytes available). On any error *cfg holds the defaults. */
+foot_config_status foot_config_parse(const uint8_t *page, size_t len, foot_config *cfg);
+
+/* Writes the page image (FOOT_CONFIG_PAGE_BYTES) with magic, version, length and CRC. */
+void foot_config_serialize(const foot_config *cfg, uint8_t page[FOOT_CONFIG_PAGE_BYTES]);
+
+/* Reads and parses the config page from flash. */
+foot_config_status foot_config_load(foot_config *cfg);
+
+/* Erases the config page, programs the new image and reads it back. */
+foot_hal_status foot_config_save(const foot_config *cfg);
+
+const char *foot_config_status_name(foot_config_status status);
+
+#endif

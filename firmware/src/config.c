@@ -1,0 +1,117 @@
+#include "foot/config.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "foot/crc32.h"
+#include "foot/le.h"
+
+enum {
+  OFF_MAGIC = 0x000,
+  OFF_VERSION = 0x004,
+  OFF_LENGTH = 0x006,
+  OFF_PAYLOAD = 0x008,
+  P_NODE = 0,
+  P_CAL = 4,
+  P_OFFSET = 148,
+  P_ON = 172,
+  P_OFF = 176,
+};
+
+void foot_config_defaults(foot_config *cfg) {
+  static const float diag[6] = {800.0f, 800.0f, 2000.0f, 20.0f, 20.0f, 20.0f};
+  memset(cfg, 0, sizeof *cfg);
+  cfg->node_id = FOOT_NODE_LF;
+  for (int i = 0; i < 6; ++i) cfg->cal[i * 6 + i] = diag[i];
+  cfg->contact_on_n = 40.0f;
+  cfg->contact_off_n = 20.0f;
+}
+
+bool foot_config_valid(const foot_config *cfg) {
+  if (cfg->node_id < FOOT_NODE_LF || cfg->node_id > FOOT_NODE_RH) return false;
+  for (int i = 0; i < 36; ++i) {
+    if (!isfinite(cfg->cal[i])) return false;
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (!isfinite(cfg->bridge_offset[i]) || fabsf(cfg->bridge_offset[i]) > 1.0f) return false;
+  }
+  return isfinite(cfg->contact_on_n) && isfinite(cfg->contact_off_n) &&
+         cfg->contact_off_n >= 0.0f && cfg->contact_off_n < cfg->contact_on_n;
+}
+
+static bool all_erased(const uint8_t *p, size_t len) {
+  for (size_t i = 0; i < len; ++i) {
+    if (p[i] != 0xFFu) return false;
+  }
+  return true;
+}
+
+foot_config_status foot_config_parse(const uint8_t *page, size_t len, foot_config *cfg) {
+  foot_config_defaults(cfg);
+  if (len < OFF_PAYLOAD + 4u) return FOOT_CONFIG_BAD_LENGTH;
+  if (all_erased(page, OFF_PAYLOAD)) return FOOT_CONFIG_ERASED;
+  if (foot_le32(page + OFF_MAGIC) != FOOT_CONFIG_MAGIC) return FOOT_CONFIG_BAD_MAGIC;
+  if (foot_le16(page + OFF_VERSION) != FOOT_CONFIG_VERSION) return FOOT_CONFIG_BAD_VERSION;
+  size_t n = foot_le16(page + OFF_LENGTH);
+  if (n != FOOT_CONFIG_PAYLOAD_BYTES || len < OFF_PAYLOAD + n + 4u) return FOOT_CONFIG_BAD_LENGTH;
+  if (foot_crc32(page, OFF_PAYLOAD + n) != foot_le32(page + OFF_PAYLOAD + n)) {
+    return FOOT_CONFIG_BAD_CRC;
+  }
+  const uint8_t *p = page + OFF_PAYLOAD;
+  foot_config c;
+  memset(&c, 0, sizeof c);
+  c.node_id = p[P_NODE];
+  for (int i = 0; i < 36; ++i) c.cal[i] = foot_le_f32(p + P_CAL + 4 * i);
+  for (int i = 0; i < 6; ++i) c.bridge_offset[i] = foot_le_f32(p + P_OFFSET + 4 * i);
+  c.contact_on_n = foot_le_f32(p + P_ON);
+  c.contact_off_n = foot_le_f32(p + P_OFF);
+  if (!foot_config_valid(&c)) return FOOT_CONFIG_BAD_VALUE;
+  *cfg = c;
+  return FOOT_CONFIG_OK;
+}
+
+void foot_config_serialize(const foot_config *cfg, uint8_t page[FOOT_CONFIG_PAGE_BYTES]) {
+  memset(page, 0, FOOT_CONFIG_PAGE_BYTES);
+  foot_put_le32(page + OFF_MAGIC, FOOT_CONFIG_MAGIC);
+  foot_put_le16(page + OFF_VERSION, FOOT_CONFIG_VERSION);
+  foot_put_le16(page + OFF_LENGTH, FOOT_CONFIG_PAYLOAD_BYTES);
+  uint8_t *p = page + OFF_PAYLOAD;
+  p[P_NODE] = cfg->node_id;
+  for (int i = 0; i < 36; ++i) foot_put_le_f32(p + P_CAL + 4 * i, cfg->cal[i]);
+  for (int i = 0; i < 6; ++i) foot_put_le_f32(p + P_OFFSET + 4 * i, cfg->bridge_offset[i]);
+  foot_put_le_f32(p + P_ON, cfg->contact_on_n);
+  foot_put_le_f32(p + P_OFF, cfg->contact_off_n);
+  size_t body = OFF_PAYLOAD + FOOT_CONFIG_PAYLOAD_BYTES;
+  foot_put_le32(page + body, foot_crc32(page, body));
+}
+
+foot_config_status foot_config_load(foot_config *cfg) {
+  uint8_t page[FOOT_CONFIG_PAGE_BYTES];
+  foot_hal_flash_read(FOOT_CONFIG_ADDR, page, sizeof page);
+  return foot_config_parse(page, sizeof page, cfg);
+}
+
+foot_hal_status foot_config_save(const foot_config *cfg) {
+  if (!foot_config_valid(cfg)) return FOOT_HAL_BAD_ARG;
+  uint8_t page[FOOT_CONFIG_PAGE_BYTES];
+  foot_config_serialize(cfg, page);
+  foot_hal_status st = foot_hal_flash_erase_page(FOOT_CONFIG_ADDR);
+  if (st == FOOT_HAL_OK) st = foot_hal_flash_program(FOOT_CONFIG_ADDR, page, sizeof page);
+  if (st != FOOT_HAL_OK) return st;
+  uint8_t back[FOOT_CONFIG_PAGE_BYTES];
+  foot_hal_flash_read(FOOT_CONFIG_ADDR, back, sizeof back);
+  return memcmp(page, back, sizeof page) == 0 ? FOOT_HAL_OK : FOOT_HAL_HW_ERROR;
+}
+
+const char *foot_config_status_name(foot_config_status status) {
+  switch (status) {
+    case FOOT_CONFIG_OK: return "ok";
+    case FOOT_CONFIG_ERASED: return "erased";
+    case FOOT_CONFIG_BAD_MAGIC: return "bad magic";
+    case FOOT_CONFIG_BAD_VERSION: return "bad version";
+    case FOOT_CONFIG_BAD_LENGTH: return "bad length";
+    case FOOT_CONFIG_BAD_CRC: return "bad CRC";
+    case FOOT_CONFIG_BAD_VALUE: return "bad value";
+  }
+  return "?";
+}
