@@ -7,6 +7,10 @@ set(FOOT_SOURCES
   src/crc32.c
   src/mpu9250.c
   src/ads131m06.c
+  src/quat.c
+  src/comp_filter.c
+  src/ft_sensor.c
+  src/contact.c
 )
 set(FOOT_FW_VERSION_MAJOR 0)
 set(FOOT_FW_VERSION_MINOR 1)

@@ -12,3 +12,8 @@ endfunction()
 
 foot_test(test_mpu9250 model_mpu9250.c)
 foot_test(test_ads131m06 model_ads131m06.c)
+foot_test(test_quat)
+foot_test(test_comp_filter)
+foot_test(test_config)
+foot_test(test_ft_sensor)
+foot_test(test_contact)
