@@ -11,6 +11,8 @@ set(FOOT_SOURCES
   src/comp_filter.c
   src/ft_sensor.c
   src/contact.c
+  src/frames.c
+  src/frames_rx.c
 )
 set(FOOT_FW_VERSION_MAJOR 0)
 set(FOOT_FW_VERSION_MINOR 1)

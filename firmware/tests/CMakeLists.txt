@@ -17,3 +17,12 @@ foot_test(test_comp_filter)
 foot_test(test_config)
 foot_test(test_ft_sensor)
 foot_test(test_contact)
+
+# Golden vectors of the protocol as a C header (same generator as protocol/tests).
+set(FOOT_VEC_JSON ${CMAKE_SOURCE_DIR}/protocol/vectors/vectors.json)
+set(FOOT_VEC_H ${CMAKE_CURRENT_BINARY_DIR}/vectors.h)
+add_custom_command(OUTPUT ${FOOT_VEC_H}
+  COMMAND ${SF_PYTHON} ${CMAKE_SOURCE_DIR}/protocol/codegen/vectors_to_c.py ${FOOT_VEC_JSON} ${FOOT_VEC_H}
+  DEPENDS ${FOOT_VEC_JSON} ${CMAKE_SOURCE_DIR}/protocol/codegen/vectors_to_c.py VERBATIM)
+foot_test(test_frames ${FOOT_VEC_H})
+target_include_directories(test_frames PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
