@@ -33,9 +33,9 @@ struct SensorTruth {
   std::array<double, 6> wrench{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 };
 
-// One CAN FD frame as it leaves or enters FDCAN1. flags: bit 0 BRS, bit 1 ESI (as in Linux
-// struct canfd_frame); FD format is implied. t_ns: virtual time the frame left the MCU
-// (TX) or is delivered to it (RX).
+// One CAN frame as it leaves or enters FDCAN1. flags as in Linux struct canfd_frame: bit 0
+// BRS, bit 1 ESI, bit 2 FDF (CAN FD format; clear = classic CAN, len <= 8). t_ns: virtual
+// time the frame's last bit left the MCU (TX) or is delivered to it (RX).
 struct CanFdFrame {
   uint32_t id = 0;  // 11-bit standard identifier
   uint8_t len = 0;  // 0..64 bytes (a valid CAN FD length)
@@ -45,6 +45,7 @@ struct CanFdFrame {
 };
 constexpr uint8_t kCanFdFlagBrs = 0x01;
 constexpr uint8_t kCanFdFlagEsi = 0x02;
+constexpr uint8_t kCanFdFlagFdf = 0x04;
 
 enum class Imu { sole = 0, shank = 1 };
 enum class SpiBus { spi1_imus = 0, spi2_adc = 1 };
@@ -62,6 +63,7 @@ struct UnmodelledAccess {
   uint32_t value = 0;  // written value (writes only)
   uint8_t size = 0;    // bytes
   bool write = false;
+  const char* peripheral = "";  // the model whose window holds the address, or "no peripheral"
 };
 
 struct Counters {
@@ -81,7 +83,8 @@ struct Counters {
   uint64_t adc_crc_errors = 0;    // injected output CRC corruptions
   uint64_t flash_erases = 0;      // pages erased by the firmware through the FLASH controller
   uint64_t flash_programs = 0;    // double words programmed
-  // Awake time between two sleeps (one loop pass), in cycles, over the last stats window.
+  // Awake time from a wake-up to the next wfi (one loop pass), in cycles, since power-on or
+  // clear_awake_stats(); the start-up until the first wfi after a reset is not counted.
   uint64_t awake_periods = 0;
   double awake_cycles_mean = 0.0;
   uint64_t awake_cycles_max = 0;
@@ -100,7 +103,7 @@ class FootMcu {
     uint64_t seed = 1;              // sensor noise PRNG; equal seeds give equal runs
     bool persist_flash = true;      // write flash changes the firmware makes back to the image
     bool report_unmodelled = true;  // print each distinct unmodelled access to stderr once
-    double sensor_noise_scale = 1.0;  // 0 = noiseless sensors (tests of exactness only)
+    double sensor_noise_scale = 1.0;  // scales every noise and bias-walk term (1 = datasheet)
   };
 
   // Loads the target image (512 KiB flash image incl. config page, as tools/flash writes it)
@@ -137,6 +140,13 @@ class FootMcu {
   void inject_reset();  // pulls nRST: the MCU reboots from flash at the current time
 
   const Counters& counters() const;
+  // Starts a new window for the awake-cycle statistics (e.g. once the firmware has booted).
+  void clear_awake_stats();
+  // From the config page in the image (what tools/flash wrote): node 1..4, or 1 if invalid.
+  uint8_t node_id() const;
+  bool config_valid() const;
+  // The clock tree the firmware set up matches firmware/BOARD.md (170 MHz from the PLL).
+  bool clock_tree_ok(std::string* why = nullptr) const;
   const std::vector<UnmodelledAccess>& unmodelled_accesses() const;  // first 256 distinct
   const LockupInfo& lockup() const;
   // Bytes of the emulated flash (what a reboot would boot), 512 KiB from 0x0800_0000.

@@ -1,0 +1,218 @@
+#include "core.hpp"
+
+#include <cstring>
+
+namespace sf::emu {
+
+namespace {
+constexpr uint16_t kWfi = 0xBF30;
+constexpr uint32_t kAliasBase = 0x00000000;  // main flash aliased at 0 (BOOT0 = 0)
+
+uint32_t load32(const std::vector<uint8_t>& mem, size_t offset) {
+  uint32_t v;
+  std::memcpy(&v, mem.data() + offset, 4);
+  return v;
+}
+}  // namespace
+
+Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint32_t& block_pc,
+           FlashStore flash_store)
+    : clock_(clock), bus_(bus), flash_store_(std::move(flash_store)), flash_(flash),
+      block_pc_(block_pc), sram_(kSramSize, 0), flash_counts_(kFlashSize / 2, 0),
+      sram_counts_(kSramSize / 2, 0) {
+  if (flash_.size() != kFlashSize) throw EmuError("flash array must be 512 KiB");
+  check(uc_open(UC_ARCH_ARM, static_cast<uc_mode>(UC_MODE_THUMB | UC_MODE_MCLASS), &uc_),
+        "uc_open");
+  check(uc_ctl_set_cpu_model(uc_, UC_CPU_ARM_CORTEX_M4), "set CPU model Cortex-M4");
+  check(uc_mem_map_ptr(uc_, kFlashBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()),
+        "map flash");
+  check(uc_mem_map_ptr(uc_, kAliasBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()),
+        "map flash alias");
+  check(uc_mem_map_ptr(uc_, kSramBase, kSramSize, UC_PROT_ALL, sram_.data()), "map SRAM");
+  bus_.map(uc_);
+  uc_hook h;
+  check(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(on_block), this, 1, 0),
+        "block hook");
+  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(on_unmapped), this, 1,
+                    0),
+        "unmapped hook");
+  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_WRITE_PROT, reinterpret_cast<void*>(on_flash_store), this,
+                    1, 0),
+        "flash store hook");
+  check(uc_hook_add(uc_, &h, UC_HOOK_INTR, reinterpret_cast<void*>(on_interrupt), this, 1, 0),
+        "interrupt hook");
+}
+
+Core::~Core() {
+  if (uc_) uc_close(uc_);
+}
+
+void Core::check(uc_err err, const char* what) {
+  if (err != UC_ERR_OK) throw EmuError(std::string("unicorn: ") + what + ": " + uc_strerror(err));
+}
+
+uint32_t Core::reg(int uc_reg) const {
+  uint32_t v = 0;
+  uc_reg_read(uc_, uc_reg, &v);
+  return v;
+}
+
+void Core::lock_up(uint32_t pc, std::string reason) {
+  if (locked_) return;
+  locked_ = true;
+  lockup_pc_ = pc;
+  lockup_reason_ = std::move(reason);
+}
+
+void Core::reset() {
+  locked_ = false;
+  lockup_reason_.clear();
+  const uint32_t sp = load32(flash_, 0);
+  const uint32_t entry = load32(flash_, 4);
+  uc_ctl_remove_cache(uc_, kFlashBase, kFlashBase + kFlashSize);
+  uc_ctl_remove_cache(uc_, kAliasBase, kAliasBase + kFlashSize);
+  uc_ctl_remove_cache(uc_, kSramBase, kSramBase + kSramSize);
+  std::fill(flash_counts_.begin(), flash_counts_.end(), 0);
+  std::fill(sram_counts_.begin(), sram_counts_.end(), 0);
+  const bool sp_ok = sp > kSramBase && sp <= kSramBase + kSramSize && (sp & 3u) == 0;
+  const uint32_t code = entry & ~1u;
+  const bool pc_ok = (entry & 1u) && code >= kFlashBase && code < kFlashBase + kFlashSize;
+  if (!sp_ok || !pc_ok) {
+    lock_up(entry, sp == 0xFFFFFFFFu ? "flash erased: no vector table"
+                                     : "vector table: initial SP or reset vector invalid");
+    return;
+  }
+  const uint32_t zero = 0;
+  for (int r = UC_ARM_REG_R0; r <= UC_ARM_REG_R12; ++r) uc_reg_write(uc_, r, &zero);
+  const uint32_t lr = 0xFFFFFFFFu, xpsr = 0x01000000u;
+  uc_reg_write(uc_, UC_ARM_REG_CONTROL, &zero);
+  uc_reg_write(uc_, UC_ARM_REG_MSP, &sp);
+  uc_reg_write(uc_, UC_ARM_REG_SP, &sp);
+  uc_reg_write(uc_, UC_ARM_REG_PSP, &zero);
+  uc_reg_write(uc_, UC_ARM_REG_LR, &lr);
+  uc_reg_write(uc_, UC_ARM_REG_PRIMASK, &zero);
+  uc_reg_write(uc_, UC_ARM_REG_BASEPRI, &zero);
+  uc_reg_write(uc_, UC_ARM_REG_FAULTMASK, &zero);
+  uc_reg_write(uc_, UC_ARM_REG_FPSCR, &zero);
+  uc_reg_write(uc_, UC_ARM_REG_XPSR, &xpsr);
+  uc_reg_write(uc_, UC_ARM_REG_PC, &code);
+}
+
+uint32_t Core::instruction_count(uint32_t address, uint32_t size) {
+  uint32_t* slot = nullptr;
+  const uint8_t* code = nullptr;
+  if (address >= kFlashBase && address - kFlashBase + size <= kFlashSize) {
+    slot = &flash_counts_[(address - kFlashBase) / 2];
+    code = flash_.data() + (address - kFlashBase);
+  } else if (address - kAliasBase + size <= kFlashSize) {
+    slot = &flash_counts_[address / 2];
+    code = flash_.data() + address;
+  } else if (address >= kSramBase && address - kSramBase + size <= kSramSize) {
+    slot = &sram_counts_[(address - kSramBase) / 2];
+    code = sram_.data() + (address - kSramBase);
+  } else {
+    return (size + 1) / 2;  // code outside flash/SRAM cannot run (fetch faults first)
+  }
+  if ((*slot >> 16) == size) return *slot & 0xFFFFu;
+  // Thumb-2: a halfword whose top five bits are 0b11101, 0b11110 or 0b11111 starts a
+  // 32-bit instruction; everything else is a 16-bit instruction.
+  uint32_t count = 0;
+  for (uint32_t at = 0; at < size; ++count) {
+    const uint16_t hw = static_cast<uint16_t>(code[at] | (code[at + 1] << 8));
+    at += (hw >> 11) >= 0x1D ? 4 : 2;
+  }
+  *slot = (size << 16) | count;
+  return count;
+}
+
+void Core::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) {
+  auto* self = static_cast<Core*>(user);
+  if (self->clock_.cycles >= self->stop_at_) {
+    // Unicorn does not execute a block whose hook stopped the run; it runs on the next call.
+    self->budget_hit_ = true;
+    uc_emu_stop(uc);
+    return;
+  }
+  const auto pc = static_cast<uint32_t>(address);
+  self->block_pc_ = pc;
+  // The block's cycles are charged when it starts, so a run may end up to one block past
+  // its budget; peripherals read the clock as "end of the current block".
+  self->clock_.cycles += self->instruction_count(pc, size);
+}
+
+bool Core::on_unmapped(uc_engine* uc, uc_mem_type type, uint64_t address, int size, int64_t,
+                       void* user) {
+  auto* self = static_cast<Core*>(user);
+  const auto a = static_cast<uint32_t>(address);
+  if (type != UC_MEM_FETCH_UNMAPPED && self->bus_.map_catch_all(uc, a)) return true;
+  char why[96];
+  std::snprintf(why, sizeof why, "bus fault: %s of %d bytes at unmapped 0x%08X",
+                type == UC_MEM_FETCH_UNMAPPED ? "fetch" : type == UC_MEM_WRITE_UNMAPPED ? "write" : "read",
+                size, a);
+  self->lock_up(self->block_pc_, why);
+  return false;
+}
+
+bool Core::on_flash_store(uc_engine*, uc_mem_type, uint64_t address, int size, int64_t value,
+                          void* user) {
+  auto* self = static_cast<Core*>(user);
+  auto a = static_cast<uint32_t>(address);
+  if (a < kFlashBase) a += kFlashBase;  // store through the alias at 0
+  self->flash_store_(a, static_cast<unsigned>(size), static_cast<uint32_t>(value));
+  return true;  // the store itself never reaches the array: the controller programmed it
+}
+
+void Core::on_interrupt(uc_engine* uc, uint32_t intno, void* user) {
+  auto* self = static_cast<Core*>(user);
+  // QEMU exception numbers: 1 UDEF, 2 SWI (svc), 6 BKPT, 7 EXCEPTION_EXIT, 8 KERNEL_TRAP ...
+  // There is no NVIC to vector them: report the exception and stop the core (lockup).
+  char why[64];
+  std::snprintf(why, sizeof why, "exception %u (undefined instruction, svc or bkpt)", intno);
+  self->lock_up(self->block_pc_, why);
+  uc_emu_stop(uc);
+}
+
+void Core::request_stop() {
+  stop_requested_ = true;
+  uc_emu_stop(uc_);
+}
+
+void Core::flash_changed(uint32_t address, uint32_t size) {
+  uc_ctl_remove_cache(uc_, address, address + size);
+  if (address - kFlashBase < kFlashSize) {
+    uc_ctl_remove_cache(uc_, address - kFlashBase, address - kFlashBase + size);
+    const uint32_t first = (address - kFlashBase) / 2;
+    for (uint32_t i = 0; i < size / 2 + 1 && first + i < flash_counts_.size(); ++i) {
+      flash_counts_[first + i] = 0;
+    }
+    // A block that started before the range may run into it: drop counts up to 4 KiB back.
+    const uint32_t back = first > 2048 ? first - 2048 : 0;
+    std::fill(flash_counts_.begin() + back, flash_counts_.begin() + first, 0);
+  }
+}
+
+Core::Stop Core::run(uint64_t stop_at) {
+  if (locked_) return Stop::lockup;
+  if (clock_.cycles >= stop_at) return Stop::budget;
+  stop_at_ = stop_at;
+  budget_hit_ = false;
+  stop_requested_ = false;
+  const uint32_t pc = reg(UC_ARM_REG_PC);
+  const uc_err err = uc_emu_start(uc_, pc | 1u, 0xFFFFFFFFu, 0, 0);
+  if (locked_) return Stop::lockup;
+  if (err != UC_ERR_OK) {
+    lock_up(block_pc_, std::string("unicorn: ") + uc_strerror(err));
+    return Stop::lockup;
+  }
+  if (budget_hit_) return Stop::budget;
+  if (stop_requested_) return Stop::request;
+  const uint32_t now_pc = reg(UC_ARM_REG_PC);
+  uint16_t previous = 0;
+  if (uc_mem_read(uc_, now_pc - 2, &previous, 2) == UC_ERR_OK && previous == kWfi) {
+    return Stop::wfi;
+  }
+  lock_up(now_pc, "emulation stopped for no known reason");
+  return Stop::lockup;
+}
+
+}  // namespace sf::emu

@@ -1,0 +1,85 @@
+// The Cortex-M4F core on Unicorn: flash (512 KiB at 0x0800_0000, aliased at 0 as when booting
+// from main flash) and SRAM (96 KiB at 0x2000_0000) as host buffers, virtual cycle counting
+// per executed basic block, stop at a cycle budget, return on `wfi`, reset from the vector
+// table. Flash is read-only to the core: stores into it go to the FLASH controller model.
+#pragma once
+
+#include <unicorn/unicorn.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "mmio.hpp"
+#include "virtual_clock.hpp"
+
+namespace sf::emu {
+
+constexpr uint32_t kFlashBase = 0x08000000;
+constexpr uint32_t kFlashSize = 512 * 1024;
+constexpr uint32_t kSramBase = 0x20000000;
+constexpr uint32_t kSramSize = 96 * 1024;
+
+class Core {
+ public:
+  enum class Stop { wfi, budget, request, lockup };
+  // A store into flash: the FLASH controller decides what it does (program or error).
+  using FlashStore = std::function<void(uint32_t address, unsigned size, uint32_t value)>;
+
+  // flash: kFlashSize bytes owned by the caller (the image); block_pc: where the core keeps
+  // the address of the basic block being executed (the PC the MMIO reports name).
+  Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint32_t& block_pc,
+       FlashStore flash_store);
+  ~Core();
+  Core(const Core&) = delete;
+  Core& operator=(const Core&) = delete;
+
+  std::vector<uint8_t>& sram() { return sram_; }
+
+  // Core reset: SP and PC from the vector table at 0x0800_0000, special registers cleared.
+  // A vector table that cannot boot locks the core up (as silicon would fault at once).
+  void reset();
+  // Runs until wfi, the cycle budget (clock >= stop_at), request_stop() or a lockup.
+  Stop run(uint64_t stop_at);
+  // From a peripheral callback: stop after the current instruction (e.g. SYSRESETREQ).
+  void request_stop();
+  // Flash bytes changed behind the translator's back: forget cached code there.
+  void flash_changed(uint32_t address, uint32_t size);
+
+  bool locked() const { return locked_; }
+  uint32_t lockup_pc() const { return lockup_pc_; }
+  const std::string& lockup_reason() const { return lockup_reason_; }
+  uint32_t reg(int uc_reg) const;
+  uc_engine* uc() { return uc_; }
+
+ private:
+  static void on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user);
+  static bool on_unmapped(uc_engine* uc, uc_mem_type type, uint64_t address, int size,
+                          int64_t value, void* user);
+  static bool on_flash_store(uc_engine* uc, uc_mem_type type, uint64_t address, int size,
+                             int64_t value, void* user);
+  static void on_interrupt(uc_engine* uc, uint32_t intno, void* user);
+  uint32_t instruction_count(uint32_t address, uint32_t size);
+  void lock_up(uint32_t pc, std::string reason);
+  void check(uc_err err, const char* what);
+
+  VirtualClock& clock_;
+  MmioBus& bus_;
+  FlashStore flash_store_;
+  uc_engine* uc_ = nullptr;
+  std::vector<uint8_t>& flash_;
+  uint32_t& block_pc_;
+  std::vector<uint8_t> sram_;
+  // Per halfword address: (block size << 16) | instruction count of the block starting there.
+  std::vector<uint32_t> flash_counts_;
+  std::vector<uint32_t> sram_counts_;
+  uint64_t stop_at_ = 0;
+  bool budget_hit_ = false;
+  bool stop_requested_ = false;
+  bool locked_ = false;
+  uint32_t lockup_pc_ = 0;
+  std::string lockup_reason_;
+};
+
+}  // namespace sf::emu

@@ -1,0 +1,53 @@
+// Embedded flash controller (RM0440 3.7), dual-bank mode as shipped (2 KiB pages, 128 per
+// bank): KEYR unlock sequence, page erase (PER, PNB, BKER, STRT), double-word programming
+// (PG, two 32-bit stores to an 8-byte aligned address), BSY for the operation's duration,
+// EOP when EOPIE is set, and the error flags PROGERR, WRPERR, PGAERR, SIZERR, PGSERR.
+// Stores the core makes into flash arrive here (Core maps flash read-only).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "mmio.hpp"
+#include "virtual_clock.hpp"
+
+namespace sf::emu {
+
+constexpr uint32_t kFlashCtrlBase = 0x40022000;
+
+class FlashCtrl : public WordPeripheral {
+ public:
+  // changed(address, size): flash bytes were erased or programmed.
+  FlashCtrl(const VirtualClock& clock, std::vector<uint8_t>& flash,
+            std::function<void(uint32_t, uint32_t)> changed)
+      : clock_(clock), flash_(flash), changed_(std::move(changed)) {}
+  const char* name() const override { return "FLASH"; }
+  void reset() override;
+  void store(uint32_t address, unsigned size, uint32_t value);
+  uint64_t erases() const { return erases_; }
+  uint64_t programs() const { return programs_; }
+  uint32_t latency() const { return acr_ & 0xFu; }
+
+ protected:
+  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool write_word(uint32_t offset, uint32_t value) override;
+
+ private:
+  bool busy() const { return clock_.cycles < busy_until_; }
+  void start_erase();
+  void finish_ok(uint64_t duration_cycles);
+
+  const VirtualClock& clock_;
+  std::vector<uint8_t>& flash_;
+  std::function<void(uint32_t, uint32_t)> changed_;
+  uint32_t acr_ = 0x600, cr_ = 0xC0000000u, sr_ = 0, optr_ = 0xFFEFF8AAu;
+  int key_step_ = 0;
+  bool key_error_ = false;  // a wrong key locks CR until the next reset
+  uint64_t busy_until_ = 0;
+  bool first_word_pending_ = false;
+  uint32_t pending_address_ = 0, pending_word_ = 0;
+  uint64_t erases_ = 0, programs_ = 0;
+};
+
+}  // namespace sf::emu

@@ -1,0 +1,229 @@
+// FootMcu: the run loop on virtual time (wfi sleeps to the next wake event, the watchdog
+// and resets), the image file, and the public API over Board and Core.
+#include "sf/emu/foot_mcu.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
+#include "board.hpp"
+#include "core.hpp"
+
+namespace sf::emu {
+
+namespace {
+std::vector<uint8_t> read_image(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw EmuError("cannot open target image '" + path + "'");
+  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (bytes.size() != kFlashSize) {
+    throw EmuError("target image '" + path + "' has " + std::to_string(bytes.size()) +
+                   " bytes, expected a 512 KiB flash image (write it with tools/flash)");
+  }
+  return bytes;
+}
+
+void write_image_atomically(const std::string& path, const std::vector<uint8_t>& bytes) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    if (!out) throw EmuError("cannot write target image '" + tmp + "'");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw EmuError("cannot replace target image '" + path + "'");
+}
+}  // namespace
+
+class FootMcu::Impl {
+ public:
+  Impl(const std::string& path, const Options& options)
+      : path_(path), options_(options),
+        flash_(read_image(path)),
+        board_(clock_, flash_, options.seed, options.sensor_noise_scale, options.report_unmodelled,
+               block_pc_, [this](uint32_t a, uint32_t n) { on_flash_changed(a, n); },
+               [this] { reset_requested_ = true; core_->request_stop(); }) {
+    core_ = std::make_unique<Core>(clock_, board_.bus, flash_, block_pc_,
+                                   [this](uint32_t a, unsigned s, uint32_t v) { board_.flash_ctrl.store(a, s, v); });
+    config_ = parse_config_page(flash_);
+    board_.power_on_sensors(config_);
+    board_.rcc.power_on();
+    reset(ResetCause::power_on);
+  }
+
+  void on_flash_changed(uint32_t address, uint32_t size) {
+    core_->flash_changed(address, size);
+    flash_dirty_ = true;
+  }
+
+  void reset(ResetCause cause) {
+    board_.system_reset();
+    board_.rcc.set_reset_cause(cause);
+    core_->reset();
+    sleeping_ = false;
+    reset_requested_ = false;
+    awake_since_ = clock_.cycles;
+    booting_ = true;
+    ++counters_.resets;
+    if (cause == ResetCause::watchdog) ++counters_.watchdog_resets;
+    if (cause == ResetCause::software) ++counters_.software_resets;
+    lockup_reported_ = false;
+  }
+
+  void note_lockup() {
+    if (lockup_reported_) return;
+    lockup_reported_ = true;
+    ++counters_.lockups;
+    std::fprintf(stderr, "emu: core locked up at pc 0x%08X: %s\n", core_->lockup_pc(),
+                 core_->lockup_reason().c_str());
+  }
+
+  void record_awake() {
+    const uint64_t awake = clock_.cycles - awake_since_;
+    if (booting_) {  // start-up to the first sleep is not a loop pass
+      booting_ = false;
+      return;
+    }
+    ++awake_periods_;
+    awake_sum_ += awake;
+    awake_max_ = std::max(awake_max_, awake);
+  }
+
+  void run_until(uint64_t t_ns) {
+    const uint64_t target = ns_to_cycles(t_ns);
+    while (clock_.cycles < target) {
+      const uint64_t dog = board_.iwdg.expiry_cycle();
+      if (core_->locked() || sleeping_) {
+        const uint64_t wake = core_->locked() ? UINT64_MAX : board_.next_wake_cycle();
+        const uint64_t until = std::min({wake, dog, target});
+        clock_.cycles = std::max(clock_.cycles, until);
+        if (until == dog && dog <= target) {
+          reset(ResetCause::watchdog);
+          continue;
+        }
+        if (until == wake && wake <= target) {
+          sleeping_ = false;
+          awake_since_ = clock_.cycles;
+        }
+        continue;
+      }
+      switch (core_->run(std::min(target, dog))) {
+        case Core::Stop::wfi:
+          ++counters_.wfi_sleeps;
+          record_awake();
+          sleeping_ = true;
+          break;
+        case Core::Stop::budget:
+          if (clock_.cycles >= dog) reset(ResetCause::watchdog);
+          break;
+        case Core::Stop::request:
+          if (reset_requested_) reset(ResetCause::software);
+          break;
+        case Core::Stop::lockup:
+          note_lockup();
+          break;
+      }
+    }
+    board_.can.advance(board_.tx_frames);
+    if (flash_dirty_ && options_.persist_flash) {
+      write_image_atomically(path_, flash_);
+      flash_dirty_ = false;
+    }
+  }
+
+  const Counters& counters() {
+    Counters& c = counters_;
+    c.cycles = clock_.cycles;
+    c.unmodelled_accesses = board_.log.count();
+    c.can_tx_frames = board_.can.tx_frames;
+    c.can_rx_frames = board_.can.rx_frames;
+    c.can_rx_lost = board_.can.rx_lost;
+    c.can_rx_filtered = board_.can.rx_rejected;
+    c.spi_bytes[0] = board_.spi1.bytes();
+    c.spi_bytes[1] = board_.spi2.bytes();
+    c.spi_bit_errors = board_.spi1.bit_errors() + board_.spi2.bit_errors();
+    c.adc_crc_errors = board_.adc.crc_errors_injected();
+    c.flash_erases = board_.flash_ctrl.erases();
+    c.flash_programs = board_.flash_ctrl.programs();
+    c.awake_periods = awake_periods_;
+    c.awake_cycles_mean = awake_periods_ ? static_cast<double>(awake_sum_) / awake_periods_ : 0.0;
+    c.awake_cycles_max = awake_max_;
+    return c;
+  }
+
+  void clear_awake_stats() { awake_periods_ = awake_sum_ = awake_max_ = 0; }
+  Mpu9250& imu(Imu which);
+
+  const LockupInfo& lockup() {
+    lockup_.locked = core_->locked();
+    lockup_.pc = core_->lockup_pc();
+    lockup_.reason = core_->lockup_reason();
+    return lockup_;
+  }
+
+  std::string path_;
+  Options options_;
+  VirtualClock clock_;
+  std::vector<uint8_t> flash_;  // the target's flash = the image file's content
+  uint32_t block_pc_ = 0;
+  Board board_;
+  std::unique_ptr<Core> core_;
+  FootConfig config_;
+  Counters counters_;
+  LockupInfo lockup_;
+  bool sleeping_ = false, reset_requested_ = false, booting_ = true, flash_dirty_ = false;
+  bool lockup_reported_ = false;
+  uint64_t awake_since_ = 0, awake_periods_ = 0, awake_sum_ = 0, awake_max_ = 0;
+};
+
+}  // namespace sf::emu
+
+namespace sf::emu {
+
+FootMcu::FootMcu(const std::string& image_path) : FootMcu(image_path, Options{}) {}
+FootMcu::FootMcu(const std::string& image_path, const Options& options)
+    : impl_(std::make_unique<Impl>(image_path, options)) {}
+FootMcu::~FootMcu() = default;
+
+void FootMcu::set_truth(const SensorTruth& truth) {
+  impl_->board_.imu_sole.set_truth(truth.sole);
+  impl_->board_.imu_shank.set_truth(truth.shank);
+  impl_->board_.adc.set_wrench(truth.wrench);
+}
+
+void FootMcu::run_until(uint64_t t_ns) { impl_->run_until(t_ns); }
+uint64_t FootMcu::now_ns() const { return impl_->clock_.ns(); }
+
+bool FootMcu::pop_tx(CanFdFrame& frame) {
+  auto& q = impl_->board_.tx_frames;
+  if (q.empty()) return false;
+  frame = q.front();
+  q.pop_front();
+  return true;
+}
+
+void FootMcu::push_rx(const CanFdFrame& frame) { impl_->board_.can.push_rx(frame); }
+
+Mpu9250& FootMcu::Impl::imu(Imu which) { return which == Imu::sole ? board_.imu_sole : board_.imu_shank; }
+
+void FootMcu::inject_imu_wrong_id(Imu imu, uint8_t who_am_i) { impl_->imu(imu).set_wrong_id(who_am_i); }
+void FootMcu::clear_imu_wrong_id(Imu imu) { impl_->imu(imu).set_wrong_id(-1); }
+void FootMcu::inject_imu_stuck(Imu imu, bool stuck) { impl_->imu(imu).set_stuck(stuck); }
+void FootMcu::inject_imu_saturation(Imu imu, bool saturated) { impl_->imu(imu).set_saturated(saturated); }
+void FootMcu::inject_adc_stuck(bool stuck) { impl_->board_.adc.set_stuck(stuck); }
+void FootMcu::inject_adc_saturation(bool saturated) { impl_->board_.adc.set_saturated(saturated); }
+void FootMcu::inject_spi_bit_errors(SpiBus bus, double p) {
+  (bus == SpiBus::spi1_imus ? impl_->board_.spi1 : impl_->board_.spi2).set_bit_error_rate(p);
+}
+void FootMcu::inject_adc_crc_errors(double p) { impl_->board_.adc.set_crc_error_rate(p); }
+void FootMcu::inject_reset() { impl_->reset(ResetCause::pin); }
+
+const Counters& FootMcu::counters() const { return impl_->counters(); }
+void FootMcu::clear_awake_stats() { impl_->clear_awake_stats(); }
+const std::vector<UnmodelledAccess>& FootMcu::unmodelled_accesses() const { return impl_->board_.log.distinct(); }
+const LockupInfo& FootMcu::lockup() const { return impl_->lockup(); }
+const std::vector<uint8_t>& FootMcu::flash() const { return impl_->flash_; }
+uint8_t FootMcu::node_id() const { return impl_->config_.valid ? impl_->config_.node_id : 1; }
+bool FootMcu::config_valid() const { return impl_->config_.valid; }
+bool FootMcu::clock_tree_ok(std::string* why) const { return impl_->board_.rcc.clock_tree_ok(why); }
+
+}  // namespace sf::emu

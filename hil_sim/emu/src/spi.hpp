@@ -1,0 +1,67 @@
+// SPI1/SPI2 in master mode (RM0440 39): 8-bit frames through the 32-bit TX and RX FIFOs,
+// with the flags a polling driver waits on (TXE, RXNE with FRXTH, BSY, FRLVL/FTLVL, OVR,
+// MODF). A byte takes 8 SCK periods of virtual time (SCK = PCLK / 2^(BR+1)); it reaches the
+// slave whose chip select is low when the byte completes. Evaluated lazily at each register
+// access and before every chip-select change.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+
+#include "mmio.hpp"
+#include "prng.hpp"
+#include "spi_slave.hpp"
+#include "virtual_clock.hpp"
+
+namespace sf::emu {
+
+constexpr uint32_t kSpi1Base = 0x40013000;
+constexpr uint32_t kSpi2Base = 0x40003800;
+
+class Spi : public Peripheral {
+ public:
+  // selected: the slave whose chip select is low now (nullptr if none); wired: SCK, MISO and
+  // MOSI are routed to this SPI (GPIO alternate function), otherwise MISO reads 0xFF.
+  Spi(const char* name, uint32_t base, const VirtualClock& clock, std::function<SpiSlave*()> selected,
+      std::function<bool()> wired, UnmodelledLog& log, const uint32_t& pc)
+      : name_(name), base_(base), clock_(clock), selected_(std::move(selected)), wired_(std::move(wired)),
+        log_(log), pc_(pc) {}
+  const char* name() const override { return name_; }
+  bool read(uint32_t offset, unsigned size, uint32_t& value) override;
+  bool write(uint32_t offset, unsigned size, uint32_t value) override;
+  void reset() override;
+
+  void advance();  // complete the bytes whose time has come
+  void set_bit_error_rate(double per_bit) { bit_error_rate_ = per_bit; }
+  void set_noise(Prng* prng) { prng_ = prng; }
+  uint64_t bytes() const { return bytes_; }
+  uint64_t bit_errors() const { return bit_errors_; }
+
+ private:
+  bool enabled() const { return (cr1_ & (1u << 6)) != 0; }
+  uint64_t byte_cycles() const { return 8ull << (((cr1_ >> 3) & 7u) + 1); }
+  void start_next(uint64_t at);
+  uint32_t status();
+  void write_cr1(uint32_t value);
+  void report(uint32_t offset, unsigned size, uint32_t value, bool write);
+
+  const char* name_;
+  uint32_t base_;
+  const VirtualClock& clock_;
+  std::function<SpiSlave*()> selected_;
+  std::function<bool()> wired_;
+  UnmodelledLog& log_;
+  const uint32_t& pc_;
+  uint32_t cr1_ = 0, cr2_ = 0x0700, crcpr_ = 7;
+  std::deque<uint8_t> tx_, rx_;
+  bool busy_ = false;
+  uint8_t shifting_ = 0;
+  uint64_t done_at_ = 0;
+  bool ovr_ = false, modf_ = false, ovr_seen_in_sr_ = false;
+  double bit_error_rate_ = 0.0;
+  Prng* prng_ = nullptr;
+  uint64_t bytes_ = 0, bit_errors_ = 0;
+};
+
+}  // namespace sf::emu

@@ -1,0 +1,17 @@
+"""Memory map and config page of the foot controller board (firmware/BOARD.md)."""
+FLASH_BASE = 0x0800_0000
+FLASH_SIZE = 512 * 1024
+PAGE_SIZE = 2048
+APP_LIMIT = 0x0804_0000          # the application must stay below the update staging area
+SRAM_BASE = 0x2000_0000
+SRAM_SIZE = 96 * 1024
+CONFIG_ADDR = 0x0807_F800
+CONFIG_OFFSET = CONFIG_ADDR - FLASH_BASE
+CONFIG_MAGIC = 0x4643_5346       # "FSCF" in memory order F,S,C,F
+CONFIG_VERSION = 1
+CONFIG_PAYLOAD_BYTES = 180
+NODES = {"LF": 1, "RF": 2, "LH": 3, "RH": 4}
+# Built-in calibration of the firmware (firmware/src/config.c): N and Nm per normalised unit.
+NOMINAL_DIAGONAL = (800.0, 800.0, 2000.0, 20.0, 20.0, 20.0)
+NOMINAL_CONTACT_ON_N = 40.0
+NOMINAL_CONTACT_OFF_N = 20.0
