@@ -1,0 +1,21 @@
+# The hil_sim CLI: scenarios, the run loop (world + buses on one virtual clock), lockstep with
+# the host over the robot bus, logs.
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(sf_bench STATIC src/scenario.cpp src/codec.cpp src/robot_node.cpp src/outputs.cpp
+            src/bench.cpp)
+target_include_directories(sf_bench PUBLIC src)
+target_link_libraries(sf_bench PUBLIC sf_world sf_bus sf_protocol yaml-cpp nlohmann_json::nlohmann_json)
+sf_project_warnings(sf_bench)
+
+add_executable(hil_sim src/main.cpp)
+target_link_libraries(hil_sim PRIVATE sf_bench CLI11::CLI11)
+sf_project_warnings(hil_sim)
+
+find_package(GTest REQUIRED)
+add_executable(test_bench test/test_scenario.cpp test/test_codec.cpp)
+target_link_libraries(test_bench PRIVATE sf_bench GTest::gtest_main)
+sf_project_warnings(test_bench)
+sf_add_test(test_bench LABEL unit KIND gtest)

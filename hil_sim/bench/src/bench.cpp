@@ -1,0 +1,141 @@
+#include "bench.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <thread>
+
+#include "outputs.hpp"
+#include "robot_node.hpp"
+#include "sf/bus/candump.hpp"
+#include "sf/bus/socket_port.hpp"
+#include "sf/world/pd_hold.hpp"
+
+namespace sf::bench {
+namespace {
+
+double tilt_deg(const sf::world::Quat& q) {
+  const double zz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
+  return std::acos(std::max(-1.0, std::min(1.0, zz))) * 57.29577951308232;
+}
+
+// Runs the bus until everything queued has been delivered; returns the bus time then.
+uint64_t drain(sf::bus::SimBus& bus, uint64_t from_ns) {
+  uint64_t t = from_ns;
+  while (!bus.idle()) {
+    t += 50'000;  // 50 us steps: shorter than any frame, so no frame is skipped over
+    bus.advance_to(t);
+  }
+  return t;
+}
+
+}  // namespace
+
+RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
+  namespace fs = std::filesystem;
+  fs::create_directories(opt.out_dir);
+  const bool host_mode = sc.mode == ControllerMode::host && !opt.force_passive;
+
+  sf::world::World world(opt.model_path, sc.terrain, sc.start);
+  sf::bus::SimBus foot_bus("foot_bus", sf::bus::BitRates{}, sc.seed * 2 + 1);
+  sf::bus::SimBus robot_bus("robot_bus", sf::bus::BitRates{}, sc.seed * 2 + 2);
+  for (const BusFault& f : sc.faults) (f.bus == "foot" ? foot_bus : robot_bus).add_fault(f.fault);
+  std::optional<sf::bus::CandumpWriter> foot_log, robot_log;
+  if (sc.write_candump) {
+    foot_log.emplace((fs::path(opt.out_dir) / "foot_bus.log").string(), "foot_bus");
+    robot_log.emplace((fs::path(opt.out_dir) / "robot_bus.log").string(), "robot_bus");
+    foot_bus.set_tap([&](const sf::bus::Frame& f) { foot_log->write(f); });
+    robot_bus.set_tap([&](const sf::bus::Frame& f) { robot_log->write(f); });
+  }
+  RobotNode robot(robot_bus, sc.base_noise, sc.seed);
+  foot_bus.attach("bench");  // the bench's own tap point on the foot bus (feet attach here)
+  sf::bus::SocketPort foot_socket(foot_bus, (fs::path(opt.out_dir) / "foot_bus.sock").string());
+  sf::bus::SocketPort robot_socket(robot_bus, (fs::path(opt.out_dir) / "robot_bus.sock").string());
+  std::optional<TruthCsv> truth;
+  if (sc.write_truth_csv) truth.emplace((fs::path(opt.out_dir) / "truth.csv").string());
+
+  const int timeout_ms = static_cast<int>(sc.host_timeout_s * 1000.0);
+  if (host_mode) {
+    if (!opt.quiet)
+      std::fprintf(stderr, "hil_sim: waiting for the host on %s\n", robot_socket.path().c_str());
+    if (!robot_socket.wait_for_client(timeout_ms))
+      throw BenchError("no host connected to " + robot_socket.path() + " within " +
+                       std::to_string(sc.host_timeout_s) + " s");
+  }
+
+  const uint64_t steps_per_tick = kTickNs / world.timestep_ns();
+  const uint64_t ticks = static_cast<uint64_t>(std::llround(sc.duration_s * 1e9 / kTickNs));
+  const double z0 = world.base().pos_m[2];
+  RunStats st;
+  sf::world::JointArray torque{};
+  const auto wall0 = std::chrono::steady_clock::now();
+  for (uint64_t k = 0; k < ticks; ++k) {
+    const uint64_t t = world.time_ns();
+    const uint32_t tick = static_cast<uint32_t>(k);
+    // Robot bus: state of this tick, then the sync frame once the state is on the wire.
+    robot.publish_state(tick, t, world.joints(), world.base());
+    const uint64_t state_done = drain(robot_bus, t);
+    robot.publish_sync(tick, state_done);
+    const uint64_t sync_done = drain(robot_bus, state_done);
+    robot_socket.forward();
+    if (host_mode) {
+      // The host answers JointTorqueCmd x4, then LockstepDone(tick); its frames go on the
+      // bus at the bench's time, in arrival order.
+      const bool done = robot_socket.wait_for(sync_done, timeout_ms, [&](const sf::bus::Frame& f) {
+        return f.id == kLockstepDoneId;
+      });
+      drain(robot_bus, sync_done);
+      robot.receive();
+      if (!done || !robot.done_received(tick))
+        throw BenchError("lockstep: no LockstepDone for tick " + std::to_string(tick) +
+                         " from the host within " + std::to_string(sc.host_timeout_s) +
+                         " s (wall clock); the run is void");
+      robot_socket.forward();
+    } else {
+      robot_socket.poll(sync_done);  // tools may listen and talk; nothing waits for them
+      drain(robot_bus, sync_done);
+      robot.receive();
+      robot_socket.forward();
+    }
+    for (uint64_t s = 0; s < steps_per_tick; ++s) {
+      const uint64_t now = world.time_ns();
+      const sf::world::JointTruth joints = world.joints();
+      if (host_mode) {
+        robot.apply_due(now, joints, sc.gains.kd_nms_per_rad, torque);
+      } else {
+        torque = sf::world::pd_hold_torques(sc.gains, sc.start.joints_rad, joints);
+      }
+      world.set_joint_torques(torque);
+      world.step();
+      foot_socket.poll(now);
+      foot_bus.advance_to(world.time_ns());
+      foot_socket.forward();
+    }
+    robot_bus.advance_to(world.time_ns());
+    if (truth) truth->row(world);
+    const auto base = world.base();
+    st.min_base_height_change_m = std::min(st.min_base_height_change_m, base.pos_m[2] - z0);
+    st.max_tilt_deg = std::max(st.max_tilt_deg, tilt_deg(base.quat));
+    if (opt.realtime) {
+      std::this_thread::sleep_until(wall0 + std::chrono::nanoseconds(world.time_ns()));
+    }
+  }
+  st.ticks = ticks;
+  st.sim_time_s = world.time_ns() * 1e-9;
+  // fell: the base dropped by a third of its standing height or tipped past 45 deg
+  st.fell = st.min_base_height_change_m < -0.2 || st.max_tilt_deg > 45.0;
+  st.bad_robot_frames = robot.bad_frames();
+  st.torque_commands = robot.commands();
+  st.stale_commands = robot.stale_commands();
+  write_summary((fs::path(opt.out_dir) / "summary.json").string(), sc, world, st, foot_bus,
+                robot_bus);
+  RunResult r;
+  r.fell = st.fell;
+  r.ticks = ticks;
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return r;
+}
+
+}  // namespace sf::bench

@@ -1,0 +1,36 @@
+// One bench run: the MuJoCo world, the foot bus and the robot bus on one virtual clock,
+// stepped per 400 Hz control tick; in host mode in lockstep with the host over the sockets.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "scenario.hpp"
+
+namespace sf::bench {
+
+struct RunOptions {
+  std::string out_dir;     // logs, truth, summary, sockets
+  std::string model_path;  // MuJoCo model (generated at build time)
+  bool realtime = false;   // pace ticks to the wall clock (outputs stay identical)
+  bool force_passive = false;
+  bool quiet = false;
+};
+
+struct RunResult {
+  bool fell = false;
+  uint64_t ticks = 0;
+  double wall_s = 0.0;  // measured, printed, never written into the outputs
+};
+
+class BenchError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+RunResult run_bench(const Scenario& scenario, const RunOptions& options);
+
+constexpr uint64_t kTickNs = 2'500'000;  // 400 Hz control tick
+
+}  // namespace sf::bench

@@ -1,0 +1,41 @@
+// hil_sim: runs one bench scenario. Exit 0 on a completed run where the robot stood, 1 if
+// it fell, 2 on a bad scenario or a failed run (message on stderr).
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "bench.hpp"
+#include "sf/world/world.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"HIL bench: ANYmal C on sensorized feet in MuJoCo, simulated CAN FD buses"};
+  std::string scenario_path, out_dir, model;
+  bool realtime = false, passive = false, quiet = false;
+  app.add_option("--scenario", scenario_path, "scenario file (YAML)")->required();
+  app.add_option("--out", out_dir, "output directory (default out/hil/<scenario name>)");
+  app.add_flag("--realtime", realtime, "pace the run to the wall clock (outputs unchanged)");
+  app.add_flag("--passive", passive, "no host: the bench holds the joints with its own PD");
+  app.add_option("--model", model, "MuJoCo model (default: the one generated at build time)");
+  app.add_flag("--quiet", quiet, "no progress messages");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const sf::bench::Scenario sc = sf::bench::load_scenario(scenario_path);
+    sf::bench::RunOptions opt;
+    opt.out_dir = out_dir.empty() ? (std::filesystem::path("out/hil") / sc.name).string() : out_dir;
+    opt.model_path = model.empty() ? sf::world::default_model_path() : model;
+    opt.realtime = realtime;
+    opt.force_passive = passive;
+    opt.quiet = quiet;
+    const sf::bench::RunResult r = sf::bench::run_bench(sc, opt);
+    if (!quiet)
+      std::fprintf(stderr, "hil_sim: %s: %llu ticks, %.2f s simulated in %.2f s wall (%.1fx), %s\n",
+                   sc.name.c_str(), static_cast<unsigned long long>(r.ticks), r.ticks * 0.0025,
+                   r.wall_s, r.wall_s > 0 ? r.ticks * 0.0025 / r.wall_s : 0.0,
+                   r.fell ? "FELL" : "stood");
+    return r.fell ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hil_sim: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,109 @@
+#include "outputs.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace sf::bench {
+
+using sf::world::kLegNames;
+using sf::world::kLegs;
+
+TruthCsv::TruthCsv(const std::string& path) : file_(std::fopen(path.c_str(), "w")) {
+  if (!file_) throw std::runtime_error("cannot write " + path);
+  std::fprintf(file_, "t_s,base_x_m,base_y_m,base_z_m,base_qw,base_qx,base_qy,base_qz");
+  for (const char* l : kLegNames)
+    std::fprintf(file_,
+                 ",%s_contact,%s_normal_force_n,%s_nx,%s_ny,%s_nz,%s_px_m,%s_py_m,%s_pz_m,"
+                 "%s_sole_qw,%s_sole_qx,%s_sole_qy,%s_sole_qz,%s_fx_n,%s_fy_n,%s_fz_n,"
+                 "%s_mx_nm,%s_my_nm,%s_mz_nm,%s_ankle_pitch_deg,%s_ankle_roll_deg",
+                 l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l);
+  std::fprintf(file_, "\n");
+}
+
+TruthCsv::~TruthCsv() { std::fclose(file_); }
+
+void TruthCsv::row(const sf::world::World& w) {
+  const auto b = w.base();
+  std::fprintf(file_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", w.time_ns() * 1e-9, b.pos_m[0],
+               b.pos_m[1], b.pos_m[2], b.quat[0], b.quat[1], b.quat[2], b.quat[3]);
+  for (int l = 0; l < kLegs; ++l) {
+    const auto f = w.foot(l);
+    const auto& c = f.contact_normal;
+    const auto& p = f.contact_point_m;
+    const auto& q = f.sole_quat;
+    const auto& x = f.wrench;
+    std::fprintf(file_, ",%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
+                 "%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f",
+                 f.in_contact ? 1 : 0, f.normal_force_n, c[0], c[1], c[2], p[0], p[1], p[2], q[0],
+                 q[1], q[2], q[3], x[0], x[1], x[2], x[3], x[4], x[5], f.ankle_pitch_rad * 57.29577951308232,
+                 f.ankle_roll_rad * 57.29577951308232);
+  }
+  std::fprintf(file_, "\n");
+}
+
+namespace {
+
+nlohmann::ordered_json bus_json(const sf::bus::SimBus& bus, double sim_s, uint64_t sim_ns) {
+  nlohmann::ordered_json j;
+  const auto& s = bus.stats();
+  j["nominal_bps"] = bus.rates().nominal_bps;
+  j["data_bps"] = bus.rates().data_bps;
+  j["frames"] = s.frames;
+  j["dropped"] = s.dropped;
+  j["corrupted"] = s.corrupted;
+  j["load"] = std::round(bus.load(sim_ns) * 1e6) / 1e6;
+  j["max_load_100ms"] = std::round(s.max_window_load * 1e6) / 1e6;
+  nlohmann::ordered_json ids = nlohmann::ordered_json::object();
+  char key[8];
+  for (const auto& [id, n] : s.frames_per_id) {
+    std::snprintf(key, sizeof key, "0x%03X", id);
+    ids[key] = {{"frames", n}, {"rate_hz", std::round(n / sim_s * 1000.0) / 1000.0}};
+  }
+  j["per_id"] = ids;
+  return j;
+}
+
+}  // namespace
+
+void write_summary(const std::string& path, const Scenario& sc, const sf::world::World& w,
+                   const RunStats& st, const sf::bus::SimBus& foot_bus,
+                   const sf::bus::SimBus& robot_bus) {
+  nlohmann::ordered_json j;
+  j["scenario"] = sc.name;
+  j["scenario_file"] = sc.path;
+  j["seed"] = sc.seed;
+  j["terrain"] = sf::world::terrain_name(sc.terrain.type);
+  j["mode"] = sc.mode == ControllerMode::host ? "host" : "passive";
+  j["physics_step_s"] = w.timestep_ns() * 1e-9;
+  j["control_rate_hz"] = 400;
+  j["ticks"] = st.ticks;
+  j["sim_time_s"] = st.sim_time_s;
+  j["fell"] = st.fell;
+  j["min_base_height_change_m"] = std::round(st.min_base_height_change_m * 1e6) / 1e6;
+  j["max_tilt_deg"] = std::round(st.max_tilt_deg * 1e4) / 1e4;
+  j["robot_mass_kg"] = std::round(w.total_mass_kg() * 1e4) / 1e4;
+  j["robot_bus_bad_frames"] = st.bad_robot_frames;
+  j["torque_commands"] = st.torque_commands;
+  j["stale_torque_commands"] = st.stale_commands;
+  const uint64_t sim_ns = static_cast<uint64_t>(std::llround(st.sim_time_s * 1e9));
+  j["buses"] = {{"foot", bus_json(foot_bus, st.sim_time_s, sim_ns)},
+                {"robot", bus_json(robot_bus, st.sim_time_s, sim_ns)}};
+  nlohmann::ordered_json feet;
+  for (int l = 0; l < kLegs; ++l) {
+    const auto f = w.foot(l);
+    feet[kLegNames[l]] = {{"in_contact", f.in_contact},
+                          {"normal_force_n", std::round(f.normal_force_n * 1000) / 1000},
+                          {"contact_normal", {std::round(f.contact_normal[0] * 1e6) / 1e6,
+                                              std::round(f.contact_normal[1] * 1e6) / 1e6,
+                                              std::round(f.contact_normal[2] * 1e6) / 1e6}}};
+  }
+  j["feet_at_end"] = feet;
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << j.dump(2) << "\n";
+}
+
+}  // namespace sf::bench

@@ -1,0 +1,39 @@
+// The run's files: truth signals (CSV, one row per control tick) and the summary (JSON).
+// Only virtual-time quantities go in, so equal runs give byte-identical files.
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+#include "scenario.hpp"
+#include "sf/bus/sim_bus.hpp"
+#include "sf/world/world.hpp"
+
+namespace sf::bench {
+
+class TruthCsv {
+ public:
+  explicit TruthCsv(const std::string& path);
+  ~TruthCsv();
+  TruthCsv(const TruthCsv&) = delete;
+  TruthCsv& operator=(const TruthCsv&) = delete;
+  void row(const sf::world::World& world);
+
+ private:
+  std::FILE* file_;
+};
+
+struct RunStats {
+  uint64_t ticks = 0;
+  double sim_time_s = 0.0;
+  bool fell = false;
+  double min_base_height_change_m = 0.0;
+  double max_tilt_deg = 0.0;
+  uint64_t bad_robot_frames = 0, torque_commands = 0, stale_commands = 0;
+};
+
+void write_summary(const std::string& path, const Scenario& sc, const sf::world::World& world,
+                   const RunStats& stats, const sf::bus::SimBus& foot_bus,
+                   const sf::bus::SimBus& robot_bus);
+
+}  // namespace sf::bench

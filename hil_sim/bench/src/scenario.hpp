@@ -1,0 +1,55 @@
+// A bench scenario (YAML): terrain, start pose, controller mode, duration, faults, seed and
+// outputs. Loading validates every key; an error names the key and what is wrong with it.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sf/bus/sim_bus.hpp"
+#include "sf/world/pd_hold.hpp"
+#include "sf/world/terrain.hpp"
+
+namespace sf::bench {
+
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+enum class ControllerMode { passive, host };
+
+struct BusFault {
+  std::string bus;  // "foot" or "robot"
+  sf::bus::Fault fault;
+};
+
+struct BaseNoise {  // standard deviations of the base state estimator's white noise
+  double position_m = 0.0;
+  double orientation_rad = 0.0;
+  double linear_velocity_mps = 0.0;
+  double angular_velocity_radps = 0.0;
+};
+
+struct Scenario {
+  std::string name;
+  std::string path;
+  uint64_t seed = 1;
+  double duration_s = 5.0;
+  sf::world::TerrainSpec terrain;
+  sf::world::StartPose start;
+  sf::world::Posture posture;
+  ControllerMode mode = ControllerMode::passive;
+  sf::world::PdGains gains;
+  double host_timeout_s = 10.0;
+  BaseNoise base_noise;
+  std::vector<BusFault> faults;
+  bool write_candump = true;
+  bool write_truth_csv = true;
+};
+
+Scenario load_scenario(const std::string& path);
+Scenario parse_scenario(const std::string& yaml_text, const std::string& origin);
+
+}  // namespace sf::bench

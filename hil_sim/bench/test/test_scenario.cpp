@@ -1,0 +1,85 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "scenario.hpp"
+
+namespace sf::bench {
+namespace {
+
+std::string error_of(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "t.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kGood = R"(
+name: v
+seed: 3
+duration_s: 2
+terrain: {type: v_planks, direction: roll, slopes_deg: [30, 19], friction: 0.7}
+start: {posture: {bend_rad: 0.6, haa_left_rad: 0.2, haa_right_rad: 0.4}}
+controller: {mode: host, kp_nm_per_rad: 200, host_timeout_s: 3}
+robot_bus: {base_noise: {position_m: 0.001}}
+faults:
+  - {bus: foot, kind: drop, id: 0x021, probability: 0.5, start_s: 1, end_s: 2}
+)";
+
+TEST(Scenario, ParsesEveryKey) {
+  const Scenario s = parse_scenario(kGood, "t.yaml");
+  EXPECT_EQ(s.name, "v");
+  EXPECT_EQ(s.seed, 3u);
+  EXPECT_EQ(s.terrain.type, sf::world::TerrainType::v_planks);
+  EXPECT_EQ(s.terrain.direction, sf::world::SlopeDirection::roll);
+  EXPECT_DOUBLE_EQ(s.terrain.slope_b_deg, 19.0);
+  EXPECT_DOUBLE_EQ(s.terrain.friction, 0.7);
+  EXPECT_EQ(s.mode, ControllerMode::host);
+  EXPECT_DOUBLE_EQ(s.gains.kp_nm_per_rad, 200.0);
+  EXPECT_DOUBLE_EQ(s.base_noise.position_m, 0.001);
+  ASSERT_EQ(s.faults.size(), 1u);
+  EXPECT_EQ(s.faults[0].fault.id, 0x021u);
+  EXPECT_EQ(s.faults[0].fault.start_ns, 1'000'000'000u);
+  EXPECT_DOUBLE_EQ(s.start.joints_rad[0], 0.2);    // LF HAA abducted
+  EXPECT_DOUBLE_EQ(s.start.joints_rad[3], -0.4);   // RF HAA mirrored
+}
+
+TEST(Scenario, ErrorsNameTheKeyAndTheProblem) {
+  EXPECT_EQ(error_of("name: a\nduration_s: 1\nterrain: {type: lava}\n"),
+            "scenario t.yaml: key 'terrain.type': 'lava' is not one of: blocks, flat, "
+            "sewer_tube, stones, v_planks, variable_pitch");
+  EXPECT_NE(error_of("name: a\nduration_s: -1\nterrain: {type: flat}\n")
+                .find("key 'duration_s': value -1 is outside"), std::string::npos);
+  EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat, slope: 3}\n")
+                .find("key 'terrain.slope': unknown key"), std::string::npos);
+  EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat, slopes_deg: [1, 2]}\n")
+                .find("key 'terrain.slopes_deg': only applies to terrain v_planks"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: v_planks, slopes_deg: [30]}\n")
+                .find("key 'terrain.slopes_deg': expected a list of 2 numbers"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: a\nterrain: {type: flat}\n").find("key 'duration_s': missing"),
+            std::string::npos);
+  EXPECT_NE(error_of("name: a\nduration_s: x\nterrain: {type: flat}\n")
+                .find("key 'duration_s': expected a number, got 'x'"), std::string::npos);
+  EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat}\n"
+                     "faults: [{bus: can2, kind: drop}]\n")
+                .find("key 'faults[0].bus'"), std::string::npos);
+  EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat\n").find("not valid YAML"),
+            std::string::npos);
+}
+
+TEST(Scenario, EveryShippedScenarioIsValid) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator("hil_sim/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(load_scenario(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 6);
+}
+
+}  // namespace
+}  // namespace sf::bench
