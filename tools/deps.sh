@@ -67,6 +67,15 @@ pth="$VENV/lib/python3.11/site-packages/sensorized_feet.pth"
 want=$(printf '%s\n%s\n' "$ROOT/protocol/python" "$ROOT/tools")
 [ "$(cat "$pth" 2>/dev/null)" = "$want" ] || printf '%s\n' "$want" > "$pth"
 
+step "sf_can (python-can interface of the bench buses)"
+# Registers the `sfbench` entry point of group can.interface (editable install of tools/sf_can);
+# the check is one import-metadata lookup, so a present install costs ~0.1 s.
+if ! "$VENV/bin/python" -c 'import importlib.metadata as m, sys; sys.exit(0 if any(e.name == "sfbench" for e in m.entry_points(group="can.interface")) else 1)' 2>/dev/null; then
+  echo "deps: installing tools/sf_can into $VENV"
+  "$VENV/bin/pip" install -q --disable-pip-version-check -e "$ROOT/tools/sf_can" >/dev/null \
+    || fail "pip install -e tools/sf_can"
+fi
+
 step "unicorn"
 UNICORN_DIR=$("$VENV/bin/python" -c 'import unicorn, os; print(os.path.dirname(unicorn.__file__))') \
   || fail "python package unicorn not importable"

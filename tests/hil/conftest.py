@@ -1,0 +1,32 @@
+"""Fixtures of the HIL bench tests: the hil_sim binary and a runner for it."""
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "protocol" / "python"))
+
+
+@pytest.fixture(scope="session")
+def hil_sim(native_build):
+    exe = native_build / "hil_sim" / "bench" / "hil_sim"
+    if not exe.exists():
+        pytest.fail(f"{exe} not built (make build)")
+    return exe
+
+
+@pytest.fixture
+def run_bench(hil_sim, tmp_path):
+    """Runs hil_sim on a scenario file or YAML text; returns (completed process, out dir)."""
+    def run(scenario, out_name="run", extra=(), timeout=120):
+        path = pathlib.Path(scenario) if not str(scenario).lstrip().startswith("name:") else None
+        if path is None:
+            path = tmp_path / f"{out_name}.yaml"
+            path.write_text(scenario)
+        out = tmp_path / out_name
+        proc = subprocess.run([str(hil_sim), "--scenario", str(path), "--out", str(out), *extra],
+                              cwd=ROOT, capture_output=True, text=True, timeout=timeout)
+        return proc, out
+    return run
