@@ -13,6 +13,11 @@ set(FOOT_SOURCES
   src/contact.c
   src/frames.c
   src/frames_rx.c
+  src/params.c
+  src/fw_update.c
+  src/app_rx.c
+  src/app_tx.c
+  src/reset_count.c
 )
 set(FOOT_FW_VERSION_MAJOR 0)
 set(FOOT_FW_VERSION_MINOR 1)

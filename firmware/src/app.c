@@ -1,18 +1,144 @@
 #include "foot/app.h"
 
-#include "foot/hal.h"
+#include <string.h>
 
-#define WATCHDOG_MS 50u
+#include "foot/hal.h"
+#include "foot/reset_count.h"
 
 void foot_app_init(foot_app *app) {
-  app->tick_count = 0;
-  app->overruns = 0;
-  foot_hal_watchdog_start(WATCHDOG_MS);
+  memset(app, 0, sizeof *app);
+  app->reboots = foot_reset_count_boot();
+  foot_hal_watchdog_start(FOOT_WATCHDOG_MS);
+  app->cfg_status = foot_config_load(&app->cfg);
+  app->node = app->cfg.node_id;
+  foot_mpu9250_init(&app->imu_sole, FOOT_SPI_IMU_SOLE);
+  foot_mpu9250_init(&app->imu_shank, FOOT_SPI_IMU_SHANK);
+  foot_ads131m06_init(&app->adc);
+  foot_cf_params_default(&app->cf_params);
+  foot_cf_reset(&app->cf_sole);
+  foot_cf_reset(&app->cf_shank);
+  foot_ft_init(&app->ft, &app->cfg);
+  foot_contact_init(&app->contact, app->cfg.contact_on_n, app->cfg.contact_off_n);
+  foot_fw_init(&app->fw);
+  /* Streams from power-up so a foot is useful without any command. */
+  app->mode = FOOT_MODE_STREAM;
+  app->state_rate_hz = 400;
+  app->raw_rate_hz = 0;
+  if (foot_hal_can_init(app->node) != FOOT_HAL_OK) app->can_fault = true;
+}
+
+uint32_t foot_app_host_time_us(const foot_app *app, uint64_t local_us) {
+  return (uint32_t)((int64_t)local_us + app->host_offset_us);
+}
+
+/* dt between two accepted samples; a gap after a fault is capped so the first sample
+ * after recovery does not integrate a long stale interval. */
+static float sample_dt_s(uint64_t *last_us, uint64_t now_us) {
+  uint64_t prev = *last_us;
+  *last_us = now_us;
+  if (prev == 0u || now_us <= prev) return 0.001f;
+  uint64_t dt = now_us - prev;
+  if (dt > 10000u) dt = 1000u;
+  return (float)dt * 1e-6f;
+}
+
+static void read_imus(foot_app *app, uint64_t now_us) {
+  bool stance = app->contact.state == FOOT_CONTACT_STANCE;
+  foot_imu_sample s;
+  if (foot_mpu9250_tick(&app->imu_sole, &s)) {
+    app->sole = s;
+    float dt = sample_dt_s(&app->sole_time_us, now_us);
+    foot_cf_update(&app->cf_sole, &app->cf_params, stance, s.gyro_radps, s.accel_g, dt);
+  } else if (!foot_mpu9250_ok(&app->imu_sole)) {
+    foot_cf_reset(&app->cf_sole); /* re-initialise from gravity once the IMU is back */
+  }
+  if (foot_mpu9250_tick(&app->imu_shank, &s)) {
+    app->shank = s;
+    float dt = sample_dt_s(&app->shank_time_us, now_us);
+    foot_cf_update(&app->cf_shank, &app->cf_params, stance, s.gyro_radps, s.accel_g, dt);
+  } else if (!foot_mpu9250_ok(&app->imu_shank)) {
+    foot_cf_reset(&app->cf_shank);
+  }
+}
+
+static void read_adc(foot_app *app) {
+  foot_adc_sample s;
+  if (!foot_ads131m06_tick(&app->adc, &s)) return;
+  app->adc_last = s;
+  for (uint32_t ch = 0; ch < ADS131M06_CHANNELS; ++ch) app->adc_sum[ch] += s.norm[ch];
+  if (app->adc_count < 255u) app->adc_count++;
+}
+
+/* 400 Hz: boxcar mean of the conversions since the last update -> wrench -> contact. */
+static void update_wrench(foot_app *app, uint64_t now_us) {
+  bool valid = foot_ads131m06_ok(&app->adc) && app->adc_count > 0u;
+  if (valid) {
+    float mean[ADS131M06_CHANNELS];
+    for (uint32_t ch = 0; ch < ADS131M06_CHANNELS; ++ch) {
+      mean[ch] = app->adc_sum[ch] / (float)app->adc_count;
+      app->adc_sum[ch] = 0.0f;
+    }
+    foot_ft_track_zero(&app->ft, mean, app->contact.state == FOOT_CONTACT_SWING);
+    foot_ft_compute(&app->ft, mean, &app->wrench);
+  }
+  app->wrench_samples = app->adc_count;
+  app->adc_count = 0;
+  app->wrench_valid = valid && !foot_ft_tare_running(&app->ft);
+  foot_contact_update(&app->contact, app->wrench.force_n[2], app->wrench_valid, now_us);
+}
+
+/* Fires on the ticks where floor(rate * k / 1000) increments: the mean period is exact and
+ * the jitter is at most one tick. */
+static bool rate_due(uint32_t *phase, uint32_t rate_hz) {
+  if (rate_hz == 0u) return false;
+  *phase += rate_hz;
+  if (*phase < 1000u) return false;
+  *phase -= 1000u;
+  return true;
+}
+
+static void record_cycles(foot_cycle_stats *c, uint32_t cycles) {
+  c->sum += cycles;
+  if (cycles > c->max) c->max = cycles;
+  if (++c->tick_count < FOOT_CYCLE_WINDOW_TICKS) return;
+  uint64_t mean = c->sum / c->tick_count;
+  c->last_mean = mean > 0xFFFFu ? 0xFFFFu : (uint16_t)mean;
+  c->last_max = c->max > 0xFFFFu ? 0xFFFFu : (uint16_t)c->max;
+  c->sum = 0;
+  c->max = 0;
+  c->tick_count = 0;
 }
 
 void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
+  uint32_t start = foot_hal_cycles();
+  if (app->reboot_pending) foot_hal_reboot(); /* the reply went out last tick */
+  uint64_t now = foot_hal_time_us();
   app->tick_count++;
   if (elapsed_ticks > 1u) app->overruns += elapsed_ticks - 1u;
+
+  foot_app_process_rx(app, now);
+  read_imus(app, now);
+  read_adc(app);
+  if (rate_due(&app->force_phase, FOOT_FORCE_RATE_HZ)) update_wrench(app, now);
+  if (app->mode != FOOT_MODE_IDLE && rate_due(&app->state_phase, app->state_rate_hz)) {
+    foot_app_send_state(app);
+  }
+  if (app->mode == FOOT_MODE_STREAM_RAW) {
+    if (rate_due(&app->raw_phase, app->raw_rate_hz)) foot_app_send_raw_imu(app);
+    uint32_t adc_rate = app->raw_rate_hz < FOOT_FORCE_RATE_HZ ? app->raw_rate_hz : FOOT_FORCE_RATE_HZ;
+    if (rate_due(&app->adc_raw_phase, adc_rate)) foot_app_send_raw_adc(app);
+  }
+  if (++app->heartbeat_ms >= FOOT_HEARTBEAT_PERIOD_MS) {
+    app->heartbeat_ms = 0;
+    foot_app_send_heartbeat(app, now);
+  }
+  foot_fw_tick(&app->fw);
+  if (app->fw.status_due) {
+    app->fw.status_due = false;
+    foot_fw_status_msg m = {(uint8_t)app->fw.state, app->fw.next_offset, (uint8_t)app->fw.error};
+    foot_app_send(app, FOOT_TX_FW_STATUS, &m);
+  }
   foot_hal_gpio_write(FOOT_PIN_LED, (app->tick_count / 500u) % 2u == 0u);
   foot_hal_watchdog_kick();
+  record_cycles(&app->cycles, foot_hal_cycles() - start);
 }

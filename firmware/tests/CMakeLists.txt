@@ -26,3 +26,4 @@ add_custom_command(OUTPUT ${FOOT_VEC_H}
   DEPENDS ${FOOT_VEC_JSON} ${CMAKE_SOURCE_DIR}/protocol/codegen/vectors_to_c.py VERBATIM)
 foot_test(test_frames ${FOOT_VEC_H})
 target_include_directories(test_frames PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+foot_test(test_app bench_rig.c model_mpu9250.c model_ads131m06.c)

@@ -35,6 +35,12 @@ SECTIONS
     . = ALIGN(4);
     _ebss = .;
   } > RAM
+  /* Survives resets (not zeroed by the reset handler): the reset counter. */
+  .noinit (NOLOAD) : {
+    . = ALIGN(4);
+    *(.noinit .noinit.*)
+    . = ALIGN(4);
+  } > RAM
   /* The stack is reserved as a section so `size` counts it in the RAM budget. */
   .stack (NOLOAD) : {
     . = ALIGN(8);

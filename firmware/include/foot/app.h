@@ -1,16 +1,100 @@
-/* The foot application: everything the 1 kHz super-loop does, independent of the port. */
+/* The foot application: everything the 1 kHz super-loop does, independent of the port.
+ * Per tick: received frames, both IMUs + their filters, the ADC on DRDY, the 400 Hz wrench
+ * and contact update, FootState at StateRate_hz, raw frames on request, the 10 Hz
+ * heartbeat, firmware-update verification, one watchdog kick, cycle statistics. */
 #ifndef FOOT_APP_H
 #define FOOT_APP_H
 
+#include <stdbool.h>
 #include <stdint.h>
 
+#include "foot/ads131m06.h"
+#include "foot/comp_filter.h"
+#include "foot/config.h"
+#include "foot/contact.h"
+#include "foot/frames.h"
+#include "foot/ft_sensor.h"
+#include "foot/fw_update.h"
+#include "foot/mpu9250.h"
+
+#define FOOT_WATCHDOG_MS 50u
+#define FOOT_FORCE_RATE_HZ 400u
+#define FOOT_HEARTBEAT_PERIOD_MS 100u
+#define FOOT_CYCLE_WINDOW_TICKS 100u
+/* Nominal time on the wire of a 16-byte TimeSync frame (protocol/README.md bus-load table). */
+#define FOOT_TIME_SYNC_WIRE_US 72u
+
+typedef enum { FOOT_MODE_IDLE = 0, FOOT_MODE_STREAM = 1, FOOT_MODE_STREAM_RAW = 2 } foot_mode;
+
+/* Rolling E2E counters of the frames this node sends. */
+typedef enum {
+  FOOT_TX_STATE = 0, FOOT_TX_RAW_IMU, FOOT_TX_RAW_ADC, FOOT_TX_HEARTBEAT, FOOT_TX_PARAM_REPLY,
+  FOOT_TX_FW_STATUS, FOOT_TX_KIND_COUNT,
+} foot_tx_kind;
+
 typedef struct {
+  uint32_t tick_count;
+  uint64_t sum;
+  uint32_t max;
+  uint16_t last_mean, last_max; /* of the last complete window, saturated to 16 bit */
+} foot_cycle_stats;
+
+typedef struct {
+  foot_config cfg;
+  foot_config_status cfg_status;
+  uint8_t node;                  /* in use since boot (a saved new ID needs a reboot) */
+
+  foot_mpu9250 imu_sole, imu_shank;
+  foot_imu_sample sole, shank;   /* latest fresh samples */
+  uint64_t sole_time_us, shank_time_us;
+  foot_cf cf_sole, cf_shank;
+  foot_cf_params cf_params;
+
+  foot_ads131m06 adc;
+  foot_adc_sample adc_last;
+  float adc_sum[ADS131M06_CHANNELS];
+  uint8_t adc_count;             /* conversions in adc_sum */
+  foot_ft ft;
+  foot_wrench wrench;
+  bool wrench_valid;
+  uint8_t wrench_samples;        /* conversions averaged into the current wrench */
+  foot_contact contact;
+
+  foot_mode mode;
+  uint16_t state_rate_hz, raw_rate_hz;
+  uint32_t force_phase, state_phase, raw_phase, adc_raw_phase;
+  uint32_t heartbeat_ms;
+
+  int64_t host_offset_us;        /* host time - local time, from TimeSync */
+  bool time_synced;
+
+  foot_frames_rx rx;
+  uint8_t tx_counter[FOOT_TX_KIND_COUNT];
+  uint32_t rx_rejected;          /* CRC, length, range, counter errors */
+  uint32_t tx_failed;
+  bool can_fault;                /* latched until clear_faults */
+  foot_fw_update fw;
+  bool reboot_pending;
+
   uint64_t tick_count;
-  uint32_t overruns; /* ticks lost because one loop pass took longer than 1 ms */
+  uint32_t overruns;
+  foot_cycle_stats cycles;
+  uint32_t reboots;              /* resets since power-on (RAM retained across resets) */
 } foot_app;
 
 void foot_app_init(foot_app *app);
 /* One pass of the super-loop; elapsed_ticks as returned by foot_hal_wait_tick(). */
 void foot_app_tick(foot_app *app, uint32_t elapsed_ticks);
+
+/* Local time to host time (TimeSync), truncated to the 32-bit SampleTime_us. */
+uint32_t foot_app_host_time_us(const foot_app *app, uint64_t local_us);
+
+/* Parts of the tick in their own files (app_rx.c, app_tx.c). */
+void foot_app_process_rx(foot_app *app, uint64_t now_us);
+void foot_app_send(foot_app *app, foot_tx_kind kind, const void *msg);
+void foot_app_send_state(foot_app *app);
+void foot_app_send_raw_imu(foot_app *app);
+void foot_app_send_raw_adc(foot_app *app);
+void foot_app_send_heartbeat(foot_app *app, uint64_t now_us);
 
 #endif

@@ -1,0 +1,124 @@
+/* Frames the foot receives: time sync, contact hint, commands, parameters, update. */
+#include <string.h>
+
+#include "foot/app.h"
+#include "foot/hal.h"
+#include "foot/params.h"
+
+#define FOOT_CMD_NOP 0u
+#define FOOT_CMD_SET_MODE 1u
+#define FOOT_CMD_TARE 2u
+#define FOOT_CMD_REBOOT 3u
+#define FOOT_CMD_CLEAR_FAULTS 4u
+#define FOOT_PARAM_OP_GET 0u
+#define FOOT_PARAM_OP_SET 1u
+#define FOOT_PARAM_OP_SAVE 2u
+#define FOOT_FW_OP_BEGIN 0u
+#define FOOT_FW_OP_COMMIT 1u
+#define FOOT_FW_OP_ABORT 2u
+
+static bool valid_state_rate(uint16_t hz) { return hz == 400u || hz == 200u || hz == 100u || hz == 50u; }
+static bool valid_raw_rate(uint16_t hz) { return hz == 0u || (hz <= 1000u && 1000u % hz == 0u); }
+
+static void clear_faults(foot_app *app) {
+  memset(&app->imu_sole.counters, 0, sizeof app->imu_sole.counters);
+  memset(&app->imu_shank.counters, 0, sizeof app->imu_shank.counters);
+  memset(&app->adc.counters, 0, sizeof app->adc.counters);
+  for (int k = 0; k < FOOT_RX_KIND_COUNT; ++k) app->rx.e2e[k].lost_frames = 0;
+  app->rx_rejected = 0;
+  app->tx_failed = 0;
+  app->can_fault = false;
+}
+
+static void command(foot_app *app, uint8_t cmd, uint8_t mode, uint16_t state_hz, uint16_t raw_hz) {
+  switch (cmd) {
+    case FOOT_CMD_SET_MODE:
+      if (!valid_state_rate(state_hz) || !valid_raw_rate(raw_hz)) {
+        app->rx_rejected++; /* keep the current mode rather than half-apply */
+        return;
+      }
+      app->mode = (foot_mode)mode;
+      app->state_rate_hz = state_hz;
+      app->raw_rate_hz = raw_hz;
+      app->state_phase = app->raw_phase = app->adc_raw_phase = 0;
+      return;
+    case FOOT_CMD_TARE: foot_ft_start_tare(&app->ft); return;
+    case FOOT_CMD_REBOOT: app->reboot_pending = true; return;
+    case FOOT_CMD_CLEAR_FAULTS: clear_faults(app); return;
+    default: return; /* nop */
+  }
+}
+
+static void param_request(foot_app *app, uint8_t op, uint16_t id, float value) {
+  foot_param_targets t = {&app->cfg, &app->cf_params, &app->contact, &app->ft};
+  foot_param_reply_msg reply = {op, id, 0.0f, FOOT_PARAM_OK};
+  foot_param_status st = FOOT_PARAM_OK;
+  if (op == FOOT_PARAM_OP_SET) {
+    st = foot_param_set(&t, id, value);
+  } else if (op == FOOT_PARAM_OP_SAVE) {
+    st = foot_param_save(&t);
+    if (st == FOOT_PARAM_OK) app->cfg_status = FOOT_CONFIG_OK; /* the page is valid now */
+  }
+  float now_value = 0.0f;
+  foot_param_status get = foot_param_get(&t, id, &now_value);
+  if (st == FOOT_PARAM_OK && op != FOOT_PARAM_OP_SAVE) st = get;
+  reply.value = get == FOOT_PARAM_OK ? now_value : value;
+  reply.status = (uint8_t)st;
+  foot_app_send(app, FOOT_TX_PARAM_REPLY, &reply);
+}
+
+static void fw_reply(foot_app *app) {
+  foot_fw_status_msg m = {(uint8_t)app->fw.state, app->fw.next_offset, (uint8_t)app->fw.error};
+  foot_app_send(app, FOOT_TX_FW_STATUS, &m);
+}
+
+static void handle(foot_app *app, const foot_rx_msg *m, uint64_t now_us) {
+  switch (m->kind) {
+    case FOOT_RX_TIME_SYNC:
+      /* Polled at the start of the tick: the frame arrived at most one tick earlier. */
+      app->host_offset_us = (int64_t)(m->u.host_time_us + FOOT_TIME_SYNC_WIRE_US) - (int64_t)now_us;
+      app->time_synced = true;
+      return;
+    case FOOT_RX_CONTACT_HINT:
+      foot_contact_set_hint(&app->contact, (foot_contact_hint)m->u.hint, now_us);
+      return;
+    case FOOT_RX_COMMAND:
+    case FOOT_RX_COMMAND_ALL:
+      command(app, m->u.command.command, m->u.command.mode, m->u.command.state_rate_hz,
+              m->u.command.raw_rate_hz);
+      return;
+    case FOOT_RX_PARAM_REQUEST:
+      param_request(app, m->u.param.op, m->u.param.param_id, m->u.param.value);
+      return;
+    case FOOT_RX_FW_CONTROL:
+      if (m->u.fw_control.op == FOOT_FW_OP_BEGIN) {
+        foot_fw_begin(&app->fw, m->u.fw_control.image_size, m->u.fw_control.image_crc32);
+      } else if (m->u.fw_control.op == FOOT_FW_OP_COMMIT) {
+        foot_fw_commit(&app->fw);
+        if (app->fw.verifying) return; /* the status goes out when verification ends */
+      } else {
+        foot_fw_abort(&app->fw);
+      }
+      fw_reply(app);
+      return;
+    case FOOT_RX_FW_DATA:
+      foot_fw_data(&app->fw, m->u.fw_data.offset, m->u.fw_data.data, m->u.fw_data.length);
+      fw_reply(app);
+      return;
+    case FOOT_RX_KIND_COUNT: return;
+  }
+}
+
+void foot_app_process_rx(foot_app *app, uint64_t now_us) {
+  foot_can_frame f;
+  /* Bounded: a flooded bus cannot starve the sensors (RX FIFO0 holds three frames). */
+  for (int i = 0; i < 8 && foot_hal_can_receive(&f); ++i) {
+    foot_rx_msg m;
+    foot_rx_status st = foot_frames_decode(&app->rx, app->node, &f, &m);
+    if (st == FOOT_RX_OK) {
+      handle(app, &m, now_us);
+    } else if (st != FOOT_RX_NOT_MINE) {
+      app->rx_rejected++;
+    }
+  }
+}

@@ -1,0 +1,93 @@
+#include "bench_rig.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <string.h>
+#include <cmocka.h>
+
+#include "foot/config.h"
+#include "foot_native.h"
+
+rig R;
+
+static void tick_hook(void *ctx, uint64_t time_us) {
+  (void)ctx;
+  (void)time_us;
+  mpu_model_sample(&R.sole);
+  mpu_model_sample(&R.shank);
+  ads_model_tick(&R.adc);
+}
+
+void rig_boot(uint8_t node) {
+  foot_native_reset();
+  memset(&R, 0, sizeof R);
+  mpu_model_init(&R.sole, 0x71u, 1u);
+  mpu_model_init(&R.shank, 0x71u, 2u);
+  ads_model_init(&R.adc, 3u);
+  mpu_model_attach(&R.sole, FOOT_SPI_IMU_SOLE);
+  mpu_model_attach(&R.shank, FOOT_SPI_IMU_SHANK);
+  ads_model_attach(&R.adc);
+  foot_native_set_tick_hook(tick_hook, NULL);
+  if (node != 0u) {
+    foot_config cfg;
+    foot_config_defaults(&cfg);
+    cfg.node_id = node;
+    assert_int_equal(foot_config_save(&cfg), FOOT_HAL_OK);
+  }
+  foot_app_init(&R.app);
+}
+
+static void drain_tx(void) {
+  foot_can_frame f;
+  while (foot_native_can_pop_tx(&f)) {
+    const sf_msg_info_t *info;
+    double values[SF_MSG_MAX_SIGNALS];
+    sf_frame_status_t st = sf_frame_decode(&R.host_rx, f.id, f.data, f.len, &info, values, NULL);
+    if (st != SF_FRAME_OK) {
+      R.host_errors++;
+      continue;
+    }
+    R.frames_seen[f.id]++;
+    memcpy(R.last[f.id], values, sizeof values);
+  }
+}
+
+void rig_run(uint32_t ticks) {
+  for (uint32_t i = 0; i < ticks; ++i) {
+    uint32_t elapsed = foot_hal_wait_tick();
+    foot_app_tick(&R.app, elapsed);
+    drain_tx();
+  }
+}
+
+static int signal_index(uint32_t id, const char *name) {
+  const sf_msg_info_t *info = sf_msg_find(id);
+  if (info == NULL) fail_msg("0x%03X is not in the DBC", (unsigned)id);
+  for (int i = 0; i < info->signal_count; ++i) {
+    if (strcmp(info->signals[i].name, name) == 0) return i;
+  }
+  fail_msg("0x%03X has no signal %s", (unsigned)id, name);
+  return -1;
+}
+
+double rig_value(uint32_t id, const char *name) {
+  if (R.frames_seen[id] == 0u) fail_msg("no frame 0x%03X was received", (unsigned)id);
+  return R.last[id][signal_index(id, name)];
+}
+
+bool rig_send(uint32_t id, const char *const *names, const double *values, unsigned count) {
+  double v[SF_MSG_MAX_SIGNALS] = {0};
+  for (unsigned i = 0; i < count; ++i) v[signal_index(id, names[i])] = values[i];
+  foot_can_frame f = {id, 0, {0}};
+  int len = sf_frame_encode(id, v, R.host_counter[id]++, f.data, sizeof f.data);
+  assert_true(len > 0);
+  f.len = (uint8_t)len;
+  return foot_native_can_push_rx(&f);
+}
+
+void rig_set_wrench(double fx, double fy, double fz, double mx, double my, double mz) {
+  const double w[6] = {fx, fy, fz, mx, my, mz}, diag[6] = {800, 800, 2000, 20, 20, 20};
+  for (int i = 0; i < 6; ++i) R.adc.base_code[i] = (int32_t)lround(w[i] / diag[i] * 8388608.0);
+}
