@@ -1,0 +1,87 @@
+"""Lockstep with a host over the robot bus, through the python-can `sfbench` interface."""
+import json
+import subprocess
+import sys
+import time
+
+import can
+import pytest
+
+from sf_protocol.codec import Codec
+
+HOST_SCENARIO = """name: lockstep
+seed: 2
+duration_s: {duration}
+terrain: {{type: flat}}
+controller: {{mode: host, host_timeout_s: {timeout}, kd_nms_per_rad: 8}}
+"""
+
+
+def start(hil_sim, tmp_path, text, extra=()):
+    scenario = tmp_path / "s.yaml"
+    scenario.write_text(text)
+    out = tmp_path / "out"
+    proc = subprocess.Popen([str(hil_sim), "--scenario", str(scenario), "--out", str(out), *extra],
+                            stderr=subprocess.PIPE, text=True)
+    return proc, out
+
+
+def test_host_in_lockstep_drives_the_joints(hil_sim, tmp_path):
+    """A minimal host: per LockstepSync, damping-mode commands for all legs, then Done."""
+    proc, out = start(hil_sim, tmp_path, HOST_SCENARIO.format(duration=0.25, timeout=10))
+    codec, counters, ticks = Codec(), {}, []
+
+    def send(bus, name, values):
+        msg = codec.message(name)
+        counters[name] = (counters.get(name, -1) + 1) & 0xFF
+        bus.send(can.Message(arbitration_id=msg.frame_id, is_fd=True, bitrate_switch=True,
+                             is_extended_id=False, data=codec.encode(name, values, counters[name])))
+
+    with can.Bus(interface="sfbench", channel=str(out / "robot_bus.sock")) as bus:
+        while len(ticks) < 100:
+            msg = bus.recv(timeout=10)
+            assert msg is not None, "the bench stopped sending"
+            name, values = codec.decode(msg.arbitration_id, bytes(msg.data))
+            if name != "LockstepSync":
+                continue
+            tick = int(values["Tick"])
+            assert values["SimTime_us"] == pytest.approx(tick * 2500, abs=1000)
+            ticks.append(tick)
+            for leg in ("LF", "RF", "LH", "RH"):
+                send(bus, f"JointTorqueCmd_{leg}", {"Tick": tick, "Mode": 1})
+            send(bus, "LockstepDone", {"Tick": tick})
+    assert proc.wait(timeout=30) in (0, 1), proc.stderr.read()
+    assert ticks == list(range(100))
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["mode"] == "host"
+    assert summary["torque_commands"] == 400
+    assert summary["stale_torque_commands"] == 0
+    assert summary["robot_bus_bad_frames"] == 0
+    # a robot whose drives only damp sinks: the host's commands, not the PD, were applied
+    assert summary["min_base_height_change_m"] < -0.05
+
+
+def test_a_silent_host_fails_the_run_loudly(hil_sim, tmp_path):
+    proc, out = start(hil_sim, tmp_path, HOST_SCENARIO.format(duration=1.0, timeout=0.5))
+    with can.Bus(interface="sfbench", channel=str(out / "robot_bus.sock")):
+        rc = proc.wait(timeout=30)  # connected, but never answers
+    assert rc == 2
+    assert "no LockstepDone for tick 0" in proc.stderr.read()
+    assert not (out / "summary.json").exists()
+
+
+def test_can_logger_records_a_running_bench(hil_sim, tmp_path):
+    proc, out = start(hil_sim, tmp_path,
+                      "name: logged\nduration_s: 3.0\nterrain: {type: flat}\n", ["--realtime"])
+    sock = out / "robot_bus.sock"
+    deadline = time.monotonic() + 10
+    while not sock.exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    log = tmp_path / "logger.log"
+    logger = subprocess.run([sys.executable, "-m", "can.logger", "-i", "sfbench", "-c", str(sock),
+                             "--fd", "-f", str(log)], timeout=60, capture_output=True, text=True)
+    assert proc.wait(timeout=30) == 0
+    # can.logger stops when the bench closes the socket at the end of the run
+    frames = list(can.LogReader(str(log)))
+    assert len(frames) > 7 * 400, logger.stderr[-2000:]
+    assert {m.arbitration_id for m in frames} >= {0x200, 0x221, 0x230, 0x231}
