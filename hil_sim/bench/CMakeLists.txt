@@ -19,3 +19,8 @@ add_executable(test_bench test/test_scenario.cpp test/test_codec.cpp)
 target_link_libraries(test_bench PRIVATE sf_bench GTest::gtest_main)
 sf_project_warnings(test_bench)
 sf_add_test(test_bench LABEL unit KIND gtest)
+
+add_executable(bench_hil_rtf src/bench_rtf.cpp)
+target_link_libraries(bench_hil_rtf PRIVATE sf_bench)
+sf_project_warnings(bench_hil_rtf)
+sf_add_bench(bench_hil_rtf)

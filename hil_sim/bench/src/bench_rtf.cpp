@@ -1,0 +1,45 @@
+// Benchmarks (make bench): real-time factor of MuJoCo alone (model + terrain + PD hold) and of
+// the full passive bench (world, both buses, sockets, logs) on the same scenario, measured in
+// the same process, and their ratio. JSON lines {"name", "value", "unit"} on stdout.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "bench.hpp"
+#include "sf/world/pd_hold.hpp"
+
+namespace {
+
+double mujoco_alone_rtf(const sf::bench::Scenario& sc, double sim_s) {
+  sf::world::World world(sf::world::default_model_path(), sc.terrain, sc.start);
+  const auto t0 = std::chrono::steady_clock::now();
+  const uint64_t end_ns = static_cast<uint64_t>(sim_s * 1e9);
+  while (world.time_ns() < end_ns) {
+    world.set_joint_torques(sf::world::pd_hold_torques(sc.gains, sc.start.joints_rad, world.joints()));
+    world.step();
+  }
+  return sim_s / std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main() {
+  sf::bench::Scenario sc = sf::bench::load_scenario("hil_sim/scenarios/v_planks_pitch.yaml");
+  sc.duration_s = 10.0;
+  const double mujoco = mujoco_alone_rtf(sc, sc.duration_s);
+  sf::bench::RunOptions opt;
+  opt.out_dir = (std::filesystem::path("out/bench") / "hil_rtf").string();
+  opt.model_path = sf::world::default_model_path();
+  opt.force_passive = true;
+  opt.quiet = true;
+  const sf::bench::RunResult r = sf::bench::run_bench(sc, opt);
+  const double bench = sc.duration_s / r.wall_s;
+  std::printf("{\"name\": \"mujoco.rtf\", \"value\": %.3f, \"unit\": \"x real time\", "
+              "\"scenario\": \"%s\", \"physics_step_s\": 0.0005}\n", mujoco, sc.name.c_str());
+  std::printf("{\"name\": \"bench.rtf\", \"value\": %.3f, \"unit\": \"x real time\", "
+              "\"scenario\": \"%s\", \"mode\": \"passive\", \"emulated_feet\": 0}\n", bench,
+              sc.name.c_str());
+  std::printf("{\"name\": \"bench.cost_ratio\", \"value\": %.3f, \"unit\": \"mujoco.rtf / bench.rtf\"}\n",
+              mujoco / bench);
+  return 0;
+}
