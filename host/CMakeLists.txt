@@ -41,3 +41,14 @@ sf_host_target(sf_host_estimation)
 
 sf_host_gtest(host_test_estimation tests/test_estimation.cpp)
 target_link_libraries(host_test_estimation PRIVATE sf_host_estimation)
+
+# --- strict hierarchical QP on eiquadprog / proxsuite ------------------------------------
+find_package(eiquadprog REQUIRED)
+find_package(proxsuite REQUIRED)
+add_library(sf_host_hqp STATIC src/wbc/hqp.cpp src/wbc/qp_eiquadprog.cpp src/wbc/qp_proxsuite.cpp)
+target_include_directories(sf_host_hqp PUBLIC include)
+target_link_libraries(sf_host_hqp PUBLIC Eigen3::Eigen PRIVATE eiquadprog::eiquadprog proxsuite::proxsuite)
+sf_host_target(sf_host_hqp)
+
+sf_host_gtest(host_test_hqp tests/test_hqp.cpp)
+target_link_libraries(host_test_hqp PRIVATE sf_host_hqp proxsuite::proxsuite)

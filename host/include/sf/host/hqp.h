@@ -1,0 +1,102 @@
+// Strict hierarchical QP (lexicographic least squares with inequalities and slacks).
+//
+// Level p holds an equality task A_p x = b_p (least squares) and an inequality task
+// D_p x <= f_p (relaxed by slacks w_p, ||w_p||^2 minimised together with the equality
+// residual). Each level is solved optimally inside the optimal set of all levels above:
+//     x = x* + N z,   N = projector onto the null space of the equality tasks above,
+//     D_j x <= f_j + w*_j for every level j above (their slacks kept, never re-opened).
+// The optimal set of level p is {x : A_p x = A_p x*, D_p x <= f_p + w*_p} (the objective is
+// strictly convex in (A_p x, w)), so the next level only needs N and the fixed slacks.
+//
+// Per level, phase A first tries the cheap exact case: the least-squares step of the
+// equality task (QR, min-norm) plus the smallest null-space correction that satisfies every
+// inequality hard (QP with H = I). If that QP is feasible its objective attains the lower
+// bound (LS residual, zero slack), so it is optimal. Otherwise phase B solves the level's
+// full QP in (z, w).
+//
+// All buffers have fixed capacity (Eigen's fixed-max-size dynamic matrices and QP backends
+// sized at construction): solve() performs no heap allocation.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "sf/host/qp_backend.h"
+
+namespace sf::host {
+
+constexpr int kHqpMaxVars = 32;
+constexpr int kHqpMaxRows = 48;
+
+using HqpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                kHqpMaxRows, kHqpMaxVars>;
+using HqpVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kHqpMaxRows, 1>;
+using HqpSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
+                                kHqpMaxVars, kHqpMaxVars>;
+using HqpVarVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kHqpMaxVars, 1>;
+
+struct HqpLevelCapacity {
+  int eq_rows = 0;
+  int ineq_rows = 0;
+};
+
+// The task of one level. Call set_rows() each time (within capacity), then fill A, b, D, f.
+struct HqpTask {
+  HqpMatrix a;
+  HqpVector b;
+  HqpMatrix d;
+  HqpVector f;
+  void set_rows(int eq_rows, int ineq_rows, int n_vars);  // zero-filled
+  int eq_rows() const { return static_cast<int>(a.rows()); }
+  int ineq_rows() const { return static_cast<int>(d.rows()); }
+};
+
+enum class HqpPhase { kExact, kSlack };
+
+struct HqpLevelReport {
+  HqpPhase phase = HqpPhase::kExact;
+  bool ok = false;
+  double eq_residual_sq = 0.0;  // ||A x - b||^2 at the final solution... of this level
+  double slack_sq = 0.0;        // ||w||^2
+  int rank = 0;                 // rank of this level's equality task in the remaining space
+  int qp_iterations = 0;
+};
+
+class HierarchicalQp {
+ public:
+  HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity>& levels,
+                 QpSolverKind solver = QpSolverKind::kEiquadprog);
+  ~HierarchicalQp();
+  HierarchicalQp(const HierarchicalQp&) = delete;
+  HierarchicalQp& operator=(const HierarchicalQp&) = delete;
+
+  int n_vars() const { return n_; }
+  int num_levels() const { return static_cast<int>(levels_.size()); }
+  HqpTask& task(int level);
+  const HqpTask& task(int level) const;
+
+  // Solves all levels in order. Returns false when a QP failed numerically; the report of
+  // that level says so and x() holds the solution of the levels above it.
+  bool solve();
+  // Solves only the first `n_levels` levels (for studying lexicographic optimality).
+  bool solve_levels(int n_levels);
+
+  const Eigen::VectorXd& x() const { return x_; }
+  const HqpLevelReport& report(int level) const;
+  const Eigen::VectorXd& slack(int level) const;
+  void set_rank_tolerance(double tol) { rank_tol_ = tol; }
+
+ private:
+  struct Level;
+  bool solve_level(int p);
+
+  int n_;
+  double rank_tol_ = 1e-9;
+  std::vector<std::unique_ptr<Level>> levels_;
+  Eigen::VectorXd x_;
+  Eigen::VectorXd x_p_;  // least-squares point of the level being solved
+  HqpSquare null_;  // projector onto the null space of the equality tasks solved so far
+};
+
+}  // namespace sf::host

@@ -1,0 +1,66 @@
+// eiquadprog (Goldfarb-Idnani dual active set) behind QpBackend. The fast variant keeps all
+// of its workspace from reset(), so repeated solves of one size allocate nothing.
+#include <eiquadprog/eiquadprog-fast.hpp>
+
+#include "sf/host/qp_backend.h"
+
+namespace sf::host {
+namespace {
+
+namespace eq = eiquadprog::solvers;
+
+class EiquadprogBackend final : public QpBackend {
+ public:
+  EiquadprogBackend(int n_vars, int n_ineq)
+      : ce_(0, n_vars), ce0_(0), identity_(Eigen::MatrixXd::Identity(n_vars, n_vars)) {
+    solver_.reset(static_cast<size_t>(n_vars), 0, static_cast<size_t>(n_ineq));
+  }
+
+  QpStatus solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& g, const Eigen::MatrixXd& c_mat,
+                 const Eigen::VectorXd& c_vec, Eigen::VectorXd& y, bool h_is_identity) override {
+    // With H = I the inverse Cholesky factor is I as well: hand it over instead of factoring.
+    solver_.is_inverse_provided_ = h_is_identity;
+    if (h_is_identity) solver_.m_J = identity_;
+    const eq::EiquadprogFast_status st = solver_.solve_quadprog(h, g, ce_, ce0_, c_mat, c_vec, y);
+    switch (st) {
+      case eq::EIQUADPROG_FAST_OPTIMAL: return QpStatus::kOptimal;
+      case eq::EIQUADPROG_FAST_INFEASIBLE: return QpStatus::kInfeasible;
+      default: return QpStatus::kFailed;
+    }
+  }
+  int last_iterations() const override { return solver_.getIteratios(); }
+
+ private:
+  eq::EiquadprogFast solver_;
+  Eigen::MatrixXd ce_;
+  Eigen::VectorXd ce0_;
+  Eigen::MatrixXd identity_;
+};
+
+}  // namespace
+
+std::unique_ptr<QpBackend> make_eiquadprog_backend(int n_vars, int n_ineq) {
+  return std::make_unique<EiquadprogBackend>(n_vars, n_ineq);
+}
+
+const char* qp_solver_name(QpSolverKind kind) {
+  return kind == QpSolverKind::kEiquadprog ? "eiquadprog" : "proxsuite";
+}
+
+bool parse_qp_solver(const std::string& name, QpSolverKind& out) {
+  if (name == "eiquadprog") {
+    out = QpSolverKind::kEiquadprog;
+  } else if (name == "proxsuite") {
+    out = QpSolverKind::kProxsuite;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::unique_ptr<QpBackend> make_qp_backend(QpSolverKind kind, int n_vars, int n_ineq) {
+  return kind == QpSolverKind::kEiquadprog ? make_eiquadprog_backend(n_vars, n_ineq)
+                                           : make_proxsuite_backend(n_vars, n_ineq);
+}
+
+}  // namespace sf::host
