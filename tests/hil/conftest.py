@@ -30,3 +30,17 @@ def run_bench(hil_sim, tmp_path):
                               cwd=ROOT, capture_output=True, text=True, timeout=timeout)
         return proc, out
     return run
+
+
+@pytest.fixture(scope="session")
+def feet_images(firmware_build, tmp_path_factory):
+    """The four feet flashed with the firmware ELF by tools/flash (LF.img .. RH.img)."""
+    elf = firmware_build / "foot.elf"
+    if not elf.exists():
+        pytest.fail(f"{elf} not built (make build)")
+    folder = tmp_path_factory.mktemp("feet")
+    for node in ("LF", "RF", "LH", "RH"):
+        subprocess.run([sys.executable, str(ROOT / "tools" / "flash"), str(elf), "--image",
+                        str(folder / f"{node}.img"), "--node", node], check=True,
+                       capture_output=True, cwd=ROOT)
+    return folder

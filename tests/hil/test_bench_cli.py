@@ -84,3 +84,15 @@ def test_malformed_scenario_is_refused_naming_the_key(run_bench, text, key):
     assert proc.returncode == 2
     assert f"key '{key}'" in proc.stderr
     assert not (out / "summary.json").exists()
+
+
+def test_identical_logs_with_the_emulated_feet(run_bench, feet_images, tmp_path):
+    scenario = tmp_path / "feet.yaml"
+    scenario.write_text("name: feet\nseed: 9\nduration_s: 0.5\nterrain: {type: flat}\n"
+                        f"feet: {{images: {feet_images}}}\n")
+    a, out_a = run_bench(scenario, "fa")
+    b, out_b = run_bench(scenario, "fb")
+    assert a.returncode == 0 and b.returncode == 0, a.stderr + b.stderr
+    for name in ("foot_bus.log", "robot_bus.log", "truth.csv", "summary.json"):
+        assert (out_a / name).read_bytes() == (out_b / name).read_bytes(), name
+    assert sum(1 for _ in open(out_a / "foot_bus.log")) > 4 * 190  # FootState of 4 feet

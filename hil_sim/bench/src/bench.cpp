@@ -7,6 +7,7 @@
 #include <optional>
 #include <thread>
 
+#include "feet.hpp"
 #include "outputs.hpp"
 #include "robot_node.hpp"
 #include "sf/bus/candump.hpp"
@@ -50,7 +51,9 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     robot_bus.set_tap([&](const sf::bus::Frame& f) { robot_log->write(f); });
   }
   RobotNode robot(robot_bus, sc.base_noise, sc.seed);
-  foot_bus.attach("bench");  // the bench's own tap point on the foot bus (feet attach here)
+  std::unique_ptr<Feet> feet;
+  const std::string feet_dir = !opt.feet_dir.empty() ? opt.feet_dir : sc.feet_dir;
+  if (!feet_dir.empty()) feet = std::make_unique<Feet>(foot_bus, feet_dir, sc.seed);
   sf::bus::SocketPort foot_socket(foot_bus, (fs::path(opt.out_dir) / "foot_bus.sock").string());
   sf::bus::SocketPort robot_socket(robot_bus, (fs::path(opt.out_dir) / "robot_bus.sock").string());
   std::optional<TruthCsv> truth;
@@ -110,7 +113,9 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
       world.set_joint_torques(torque);
       world.step();
       foot_socket.poll(now);
+      if (feet) feet->run_until(world.time_ns(), world);
       foot_bus.advance_to(world.time_ns());
+      if (feet) feet->deliver();
       foot_socket.forward();
     }
     robot_bus.advance_to(world.time_ns());
@@ -129,6 +134,12 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   st.bad_robot_frames = robot.bad_frames();
   st.torque_commands = robot.commands();
   st.stale_commands = robot.stale_commands();
+  st.emulated_feet = feet ? sf::world::kLegs : 0;
+  if (feet)
+    for (int l = 0; l < sf::world::kLegs; ++l) {
+      st.foot_resets += feet->mcu(l).counters().resets;
+      st.foot_lockups += feet->mcu(l).lockup().locked ? 1 : 0;
+    }
   write_summary((fs::path(opt.out_dir) / "summary.json").string(), sc, world, st, foot_bus,
                 robot_bus);
   RunResult r;

@@ -15,6 +15,7 @@ struct RunOptions {
   std::string model_path;  // MuJoCo model (generated at build time)
   bool realtime = false;   // pace ticks to the wall clock (outputs stay identical)
   bool force_passive = false;
+  std::string feet_dir;    // overrides the scenario's feet.images (LF.img .. RH.img)
   bool quiet = false;
 };
 

@@ -85,6 +85,9 @@ void write_summary(const std::string& path, const Scenario& sc, const sf::world:
   j["min_base_height_change_m"] = std::round(st.min_base_height_change_m * 1e6) / 1e6;
   j["max_tilt_deg"] = std::round(st.max_tilt_deg * 1e4) / 1e4;
   j["robot_mass_kg"] = std::round(w.total_mass_kg() * 1e4) / 1e4;
+  j["emulated_feet"] = st.emulated_feet;
+  j["foot_mcu_resets"] = st.foot_resets;
+  j["foot_mcu_lockups"] = st.foot_lockups;
   j["robot_bus_bad_frames"] = st.bad_robot_frames;
   j["torque_commands"] = st.torque_commands;
   j["stale_torque_commands"] = st.stale_commands;

@@ -30,6 +30,8 @@ struct RunStats {
   double min_base_height_change_m = 0.0;
   double max_tilt_deg = 0.0;
   uint64_t bad_robot_frames = 0, torque_commands = 0, stale_commands = 0;
+  int emulated_feet = 0;
+  uint64_t foot_resets = 0, foot_lockups = 0;
 };
 
 void write_summary(const std::string& path, const Scenario& sc, const sf::world::World& world,

@@ -212,7 +212,7 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
   const Node root(doc, "", sc.path);
   if (!doc.IsMap()) throw ScenarioError("scenario " + origin + ": expected a YAML mapping");
   root.only({"name", "seed", "duration_s", "terrain", "start", "controller", "robot_bus",
-             "faults", "outputs"});
+             "feet", "faults", "outputs"});
   sc.name = root.require("name").raw().as<std::string>();
   sc.seed = root.has("seed") ? root.child("seed").integer(0, UINT64_MAX) : 1;
   sc.duration_s = root.require("duration_s").number(0.0025, 3600.0);
@@ -241,6 +241,13 @@ Scenario parse_scenario(const std::string& text, const std::string& origin) {
       sc.base_noise.linear_velocity_mps = n.number("linear_velocity_mps", 0.0, 0.0, 5.0);
       sc.base_noise.angular_velocity_radps = n.number("angular_velocity_radps", 0.0, 0.0, 5.0);
     }
+  }
+  if (root.has("feet")) {
+    const Node f = root.child("feet");
+    f.only({"images"});
+    const Node images = f.require("images");
+    if (!images.raw().IsScalar()) images.fail("expected a folder path");
+    sc.feet_dir = images.raw().Scalar();
   }
   if (root.has("faults")) parse_faults(root.child("faults"), sc);
   if (root.has("outputs")) {

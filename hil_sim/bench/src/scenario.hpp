@@ -45,6 +45,7 @@ struct Scenario {
   double host_timeout_s = 10.0;
   BaseNoise base_noise;
   std::vector<BusFault> faults;
+  std::string feet_dir;  // feet.images: folder with LF.img .. RH.img; empty = no feet
   bool write_candump = true;
   bool write_truth_csv = true;
 };

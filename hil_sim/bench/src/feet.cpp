@@ -1,0 +1,77 @@
+#include "feet.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace sf::bench {
+
+sf::emu::SensorTruth to_sensor_truth(const sf::world::FootTruth& t) {
+  sf::emu::SensorTruth s;
+  s.sole.specific_force_mps2 = t.sole_specific_force_mps2;
+  s.sole.angular_rate_radps = t.sole_angular_rate_radps;
+  s.shank.specific_force_mps2 = t.shank_specific_force_mps2;
+  s.shank.angular_rate_radps = t.shank_angular_rate_radps;
+  s.wrench = t.wrench;  // same convention: at the ankle centre, in F, Fz > 0 when loaded
+  return s;
+}
+
+Feet::Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed) : bus_(bus) {
+  for (int l = 0; l < sf::world::kLegs; ++l) {
+    const auto path = std::filesystem::path(image_dir) / (std::string(sf::world::kLegNames[l]) + ".img");
+    if (!std::filesystem::exists(path))
+      throw std::runtime_error("feet: no image " + path.string() +
+                               " (flash it: tools/flash build/firmware/foot.elf --image " +
+                               path.string() + " --node " + sf::world::kLegNames[l] + ")");
+    sf::emu::FootMcu::Options options;
+    options.seed = seed * 16 + static_cast<uint64_t>(l);
+    options.persist_flash = false;
+    mcus_[l] = std::make_unique<sf::emu::FootMcu>(path.string(), options);
+    if (mcus_[l]->node_id() != l + 1)
+      throw std::runtime_error("feet: " + path.string() + " is flashed as node " +
+                               std::to_string(mcus_[l]->node_id()) + ", expected " +
+                               std::to_string(l + 1) + " (" + sf::world::kLegNames[l] + ")");
+    ports_[l] = bus_.attach(std::string("foot_") + sf::world::kLegNames[l]);
+  }
+}
+
+Feet::~Feet() = default;
+
+void Feet::run_until(uint64_t t_ns, const sf::world::World& world) {
+  for (int l = 0; l < sf::world::kLegs; ++l) mcus_[l]->set_truth(to_sensor_truth(world.foot(l)));
+  // Advance all MCUs quantum by quantum so their frames interleave as on a shared bus.
+  uint64_t now = mcus_[0]->now_ns();
+  while (now < t_ns) {
+    const uint64_t next = std::min(t_ns, now + sf::emu::FootMcu::kMaxQuantumNs);
+    for (int l = 0; l < sf::world::kLegs; ++l) {
+      mcus_[l]->run_until(next);
+      sf::emu::CanFdFrame f;
+      while (mcus_[l]->pop_tx(f)) {
+        sf::bus::Frame b;
+        b.id = f.id;
+        b.len = f.len;
+        b.flags = f.flags;
+        std::copy(f.data, f.data + 64, b.data.begin());
+        b.t_ns = f.t_ns;
+        bus_.submit(ports_[l], b);
+      }
+    }
+    now = next;
+  }
+}
+
+void Feet::deliver() {
+  for (int l = 0; l < sf::world::kLegs; ++l) {
+    sf::bus::Frame b;
+    while (bus_.receive(ports_[l], b)) {
+      sf::emu::CanFdFrame f;
+      f.id = b.id;
+      f.len = b.len;
+      f.flags = b.flags;
+      std::copy(b.data.begin(), b.data.end(), f.data);
+      f.t_ns = b.t_ns;
+      mcus_[l]->push_rx(f);
+    }
+  }
+}
+
+}  // namespace sf::bench

@@ -1,0 +1,38 @@
+// The four emulated feet (sf::emu::FootMcu running the firmware image flashed by tools/flash)
+// on the foot bus: MuJoCo's truth drives their sensor models every quantum, what they send
+// goes onto the simulated bus, what the bus delivers reaches their FDCAN.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "sf/bus/sim_bus.hpp"
+#include "sf/emu/foot_mcu.hpp"
+#include "sf/world/world.hpp"
+
+namespace sf::bench {
+
+class Feet {
+ public:
+  // image_dir holds LF.img, RF.img, LH.img, RH.img. The images are not written back
+  // (persist_flash off), so every run starts from the same flash.
+  Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed);
+  ~Feet();
+
+  // Runs the MCUs from their current time to t_ns with the truth of the last physics step.
+  void run_until(uint64_t t_ns, const sf::world::World& world);
+  // Hands the frames the bus delivered to each foot's port to that MCU.
+  void deliver();
+
+  const sf::emu::FootMcu& mcu(int leg) const { return *mcus_[leg]; }
+
+ private:
+  sf::bus::SimBus& bus_;
+  std::array<std::unique_ptr<sf::emu::FootMcu>, sf::world::kLegs> mcus_;
+  std::array<int, sf::world::kLegs> ports_{};
+};
+
+sf::emu::SensorTruth to_sensor_truth(const sf::world::FootTruth& t);
+
+}  // namespace sf::bench
