@@ -18,3 +18,12 @@ add_library(sf_emu STATIC
 target_include_directories(sf_emu PUBLIC include PRIVATE src)
 target_link_libraries(sf_emu PUBLIC sf_unicorn)
 sf_project_warnings(sf_emu)
+
+add_library(sf_emu_runner STATIC runner/scenario.cpp runner/candump.cpp runner/lockstep.cpp)
+target_include_directories(sf_emu_runner PUBLIC runner)
+target_link_libraries(sf_emu_runner PUBLIC sf_emu)
+sf_project_warnings(sf_emu_runner)
+
+add_executable(sf_emu_run runner/main.cpp)
+target_link_libraries(sf_emu_run PRIVATE sf_emu_runner)
+sf_project_warnings(sf_emu_run)

@@ -24,6 +24,7 @@ Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint3
   check(uc_open(UC_ARCH_ARM, static_cast<uc_mode>(UC_MODE_THUMB | UC_MODE_MCLASS), &uc_),
         "uc_open");
   check(uc_ctl_set_cpu_model(uc_, UC_CPU_ARM_CORTEX_M4), "set CPU model Cortex-M4");
+
   check(uc_mem_map_ptr(uc_, kFlashBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()),
         "map flash");
   check(uc_mem_map_ptr(uc_, kAliasBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()),

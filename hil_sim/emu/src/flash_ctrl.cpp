@@ -48,6 +48,7 @@ void FlashCtrl::start_erase() {
 }
 
 void FlashCtrl::store(uint32_t address, unsigned size, uint32_t value) {
+  last_sr_ = 0xFFFFFFFFu;
   if (!(cr_ & kCrPg) || (cr_ & kCrLock) || busy()) {
     sr_ |= (cr_ & kCrLock) ? kSrWrperr : kSrPgserr;
     return;
@@ -86,10 +87,18 @@ void FlashCtrl::store(uint32_t address, unsigned size, uint32_t value) {
 }
 
 bool FlashCtrl::read_word(uint32_t off, uint32_t& v) {
+  if (off != 0x10) last_sr_ = 0xFFFFFFFFu;
   switch (off) {
     case 0x00: v = acr_; return true;
     case 0x04: case 0x08: case 0x0C: v = 0; return true;  // key registers are write-only
-    case 0x10: v = sr_ | (busy() ? 1u << 16 : 0u); return true;
+    case 0x10:
+      v = sr_ | (busy() ? 1u << 16 : 0u);
+      if (v == last_sr_ && busy()) {
+        clock_.cycles = busy_until_;
+        v = sr_;
+      }
+      last_sr_ = v;
+      return true;
     case 0x14: v = cr_; return true;
     case 0x18: v = 0; return true;  // ECCR: no ECC errors
     case 0x20: v = optr_; return true;
@@ -98,6 +107,7 @@ bool FlashCtrl::read_word(uint32_t off, uint32_t& v) {
 }
 
 bool FlashCtrl::write_word(uint32_t off, uint32_t v) {
+  last_sr_ = 0xFFFFFFFFu;
   switch (off) {
     case 0x00: acr_ = v & 0x0007F70Fu; return true;
     case 0x04: return true;  // PDKEYR: power-down is not used

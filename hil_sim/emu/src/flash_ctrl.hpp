@@ -2,7 +2,8 @@
 // bank): KEYR unlock sequence, page erase (PER, PNB, BKER, STRT), double-word programming
 // (PG, two 32-bit stores to an 8-byte aligned address), BSY for the operation's duration,
 // EOP when EOPIE is set, and the error flags PROGERR, WRPERR, PGAERR, SIZERR, PGSERR.
-// Stores the core makes into flash arrive here (Core maps flash read-only).
+// Stores the core makes into flash arrive here (Core maps flash read-only). Polling SR twice
+// with no change while BSY stalls the core until the operation ends (see spi.hpp).
 #pragma once
 
 #include <cstdint>
@@ -19,7 +20,7 @@ constexpr uint32_t kFlashCtrlBase = 0x40022000;
 class FlashCtrl : public WordPeripheral {
  public:
   // changed(address, size): flash bytes were erased or programmed.
-  FlashCtrl(const VirtualClock& clock, std::vector<uint8_t>& flash,
+  FlashCtrl(VirtualClock& clock, std::vector<uint8_t>& flash,
             std::function<void(uint32_t, uint32_t)> changed)
       : clock_(clock), flash_(flash), changed_(std::move(changed)) {}
   const char* name() const override { return "FLASH"; }
@@ -38,8 +39,9 @@ class FlashCtrl : public WordPeripheral {
   void start_erase();
   void finish_ok(uint64_t duration_cycles);
 
-  const VirtualClock& clock_;
+  VirtualClock& clock_;
   std::vector<uint8_t>& flash_;
+  uint32_t last_sr_ = 0xFFFFFFFFu;
   std::function<void(uint32_t, uint32_t)> changed_;
   uint32_t acr_ = 0x600, cr_ = 0xC0000000u, sr_ = 0, optr_ = 0xFFEFF8AAu;
   int key_step_ = 0;

@@ -1,5 +1,7 @@
 #include "rcc.hpp"
 
+#include <algorithm>
+
 namespace sf::emu {
 
 namespace {
@@ -95,7 +97,27 @@ bool Rcc::clock_tree_ok(std::string* why) const {
   return true;
 }
 
+uint64_t Rcc::next_ready_cycle() const {
+  uint64_t next = UINT64_MAX;
+  const uint64_t hse_ready = hse_on_at_ + kHseStartupCycles;
+  if ((cr_ & kHseOn) && clock_.cycles < hse_ready) next = hse_ready;
+  if ((cr_ & kPllOn) && clock_.cycles < pll_on_at_ + kPllLockCycles) {
+    next = std::min(next, pll_on_at_ + kPllLockCycles);
+  }
+  return next;
+}
+
 bool Rcc::read_word(uint32_t off, uint32_t& v) {
+  if (off == 0x00) {
+    v = read_cr();
+    if (v == last_cr_ && next_ready_cycle() != UINT64_MAX) {
+      clock_.cycles = next_ready_cycle();  // spinning on a ready flag: skip to the change
+      v = read_cr();
+    }
+    last_cr_ = v;
+    return true;
+  }
+  last_cr_ = 0xFFFFFFFFu;
   const int slot = enr_slot(off);
   if (slot >= 0) { v = enr_[slot]; return true; }
   const int rslot = off >= 0x20 ? enr_slot(off + 0x20) : -1;

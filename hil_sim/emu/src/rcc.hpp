@@ -5,7 +5,8 @@
 //
 // Virtual time always runs at 170 MHz (foot_mcu.hpp): the few microseconds the firmware
 // spends on HSI16 before switching to the PLL are counted at the PLL rate. The clock tree the
-// firmware programs is checked against firmware/BOARD.md (clock_tree_ok()).
+// firmware programs is checked against firmware/BOARD.md (clock_tree_ok()). Reading CR twice
+// with no change while an oscillator or the PLL is starting stalls until it is ready.
 #pragma once
 
 #include <cstdint>
@@ -30,7 +31,7 @@ enum class ResetCause { power_on, pin, software, watchdog };
 
 class Rcc : public WordPeripheral {
  public:
-  explicit Rcc(const VirtualClock& clock) : clock_(clock) { power_on(); }
+  explicit Rcc(VirtualClock& clock) : clock_(clock) { power_on(); }
   const char* name() const override { return "RCC"; }
   void reset() override;  // system reset: registers to reset values, CSR flags kept
   void power_on();
@@ -50,7 +51,11 @@ class Rcc : public WordPeripheral {
   uint32_t read_cr() const;
   uint32_t read_cfgr() const;
 
-  const VirtualClock& clock_;
+  // Next cycle at which a ready flag the firmware may be polling comes up (UINT64_MAX: none).
+  uint64_t next_ready_cycle() const;
+
+  VirtualClock& clock_;
+  uint32_t last_cr_ = 0xFFFFFFFFu;
   uint32_t cr_ = 0, icscr_ = 0, cfgr_ = 0, pllcfgr_ = 0, cier_ = 0, ccipr_ = 0, ccipr2_ = 0;
   uint32_t bdcr_ = 0, csr_ = 0, crrcr_ = 0;
   uint32_t enr_[7] = {};  // AHB1, AHB2, AHB3, (gap), APB1R1, APB1R2, APB2 enables

@@ -90,11 +90,18 @@ void Spi::write_cr1(uint32_t v) {
 
 bool Spi::read(uint32_t offset, unsigned size, uint32_t& v) {
   advance();
+  if (offset != 0x08) last_sr_ = 0xFFFFFFFFu;
   switch (offset) {
     case 0x00: v = cr1_; return true;
     case 0x04: v = cr2_; return true;
     case 0x08:
       v = status();
+      if (v == last_sr_ && busy_ && done_at_ > clock_.cycles) {
+        clock_.cycles = done_at_;  // spinning on an unchanged SR: skip to the next change
+        advance();
+        v = status();
+      }
+      last_sr_ = v;
       ovr_seen_in_sr_ = ovr_;
       return true;
     case 0x0C: {
@@ -115,6 +122,7 @@ bool Spi::read(uint32_t offset, unsigned size, uint32_t& v) {
 
 bool Spi::write(uint32_t offset, unsigned size, uint32_t v) {
   advance();
+  last_sr_ = 0xFFFFFFFFu;
   switch (offset) {
     case 0x00: write_cr1(v); return true;
     case 0x04:

@@ -3,6 +3,11 @@
 // MODF). A byte takes 8 SCK periods of virtual time (SCK = PCLK / 2^(BR+1)); it reaches the
 // slave whose chip select is low when the byte completes. Evaluated lazily at each register
 // access and before every chip-select change.
+//
+// Poll loops: when SR is read twice in a row with the same value while a byte is shifting,
+// the firmware is spinning on it; the read then stalls the core until the byte completes
+// (the virtual clock jumps there), which is what the spin would have cost, without
+// emulating each iteration.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +28,7 @@ class Spi : public Peripheral {
  public:
   // selected: the slave whose chip select is low now (nullptr if none); wired: SCK, MISO and
   // MOSI are routed to this SPI (GPIO alternate function), otherwise MISO reads 0xFF.
-  Spi(const char* name, uint32_t base, const VirtualClock& clock, std::function<SpiSlave*()> selected,
+  Spi(const char* name, uint32_t base, VirtualClock& clock, std::function<SpiSlave*()> selected,
       std::function<bool()> wired, UnmodelledLog& log, const uint32_t& pc)
       : name_(name), base_(base), clock_(clock), selected_(std::move(selected)), wired_(std::move(wired)),
         log_(log), pc_(pc) {}
@@ -48,7 +53,7 @@ class Spi : public Peripheral {
 
   const char* name_;
   uint32_t base_;
-  const VirtualClock& clock_;
+  VirtualClock& clock_;
   std::function<SpiSlave*()> selected_;
   std::function<bool()> wired_;
   UnmodelledLog& log_;
@@ -59,6 +64,7 @@ class Spi : public Peripheral {
   uint8_t shifting_ = 0;
   uint64_t done_at_ = 0;
   bool ovr_ = false, modf_ = false, ovr_seen_in_sr_ = false;
+  uint32_t last_sr_ = 0xFFFFFFFFu;
   double bit_error_rate_ = 0.0;
   Prng* prng_ = nullptr;
   uint64_t bytes_ = 0, bit_errors_ = 0;

@@ -1,0 +1,131 @@
+// sf_emu_run: one or four emulated feet running their flashed firmware under scripted motion,
+// the CAN frames written as a candump log. Example:
+//   sf_emu_run --image lf.img --scenario static --roll-deg 20 --pitch-deg 10 --duration-s 3 --log lf.log
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "candump.hpp"
+#include "lockstep.hpp"
+
+using namespace sf::emu;
+using namespace sf::emu::runner;
+
+namespace {
+void print_summary(Lockstep& feet, double virtual_s, double wall_s, size_t frames) {
+  std::printf("{\"virtual_s\": %.6f, \"wall_s\": %.3f, \"rtf\": %.2f, \"frames\": %zu, \"feet\": [", virtual_s,
+              wall_s, wall_s > 0 ? virtual_s / wall_s : 0.0, frames);
+  for (size_t i = 0; i < feet.size(); ++i) {
+    const Counters& c = feet.foot(i).counters();
+    const LockupInfo& l = feet.foot(i).lockup();
+    std::printf("%s{\"node\": %u, \"cycles\": %llu, \"resets\": %llu, \"watchdog_resets\": %llu, "
+                "\"lockups\": %llu, \"unmodelled\": %llu, \"tx\": %llu, \"rx\": %llu, \"rx_lost\": %llu, "
+                "\"awake_mean\": %.1f, \"awake_max\": %llu, \"locked\": %s}",
+                i ? ", " : "", feet.foot(i).node_id(), (unsigned long long)c.cycles, (unsigned long long)c.resets,
+                (unsigned long long)c.watchdog_resets, (unsigned long long)c.lockups,
+                (unsigned long long)c.unmodelled_accesses, (unsigned long long)c.can_tx_frames,
+                (unsigned long long)c.can_rx_frames, (unsigned long long)c.can_rx_lost, c.awake_cycles_mean,
+                (unsigned long long)c.awake_cycles_max, l.locked ? "true" : "false");
+  }
+  std::printf("]}\n");
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Run emulated feet (flashed images) under scripted motion; log CAN frames as candump"};
+  std::vector<std::string> images, sends;
+  std::string log_path, send_file;
+  double duration_s = 1.0;
+  uint64_t seed = 1, quantum_us = 100;
+  bool summary = false;
+  ScenarioParams sp;
+  app.add_option("--image", images, "target image written by tools/flash (1 or 4, repeat the option)")
+      ->required()->check(CLI::ExistingFile);
+  app.add_option("--duration-s", duration_s, "virtual time to run")->check(CLI::Range(0.0, 3600.0));
+  app.add_option("--seed", seed, "sensor noise seed (same seed, same log)");
+  app.add_option("--quantum-us", quantum_us, "lockstep quantum")->check(CLI::Range(1, 100));
+  app.add_option("--log", log_path, "candump log of every frame on the bus ('-' = stdout)");
+  app.add_option("--send", sends, "frame for the feet, '(seconds.micros) can0 ID##FDATA' or 'T ID##FDATA'");
+  app.add_option("--send-file", send_file, "candump file of frames for the feet")->check(CLI::ExistingFile);
+  app.add_flag("--summary", summary, "print a JSON summary (counters per foot, real-time factor)");
+  app.add_option("--scenario", sp.kind, "static | tilt_ramp | gait | impacts");
+  app.add_option("--roll-deg", sp.roll_deg, "tilt roll (static, end of ramp)");
+  app.add_option("--pitch-deg", sp.pitch_deg, "tilt pitch (static, end of ramp)");
+  app.add_option("--ramp-s", sp.ramp_s, "tilt_ramp duration");
+  app.add_option("--load-n", sp.load_n, "normal force in stance");
+  app.add_option("--gait-period-s", sp.gait_period_s, "gait cycle");
+  app.add_option("--duty", sp.duty, "gait stance fraction");
+  app.add_option("--swing-pitch-deg", sp.swing_pitch_deg, "gait swing pitch amplitude");
+  app.add_option("--impact-n", sp.impact_n, "touchdown force spike");
+  app.add_option("--impact-g", sp.impact_g, "touchdown acceleration spike");
+  app.add_option("--impact-period-s", sp.impact_period_s, "impacts: period");
+  app.add_option("--temperature-c", sp.temperature_c, "sensor temperature");
+  CLI11_PARSE(app, argc, argv);
+  if (images.size() != 1 && images.size() != 4) {
+    std::cerr << "sf_emu_run: give one --image or four (LF, RF, LH, RH)\n";
+    return 2;
+  }
+  try {
+    Scenario scenario(sp);
+    Lockstep feet(images, scenario, seed, quantum_us * 1000);
+    std::vector<std::string> lines = sends;
+    if (!send_file.empty()) {
+      std::ifstream in(send_file);
+      for (std::string line; std::getline(in, line);) {
+        if (!line.empty() && line[0] != '#') lines.push_back(line);
+      }
+    }
+    for (const std::string& text : lines) {
+      std::string s = text, error;
+      uint64_t t_ns = 0;
+      if (!s.empty() && s[0] != '(') {  // "T ID##..." shorthand
+        const size_t space = s.find(' ');
+        if (space == std::string::npos) {
+          std::cerr << "sf_emu_run: --send '" << text << "': expected 'T ID#DATA'\n";
+          return 2;
+        }
+        t_ns = static_cast<uint64_t>(std::stod(s.substr(0, space)) * 1e9 + 0.5);
+        s = s.substr(space + 1);
+      }
+      auto frame = parse_candump(s, error);
+      if (!frame) {
+        std::cerr << "sf_emu_run: --send '" << text << "': " << error << "\n";
+        return 2;
+      }
+      if (t_ns) frame->t_ns = t_ns;
+      feet.schedule(*frame);
+    }
+    std::ofstream file;
+    std::ostream* log = nullptr;
+    if (log_path == "-") {
+      log = &std::cout;
+    } else if (!log_path.empty()) {
+      file.open(log_path);
+      if (!file) {
+        std::cerr << "sf_emu_run: cannot write " << log_path << "\n";
+        return 2;
+      }
+      log = &file;
+    }
+    const auto wall0 = std::chrono::steady_clock::now();  // reporting only, never pacing
+    const auto end_ns = static_cast<uint64_t>(duration_s * 1e9 + 0.5);
+    size_t frames = 0;
+    // Chunks of 10 ms keep the in-memory frame list short on long runs.
+    for (uint64_t t = 0; t < end_ns;) {
+      t = std::min(end_ns, t + 10'000'000);
+      for (const CanFdFrame& f : feet.run_until(t)) {
+        ++frames;
+        if (log) *log << candump_line(f) << '\n';
+      }
+    }
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    if (summary) print_summary(feet, duration_s, wall_s, frames);
+  } catch (const std::exception& e) {
+    std::cerr << "sf_emu_run: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
