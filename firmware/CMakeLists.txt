@@ -5,6 +5,7 @@ set(FOOT_SOURCES
   src/app.c
   src/config.c
   src/crc32.c
+  src/crc16.c
   src/mpu9250.c
   src/ads131m06.c
   src/quat.c
@@ -30,6 +31,8 @@ target_compile_definitions(foot_headers INTERFACE
   FOOT_FW_VERSION_MAJOR=${FOOT_FW_VERSION_MAJOR}
   FOOT_FW_VERSION_MINOR=${FOOT_FW_VERSION_MINOR}
   FOOT_FW_VERSION_PATCH=${FOOT_FW_VERSION_PATCH})
+# errno is never read: let sqrtf compile to a single vsqrt.f32.
+target_compile_options(foot_headers INTERFACE -fno-math-errno)
 
 # Portable drivers and application; they call the HAL, which the port provides.
 add_library(foot_core STATIC ${FOOT_SOURCES})

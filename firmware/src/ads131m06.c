@@ -2,7 +2,7 @@
 
 #include <string.h>
 
-#include "sf/e2e.h"
+#include "foot/crc16.h"
 
 typedef struct {
   bool write;
@@ -26,7 +26,7 @@ static const config_step steps[] = {
 #define STEP_COUNT (sizeof steps / sizeof steps[0])
 
 uint16_t foot_ads131m06_crc(const uint8_t *bytes, uint32_t len) {
-  return sf_crc16_ccitt(0xFFFFu, bytes, len);
+  return foot_crc16_ccitt(0xFFFFu, bytes, len);
 }
 
 static void put_word16(uint8_t *w, uint16_t v) {
@@ -42,6 +42,13 @@ void foot_ads131m06_build_frame(uint16_t cmd, const uint16_t *data, uint32_t dat
   for (uint32_t i = 0; i < data_words; ++i) put_word16(frame + 3u * (i + 1u), data[i]);
   uint32_t covered = 3u * (data_words + 1u);
   put_word16(frame + covered, foot_ads131m06_crc(frame, covered));
+}
+
+void foot_ads131m06_begin(foot_ads131m06 *adc) {
+  if (adc->state != ADS131M06_RUNNING || adc->pending || foot_hal_gpio_read(FOOT_PIN_ADC_DRDY)) return;
+  foot_ads131m06_build_frame(ADS131M06_CMD_NULL, NULL, 0u, adc->tx);
+  adc->pending = foot_hal_spi_start(FOOT_SPI_ADC, FOOT_SPI_FAST, adc->tx, adc->rx,
+                                    ADS131M06_FRAME_BYTES) == FOOT_HAL_OK;
 }
 
 void foot_ads131m06_init(foot_ads131m06 *adc) {
@@ -71,19 +78,24 @@ static void fault(foot_ads131m06 *adc, foot_ads131m06_fault f) {
 
 typedef enum { XFER_OK, XFER_SPI, XFER_CRC } xfer_result;
 
-/* One full frame; *response is the device's answer to the previous frame's command. */
-static xfer_result transfer(uint16_t cmd, const uint16_t *data, uint32_t words,
-                            uint8_t rx[ADS131M06_FRAME_BYTES], uint16_t *response) {
-  uint8_t tx[ADS131M06_FRAME_BYTES];
-  foot_ads131m06_build_frame(cmd, data, words, tx);
-  if (foot_hal_spi_transfer(FOOT_SPI_ADC, FOOT_SPI_FAST, tx, rx, ADS131M06_FRAME_BYTES) !=
-      FOOT_HAL_OK) {
-    return XFER_SPI;
-  }
+/* Output CRC check of a received frame; *response is the device's answer to the previous
+ * frame's command. */
+static xfer_result check_frame(foot_hal_status spi, const uint8_t rx[ADS131M06_FRAME_BYTES],
+                               uint16_t *response) {
+  if (spi != FOOT_HAL_OK) return XFER_SPI;
   const uint32_t body = ADS131M06_FRAME_BYTES - ADS131M06_WORD_BYTES;
   uint16_t got = (uint16_t)((rx[body] << 8) | rx[body + 1u]);
   *response = (uint16_t)((rx[0] << 8) | rx[1]);
   return got == foot_ads131m06_crc(rx, body) ? XFER_OK : XFER_CRC;
+}
+
+/* One full frame, blocking. */
+static xfer_result transfer(uint16_t cmd, const uint16_t *data, uint32_t words,
+                            uint8_t rx[ADS131M06_FRAME_BYTES], uint16_t *response) {
+  uint8_t tx[ADS131M06_FRAME_BYTES];
+  foot_ads131m06_build_frame(cmd, data, words, tx);
+  foot_hal_status st = foot_hal_spi_transfer(FOOT_SPI_ADC, FOOT_SPI_FAST, tx, rx, ADS131M06_FRAME_BYTES);
+  return check_frame(st, rx, response);
 }
 
 static bool check_xfer(foot_ads131m06 *adc, xfer_result r) {
@@ -103,7 +115,7 @@ static bool check_xfer(foot_ads131m06 *adc, xfer_result r) {
 static void configure_step(foot_ads131m06 *adc) {
   const config_step *s = &steps[adc->step];
   uint8_t rx[ADS131M06_FRAME_BYTES];
-  uint16_t response;
+  uint16_t response = 0;
   xfer_result r = s->write ? transfer(ADS131M06_CMD_WREG(s->reg), &s->value, 1u, rx, &response)
                            : transfer(ADS131M06_CMD_RREG(s->reg), NULL, 0u, rx, &response);
   if (!check_xfer(adc, r)) return;
@@ -123,10 +135,8 @@ static void configure_step(foot_ads131m06 *adc) {
   }
 }
 
-static bool read_conversion(foot_ads131m06 *adc, foot_adc_sample *out) {
-  uint8_t rx[ADS131M06_FRAME_BYTES];
-  uint16_t status;
-  xfer_result r = transfer(ADS131M06_CMD_NULL, NULL, 0u, rx, &status);
+static bool process_conversion(foot_ads131m06 *adc, xfer_result r, const uint8_t *rx,
+                               uint16_t status, foot_adc_sample *out) {
   if (r == XFER_SPI) {
     fault(adc, ADS131M06_FAULT_SPI);
     return false;
@@ -168,7 +178,7 @@ static bool read_conversion(foot_ads131m06 *adc, foot_adc_sample *out) {
 
 bool foot_ads131m06_tick(foot_ads131m06 *adc, foot_adc_sample *out) {
   uint8_t rx[ADS131M06_FRAME_BYTES];
-  uint16_t response;
+  uint16_t response = 0;
   switch (adc->state) {
     case ADS131M06_PULSE_RESET:
       /* SYNC/RESET low for a whole tick: >> 2048 CLKIN periods (250 us) resets the chip. */
@@ -195,13 +205,21 @@ bool foot_ads131m06_tick(foot_ads131m06 *adc, foot_adc_sample *out) {
     case ADS131M06_CONFIGURE:
       configure_step(adc);
       return false;
-    case ADS131M06_RUNNING:
+    case ADS131M06_RUNNING: {
+      if (adc->pending) { /* started by foot_ads131m06_begin() */
+        adc->pending = false;
+        adc->drdy_idle_ticks = 0;
+        xfer_result r = check_frame(foot_hal_spi_wait(FOOT_SPI_ADC), adc->rx, &response);
+        return process_conversion(adc, r, adc->rx, response, out);
+      }
       if (foot_hal_gpio_read(FOOT_PIN_ADC_DRDY)) { /* high: no new conversion */
         if (++adc->drdy_idle_ticks >= ADS131M06_DRDY_TIMEOUT_TICKS) fault(adc, ADS131M06_FAULT_DRDY);
         return false;
       }
       adc->drdy_idle_ticks = 0;
-      return read_conversion(adc, out);
+      xfer_result r = transfer(ADS131M06_CMD_NULL, NULL, 0u, rx, &response);
+      return process_conversion(adc, r, rx, response, out);
+    }
   }
   return false;
 }

@@ -117,18 +117,24 @@ void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
   if (elapsed_ticks > 1u) app->overruns += elapsed_ticks - 1u;
 
   foot_app_process_rx(app, now);
+  foot_ads131m06_begin(&app->adc); /* the ADC frame shifts on SPI2 while SPI1 reads the IMUs */
   read_imus(app, now);
   read_adc(app);
   if (rate_due(&app->force_phase, FOOT_FORCE_RATE_HZ)) update_wrench(app, now);
+  bool state_sent = false;
   if (app->mode != FOOT_MODE_IDLE && rate_due(&app->state_phase, app->state_rate_hz)) {
-    foot_app_send_state(app);
+    foot_app_send_state(app, now);
+    state_sent = true;
   }
   if (app->mode == FOOT_MODE_STREAM_RAW) {
     if (rate_due(&app->raw_phase, app->raw_rate_hz)) foot_app_send_raw_imu(app);
     uint32_t adc_rate = app->raw_rate_hz < FOOT_FORCE_RATE_HZ ? app->raw_rate_hz : FOOT_FORCE_RATE_HZ;
     if (rate_due(&app->adc_raw_phase, adc_rate)) foot_app_send_raw_adc(app);
   }
-  if (++app->heartbeat_ms >= FOOT_HEARTBEAT_PERIOD_MS) {
+  /* A due heartbeat waits for a tick without a FootState (at most one tick), which keeps
+   * the two heaviest frames off the same tick. */
+  if (app->heartbeat_ms < FOOT_HEARTBEAT_PERIOD_MS) app->heartbeat_ms++;
+  if (app->heartbeat_ms >= FOOT_HEARTBEAT_PERIOD_MS && !state_sent) {
     app->heartbeat_ms = 0;
     foot_app_send_heartbeat(app, now);
   }

@@ -35,7 +35,7 @@ static void quat_out(const foot_cf *cf, float q[4]) {
   q[3] = cf->q.z;
 }
 
-void foot_app_send_state(foot_app *app) {
+void foot_app_send_state(foot_app *app, uint64_t now_us) {
   foot_state_msg m;
   memset(&m, 0, sizeof m);
   m.sample_time_us = foot_app_host_time_us(app, app->sole_time_us);
@@ -44,7 +44,7 @@ void foot_app_send_state(foot_app *app) {
   memcpy(m.force_n, app->wrench.force_n, sizeof m.force_n);
   memcpy(m.torque_nm, app->wrench.torque_nm, sizeof m.torque_nm);
   m.contact = (uint8_t)app->contact.state;
-  m.contact_hint = (uint8_t)foot_contact_active_hint(&app->contact, foot_hal_time_us());
+  m.contact_hint = (uint8_t)foot_contact_active_hint(&app->contact, now_us);
   bool sole_ok = foot_mpu9250_ok(&app->imu_sole), shank_ok = foot_mpu9250_ok(&app->imu_shank);
   m.orientation_valid = sole_ok && app->cf_sole.initialised;
   m.shank_valid = shank_ok && app->cf_shank.initialised;

@@ -70,7 +70,9 @@ static void configure_step(foot_mpu9250 *imu) {
   if (back != rv->value) return fault(imu, MPU9250_FAULT_READBACK);
   if (++imu->config_step == CONFIG_COUNT) {
     imu->state = MPU9250_RUNNING;
-    imu->health_ticks = 0;
+    /* The two IMUs come up on the same tick; offset their slow-clock health reads by half
+     * a period so no tick carries both. */
+    imu->health_ticks = (uint32_t)imu->dev * (MPU9250_HEALTH_PERIOD_TICKS / 2u);
     imu->health_index = 0;
     imu->duplicate_run = 0;
     imu->have_last = false;

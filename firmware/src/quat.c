@@ -30,12 +30,24 @@ void foot_quat_rotate(foot_quat q, const float v[3], float out[3]) {
   out[2] = v[2] + q.w * tz + (q.x * ty - q.y * tx);
 }
 
+/* Below this half angle the series below are exact to float precision (the first
+ * omitted terms are < 1e-10), and the 1 kHz gyro steps (<= 0.035 rad at 2000 dps) always
+ * take this path: no sinf/cosf in the filter's common case. */
+#define SMALL_HALF_ANGLE 0.05f
+
 foot_quat foot_quat_from_rotvec(const float theta[3]) {
-  float angle = sqrtf(theta[0] * theta[0] + theta[1] * theta[1] + theta[2] * theta[2]);
-  float half = 0.5f * angle;
-  /* sin(half)/angle -> 1/2 - angle^2/48 for small angles (gyro steps are ~1e-3 rad). */
-  float k = angle < 1e-4f ? 0.5f - angle * angle * (1.0f / 48.0f) : sinf(half) / angle;
-  return (foot_quat){cosf(half), theta[0] * k, theta[1] * k, theta[2] * k};
+  float angle2 = theta[0] * theta[0] + theta[1] * theta[1] + theta[2] * theta[2];
+  float h2 = 0.25f * angle2; /* (angle / 2)^2 */
+  float c, k;                /* cos(angle / 2), sin(angle / 2) / angle */
+  if (h2 < SMALL_HALF_ANGLE * SMALL_HALF_ANGLE) {
+    c = 1.0f - h2 * (0.5f - h2 * (1.0f / 24.0f));
+    k = 0.5f * (1.0f - h2 * ((1.0f / 6.0f) - h2 * (1.0f / 120.0f)));
+  } else {
+    float angle = sqrtf(angle2);
+    c = cosf(0.5f * angle);
+    k = sinf(0.5f * angle) / angle;
+  }
+  return (foot_quat){c, theta[0] * k, theta[1] * k, theta[2] * k};
 }
 
 foot_quat foot_quat_from_two_vectors(const float u[3], const float v[3]) {
@@ -61,10 +73,23 @@ foot_quat foot_quat_slerp_identity(foot_quat q, float t) {
   if (q.w < 0.0f) q = (foot_quat){-q.w, -q.x, -q.y, -q.z}; /* short path */
   float s = sqrtf(q.x * q.x + q.y * q.y + q.z * q.z);
   if (s < 1e-9f) return foot_quat_identity();
-  float half = atan2f(s, q.w);
-  float ht = half * t;
-  float k = sinf(ht) / s;
-  return (foot_quat){cosf(ht), q.x * k, q.y * k, q.z * k};
+  float ratio = s / q.w, half, ht, sin_ht, cos_ht;
+  if (q.w > 0.0f && ratio < SMALL_HALF_ANGLE) {
+    /* Small correction (the usual case): atan, sin and cos by their series. */
+    float r2 = ratio * ratio;
+    half = ratio * (1.0f - r2 * ((1.0f / 3.0f) - r2 * ((1.0f / 5.0f) - r2 * (1.0f / 7.0f))));
+    ht = half * t;
+    float h2 = ht * ht;
+    sin_ht = ht * (1.0f - h2 * ((1.0f / 6.0f) - h2 * (1.0f / 120.0f)));
+    cos_ht = 1.0f - h2 * (0.5f - h2 * (1.0f / 24.0f));
+  } else {
+    half = atan2f(s, q.w);
+    ht = half * t;
+    sin_ht = sinf(ht);
+    cos_ht = cosf(ht);
+  }
+  float k = sin_ht / s;
+  return (foot_quat){cos_ht, q.x * k, q.y * k, q.z * k};
 }
 
 float foot_quat_angle(foot_quat q) {

@@ -11,6 +11,7 @@
 #include "foot/ads131m06.h"
 #include "foot_native.h"
 #include "model_ads131m06.h"
+#include "sf/e2e.h"
 
 static ads_model m;
 static foot_ads131m06 adc;
@@ -45,6 +46,19 @@ static void test_crc_matches_datasheet_variant(void **state) {
   assert_int_equal(foot_ads131m06_crc(text, sizeof text), 0x29B1);
 }
 
+static void test_table_crc_equals_protocol_crc(void **state) {
+  (void)state;
+  uint8_t buf[64];
+  uint32_t seed = 99u;
+  for (unsigned n = 0; n <= sizeof buf; ++n) {
+    for (unsigned i = 0; i < n; ++i) {
+      seed = seed * 1103515245u + 12345u;
+      buf[i] = (uint8_t)(seed >> 16);
+    }
+    assert_int_equal(foot_ads131m06_crc(buf, n), sf_crc16_ccitt(0xFFFFu, buf, n));
+  }
+}
+
 static void test_happy_path(void **state) {
   (void)state;
   run_ticks(BRINGUP_TICKS);
@@ -63,6 +77,26 @@ static void test_happy_path(void **state) {
   assert_int_equal(m.input_crc_errors, 0); /* every input frame carried a correct CRC */
   assert_int_equal(adc.counters.faults, 0);
   assert_int_equal(m.resets, 1); /* one pin reset */
+}
+
+static void test_background_read_path(void **state) {
+  (void)state;
+  run_ticks(BRINGUP_TICKS);
+  uint32_t before = fresh;
+  for (int i = 0; i < 50; ++i) {
+    ads_model_tick(&m);
+    foot_ads131m06_begin(&adc);
+    assert_true(adc.pending);
+    if (foot_ads131m06_tick(&adc, &sample)) fresh++;
+    assert_false(adc.pending);
+  }
+  assert_int_equal(fresh - before, 50);
+  assert_true(labs((long)(sample.code[2] - m.base_code[2])) <= 20);
+  m.no_drdy = true; /* no conversion: nothing is started */
+  ads_model_tick(&m);
+  (void)foot_ads131m06_tick(&adc, &sample); /* consumes the last DRDY */
+  foot_ads131m06_begin(&adc);
+  assert_false(adc.pending);
 }
 
 static void test_wrong_id_then_recovery(void **state) {
@@ -176,7 +210,9 @@ static void test_absent_device(void **state) {
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test(test_crc_matches_datasheet_variant),
+      cmocka_unit_test(test_table_crc_equals_protocol_crc),
       cmocka_unit_test_setup(test_happy_path, setup),
+      cmocka_unit_test_setup(test_background_read_path, setup),
       cmocka_unit_test_setup(test_wrong_id_then_recovery, setup),
       cmocka_unit_test_setup(test_missing_reset_ack, setup),
       cmocka_unit_test_setup(test_output_crc_error_drops_frame, setup),

@@ -11,6 +11,8 @@ typedef struct {
 
 static struct {
   spi_slot spi[FOOT_SPI_DEVICE_COUNT];
+  bool spi_pending[FOOT_SPI_DEVICE_COUNT];
+  foot_hal_status spi_result[FOOT_SPI_DEVICE_COUNT];
   bool pins[FOOT_PIN_COUNT];
   uint64_t time_us;
   uint32_t cycles;
@@ -68,6 +70,23 @@ foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
   }
   if (s->attached && s->model.select) s->model.select(s->model.ctx, false);
   return FOOT_HAL_OK;
+}
+
+/* Models answer instantly: a started transfer is complete at once; its status is kept. */
+foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
+                                   uint8_t *rx, size_t len) {
+  if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
+  if (board.spi_pending[dev]) return FOOT_HAL_BUSY;
+  board.spi_pending[dev] = true;
+  board.spi_result[dev] = foot_hal_spi_transfer(dev, speed, tx, rx, len);
+  return FOOT_HAL_OK;
+}
+
+foot_hal_status foot_hal_spi_wait(foot_spi_device dev) {
+  if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
+  if (!board.spi_pending[dev]) return FOOT_HAL_OK;
+  board.spi_pending[dev] = false;
+  return board.spi_result[dev];
 }
 
 bool foot_hal_gpio_read(foot_pin pin) { return pin < FOOT_PIN_COUNT && board.pins[pin]; }

@@ -1,15 +1,32 @@
-/* stm32g4 port: SPI1 (both MPU-9250s, mode 3) and SPI2 (ADS131M06, mode 1), polled
- * byte by byte through the 8-bit FIFO exactly as on silicon: TXE before each write,
- * RXNE before each read, BSY low before the chip select is released. */
+/* stm32g4 port: SPI1 (both MPU-9250s, mode 3) and SPI2 (ADS131M06, mode 1), polled through
+ * the 8-bit FIFOs as on silicon: a byte is written when TXE is set, read when RXNE is set,
+ * and the chip select is released only after BSY drops. Up to two bytes are in flight per
+ * bus (shift register + FIFO), so bytes go out back to back.
+ * A transfer started with foot_hal_spi_start() runs "in the background": every poll loop of
+ * the other bus also services it, so the ADC frame on SPI2 shifts while the IMUs are read
+ * on SPI1, and the two buses' byte times overlap instead of adding up. */
 #include "foot/hal.h"
 #include "regs.h"
 #include "stm32g4_internal.h"
 
-/* One byte at 664 kHz lasts 2,050 core cycles; a poll costs a few cycles. 20,000 polls
- * bound a stuck peripheral to well under a millisecond. */
-#define SPI_POLLS 20000u
+/* Polls without any progress before a transfer is declared dead. One byte at 664 kHz is
+ * 2,050 core cycles, a poll a handful: 20,000 polls is far beyond a healthy byte. */
+#define SPI_STALL_POLLS 20000u
+#define SPI_MAX_IN_FLIGHT 2u
 
+typedef struct {
+  bool active;
+  foot_spi_device dev;
+  const uint8_t *tx;
+  uint8_t *rx;
+  size_t len, sent, received;
+} spi_job;
+
+static spi_job jobs[2]; /* [0] SPI1, [1] SPI2 */
 static uint32_t spi1_br = SPI_BR_DIV256;
+
+static uint32_t base_of(unsigned bus) { return bus == 0u ? SPI1_BASE : SPI2_BASE; }
+static unsigned bus_of(foot_spi_device dev) { return dev == FOOT_SPI_ADC ? 1u : 0u; }
 
 static void cs_write(foot_spi_device dev, bool high) {
   uint32_t port = GPIOA_BASE, bit;
@@ -22,7 +39,7 @@ static void cs_write(foot_spi_device dev, bool high) {
 }
 
 static bool wait_flag(uint32_t base, uint32_t mask, uint32_t value) {
-  for (uint32_t i = 0; i < SPI_POLLS; ++i) {
+  for (uint32_t i = 0; i < SPI_STALL_POLLS; ++i) {
     if ((SPI_SR(base) & mask) == value) return true;
   }
   return false;
@@ -36,6 +53,7 @@ static void spi_configure(uint32_t base, uint32_t mode_bits, uint32_t br) {
 }
 
 void foot_stm32g4_spi_init(void) {
+  jobs[0].active = jobs[1].active = false;
   spi1_br = SPI_BR_DIV256;
   spi_configure(SPI1_BASE, SPI_CR1_CPOL | SPI_CR1_CPHA, spi1_br);
   spi_configure(SPI2_BASE, SPI_CR1_CPHA, SPI_BR_DIV16);
@@ -56,24 +74,82 @@ static foot_hal_status spi1_set_speed(uint32_t br) {
   return FOOT_HAL_OK;
 }
 
-foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
-                                      const uint8_t *tx, uint8_t *rx, size_t len) {
+/* One look at the status register: drain a received byte, feed the next one. */
+static bool service(unsigned bus) {
+  spi_job *j = &jobs[bus];
+  if (!j->active) return false;
+  uint32_t base = base_of(bus);
+  uint32_t sr = SPI_SR(base);
+  bool progress = false;
+  if ((sr & SPI_SR_RXNE) != 0u && j->received < j->sent) {
+    uint8_t b = SPI_DR8(base);
+    if (j->rx != NULL) j->rx[j->received] = b;
+    j->received++;
+    progress = true;
+  }
+  if ((sr & SPI_SR_TXE) != 0u && j->sent < j->len && j->sent - j->received < SPI_MAX_IN_FLIGHT) {
+    SPI_DR8(base) = j->tx != NULL ? j->tx[j->sent] : 0u;
+    j->sent++;
+    progress = true;
+  }
+  return progress;
+}
+
+static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
+                             uint8_t *rx, size_t len) {
   if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
-  uint32_t base = dev == FOOT_SPI_ADC ? SPI2_BASE : SPI1_BASE;
-  if (base == SPI1_BASE) {
+  unsigned bus = bus_of(dev);
+  if (jobs[bus].active) return FOOT_HAL_BUSY;
+  if (bus == 0u) {
     foot_hal_status st = spi1_set_speed(speed == FOOT_SPI_FAST ? SPI_BR_DIV16 : SPI_BR_DIV256);
     if (st != FOOT_HAL_OK) return st;
   }
-  foot_hal_status status = FOOT_HAL_OK;
+  jobs[bus] = (spi_job){true, dev, tx, rx, len, 0u, 0u};
   cs_write(dev, false);
-  for (size_t i = 0; i < len; ++i) {
-    if (!wait_flag(base, SPI_SR_TXE, SPI_SR_TXE)) { status = FOOT_HAL_TIMEOUT; break; }
-    SPI_DR8(base) = tx != NULL ? tx[i] : 0u;
-    if (!wait_flag(base, SPI_SR_RXNE, SPI_SR_RXNE)) { status = FOOT_HAL_TIMEOUT; break; }
-    uint8_t b = SPI_DR8(base);
-    if (rx != NULL) rx[i] = b;
+  return FOOT_HAL_OK;
+}
+
+/* Runs bus's job to completion, servicing the other bus's background job meanwhile. */
+static foot_hal_status finish(unsigned bus) {
+  spi_job *j = &jobs[bus];
+  if (!j->active) return FOOT_HAL_OK;
+  foot_hal_status status = FOOT_HAL_OK;
+  uint32_t stalled = 0;
+  while (j->received < j->len) {
+    bool progress = service(bus);
+    (void)service(1u - bus);
+    stalled = progress ? 0u : stalled + 1u;
+    if (stalled > SPI_STALL_POLLS) {
+      status = FOOT_HAL_TIMEOUT;
+      break;
+    }
   }
-  if (!wait_flag(base, SPI_SR_BSY, 0u) && status == FOOT_HAL_OK) status = FOOT_HAL_TIMEOUT;
-  cs_write(dev, true);
+  if (!wait_flag(base_of(bus), SPI_SR_BSY, 0u) && status == FOOT_HAL_OK) status = FOOT_HAL_TIMEOUT;
+  cs_write(j->dev, true);
+  j->active = false;
+  if (status != FOOT_HAL_OK) {
+    /* Drop whatever is left in the RX FIFO so the next transfer starts aligned. */
+    for (uint32_t i = 0; i < 4u && (SPI_SR(base_of(bus)) & SPI_SR_FRLVL_MASK) != 0u; ++i) {
+      (void)SPI_DR8(base_of(bus));
+    }
+  }
   return status;
+}
+
+foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
+                                      const uint8_t *tx, uint8_t *rx, size_t len) {
+  foot_hal_status st = begin(dev, speed, tx, rx, len);
+  return st == FOOT_HAL_OK ? finish(bus_of(dev)) : st;
+}
+
+foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
+                                   uint8_t *rx, size_t len) {
+  foot_hal_status st = begin(dev, speed, tx, rx, len);
+  if (st == FOOT_HAL_OK) (void)service(bus_of(dev)); /* first byte out right away */
+  return st;
+}
+
+foot_hal_status foot_hal_spi_wait(foot_spi_device dev) {
+  if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
+  return finish(bus_of(dev));
 }

@@ -89,10 +89,16 @@ typedef struct {
   uint16_t crc_run, stuck_run, drdy_idle_ticks;
   bool have_last;
   int32_t last_code[ADS131M06_CHANNELS];
+  bool pending;                      /* a read started by foot_ads131m06_begin() */
+  uint8_t tx[ADS131M06_FRAME_BYTES], rx[ADS131M06_FRAME_BYTES];
   foot_ads131m06_counters counters;
 } foot_ads131m06;
 
 void foot_ads131m06_init(foot_ads131m06 *adc);
+/* Optional first half of a streaming step: when running and DRDY is low, starts the frame
+ * read in the background (foot_hal_spi_start) so it shifts on SPI2 while the caller reads
+ * the IMUs on SPI1; foot_ads131m06_tick() then completes it. */
+void foot_ads131m06_begin(foot_ads131m06 *adc);
 /* One 1 ms step; reads a conversion when DRDY is low. True when *out is fresh. */
 bool foot_ads131m06_tick(foot_ads131m06 *adc, foot_adc_sample *out);
 bool foot_ads131m06_ok(const foot_ads131m06 *adc);

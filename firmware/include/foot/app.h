@@ -92,7 +92,7 @@ uint32_t foot_app_host_time_us(const foot_app *app, uint64_t local_us);
 /* Parts of the tick in their own files (app_rx.c, app_tx.c). */
 void foot_app_process_rx(foot_app *app, uint64_t now_us);
 void foot_app_send(foot_app *app, foot_tx_kind kind, const void *msg);
-void foot_app_send_state(foot_app *app);
+void foot_app_send_state(foot_app *app, uint64_t now_us);
 void foot_app_send_raw_imu(foot_app *app);
 void foot_app_send_raw_adc(foot_app *app);
 void foot_app_send_heartbeat(foot_app *app, uint64_t now_us);

@@ -60,6 +60,14 @@ void foot_hal_init(void);
 foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
                                       const uint8_t *tx, uint8_t *rx, size_t len);
 
+/* Starts a transfer that keeps shifting while the CPU works on the other SPI bus (the
+ * stm32g4 port services it from every SPI poll loop); foot_hal_spi_wait() completes it and
+ * returns its status. One transfer per bus at a time (FOOT_HAL_BUSY otherwise); buffers
+ * must stay valid until the wait. */
+foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
+                                   uint8_t *rx, size_t len);
+foot_hal_status foot_hal_spi_wait(foot_spi_device dev);
+
 bool foot_hal_gpio_read(foot_pin pin);
 void foot_hal_gpio_write(foot_pin pin, bool level_high);
 
