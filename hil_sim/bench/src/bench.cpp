@@ -73,6 +73,11 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   const double z0 = world.base().pos_m[2];
   RunStats st;
   sf::world::JointArray torque{};
+  // Slip: a settled sole's contact point (after 0.5 s) moving by more than 2 cm.
+  constexpr uint64_t kSettleNs = 500'000'000;
+  constexpr double kSlipM = 0.02;
+  std::array<sf::world::Vec3, sf::world::kLegs> anchor{};
+  std::array<bool, sf::world::kLegs> anchored{};
   const auto wall0 = std::chrono::steady_clock::now();
   for (uint64_t k = 0; k < ticks; ++k) {
     const uint64_t t = world.time_ns();
@@ -120,6 +125,22 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     }
     robot_bus.advance_to(world.time_ns());
     if (truth) truth->row(world);
+    for (int l = 0; l < sf::world::kLegs; ++l) {
+      const sf::world::FootTruth f = world.foot(l);
+      if (!f.in_contact || st.slip_onset_s[l] >= 0) continue;
+      if (!anchored[l]) {
+        if (world.time_ns() >= kSettleNs) {
+          anchor[l] = f.contact_point_m;
+          anchored[l] = true;
+        }
+        continue;
+      }
+      const double dx = f.contact_point_m[0] - anchor[l][0], dy = f.contact_point_m[1] - anchor[l][1];
+      if (dx * dx + dy * dy > kSlipM * kSlipM) {
+        st.slip_onset_s[l] = world.time_ns() * 1e-9;
+        st.slope_at_slip_deg[l] = plank_a_slope_deg(world);
+      }
+    }
     const auto base = world.base();
     st.min_base_height_change_m = std::min(st.min_base_height_change_m, base.pos_m[2] - z0);
     st.max_tilt_deg = std::max(st.max_tilt_deg, tilt_deg(base.quat));

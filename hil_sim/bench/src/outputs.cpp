@@ -11,6 +11,13 @@ namespace sf::bench {
 using sf::world::kLegNames;
 using sf::world::kLegs;
 
+double plank_a_slope_deg(const sf::world::World& w) {
+  const auto& t = w.terrain();
+  if (t.type == sf::world::TerrainType::variable_pitch)
+    return sf::world::variable_slope_deg(t, w.time_ns() * 1e-9);
+  return t.type == sf::world::TerrainType::v_planks ? t.slope_a_deg : 0.0;
+}
+
 TruthCsv::TruthCsv(const std::string& path) : file_(std::fopen(path.c_str(), "w")) {
   if (!file_) throw std::runtime_error("cannot write " + path);
   std::fprintf(file_, "t_s,base_x_m,base_y_m,base_z_m,base_qw,base_qx,base_qy,base_qz");
@@ -20,7 +27,7 @@ TruthCsv::TruthCsv(const std::string& path) : file_(std::fopen(path.c_str(), "w"
                  "%s_sole_qw,%s_sole_qx,%s_sole_qy,%s_sole_qz,%s_fx_n,%s_fy_n,%s_fz_n,"
                  "%s_mx_nm,%s_my_nm,%s_mz_nm,%s_ankle_pitch_deg,%s_ankle_roll_deg",
                  l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l);
-  std::fprintf(file_, "\n");
+  std::fprintf(file_, ",plank_a_slope_deg\n");
 }
 
 TruthCsv::~TruthCsv() { std::fclose(file_); }
@@ -41,7 +48,7 @@ void TruthCsv::row(const sf::world::World& w) {
                  q[1], q[2], q[3], x[0], x[1], x[2], x[3], x[4], x[5], f.ankle_pitch_rad * 57.29577951308232,
                  f.ankle_roll_rad * 57.29577951308232);
   }
-  std::fprintf(file_, "\n");
+  std::fprintf(file_, ",%.4f\n", plank_a_slope_deg(w));
 }
 
 namespace {
@@ -98,6 +105,8 @@ void write_summary(const std::string& path, const Scenario& sc, const sf::world:
   for (int l = 0; l < kLegs; ++l) {
     const auto f = w.foot(l);
     feet[kLegNames[l]] = {{"in_contact", f.in_contact},
+                          {"slip_onset_s", st.slip_onset_s[l]},
+                          {"slope_at_slip_deg", std::round(st.slope_at_slip_deg[l] * 1e3) / 1e3},
                           {"normal_force_n", std::round(f.normal_force_n * 1000) / 1000},
                           {"contact_normal", {std::round(f.contact_normal[0] * 1e6) / 1e6,
                                               std::round(f.contact_normal[1] * 1e6) / 1e6,

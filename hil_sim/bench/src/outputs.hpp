@@ -2,6 +2,7 @@
 // Only virtual-time quantities go in, so equal runs give byte-identical files.
 #pragma once
 
+#include <array>
 #include <cstdio>
 #include <string>
 
@@ -10,6 +11,9 @@
 #include "sf/world/world.hpp"
 
 namespace sf::bench {
+
+// Slope of the V's plank a now (the ramp of variable_pitch), 0 without planks.
+double plank_a_slope_deg(const sf::world::World& world);
 
 class TruthCsv {
  public:
@@ -31,6 +35,10 @@ struct RunStats {
   double max_tilt_deg = 0.0;
   uint64_t bad_robot_frames = 0, torque_commands = 0, stale_commands = 0;
   int emulated_feet = 0;
+  // First time each foot's contact point slid 2 cm from where it settled (-1: never), and the
+  // slope of plank a then (variable_pitch: the ramp angle at slip, paper Fig. 8).
+  std::array<double, sf::world::kLegs> slip_onset_s{-1, -1, -1, -1};
+  std::array<double, sf::world::kLegs> slope_at_slip_deg{0, 0, 0, 0};
   uint64_t foot_resets = 0, foot_lockups = 0;
 };
 
