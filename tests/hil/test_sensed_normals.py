@@ -91,3 +91,18 @@ def test_foot_bus_rates_and_load_match_the_protocol_budget(run_bench, feet_image
     # stuff less, but never below the unstuffed frame time (115 us x 1600/s = 18.4 %).
     assert 0.184 < foot["load"] <= 0.2253
     assert foot["max_load_100ms"] <= 0.2253
+
+
+@pytest.mark.slow
+def test_dropped_foot_frames_are_missing_from_the_bus(run_bench, feet_images):
+    text = ("name: drops\nseed: 3\nduration_s: 1.0\nterrain: {type: flat}\n"
+            "faults:\n  - {bus: foot, kind: drop, id: 0x021, probability: 0.5, start_s: 0.5}\n")
+    proc, out = run_bench(text, "drops", ["--feet", str(feet_images)], timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    foot = json.loads((out / "summary.json").read_text())["buses"]["foot"]
+    logged = [m.arbitration_id for m in can.LogReader(str(out / "foot_bus.log"))]
+    # all 4 x ~400 FootState frames were sent; LF lost about half of those after 0.5 s
+    assert foot["per_id"]["0x021"]["frames"] == foot["per_id"]["0x022"]["frames"]
+    assert 60 < foot["dropped"] < 140
+    assert logged.count(0x021) == foot["per_id"]["0x021"]["frames"] - foot["dropped"]
+    assert logged.count(0x022) == foot["per_id"]["0x022"]["frames"]
