@@ -11,12 +11,15 @@
 
 #define FOR_NODE(node, BODY) FOOT_FOR_NODE(node, BODY, return false)
 
-/* Round to the nearest raw step and saturate at the DBC range (never wrap). */
+/* Round to the nearest raw step and saturate at the DBC range (never wrap). Rounding by
+ * adding +-0.5 and truncating (vcvt) instead of roundf(): the M4F has no rounding
+ * instruction and roundf is a library call, 14 of them per FootState. */
 static int16_t raw16(float value, float step, float range) {
   if (isnan(value)) return 0;
   if (value > range) value = range;
   if (value < -range) value = -range;
-  float r = roundf(value / step);
+  float r = value / step;
+  r += r >= 0.0f ? 0.5f : -0.5f;
   if (r > 32767.0f) r = 32767.0f;
   if (r < -32768.0f) r = -32768.0f;
   return (int16_t)r;

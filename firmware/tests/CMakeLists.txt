@@ -2,12 +2,16 @@
 find_library(CMOCKA_LIBRARY cmocka REQUIRED)
 find_path(CMOCKA_INCLUDE_DIR cmocka.h REQUIRED)
 
+# foot_test(test_x extra.c ...) builds test_x.c (+ extras) as target/test firmware_test_x
+# (prefixed: target and test names are global across the project).
 function(foot_test name)
-  add_executable(${name} ${name}.c ${ARGN})
-  target_include_directories(${name} PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE foot_core ${CMOCKA_LIBRARY} m)
-  sf_project_warnings(${name})
-  sf_add_test(${name} LABEL unit KIND cmocka)
+  set(target firmware_${name})
+  add_executable(${target} ${name}.c ${ARGN})
+  target_include_directories(${target} PRIVATE ${CMOCKA_INCLUDE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR})
+  target_link_libraries(${target} PRIVATE foot_core ${CMOCKA_LIBRARY} m)
+  sf_project_warnings(${target})
+  sf_add_test(${target} LABEL unit KIND cmocka)
 endfunction()
 
 foot_test(test_mpu9250 model_mpu9250.c)
@@ -25,5 +29,4 @@ add_custom_command(OUTPUT ${FOOT_VEC_H}
   COMMAND ${SF_PYTHON} ${CMAKE_SOURCE_DIR}/protocol/codegen/vectors_to_c.py ${FOOT_VEC_JSON} ${FOOT_VEC_H}
   DEPENDS ${FOOT_VEC_JSON} ${CMAKE_SOURCE_DIR}/protocol/codegen/vectors_to_c.py VERBATIM)
 foot_test(test_frames ${FOOT_VEC_H})
-target_include_directories(test_frames PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 foot_test(test_app bench_rig.c model_mpu9250.c model_ads131m06.c)

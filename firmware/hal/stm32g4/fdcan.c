@@ -79,14 +79,18 @@ foot_hal_status foot_hal_can_send(const foot_can_frame *frame) {
   REG32(el) = (frame->id & 0x7FFu) << 18;
   REG32(el + 4u) = (dlc << 16) | (1u << 21) | (1u << 20); /* FDF, BRS */
   uint32_t padded = dlc_to_len[dlc];
-  for (uint32_t i = 0; i < padded; i += 4u) {
+  const uint8_t *d = frame->data;
+  uint32_t i = 0;
+  for (; i + 4u <= frame->len; i += 4u) { /* whole words: the common case (DBC lengths) */
+    REG32(el + 8u + i) = (uint32_t)d[i] | ((uint32_t)d[i + 1u] << 8) | ((uint32_t)d[i + 2u] << 16) |
+                         ((uint32_t)d[i + 3u] << 24);
+  }
+  for (; i < padded; i += 4u) {
     uint32_t w = 0;
     for (uint32_t b = 0; b < 4u; ++b) {
+      /* Lengths between the FD steps are padded with 0xCC (the ISO-TP convention). */
       uint32_t k = i + b;
-      /* CAN FD pads short payloads; 0xCC is the ISO-TP convention, the DBC lengths are
-       * exact so padding only occurs for lengths between the FD steps. */
-      uint32_t v = k < frame->len ? frame->data[k] : 0xCCu;
-      w |= v << (8u * b);
+      w |= (k < frame->len ? (uint32_t)d[k] : 0xCCu) << (8u * b);
     }
     REG32(el + 8u + i) = w;
   }
