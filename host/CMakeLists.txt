@@ -52,3 +52,23 @@ sf_host_target(sf_host_hqp)
 
 sf_host_gtest(host_test_hqp tests/test_hqp.cpp)
 target_link_libraries(host_test_hqp PRIVATE sf_host_hqp proxsuite::proxsuite)
+
+# --- robot model (the one Pinocchio translation unit) and the whole-body controller --------
+find_package(pinocchio REQUIRED)
+find_package(yaml-cpp REQUIRED)
+list(GET CMAKE_PREFIX_PATH 0 SF_CMEEL_PREFIX)
+add_library(sf_host_model STATIC src/wbc/robot_model.cpp src/wbc/robot_params.cpp)
+target_include_directories(sf_host_model PUBLIC include)
+target_link_libraries(sf_host_model PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio yaml-cpp)
+target_compile_definitions(sf_host_model PRIVATE
+  SF_DEFAULT_ROBOT_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/../hil_sim/world/robot/anymal_sf.yaml"
+  SF_DEFAULT_SHARE_DIR="${SF_CMEEL_PREFIX}/share")
+sf_host_target(sf_host_model)
+
+add_library(sf_host_wbc STATIC src/wbc/wbc.cpp src/wbc/wbc_tasks.cpp)
+target_include_directories(sf_host_wbc PUBLIC include)
+target_link_libraries(sf_host_wbc PUBLIC sf_host_model sf_host_hqp sf_host_estimation)
+sf_host_target(sf_host_wbc)
+
+sf_host_gtest(host_test_wbc tests/test_wbc.cpp)
+target_link_libraries(host_test_wbc PRIVATE sf_host_wbc)

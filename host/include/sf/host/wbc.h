@@ -1,0 +1,101 @@
+// Hierarchical whole-body controller (paper Sec. II-C, Table II) on the strict HQP.
+//   priority 0: floating-base EoM, no contact motion (+ lambda = 0 in swing), torque limits,
+//               friction pyramid (eq. 7-9) on per-contact normals
+//   priority 1: CoM linear and base angular motion (PD + feed-forward), swing-leg tracking
+//   priority 2: contact force optimisation (eq. 10-11)
+// Modes (switchable between two ticks):
+//   standard       every contact uses the plane-fit normal, gamma = 1 (force minimisation)
+//   terrain-aware  every contact uses its sensed normal (plane normal when the foot has none),
+//                  gamma from the settings (default 0.25)
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "sf/host/drift_correction.h"
+#include "sf/host/hqp.h"
+#include "sf/host/plane_fit.h"
+#include "sf/host/robot_model.h"
+#include "sf/host/wbc_tasks.h"
+
+namespace sf::host {
+
+enum class ControllerMode { kStandard, kTerrainAware };
+const char* controller_mode_name(ControllerMode m);
+bool parse_controller_mode(const std::string& s, ControllerMode& out);
+
+struct PdGains {
+  double kp = 0.0;  // 1/s^2
+  double kd = 0.0;  // 1/s
+};
+
+struct WbcSettings {
+  double mu = 0.5;
+  double lambda_min_n = 5.0;
+  double torque_limit_nm = 80.0;
+  double gamma = 0.25;
+  PdGains com{100.0, 20.0};
+  PdGains base_angular{150.0, 25.0};
+  PdGains swing{400.0, 40.0};
+  QpSolverKind solver = QpSolverKind::kEiquadprog;
+  ControllerMode mode = ControllerMode::kTerrainAware;
+};
+
+// Desired motion (the motion generator's output): positions, velocities and feed-forward
+// accelerations, all in W.
+struct WbcReference {
+  Eigen::Vector3d com_pos_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_vel_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_acc_w = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond base_quat_wb = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d base_angvel_w = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_angacc_w = Eigen::Vector3d::Zero();
+  std::array<Eigen::Vector3d, kNumLegs> foot_pos_w{};
+  std::array<Eigen::Vector3d, kNumLegs> foot_vel_w{};
+  std::array<Eigen::Vector3d, kNumLegs> foot_acc_w{};
+};
+
+struct ContactInput {
+  ContactMask in_contact{true, true, true, true};
+  std::array<Eigen::Vector3d, kNumLegs> sensed_normal_w{};
+  std::array<bool, kNumLegs> sensed_normal_valid{};
+};
+
+struct WbcOutput {
+  bool ok = false;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(kNx);  // [qdd; lambda]
+  std::array<double, kNumJoints> torque_nm{};      // canonical leg order, HAA HFE KFE
+  std::array<SurfaceFrame, kNumLegs> frames{};     // the normals/bases the pyramid used
+  Eigen::Vector3d plane_normal_w = Eigen::Vector3d::UnitZ();
+  PlaneFitStatus plane_status = PlaneFitStatus::kHeldTooFewPoints;
+  double gamma = 1.0;
+};
+
+class WholeBodyController {
+ public:
+  WholeBodyController(RobotModel& model, const WbcSettings& settings);
+
+  // One control tick: model terms at (q, v), tasks, HQP, torques. Returns out.ok. No heap
+  // allocation.
+  bool update(const VectorQ& q, const VectorV& v, const ContactInput& contacts,
+              const WbcReference& ref, WbcOutput& out);
+
+  void set_mode(ControllerMode m) { settings_.mode = m; }
+  ControllerMode mode() const { return settings_.mode; }
+  void set_gamma(double g) { settings_.gamma = g; }
+  const WbcSettings& settings() const { return settings_; }
+  const HierarchicalQp& hqp() const { return hqp_; }
+  RobotModel& model() { return model_; }
+
+ private:
+  void build_tasks(const ContactInput& contacts, const WbcReference& ref, WbcOutput& out);
+
+  RobotModel& model_;
+  WbcSettings settings_;
+  HierarchicalQp hqp_;
+  PlaneFit plane_fit_;
+  Eigen::Matrix<double, 3, kNumLegs> contact_points_;
+};
+
+}  // namespace sf::host

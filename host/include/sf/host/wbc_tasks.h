@@ -1,0 +1,66 @@
+// The tasks of Table II as rows of the hierarchical QP. Decision vector (kNx = 30):
+//     x = [ qdd (18) ; lambda_LF ; lambda_RF ; lambda_LH ; lambda_RH ]   (forces in W, N)
+// Every leg owns a lambda block so the problem's size never changes (no reallocation when
+// the contact set does); a leg in swing gets lambda_i = 0 as a priority-0 equality, which
+// removes exactly the variables the paper does not create for it.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+
+#include "sf/host/drift_correction.h"
+#include "sf/host/hqp.h"
+#include "sf/host/robot_model.h"
+
+namespace sf::host {
+
+constexpr int kNx = kNv + 3 * kNumLegs;
+constexpr int lambda_index(int leg) { return kNv + 3 * leg; }
+
+using ContactMask = std::array<bool, kNumLegs>;
+int count_contacts(const ContactMask& c);
+
+// Row-by-row writer into one HqpTask, sized up front from the row counts.
+class TaskWriter {
+ public:
+  TaskWriter(HqpTask& task, int eq_rows, int ineq_rows);
+  // Returns the block of `rows` equality rows (A) and their right-hand side (b).
+  Eigen::Block<HqpMatrix> eq_a(int rows);
+  Eigen::VectorBlock<HqpVector> eq_b(int rows);
+  void next_eq(int rows) { eq_row_ += rows; }
+  Eigen::Block<HqpMatrix> in_d(int rows);
+  Eigen::VectorBlock<HqpVector> in_f(int rows);
+  void next_in(int rows) { in_row_ += rows; }
+  bool complete() const;  // every announced row written
+
+ private:
+  HqpTask& t_;
+  int eq_row_ = 0, in_row_ = 0;
+};
+
+// Priority 0 -------------------------------------------------------------------------------
+// Floating-base rows of M qdd + h = S' tau + sum J_i' lambda_i (6 equality rows).
+void floating_base_eom(const RobotModel& m, TaskWriter& w);
+// J_i qdd + J̇_i v = 0 for a contact; lambda_i = 0 for a swing leg (3 rows per leg).
+void contact_constraints(const RobotModel& m, const ContactMask& c, TaskWriter& w);
+// |M_j qdd + h_j - J_j' lambda| <= limit on the 12 joints (24 inequality rows).
+void torque_limits(const RobotModel& m, double limit_nm, TaskWriter& w);
+// Friction pyramid eq. 7-9 on every contact (5 inequality rows each).
+void friction_pyramid(const ContactMask& c, const std::array<SurfaceFrame, kNumLegs>& frames,
+                      double mu, double lambda_min_n, TaskWriter& w);
+// Priority 1 -------------------------------------------------------------------------------
+void com_motion(const RobotModel& m, const Eigen::Vector3d& com_acc_des_w, TaskWriter& w);
+void base_angular_motion(const RobotModel& m, const Eigen::Vector3d& angacc_des_w, TaskWriter& w);
+void swing_leg_motion(const RobotModel& m, const ContactMask& c,
+                      const std::array<Eigen::Vector3d, kNumLegs>& foot_acc_des_w, TaskWriter& w);
+// Priority 2 -------------------------------------------------------------------------------
+// Eq. 10-11: [T_i' ; gamma n_i'] lambda_i = 0 per contact (3 rows each).
+void contact_force_optimization(const ContactMask& c,
+                                const std::array<SurfaceFrame, kNumLegs>& frames, double gamma,
+                                TaskWriter& w);
+
+// Joint torques of a solution: tau = M_j qdd + h_j - J_j' lambda, canonical leg order.
+void joint_torques(const RobotModel& m, const Eigen::VectorXd& x,
+                   std::array<double, kNumJoints>& tau_nm);
+
+}  // namespace sf::host

@@ -1,0 +1,101 @@
+#include "sf/host/wbc.h"
+
+namespace sf::host {
+namespace {
+
+std::vector<HqpLevelCapacity> table_ii_capacity() {
+  return {
+      {6 + 3 * kNumLegs, 2 * kNumJoints + 5 * kNumLegs},  // priority 0
+      {6 + 3 * kNumLegs, 0},                              // priority 1
+      {3 * kNumLegs, 0},                                  // priority 2
+  };
+}
+
+Eigen::Vector3d pd(const PdGains& g, const Eigen::Vector3d& pos_err, const Eigen::Vector3d& vel_err,
+                   const Eigen::Vector3d& ff) {
+  return ff + g.kp * pos_err + g.kd * vel_err;
+}
+
+}  // namespace
+
+const char* controller_mode_name(ControllerMode m) {
+  return m == ControllerMode::kStandard ? "standard" : "terrain_aware";
+}
+
+bool parse_controller_mode(const std::string& s, ControllerMode& out) {
+  if (s == "standard") {
+    out = ControllerMode::kStandard;
+  } else if (s == "terrain_aware") {
+    out = ControllerMode::kTerrainAware;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+WholeBodyController::WholeBodyController(RobotModel& model, const WbcSettings& settings)
+    : model_(model), settings_(settings), hqp_(kNx, table_ii_capacity(), settings.solver) {}
+
+void WholeBodyController::build_tasks(const ContactInput& contacts, const WbcReference& ref,
+                                      WbcOutput& out) {
+  const RobotModel& m = model_;
+  const ContactMask& c = contacts.in_contact;
+  const int nc = count_contacts(c);
+
+  // Normals: the plane through the contact points (standard controller) and, in the
+  // terrain-aware mode, each foot's sensed normal where it has one.
+  int k = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (c[static_cast<size_t>(leg)]) contact_points_.col(k++) = m.leg(leg).ankle_pos_w;
+  }
+  const PlaneFitResult plane = plane_fit_.fit(contact_points_.leftCols(k));
+  out.plane_normal_w = plane.normal;
+  out.plane_status = plane.status;
+  const bool terrain_aware = settings_.mode == ControllerMode::kTerrainAware;
+  out.gamma = terrain_aware ? settings_.gamma : 1.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const size_t i = static_cast<size_t>(leg);
+    const bool sensed = terrain_aware && contacts.sensed_normal_valid[i];
+    out.frames[i] = surface_frame(sensed ? contacts.sensed_normal_w[i] : plane.normal, m.r_wb());
+  }
+
+  {  // priority 0
+    TaskWriter w(hqp_.task(0), 6 + 3 * kNumLegs, 2 * kNumJoints + 5 * nc);
+    floating_base_eom(m, w);
+    contact_constraints(m, c, w);
+    torque_limits(m, settings_.torque_limit_nm, w);
+    friction_pyramid(c, out.frames, settings_.mu, settings_.lambda_min_n, w);
+  }
+  {  // priority 1
+    TaskWriter w(hqp_.task(1), 6 + 3 * (kNumLegs - nc), 0);
+    com_motion(m, pd(settings_.com, ref.com_pos_w - m.com_w(), ref.com_vel_w - m.com_vel_w(), ref.com_acc_w), w);
+    const Eigen::AngleAxisd err(ref.base_quat_wb.toRotationMatrix() * m.r_wb().transpose());
+    base_angular_motion(m, pd(settings_.base_angular, err.angle() * err.axis(),
+                              ref.base_angvel_w - m.base_angvel_w(), ref.base_angacc_w), w);
+    std::array<Eigen::Vector3d, kNumLegs> foot_acc;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const size_t i = static_cast<size_t>(leg);
+      foot_acc[i] = pd(settings_.swing, ref.foot_pos_w[i] - m.leg(leg).ankle_pos_w,
+                       ref.foot_vel_w[i] - m.leg(leg).ankle_vel_w, ref.foot_acc_w[i]);
+    }
+    swing_leg_motion(m, c, foot_acc, w);
+  }
+  {  // priority 2
+    TaskWriter w(hqp_.task(2), 3 * nc, 0);
+    contact_force_optimization(c, out.frames, out.gamma, w);
+  }
+}
+
+bool WholeBodyController::update(const VectorQ& q, const VectorV& v, const ContactInput& contacts,
+                                 const WbcReference& ref, WbcOutput& out) {
+  model_.update(q, v);
+  build_tasks(contacts, ref, out);
+  out.ok = hqp_.solve();
+  if (out.ok) {
+    out.x = hqp_.x();
+    joint_torques(model_, out.x, out.torque_nm);
+  }
+  return out.ok;
+}
+
+}  // namespace sf::host

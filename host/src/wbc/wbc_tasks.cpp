@@ -1,0 +1,131 @@
+#include "sf/host/wbc_tasks.h"
+
+namespace sf::host {
+
+int count_contacts(const ContactMask& c) {
+  int n = 0;
+  for (bool b : c) n += b ? 1 : 0;
+  return n;
+}
+
+TaskWriter::TaskWriter(HqpTask& task, int eq_rows, int ineq_rows) : t_(task) {
+  t_.set_rows(eq_rows, ineq_rows, kNx);
+}
+Eigen::Block<HqpMatrix> TaskWriter::eq_a(int rows) { return t_.a.block(eq_row_, 0, rows, kNx); }
+Eigen::VectorBlock<HqpVector> TaskWriter::eq_b(int rows) { return t_.b.segment(eq_row_, rows); }
+Eigen::Block<HqpMatrix> TaskWriter::in_d(int rows) { return t_.d.block(in_row_, 0, rows, kNx); }
+Eigen::VectorBlock<HqpVector> TaskWriter::in_f(int rows) { return t_.f.segment(in_row_, rows); }
+bool TaskWriter::complete() const { return eq_row_ == t_.eq_rows() && in_row_ == t_.ineq_rows(); }
+
+void floating_base_eom(const RobotModel& m, TaskWriter& w) {
+  auto a = w.eq_a(6);
+  a.leftCols(kNv) = m.mass_matrix().topRows<6>();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    a.middleCols(lambda_index(leg), 3) = -m.leg(leg).jac_w.leftCols<6>().transpose();
+  }
+  w.eq_b(6) = -m.nonlinear_effects().head<6>();
+  w.next_eq(6);
+}
+
+void contact_constraints(const RobotModel& m, const ContactMask& c, TaskWriter& w) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    auto a = w.eq_a(3);
+    if (c[static_cast<size_t>(leg)]) {
+      a.leftCols(kNv) = m.leg(leg).jac_w;
+      w.eq_b(3) = -m.leg(leg).drift_w;
+    } else {
+      a.middleCols(lambda_index(leg), 3).setIdentity();
+      w.eq_b(3).setZero();
+    }
+    w.next_eq(3);
+  }
+}
+
+void torque_limits(const RobotModel& m, double limit_nm, TaskWriter& w) {
+  // tau = S (M qdd + h) - S J' lambda, S selecting the 12 joint rows (v indices 6..17).
+  auto up = w.in_d(kNumJoints);
+  up.leftCols(kNv) = m.mass_matrix().bottomRows<kNumJoints>();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    up.middleCols(lambda_index(leg), 3) = -m.leg(leg).jac_w.rightCols<kNumJoints>().transpose();
+  }
+  w.in_f(kNumJoints).setConstant(limit_nm);
+  w.in_f(kNumJoints) -= m.nonlinear_effects().tail<kNumJoints>();
+  w.next_in(kNumJoints);
+  auto down = w.in_d(kNumJoints);
+  down = -up;
+  w.in_f(kNumJoints).setConstant(limit_nm);
+  w.in_f(kNumJoints) += m.nonlinear_effects().tail<kNumJoints>();
+  w.next_in(kNumJoints);
+}
+
+void friction_pyramid(const ContactMask& c, const std::array<SurfaceFrame, kNumLegs>& frames,
+                      double mu, double lambda_min_n, TaskWriter& w) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!c[static_cast<size_t>(leg)]) continue;
+    const SurfaceFrame& f = frames[static_cast<size_t>(leg)];
+    auto d = w.in_d(5).middleCols(lambda_index(leg), 3);
+    d.row(0) = (f.t_h - mu * f.n).transpose();   // eq. 7, +t_h
+    d.row(1) = (-f.t_h - mu * f.n).transpose();  // eq. 7, -t_h
+    d.row(2) = (f.t_l - mu * f.n).transpose();   // eq. 8, +t_l
+    d.row(3) = (-f.t_l - mu * f.n).transpose();  // eq. 8, -t_l
+    d.row(4) = -f.n.transpose();                 // eq. 9
+    auto rhs = w.in_f(5);
+    rhs.head<4>().setZero();
+    rhs(4) = -lambda_min_n;
+    w.next_in(5);
+  }
+}
+
+void com_motion(const RobotModel& m, const Eigen::Vector3d& com_acc_des_w, TaskWriter& w) {
+  w.eq_a(3).leftCols(kNv) = m.com_jacobian();
+  w.eq_b(3) = com_acc_des_w - m.com_drift_w();
+  w.next_eq(3);
+}
+
+void base_angular_motion(const RobotModel& m, const Eigen::Vector3d& angacc_des_w, TaskWriter& w) {
+  // World angular acceleration of the base = R_WB * d/dt(omega_B) (omega x omega = 0).
+  w.eq_a(3).middleCols(3, 3) = m.r_wb();
+  w.eq_b(3) = angacc_des_w;
+  w.next_eq(3);
+}
+
+void swing_leg_motion(const RobotModel& m, const ContactMask& c,
+                      const std::array<Eigen::Vector3d, kNumLegs>& foot_acc_des_w, TaskWriter& w) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (c[static_cast<size_t>(leg)]) continue;
+    w.eq_a(3).leftCols(kNv) = m.leg(leg).jac_w;
+    w.eq_b(3) = foot_acc_des_w[static_cast<size_t>(leg)] - m.leg(leg).drift_w;
+    w.next_eq(3);
+  }
+}
+
+void contact_force_optimization(const ContactMask& c,
+                                const std::array<SurfaceFrame, kNumLegs>& frames, double gamma,
+                                TaskWriter& w) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    if (!c[static_cast<size_t>(leg)]) continue;
+    const SurfaceFrame& f = frames[static_cast<size_t>(leg)];
+    auto a = w.eq_a(3).middleCols(lambda_index(leg), 3);
+    a.row(0) = f.t_h.transpose();
+    a.row(1) = f.t_l.transpose();
+    a.row(2) = gamma * f.n.transpose();
+    w.eq_b(3).setZero();
+    w.next_eq(3);
+  }
+}
+
+void joint_torques(const RobotModel& m, const Eigen::VectorXd& x,
+                   std::array<double, kNumJoints>& tau_nm) {
+  Eigen::Matrix<double, kNumJoints, 1> tau =
+      m.mass_matrix().bottomRows<kNumJoints>() * x.head<kNv>() + m.nonlinear_effects().tail<kNumJoints>();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    tau.noalias() -= m.leg(leg).jac_w.rightCols<kNumJoints>().transpose() * x.segment<3>(lambda_index(leg));
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      tau_nm[static_cast<size_t>(leg * kJointsPerLeg + j)] = tau(m.joint_v_index(leg, j) - 6);
+    }
+  }
+}
+
+}  // namespace sf::host

@@ -1,0 +1,321 @@
+// Task matrices of Table II, the WBC's physical consistency (EoM residual against RNEA,
+// friction pyramid and torque limits), mode switching, swing tracking.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <random>
+
+#include "sf/host/wbc.h"
+
+namespace sf::host {
+namespace {
+
+using Eigen::Vector3d;
+
+RobotParams params() {
+  return load_robot_params(default_robot_params_path(), default_share_dir());
+}
+
+// The V planks of the bench: two planks inclined towards each other about x (roll) at
+// 30 / 19 deg (paper Sec. III-C). Left feet on the +30 deg plank, right feet on -19 deg.
+std::array<Vector3d, kNumLegs> v_plank_normals() {
+  const double l = 30.0 * M_PI / 180.0, r = 19.0 * M_PI / 180.0;
+  const Vector3d left(0.0, -std::sin(l), std::cos(l));   // plank rising to the left
+  const Vector3d right(0.0, std::sin(r), std::cos(r));
+  return {left, right, left, right};
+}
+
+struct Fixture : ::testing::Test {
+  Fixture() : model(params()) {}
+  void standing(VectorQ& q, VectorV& v) {
+    q = model.standing_configuration(0.6, -1.2);
+    v.setZero();
+  }
+  WbcReference hold_reference(const VectorQ& q) {
+    model.update(q, VectorV::Zero());
+    WbcReference ref;
+    ref.com_pos_w = model.com_w();
+    ref.base_quat_wb = Eigen::Quaterniond(model.r_wb());
+    for (int leg = 0; leg < kNumLegs; ++leg) ref.foot_pos_w[leg] = model.leg(leg).ankle_pos_w;
+    return ref;
+  }
+  RobotModel model;
+};
+
+TEST_F(Fixture, ModelMatchesTheUrdfPlusFeet) {
+  EXPECT_NEAR(model.total_mass_kg(), 52.1 + 4 * 0.314, 0.1);
+  // M symmetric positive definite; CRBA/NLE agree with RNEA.
+  VectorQ q;
+  VectorV v;
+  standing(q, v);
+  std::mt19937 rng(1);
+  std::normal_distribution<double> g(0, 1);
+  for (int i = 0; i < kNv; ++i) v(i) = 0.5 * g(rng);
+  VectorV a;
+  for (int i = 0; i < kNv; ++i) a(i) = g(rng);
+  model.update(q, v);
+  const MatrixV mm = model.mass_matrix();
+  EXPECT_LT((mm - mm.transpose()).norm(), 1e-12);
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<MatrixV>(mm).eigenvalues().minCoeff(), 0.0);
+  const VectorV lhs = mm * a + model.nonlinear_effects();
+  EXPECT_LT((lhs - model.rnea(q, v, a)).norm(), 1e-9);
+}
+
+TEST_F(Fixture, FrictionPyramidRowsAreEq7To9) {
+  ContactMask c{true, false, true, true};
+  std::array<SurfaceFrame, kNumLegs> frames;
+  const auto normals = v_plank_normals();
+  for (int i = 0; i < kNumLegs; ++i) frames[i] = surface_frame(normals[i], Eigen::Matrix3d::Identity());
+  HqpTask t;
+  TaskWriter w(t, 0, 15);
+  friction_pyramid(c, frames, 0.5, 5.0, w);
+  EXPECT_TRUE(w.complete());
+  // Rows of leg LF (first block): (+-t_h - mu n), (+-t_l - mu n), -n on lambda_LF only.
+  const SurfaceFrame& f = frames[0];
+  EXPECT_LT((t.d.block(0, lambda_index(0), 1, 3).transpose() - (f.t_h - 0.5 * f.n)).norm(), 1e-15);
+  EXPECT_LT((t.d.block(1, lambda_index(0), 1, 3).transpose() - (-f.t_h - 0.5 * f.n)).norm(), 1e-15);
+  EXPECT_LT((t.d.block(2, lambda_index(0), 1, 3).transpose() - (f.t_l - 0.5 * f.n)).norm(), 1e-15);
+  EXPECT_LT((t.d.block(3, lambda_index(0), 1, 3).transpose() - (-f.t_l - 0.5 * f.n)).norm(), 1e-15);
+  EXPECT_LT((t.d.block(4, lambda_index(0), 1, 3).transpose() + f.n).norm(), 1e-15);
+  EXPECT_EQ(t.f(4), -5.0);
+  EXPECT_EQ(t.d.block(0, 0, 5, lambda_index(0)).norm(), 0.0);
+  // A force along n of 10 N satisfies all rows; one with |t| > mu |n| violates one.
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(kNx);
+  x.segment<3>(lambda_index(0)) = 10.0 * f.n;
+  x.segment<3>(lambda_index(2)) = 10.0 * frames[2].n;
+  x.segment<3>(lambda_index(3)) = 10.0 * frames[3].n;
+  EXPECT_LE((t.d * x - t.f).maxCoeff(), 0.0);
+  x.segment<3>(lambda_index(0)) += 5.1 * f.t_h;
+  EXPECT_GT((t.d * x - t.f).maxCoeff(), 0.0);
+}
+
+TEST_F(Fixture, ContactForceTaskIsEq11) {
+  ContactMask c{true, true, false, true};
+  std::array<SurfaceFrame, kNumLegs> frames;
+  const auto normals = v_plank_normals();
+  for (int i = 0; i < kNumLegs; ++i) frames[i] = surface_frame(normals[i], Eigen::Matrix3d::Identity());
+  HqpTask t;
+  TaskWriter w(t, 9, 0);
+  contact_force_optimization(c, frames, 0.25, w);
+  EXPECT_TRUE(w.complete());
+  // ||A lambda||^2 equals eq. 10's objective for any lambda.
+  std::mt19937 rng(2);
+  std::normal_distribution<double> g(0, 50);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(kNx);
+  for (int i = kNv; i < kNx; ++i) x(i) = g(rng);
+  double eq10 = 0.0;
+  for (int leg : {0, 1, 3}) {
+    const Vector3d l = x.segment<3>(lambda_index(leg));
+    const SurfaceFrame& f = frames[leg];
+    eq10 += std::pow(f.t_h.dot(l), 2) + std::pow(f.t_l.dot(l), 2) + std::pow(0.25 * f.n.dot(l), 2);
+  }
+  EXPECT_NEAR((t.a * x).squaredNorm(), eq10, 1e-9 * eq10);
+  EXPECT_EQ(t.a.leftCols(kNv).norm(), 0.0);
+}
+
+TEST_F(Fixture, MotionTasksMatchModelJacobians) {
+  VectorQ q;
+  VectorV v;
+  standing(q, v);
+  v(0) = 0.3;
+  v(4) = -0.2;
+  v(8) = 1.0;
+  model.update(q, v);
+  HqpTask t;
+  ContactMask c{true, true, true, false};
+  TaskWriter w(t, 9, 0);
+  com_motion(model, Vector3d(0, 0, 1), w);
+  base_angular_motion(model, Vector3d(0.1, 0, 0), w);
+  std::array<Vector3d, kNumLegs> acc{};
+  acc[3] = Vector3d(0, 0, 2);
+  swing_leg_motion(model, c, acc, w);
+  EXPECT_TRUE(w.complete());
+  EXPECT_LT((t.a.block(0, 0, 3, kNv) - model.com_jacobian()).norm(), 1e-15);
+  EXPECT_LT((t.b.head<3>() - (Vector3d(0, 0, 1) - model.com_drift_w())).norm(), 1e-15);
+  EXPECT_LT((t.a.block(3, 3, 3, 3) - model.r_wb()).norm(), 1e-15);
+  EXPECT_LT((t.a.block(6, 0, 3, kNv) - model.leg(3).jac_w).norm(), 1e-15);
+  EXPECT_EQ(t.a.rightCols(kNx - kNv).norm(), 0.0);
+  // The leg Jacobian is the ankle's: finite difference of its position along a joint.
+  const int iv = model.joint_v_index(3, 1);
+  VectorQ q2 = q;
+  const double h = 1e-7;
+  q2(iv + 1) += h;
+  const Vector3d p0 = model.leg(3).ankle_pos_w;
+  const Vector3d jcol = model.leg(3).jac_w.col(iv);
+  model.update(q2, v);
+  EXPECT_LT(((model.leg(3).ankle_pos_w - p0) / h - jcol).norm(), 1e-5);
+}
+
+class WbcOnPlanks : public Fixture, public ::testing::WithParamInterface<ControllerMode> {};
+
+TEST_P(WbcOnPlanks, SolutionSatisfiesEomFrictionAndTorqueLimits) {
+  VectorQ q;
+  VectorV v;
+  standing(q, v);
+  WbcSettings s;
+  s.mode = GetParam();
+  WholeBodyController wbc(model, s);
+  WbcReference ref = hold_reference(q);
+  ref.com_pos_w.z() += 0.02;  // ask for some motion so the tasks are not trivially zero
+  ContactInput ci;
+  const auto normals = v_plank_normals();
+  for (int i = 0; i < kNumLegs; ++i) {
+    ci.sensed_normal_w[i] = normals[i];
+    ci.sensed_normal_valid[i] = true;
+  }
+  WbcOutput out;
+  ASSERT_TRUE(wbc.update(q, v, ci, ref, out));
+  const VectorV qdd = out.x.head<kNv>();
+  // Equations of motion with the computed torques, checked against RNEA.
+  VectorV gen_force = VectorV::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    gen_force += model.leg(leg).jac_w.transpose() * out.x.segment<3>(lambda_index(leg));
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      gen_force(model.joint_v_index(leg, j)) += out.torque_nm[leg * 3 + j];
+    }
+  }
+  const VectorV residual = model.rnea(q, v, qdd) - gen_force;
+  EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9) << residual.transpose();
+  // Contacts do not move.
+  model.update(q, v);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_LT((model.leg(leg).jac_w * qdd + model.leg(leg).drift_w).norm(), 1e-9);
+  }
+  // Friction pyramid with mu = 0.5 on the normals in use, lambda_min = 5 N, torque limits.
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vector3d l = out.x.segment<3>(lambda_index(leg));
+    const SurfaceFrame& f = out.frames[leg];
+    const double fn = f.n.dot(l);
+    EXPECT_GE(fn, 5.0 - 1e-7);
+    EXPECT_LE(std::abs(f.t_h.dot(l)), 0.5 * fn + 1e-7);
+    EXPECT_LE(std::abs(f.t_l.dot(l)), 0.5 * fn + 1e-7);
+  }
+  for (double t : out.torque_nm) EXPECT_LE(std::abs(t), 80.0 + 1e-7);
+  // Newton for the whole robot: sum of contact forces = m (a_com - g).
+  Vector3d total = Vector3d::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) total += out.x.segment<3>(lambda_index(leg));
+  const Vector3d a_com = model.com_jacobian() * qdd + model.com_drift_w();
+  EXPECT_LT((total - model.total_mass_kg() * (a_com + Vector3d(0, 0, 9.80665))).norm(), 1e-6);
+  // Priority 1 is met exactly (the hierarchy leaves room for it in full stance).
+  EXPECT_LT(wbc.hqp().report(1).eq_residual_sq, 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, WbcOnPlanks,
+                         ::testing::Values(ControllerMode::kStandard, ControllerMode::kTerrainAware));
+
+TEST_F(Fixture, TerrainAwareAlignsForcesWithNormals) {
+  VectorQ q;
+  VectorV v;
+  standing(q, v);
+  const WbcReference ref = hold_reference(q);
+  ContactInput ci;
+  const auto normals = v_plank_normals();
+  for (int i = 0; i < kNumLegs; ++i) {
+    ci.sensed_normal_w[i] = normals[i];
+    ci.sensed_normal_valid[i] = true;
+  }
+  auto tangential_ratio = [&](ControllerMode mode, double gamma) {
+    WbcSettings s;
+    s.mode = mode;
+    s.gamma = gamma;
+    WholeBodyController wbc(model, s);
+    WbcOutput out;
+    EXPECT_TRUE(wbc.update(q, v, ci, ref, out));
+    double ratio = 0.0;
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const Vector3d l = out.x.segment<3>(lambda_index(leg));
+      const Vector3d n = normals[leg];  // the true plank normal
+      ratio += (l - n.dot(l) * n).norm() / n.dot(l) / kNumLegs;
+    }
+    return ratio;
+  };
+  const double standard = tangential_ratio(ControllerMode::kStandard, 0.25);
+  const double aware = tangential_ratio(ControllerMode::kTerrainAware, 0.25);
+  const double aware_small_gamma = tangential_ratio(ControllerMode::kTerrainAware, 0.1);
+  // Paper Fig. 10/11: tangential/normal force ratio drops with the terrain-aware controller
+  // and with a smaller gamma.
+  EXPECT_LT(aware, 0.6 * standard);
+  EXPECT_LT(aware_small_gamma, aware);
+}
+
+// Signed distance of p to the boundary of triangle (a, b, c) in the xy plane (> 0 inside).
+double triangle_margin(const Vector3d& p, const Vector3d& a, const Vector3d& b, const Vector3d& c) {
+  auto edge = [&](const Vector3d& u, const Vector3d& w, const Vector3d& other) {
+    const Eigen::Vector2d d = (w - u).head<2>().normalized();
+    const Eigen::Vector2d nrm(-d.y(), d.x());
+    const double side = nrm.dot((other - u).head<2>()) > 0 ? 1.0 : -1.0;
+    return side * nrm.dot((p - u).head<2>());
+  };
+  return std::min({edge(a, b, c), edge(b, c, a), edge(c, a, b)});
+}
+
+TEST_F(Fixture, SwingLegTracksItsAccelerationAndCarriesNoForce) {
+  // RH swings. Standing still on LF, RF, LH needs the CoM inside their triangle: shift the
+  // body towards LF by moving every leg's HAA/HFE (deterministic search over a small grid).
+  VectorQ q = model.standing_configuration(0.6, -1.2);
+  double best = -1.0;
+  VectorQ best_q = q;
+  for (double dhaa : {-0.3, -0.15, 0.0, 0.15, 0.3}) {
+    for (double dhfe : {-0.4, -0.2, 0.0, 0.2, 0.4}) {
+      VectorQ qq = q;
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        qq(model.joint_v_index(leg, 0) + 1) += dhaa;
+        qq(model.joint_v_index(leg, 1) + 1) += dhfe;
+      }
+      model.update(qq, VectorV::Zero());
+      const double margin = triangle_margin(model.com_w(), model.leg(0).ankle_pos_w,
+                                            model.leg(1).ankle_pos_w, model.leg(2).ankle_pos_w);
+      if (margin > best) {
+        best = margin;
+        best_q = qq;
+      }
+    }
+  }
+  ASSERT_GT(best, 0.03) << "no configuration with the CoM 3 cm inside the support triangle";
+  q = best_q;
+  const VectorV v = VectorV::Zero();
+  WbcReference ref = hold_reference(q);
+  ContactInput ci;
+  ci.in_contact = {true, true, true, false};
+  ref.foot_acc_w[3] = Vector3d(0.0, 0.0, 3.0);
+  WbcSettings s;
+  WholeBodyController wbc(model, s);
+  WbcOutput out;
+  ASSERT_TRUE(wbc.update(q, v, ci, ref, out));
+  EXPECT_LT(out.x.segment<3>(lambda_index(3)).norm(), 1e-9);
+  EXPECT_LT(wbc.hqp().report(1).eq_residual_sq, 1e-12);
+  model.update(q, v);
+  const Vector3d acc = model.leg(3).jac_w * out.x.head<kNv>() + model.leg(3).drift_w;
+  EXPECT_LT((acc - Vector3d(0, 0, 3.0)).norm(), 1e-6);
+  // The other tasks of priority 1 hold too: CoM and base still.
+  EXPECT_LT((model.com_jacobian() * out.x.head<kNv>() + model.com_drift_w()).norm(), 1e-6);
+}
+
+TEST_F(Fixture, ModeSwitchAtRunTimeChangesNormalsAndGamma) {
+  VectorQ q;
+  VectorV v;
+  standing(q, v);
+  const WbcReference ref = hold_reference(q);
+  ContactInput ci;
+  const auto normals = v_plank_normals();
+  for (int i = 0; i < kNumLegs; ++i) {
+    ci.sensed_normal_w[i] = normals[i];
+    ci.sensed_normal_valid[i] = true;
+  }
+  WbcSettings s;
+  s.mode = ControllerMode::kStandard;
+  WholeBodyController wbc(model, s);
+  WbcOutput out;
+  ASSERT_TRUE(wbc.update(q, v, ci, ref, out));
+  EXPECT_EQ(out.gamma, 1.0);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_LT((out.frames[leg].n - out.plane_normal_w).norm(), 1e-12);
+  wbc.set_mode(ControllerMode::kTerrainAware);
+  ASSERT_TRUE(wbc.update(q, v, ci, ref, out));
+  EXPECT_EQ(out.gamma, 0.25);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_LT((out.frames[leg].n - normals[leg]).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace sf::host
