@@ -19,7 +19,8 @@ target_include_directories(sf_emu PUBLIC include PRIVATE src)
 target_link_libraries(sf_emu PUBLIC sf_unicorn)
 sf_project_warnings(sf_emu)
 
-add_library(sf_emu_runner STATIC runner/scenario.cpp runner/candump.cpp runner/lockstep.cpp)
+add_library(sf_emu_runner STATIC runner/scenario.cpp runner/candump.cpp runner/lockstep.cpp
+  runner/faults.cpp)
 target_include_directories(sf_emu_runner PUBLIC runner)
 target_link_libraries(sf_emu_runner PUBLIC sf_emu)
 sf_project_warnings(sf_emu_runner)
@@ -27,3 +28,28 @@ sf_project_warnings(sf_emu_runner)
 add_executable(sf_emu_run runner/main.cpp)
 target_link_libraries(sf_emu_run PRIVATE sf_emu_runner)
 sf_project_warnings(sf_emu_run)
+
+# emu_probe.elf: the emulator's own test firmware (test_elf/probe.c), cross-compiled from
+# the native tree (the cross tree skips hil_sim) with the same flags as the foot firmware.
+find_program(SF_ARM_GCC arm-none-eabi-gcc REQUIRED)
+set(SF_EMU_PROBE_ELF ${CMAKE_CURRENT_BINARY_DIR}/emu_probe.elf)
+add_custom_command(
+  OUTPUT ${SF_EMU_PROBE_ELF}
+  COMMAND ${SF_ARM_GCC} -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -O2
+          -Wall -Wextra -Werror -ffreestanding -nostartfiles -nostdlib
+          -T ${CMAKE_CURRENT_SOURCE_DIR}/test_elf/probe.ld ${CMAKE_CURRENT_SOURCE_DIR}/test_elf/probe.c
+          -o ${SF_EMU_PROBE_ELF}
+  DEPENDS test_elf/probe.c test_elf/probe.ld
+  COMMENT "Cross-compiling the emulator test firmware emu_probe.elf"
+  VERBATIM)
+add_custom_target(sf_emu_probe ALL DEPENDS ${SF_EMU_PROBE_ELF})
+
+find_package(GTest REQUIRED)
+add_executable(test_emu tests/test_models.cpp tests/test_peripherals.cpp tests/test_probe.cpp)
+target_include_directories(test_emu PRIVATE src)
+target_compile_definitions(test_emu PRIVATE SF_EMU_PROBE_ELF="${SF_EMU_PROBE_ELF}"
+                                            SF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SF_PYTHON="${SF_PYTHON}")
+target_link_libraries(test_emu PRIVATE sf_emu_runner GTest::gtest_main)
+add_dependencies(test_emu sf_emu_probe)
+sf_project_warnings(test_emu)
+sf_add_test(test_emu LABEL unit KIND gtest)

@@ -34,6 +34,16 @@ std::vector<CanFdFrame> Lockstep::run_until(uint64_t t_ns) {
       out.push_back(pending_.front());
       pending_.erase(pending_.begin());
     }
+    for (auto it = faults_.begin(); it != faults_.end();) {
+      if (static_cast<uint64_t>(it->t_s * 1e9 + 0.5) >= next) {
+        ++it;
+        continue;
+      }
+      for (auto& foot : feet_) {
+        if (it->node == 0 || it->node == foot->node_id()) apply_fault(*foot, *it);
+      }
+      it = faults_.erase(it);
+    }
     const double t_s = static_cast<double>(now_ns_) * 1e-9;
     std::vector<CanFdFrame> sent;
     for (size_t i = 0; i < feet_.size(); ++i) {

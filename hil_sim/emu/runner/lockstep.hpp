@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "faults.hpp"
 #include "scenario.hpp"
 #include "sf/emu/foot_mcu.hpp"
 
@@ -18,6 +19,7 @@ class Lockstep {
            uint64_t quantum_ns = FootMcu::kMaxQuantumNs);
   // Frames to put on the bus at their t_ns (host frames from a script).
   void schedule(const CanFdFrame& frame) { pending_.push_back(frame); }
+  void schedule(const Fault& fault) { faults_.push_back(fault); }
   // Runs to t_ns; returns the frames the feet sent meanwhile, ordered by (time, id).
   std::vector<CanFdFrame> run_until(uint64_t t_ns);
   size_t size() const { return feet_.size(); }
@@ -31,6 +33,7 @@ class Lockstep {
   uint64_t quantum_ns_;
   uint64_t now_ns_ = 0;
   std::vector<CanFdFrame> pending_;
+  std::vector<Fault> faults_;
 };
 
 }  // namespace sf::emu::runner

@@ -36,7 +36,7 @@ void print_summary(Lockstep& feet, double virtual_s, double wall_s, size_t frame
 
 int main(int argc, char** argv) {
   CLI::App app{"Run emulated feet (flashed images) under scripted motion; log CAN frames as candump"};
-  std::vector<std::string> images, sends;
+  std::vector<std::string> images, sends, faults;
   std::string log_path, send_file;
   double duration_s = 1.0;
   uint64_t seed = 1, quantum_us = 100;
@@ -50,6 +50,7 @@ int main(int argc, char** argv) {
   app.add_option("--log", log_path, "candump log of every frame on the bus ('-' = stdout)");
   app.add_option("--send", sends, "frame for the feet, '(seconds.micros) can0 ID##FDATA' or 'T ID##FDATA'");
   app.add_option("--send-file", send_file, "candump file of frames for the feet")->check(CLI::ExistingFile);
+  app.add_option("--fault", faults, "fault injection '[T@][NODE:]NAME[=VALUE]' (see faults.hpp), repeatable");
   app.add_flag("--summary", summary, "print a JSON summary (counters per foot, real-time factor)");
   app.add_option("--scenario", sp.kind, "static | tilt_ramp | gait | impacts");
   app.add_option("--roll-deg", sp.roll_deg, "tilt roll (static, end of ramp)");
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
   app.add_option("--impact-g", sp.impact_g, "touchdown acceleration spike");
   app.add_option("--impact-period-s", sp.impact_period_s, "impacts: period");
   app.add_option("--temperature-c", sp.temperature_c, "sensor temperature");
+  app.add_option("--torque-x-nm", sp.torque_x_nm, "ankle moment about x in stance (foot frame)");
+  app.add_option("--torque-y-nm", sp.torque_y_nm, "ankle moment about y in stance (foot frame)");
+  app.add_option("--torque-z-nm", sp.torque_z_nm, "ankle moment about z in stance (foot frame)");
   CLI11_PARSE(app, argc, argv);
   if (images.size() != 1 && images.size() != 4) {
     std::cerr << "sf_emu_run: give one --image or four (LF, RF, LH, RH)\n";
@@ -71,6 +75,7 @@ int main(int argc, char** argv) {
   try {
     Scenario scenario(sp);
     Lockstep feet(images, scenario, seed, quantum_us * 1000);
+    for (const std::string& text : faults) feet.schedule(parse_fault(text));
     std::vector<std::string> lines = sends;
     if (!send_file.empty()) {
       std::ifstream in(send_file);

@@ -78,9 +78,13 @@ SensorTruth Scenario::truth(double t, double phase) const {
   truth.sole.angular_rate_radps = rate;
   truth.shank.angular_rate_radps = rate;
   truth.sole.temperature_c = truth.shank.temperature_c = p_.temperature_c;
-  // Ground reaction along world up, seen in the foot frame; no moment (load at the ankle axis).
+  // Ground reaction along world up, seen in the foot frame, and the scripted ankle moment
+  // (scaled with the load so that swing is unloaded).
   for (int i = 0; i < 3; ++i) truth.wrench[i] = q.load * up[i];
-  truth.wrench[3] = truth.wrench[4] = truth.wrench[5] = 0.0;
+  const double share = p_.load_n > 0 ? q.load / p_.load_n : 1.0;
+  truth.wrench[3] = p_.torque_x_nm * share;
+  truth.wrench[4] = p_.torque_y_nm * share;
+  truth.wrench[5] = p_.torque_z_nm * share;
   return truth;
 }
 

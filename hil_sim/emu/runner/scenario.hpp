@@ -21,6 +21,7 @@ struct ScenarioParams {
   double impact_s = 0.02;                    // impact decay time constant
   double impact_period_s = 0.5;              // impacts: one every period
   double temperature_c = 25.0;
+  double torque_x_nm = 0.0, torque_y_nm = 0.0, torque_z_nm = 0.0;  // in the foot frame, in stance
 };
 
 class Scenario {

@@ -49,7 +49,6 @@ class Board {
   Mpu9250 imu_sole, imu_shank;
   Ads131m06 adc;
   Prng spi_noise;
-  std::deque<CanFdFrame> tx_frames;
 
  private:
   void pins_changed(Port port, uint16_t changed, uint16_t levels);

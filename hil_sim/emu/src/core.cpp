@@ -1,5 +1,6 @@
 #include "core.hpp"
 
+#include <algorithm>
 #include <cstring>
 
 namespace sf::emu {
@@ -126,8 +127,18 @@ uint32_t Core::instruction_count(uint32_t address, uint32_t size) {
   return count;
 }
 
+void Core::apply_flash_fixups() {
+  for (const FlashFixup& f : fixups_) std::memcpy(flash_.data() + f.offset, f.bytes, f.size);
+  fixups_.clear();
+}
+
 void Core::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) {
   auto* self = static_cast<Core*>(user);
+  if (!self->fixups_.empty()) self->apply_flash_fixups();
+  if (!self->stale_code_.empty()) {
+    uc_emu_stop(uc);  // return to drop the changed code before anything else runs
+    return;
+  }
   if (self->clock_.cycles >= self->stop_at_) {
     // Unicorn does not execute a block whose hook stopped the run; it runs on the next call.
     self->budget_hit_ = true;
@@ -159,8 +170,15 @@ bool Core::on_flash_store(uc_engine*, uc_mem_type, uint64_t address, int size, i
   auto* self = static_cast<Core*>(user);
   auto a = static_cast<uint32_t>(address);
   if (a < kFlashBase) a += kFlashBase;  // store through the alias at 0
+  self->apply_flash_fixups();           // an earlier store of the same block has landed by now
   self->flash_store_(a, static_cast<unsigned>(size), static_cast<uint32_t>(value));
-  return true;  // the store itself never reaches the array: the controller programmed it
+  const uint32_t offset = a - kFlashBase;
+  if (offset < kFlashSize && size > 0 && size <= 8 && offset + static_cast<uint32_t>(size) <= kFlashSize) {
+    FlashFixup fix{offset, static_cast<uint8_t>(size), {}};
+    std::memcpy(fix.bytes, self->flash_.data() + offset, static_cast<size_t>(size));
+    self->fixups_.push_back(fix);
+  }
+  return true;  // what flash holds is the controller's business, not the store's
 }
 
 void Core::on_interrupt(uc_engine* uc, uint32_t intno, void* user) {
@@ -179,17 +197,21 @@ void Core::request_stop() {
 }
 
 void Core::flash_changed(uint32_t address, uint32_t size) {
-  uc_ctl_remove_cache(uc_, address, address + size);
-  if (address - kFlashBase < kFlashSize) {
+  stale_code_.push_back({address, size});  // the next block boundary stops the run
+}
+
+void Core::drop_stale_code() {
+  for (const auto& [address, size] : stale_code_) {
+    uc_ctl_remove_cache(uc_, address, address + size);
+    if (address - kFlashBase >= kFlashSize) continue;
     uc_ctl_remove_cache(uc_, address - kFlashBase, address - kFlashBase + size);
     const uint32_t first = (address - kFlashBase) / 2;
-    for (uint32_t i = 0; i < size / 2 + 1 && first + i < flash_counts_.size(); ++i) {
-      flash_counts_[first + i] = 0;
-    }
-    // A block that started before the range may run into it: drop counts up to 4 KiB back.
+    // A block that starts before the range may run into it: drop counts up to 4 KiB back.
     const uint32_t back = first > 2048 ? first - 2048 : 0;
-    std::fill(flash_counts_.begin() + back, flash_counts_.begin() + first, 0);
+    const uint32_t last = std::min<uint32_t>(first + size / 2 + 1, static_cast<uint32_t>(flash_counts_.size()));
+    std::fill(flash_counts_.begin() + back, flash_counts_.begin() + last, 0);
   }
+  stale_code_.clear();
 }
 
 Core::Stop Core::run(uint64_t stop_at) {
@@ -200,6 +222,9 @@ Core::Stop Core::run(uint64_t stop_at) {
   stop_requested_ = false;
   const uint32_t pc = reg(UC_ARM_REG_PC);
   const uc_err err = uc_emu_start(uc_, pc | 1u, 0xFFFFFFFFu, 0, 0);
+  apply_flash_fixups();
+  const bool maintenance = !stale_code_.empty();
+  drop_stale_code();
   if (locked_) return Stop::lockup;
   if (err != UC_ERR_OK) {
     lock_up(block_pc_, std::string("unicorn: ") + uc_strerror(err));
@@ -207,6 +232,7 @@ Core::Stop Core::run(uint64_t stop_at) {
   }
   if (budget_hit_) return Stop::budget;
   if (stop_requested_) return Stop::request;
+  if (maintenance) return Stop::budget;  // stopped to drop changed code: just carry on
   const uint32_t now_pc = reg(UC_ARM_REG_PC);
   uint16_t previous = 0;
   if (uc_mem_read(uc_, now_pc - 2, &previous, 2) == UC_ERR_OK && previous == kWfi) {

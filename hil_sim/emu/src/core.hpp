@@ -44,7 +44,9 @@ class Core {
   Stop run(uint64_t stop_at);
   // From a peripheral callback: stop after the current instruction (e.g. SYSRESETREQ).
   void request_stop();
-  // Flash bytes changed behind the translator's back: forget cached code there.
+  // Flash bytes changed behind the translator's back: cached code there is dropped as soon
+  // as the current run returns (never from inside a hook: the translated block being
+  // executed may be one of them); the run ends at the next block boundary.
   void flash_changed(uint32_t address, uint32_t size);
 
   bool locked() const { return locked_; }
@@ -62,6 +64,7 @@ class Core {
   static void on_interrupt(uc_engine* uc, uint32_t intno, void* user);
   uint32_t instruction_count(uint32_t address, uint32_t size);
   void lock_up(uint32_t pc, std::string reason);
+  void apply_flash_fixups();
   void check(uc_err err, const char* what);
 
   VirtualClock& clock_;
@@ -74,6 +77,16 @@ class Core {
   // Per halfword address: (block size << 16) | instruction count of the block starting there.
   std::vector<uint32_t> flash_counts_;
   std::vector<uint32_t> sram_counts_;
+  // Unicorn completes a store into read-only flash after the protection hook has handled it:
+  // the bytes the controller left there are put back before the next block runs.
+  struct FlashFixup {
+    uint32_t offset;
+    uint8_t size;
+    uint8_t bytes[8];
+  };
+  std::vector<FlashFixup> fixups_;
+  std::vector<std::pair<uint32_t, uint32_t>> stale_code_;  // (address, size) to drop from the cache
+  void drop_stale_code();
   uint64_t stop_at_ = 0;
   bool budget_hit_ = false;
   bool stop_requested_ = false;

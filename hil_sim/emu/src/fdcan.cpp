@@ -112,7 +112,7 @@ void FdCan::start_tx(uint64_t at) {
   }
 }
 
-void FdCan::finish_tx(std::deque<CanFdFrame>& out) {
+void FdCan::finish_tx() {
   const unsigned b = static_cast<unsigned>(tx_active_);
   const uint32_t base = kTxBuffers + b * kElementBytes;
   const uint32_t t0 = ram_.word(base), t1 = ram_.word(base + 4);
@@ -128,7 +128,7 @@ void FdCan::finish_tx(std::deque<CanFdFrame>& out) {
     std::memcpy(f.data + i, &w, std::min(4u, f.len - i));
   }
   f.t_ns = cycles_to_ns(tx_done_at_);
-  out.push_back(f);
+  tx_out.push_back(f);
   ++tx_frames;
   txbrp_ &= ~(1u << b);
   txbto_ |= 1u << b;
@@ -151,14 +151,14 @@ void FdCan::finish_tx(std::deque<CanFdFrame>& out) {
   if (txbrp_ == 0) ir_ |= 1u << kIrTfe;
 }
 
-void FdCan::advance(std::deque<CanFdFrame>& out) {
+void FdCan::advance() {
   const uint64_t now = clock_.cycles;
   for (;;) {
     const uint64_t tx_at = tx_active_ >= 0 ? tx_done_at_ : UINT64_MAX;
     const uint64_t rx_at = arrivals_.empty() ? UINT64_MAX : ns_to_cycles(arrivals_.front().t_ns);
     if (std::min(tx_at, rx_at) > now) break;
     if (tx_at <= rx_at) {
-      finish_tx(out);
+      finish_tx();
       if (online()) start_tx(tx_idle_at_);
     } else {
       const CanFdFrame f = arrivals_.front();
@@ -166,7 +166,6 @@ void FdCan::advance(std::deque<CanFdFrame>& out) {
       receive(f);
     }
   }
-  if (tx_active_ < 0 && online()) start_tx(now);
 }
 
 void FdCan::push_rx(const CanFdFrame& frame) {
@@ -304,6 +303,7 @@ uint64_t FdCan::next_line_event(unsigned line) const {
 }
 
 bool FdCan::read_word(uint32_t off, uint32_t& v) {
+  advance();
   switch (off) {
     case 0x00: v = 0x32141218u; return true;  // CREL
     case 0x04: v = 0x87654321u; return true;  // ENDN
@@ -348,6 +348,7 @@ bool FdCan::read_word(uint32_t off, uint32_t& v) {
 }
 
 bool FdCan::write_word(uint32_t off, uint32_t v) {
+  advance();
   const bool cfg = configurable();
   switch (off) {
     case 0x0C: if (cfg) dbtp_ = v & 0x009F1FFFu; return true;
@@ -359,8 +360,12 @@ bool FdCan::write_word(uint32_t off, uint32_t v) {
       if (cfg) next = (next & ~0xF3E4u) | (v & 0xF3E4u);               // protected bits
       next = (next & ~0x10u) | (v & 0x10u);                            // CSR
       if (!(next & 1u)) next &= ~2u;                                   // leaving INIT clears CCE
-      if ((cccr_ & 1u) && !(next & 1u)) tx_idle_at_ = clock_.cycles;   // joins the bus
+      const bool joins = (cccr_ & 1u) && !(next & 1u);
       cccr_ = next;
+      if (joins) {  // leaves INIT: joins the bus, pending requests go out
+        tx_idle_at_ = clock_.cycles;
+        if (tx_active_ < 0) start_tx(clock_.cycles);
+      }
       return true;
     }
     case 0x1C: if (cfg) nbtp_ = v; return true;
@@ -392,6 +397,7 @@ bool FdCan::write_word(uint32_t off, uint32_t v) {
         }
       }
       ir_ &= ~(1u << kIrTfe);
+      if (tx_active_ < 0 && online()) start_tx(clock_.cycles);  // the wire is free: go now
       return true;
     }
     case 0xD0:  // TXBCR: cancel requests not yet on the wire

@@ -43,8 +43,10 @@ class FdCan : public WordPeripheral {
 
   // Frames for this node, delivered into the RX FIFOs at their time (lazily, in order).
   void push_rx(const CanFdFrame& frame);
-  // Completes transmissions and receptions due by now; finished TX frames are appended.
-  void advance(std::deque<CanFdFrame>& tx_out);
+  // Completes transmissions and receptions due by now (also done at every register access);
+  // transmitted frames are appended to tx_out.
+  void advance();
+  std::deque<CanFdFrame> tx_out;
   // Interrupt line n (0 or 1) asserted now.
   bool line_active(unsigned line) const;
   // Earliest cycle at which an event would assert an enabled interrupt line (UINT64_MAX: none).
@@ -68,7 +70,7 @@ class FdCan : public WordPeripheral {
   void store(unsigned fifo, const CanFdFrame& frame, unsigned filter_index, bool matched);
   uint64_t frame_cycles(uint32_t t1, unsigned len) const;
   void start_tx(uint64_t at);
-  void finish_tx(std::deque<CanFdFrame>& out);
+  void finish_tx();
   uint32_t rxfs(unsigned fifo) const;
   uint32_t txfqs() const;
   void ack_rx(unsigned fifo, unsigned index);

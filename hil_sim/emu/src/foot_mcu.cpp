@@ -123,7 +123,7 @@ class FootMcu::Impl {
           break;
       }
     }
-    board_.can.advance(board_.tx_frames);
+    board_.can.advance();
     if (flash_dirty_ && options_.persist_flash) {
       write_image_atomically(path_, flash_);
       flash_dirty_ = false;
@@ -194,7 +194,7 @@ void FootMcu::run_until(uint64_t t_ns) { impl_->run_until(t_ns); }
 uint64_t FootMcu::now_ns() const { return impl_->clock_.ns(); }
 
 bool FootMcu::pop_tx(CanFdFrame& frame) {
-  auto& q = impl_->board_.tx_frames;
+  auto& q = impl_->board_.can.tx_out;
   if (q.empty()) return false;
   frame = q.front();
   q.pop_front();

@@ -14,6 +14,7 @@ constexpr uint8_t kSmplrtDiv = 0x19, kDataFirst = 0x3B, kDataLast = 0x48;
 constexpr double kGyroBandwidthHz[8] = {250, 184, 92, 41, 20, 10, 5, 3600};
 constexpr double kAccelBandwidthHz[8] = {218.1, 218.1, 99, 44.8, 21.2, 10.2, 5.05, 420};
 constexpr double kRegisterSckMaxHz = 1.0e6;  // datasheet: 1 MHz for register access
+constexpr double kGyroLsbPerDps[4] = {131.0, 65.5, 32.8, 16.4};  // datasheet sensitivity per FS_SEL
 
 int16_t quantise(double lsb) {
   const double r = std::round(lsb);
@@ -42,7 +43,12 @@ void Mpu9250::reset_registers() {
   data_.fill(0);
   filter_primed_ = false;
   data_ready_ = false;
-  rate_hz_ = 0.0;
+  restart_sample_grid();
+}
+
+void Mpu9250::restart_sample_grid() {
+  // The sample clock runs from reset and restarts when its divider or filter mode changes.
+  rate_hz_ = output_rate_hz() * clock_factor_;
   rate_anchor_ = clock_.cycles;
   sample_index_ = 0;
 }
@@ -71,7 +77,7 @@ void Mpu9250::make_sample(double dt_s, double alpha_gyro, double alpha_accel) {
   const double sigma_g = noise * params_.gyro_noise_dps_per_rthz * std::sqrt(M_PI / 2 * gyro_bandwidth_hz());
   const double dtemp = truth_.temperature_c - 25.0;
   const double accel_lsb = 16384.0 / (1u << ((regs_[kAccelConfig] >> 3) & 3u));
-  const double gyro_lsb = 131.0 / (1u << ((regs_[kGyroConfig] >> 3) & 3u));
+  const double gyro_lsb = kGyroLsbPerDps[(regs_[kGyroConfig] >> 3) & 3u];
   int16_t out[7];
   for (int i = 0; i < 3; ++i) {
     const double a = truth_.specific_force_mps2[i] / kG + accel_bias_g_[i] + accel_tc_[i] * dtemp;
@@ -98,12 +104,7 @@ void Mpu9250::make_sample(double dt_s, double alpha_gyro, double alpha_accel) {
 }
 
 void Mpu9250::update_samples(uint64_t now) {
-  const double rate = output_rate_hz() * clock_factor_;
-  if (rate != rate_hz_) {  // configuration changed: the sample grid restarts now
-    rate_hz_ = rate;
-    rate_anchor_ = now;
-    sample_index_ = 0;
-  }
+  const double rate = rate_hz_;
   const auto due = static_cast<uint64_t>(static_cast<double>(now - rate_anchor_) / kCoreHz * rate);
   if (due <= sample_index_) return;
   const uint64_t pending = due - sample_index_;
@@ -146,6 +147,13 @@ void Mpu9250::write_reg(uint8_t a, uint8_t v) {
     return;
   }
   if (a == kUserCtrl) v &= static_cast<uint8_t>(~0x07u);  // reset bits clear themselves
+  if (a == kSmplrtDiv || a == kConfig || a == kGyroConfig) {
+    update_samples(clock_.cycles);  // samples due at the old rate first
+    const double old_rate = output_rate_hz();
+    regs_[a] = v;
+    if (output_rate_hz() != old_rate) restart_sample_grid();
+    return;
+  }
   regs_[a] = v;
 }
 

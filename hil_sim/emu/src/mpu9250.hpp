@@ -52,6 +52,7 @@ class Mpu9250 : public SpiSlave {
 
  private:
   void reset_registers();
+  void restart_sample_grid();
   double output_rate_hz() const;
   double gyro_bandwidth_hz() const;
   double accel_bandwidth_hz() const;

@@ -1,0 +1,204 @@
+// The whole emulated MCU running the emulator's own test firmware (test_elf/probe.c),
+// flashed with tools/flash: boot from the vector table, clocks, SPI sensors, CAN in and out,
+// watchdog, software reset, flash programming persisted in the image, determinism.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "sf/emu/foot_mcu.hpp"
+
+using namespace sf::emu;
+namespace fs = std::filesystem;
+
+namespace {
+constexpr uint64_t kMs = 1'000'000;
+
+std::string flash_probe(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "sf_emu_tests";
+  fs::create_directories(dir);
+  const fs::path image = dir / (name + ".img");
+  const std::string cmd = std::string(SF_PYTHON) + " " + SF_SOURCE_DIR + "/tools/flash " + SF_EMU_PROBE_ELF +
+                          " --image " + image.string() + " --node LF > /dev/null";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return image.string();
+}
+
+std::vector<CanFdFrame> drain(FootMcu& mcu) {
+  std::vector<CanFdFrame> out;
+  CanFdFrame f;
+  while (mcu.pop_tx(f)) out.push_back(f);
+  return out;
+}
+
+std::vector<CanFdFrame> run(FootMcu& mcu, uint64_t until_ns, uint64_t step_ns = 100'000) {
+  std::vector<CanFdFrame> out;
+  for (uint64_t t = mcu.now_ns() + step_ns; t <= until_ns; t += step_ns) {
+    mcu.run_until(t);
+    for (const auto& f : drain(mcu)) out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<CanFdFrame> with_id(const std::vector<CanFdFrame>& frames, uint32_t id) {
+  std::vector<CanFdFrame> out;
+  for (const auto& f : frames) {
+    if (f.id == id) out.push_back(f);
+  }
+  return out;
+}
+
+CanFdFrame command(uint8_t code, uint64_t t_ns) {
+  CanFdFrame f;
+  f.id = 0x123;
+  f.len = 12;
+  f.flags = kCanFdFlagFdf | kCanFdFlagBrs;
+  f.data[0] = code;
+  for (int i = 1; i < 12; ++i) f.data[i] = static_cast<uint8_t>(0x10 + i);
+  f.t_ns = t_ns;
+  return f;
+}
+
+FootMcu::Options quiet() {
+  FootMcu::Options o;
+  o.report_unmodelled = true;
+  return o;
+}
+}  // namespace
+
+TEST(ProbeFirmware, BootsIdentifiesSensorsAndStreams) {
+  FootMcu mcu(flash_probe("boot"), quiet());
+  const auto frames = with_id(run(mcu, 205 * kMs), 0x7A0);
+  ASSERT_GE(frames.size(), 19u);
+  const CanFdFrame& f = frames.back();
+  EXPECT_EQ(f.len, 32);
+  EXPECT_EQ(f.flags, kCanFdFlagFdf | kCanFdFlagBrs);
+  EXPECT_EQ(f.data[4], 0x71);  // sole WHO_AM_I
+  EXPECT_EQ(f.data[5], 0x71);  // shank WHO_AM_I
+  EXPECT_EQ(f.data[6] | f.data[7] << 8, 0xFF26);  // ADC reset acknowledge
+  const int16_t accel_z = static_cast<int16_t>(f.data[12] | f.data[13] << 8);
+  EXPECT_NEAR(accel_z, 16384, 400);  // 1 g at +-2 g full scale, plus bias and noise
+  EXPECT_EQ(f.data[14] & 0x0C, 0x0C);  // RCC_CSR after power-on: PINRSTF | BORRSTF
+  // One status frame per 10 ms of virtual time, and the ADC read at its 1 kHz DRDY.
+  EXPECT_EQ((frames[10].t_ns - frames[0].t_ns), 100 * kMs);
+  const uint32_t adc_frames = f.data[16] | f.data[17] << 8;
+  EXPECT_NEAR(adc_frames, 200, 3);
+  std::string why;
+  EXPECT_TRUE(mcu.clock_tree_ok(&why)) << why;
+  EXPECT_EQ(mcu.counters().unmodelled_accesses, 0u);
+  EXPECT_FALSE(mcu.lockup().locked);
+  EXPECT_NEAR(static_cast<double>(mcu.counters().wfi_sleeps), 205.0, 3.0);
+}
+
+TEST(ProbeFirmware, ReceivesThroughFiltersAndEchoes) {
+  FootMcu mcu(flash_probe("echo"), quiet());
+  run(mcu, 20 * kMs);
+  mcu.push_rx(command(0x42, 20 * kMs));
+  CanFdFrame other = command(0x42, 20 * kMs);
+  other.id = 0x321;  // outside the probe's filter
+  mcu.push_rx(other);
+  const auto echo = with_id(run(mcu, 30 * kMs), 0x7A2);
+  ASSERT_EQ(echo.size(), 1u);
+  EXPECT_EQ(echo[0].len, 12);
+  EXPECT_EQ(echo[0].data[0], 0x42);
+  EXPECT_EQ(echo[0].data[11], 0x1B);
+  EXPECT_EQ(mcu.counters().can_rx_frames, 1u);
+  EXPECT_EQ(mcu.counters().can_rx_filtered, 1u);
+}
+
+TEST(ProbeFirmware, HungFirmwareIsResetByTheWatchdog) {
+  FootMcu mcu(flash_probe("watchdog"), quiet());
+  auto all = run(mcu, 50 * kMs);
+  mcu.push_rx(command(0xDE, 50 * kMs));  // the probe stops kicking the IWDG
+  for (const auto& f : run(mcu, 200 * kMs)) all.push_back(f);
+  const auto frames = with_id(all, 0x7A0);
+  EXPECT_EQ(mcu.counters().watchdog_resets, 1u);
+  // Silence from the hang until the reset ~51 ms later (RLR 50 at 1 ms per count), then the
+  // rebooted probe streams again and reports IWDGRSTF in RCC_CSR.
+  uint64_t gap = 0;
+  for (size_t i = 1; i < frames.size(); ++i) gap = std::max(gap, frames[i].t_ns - frames[i - 1].t_ns);
+  EXPECT_GT(gap, 55 * kMs);
+  EXPECT_LT(gap, 80 * kMs);
+  ASSERT_FALSE(frames.empty());
+  EXPECT_TRUE(frames.back().data[14] & 0x20);  // IWDGRSTF
+}
+
+TEST(ProbeFirmware, SoftwareResetRequest) {
+  FootMcu mcu(flash_probe("reboot"), quiet());
+  run(mcu, 30 * kMs);
+  mcu.push_rx(command(0x5E, 30 * kMs));
+  const auto frames = with_id(run(mcu, 100 * kMs), 0x7A0);
+  EXPECT_EQ(mcu.counters().software_resets, 1u);
+  ASSERT_FALSE(frames.empty());
+  EXPECT_TRUE(frames.back().data[14] & 0x10);  // SFTRSTF
+  const uint32_t ticks = frames.back().data[0] | frames.back().data[1] << 8;
+  EXPECT_LT(ticks, 75u);  // counting again from boot
+}
+
+TEST(ProbeFirmware, FlashProgrammingIsPersistedInTheImage) {
+  const std::string image = flash_probe("flash");
+  {
+    FootMcu mcu(image, quiet());
+    run(mcu, 20 * kMs);
+    mcu.push_rx(command(0xF1, 20 * kMs));
+    const auto reply = with_id(run(mcu, 60 * kMs), 0x7A1);
+    ASSERT_EQ(reply.size(), 1u);
+    const uint32_t sr = reply[0].data[0] | reply[0].data[1] << 8;
+    EXPECT_EQ(sr & 0xC3FAu, 0u);  // no error flag
+    EXPECT_EQ(mcu.counters().flash_erases, 1u);
+    EXPECT_EQ(mcu.counters().flash_programs, 1u);
+    EXPECT_EQ(mcu.flash()[0x40000], 0x11);
+    EXPECT_EQ(mcu.flash()[0x40007], 0x18);
+  }
+  std::ifstream in(image, std::ios::binary);
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_EQ(bytes.size(), 512u * 1024u);
+  EXPECT_EQ(static_cast<uint8_t>(bytes[0x40000]), 0x11);
+  EXPECT_EQ(static_cast<uint8_t>(bytes[0x40008]), 0xFF);
+}
+
+TEST(ProbeFirmware, SameSeedSameFramesWhateverTheQuantum) {
+  const std::string image = flash_probe("determinism");
+  FootMcu a(image, quiet()), b(image, quiet());
+  FootMcu::Options other = quiet();
+  other.seed = 99;
+  FootMcu c(image, other);
+  const auto fa = run(a, 100 * kMs, 100'000);
+  const auto fb = run(b, 100 * kMs, 7'000);  // a different lockstep quantum
+  const auto fc = run(c, 100 * kMs, 100'000);
+  ASSERT_EQ(fa.size(), fb.size());
+  bool noise_differs = false;
+  for (size_t i = 0; i < fa.size(); ++i) {
+    EXPECT_EQ(fa[i].t_ns, fb[i].t_ns);
+    EXPECT_EQ(0, std::memcmp(fa[i].data, fb[i].data, fa[i].len)) << "frame " << i;
+    noise_differs = noise_differs || std::memcmp(fa[i].data + 8, fc[i].data + 8, 6) != 0;
+  }
+  EXPECT_TRUE(noise_differs);  // another seed gives other sensor noise
+}
+
+TEST(ProbeFirmware, ImageErrorsAreReported) {
+  EXPECT_THROW(FootMcu("/nonexistent/foot.img"), EmuError);
+  const fs::path small = fs::temp_directory_path() / "sf_emu_tests" / "small.img";
+  fs::create_directories(small.parent_path());
+  std::ofstream(small) << "short";
+  EXPECT_THROW(FootMcu(small.string()), EmuError);
+}
+
+TEST(ProbeFirmware, ErasedFlashLocksUpAndNeverSends) {
+  const fs::path erased = fs::temp_directory_path() / "sf_emu_tests" / "erased.img";
+  fs::create_directories(erased.parent_path());
+  {
+    std::ofstream out(erased, std::ios::binary);
+    const std::vector<char> ff(512 * 1024, static_cast<char>(0xFF));
+    out.write(ff.data(), static_cast<std::streamsize>(ff.size()));
+  }
+  FootMcu mcu(erased.string(), quiet());
+  EXPECT_TRUE(run(mcu, 10 * kMs).empty());
+  EXPECT_TRUE(mcu.lockup().locked);
+  EXPECT_NE(mcu.lockup().reason.find("erased"), std::string::npos);
+}
