@@ -42,17 +42,19 @@ static float sample_dt_s(uint64_t *last_us, uint64_t now_us) {
   return (float)dt * 1e-6f;
 }
 
-static void read_imus(foot_app *app, uint64_t now_us) {
+static void read_imus(foot_app *app, uint64_t now_us, bool slow_allowed) {
   bool stance = app->contact.state == FOOT_CONTACT_STANCE;
   foot_imu_sample s;
-  if (foot_mpu9250_tick(&app->imu_sole, &s)) {
+  if (foot_mpu9250_tick_slow_ok(&app->imu_sole, &s, slow_allowed)) {
     app->sole = s;
     float dt = sample_dt_s(&app->sole_time_us, now_us);
     foot_cf_update(&app->cf_sole, &app->cf_params, stance, s.gyro_radps, s.accel_g, dt);
   } else if (!foot_mpu9250_ok(&app->imu_sole)) {
     foot_cf_reset(&app->cf_sole); /* re-initialise from gravity once the IMU is back */
   }
-  if (foot_mpu9250_tick(&app->imu_shank, &s)) {
+  /* At most one slow-clock register read per tick. */
+  slow_allowed = slow_allowed && !app->imu_sole.used_slow;
+  if (foot_mpu9250_tick_slow_ok(&app->imu_shank, &s, slow_allowed)) {
     app->shank = s;
     float dt = sample_dt_s(&app->shank_time_us, now_us);
     foot_cf_update(&app->cf_shank, &app->cf_params, stance, s.gyro_radps, s.accel_g, dt);
@@ -117,15 +119,16 @@ void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
   if (elapsed_ticks > 1u) app->overruns += elapsed_ticks - 1u;
 
   foot_app_process_rx(app, now);
+  /* What this tick will send decides whether it may also carry a slow IMU register read:
+   * the busy ticks (FootState, Heartbeat) never do. */
+  bool state_due = app->mode != FOOT_MODE_IDLE && rate_due(&app->state_phase, app->state_rate_hz);
+  if (app->heartbeat_ms < FOOT_HEARTBEAT_PERIOD_MS) app->heartbeat_ms++;
+  bool heartbeat_due = app->heartbeat_ms >= FOOT_HEARTBEAT_PERIOD_MS && !state_due;
   foot_ads131m06_begin(&app->adc); /* the ADC frame shifts on SPI2 while SPI1 reads the IMUs */
-  read_imus(app, now);
+  read_imus(app, now, !state_due && !heartbeat_due);
   read_adc(app);
   if (rate_due(&app->force_phase, FOOT_FORCE_RATE_HZ)) update_wrench(app, now);
-  bool state_sent = false;
-  if (app->mode != FOOT_MODE_IDLE && rate_due(&app->state_phase, app->state_rate_hz)) {
-    foot_app_send_state(app, now);
-    state_sent = true;
-  }
+  if (state_due) foot_app_send_state(app, now);
   if (app->mode == FOOT_MODE_STREAM_RAW) {
     if (rate_due(&app->raw_phase, app->raw_rate_hz)) foot_app_send_raw_imu(app);
     uint32_t adc_rate = app->raw_rate_hz < FOOT_FORCE_RATE_HZ ? app->raw_rate_hz : FOOT_FORCE_RATE_HZ;
@@ -133,8 +136,7 @@ void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
   }
   /* A due heartbeat waits for a tick without a FootState (at most one tick), which keeps
    * the two heaviest frames off the same tick. */
-  if (app->heartbeat_ms < FOOT_HEARTBEAT_PERIOD_MS) app->heartbeat_ms++;
-  if (app->heartbeat_ms >= FOOT_HEARTBEAT_PERIOD_MS && !state_sent) {
+  if (heartbeat_due) {
     app->heartbeat_ms = 0;
     foot_app_send_heartbeat(app, now);
   }

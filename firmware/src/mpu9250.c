@@ -82,8 +82,11 @@ static void configure_step(foot_mpu9250 *imu) {
 /* Re-reads one register per period, rotating through WHO_AM_I and the config table: a
  * sensor that browned out and reset itself comes back with default registers. */
 static bool health_check(foot_mpu9250 *imu) {
-  if (++imu->health_ticks < MPU9250_HEALTH_PERIOD_TICKS) return true;
+  if (imu->health_ticks < MPU9250_HEALTH_PERIOD_TICKS) imu->health_ticks++;
+  /* A due check waits for a tick the caller marked as free for slow transfers. */
+  if (imu->health_ticks < MPU9250_HEALTH_PERIOD_TICKS || !imu->slow_allowed) return true;
   imu->health_ticks = 0;
+  imu->used_slow = true;
   uint8_t reg, expect, got;
   if (imu->health_index == CONFIG_COUNT) {
     reg = MPU9250_WHO_AM_I;
@@ -139,7 +142,9 @@ static bool read_sample(foot_mpu9250 *imu, foot_imu_sample *out) {
   return true;
 }
 
-bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out) {
+bool foot_mpu9250_tick_slow_ok(foot_mpu9250 *imu, foot_imu_sample *out, bool slow_allowed) {
+  imu->slow_allowed = slow_allowed;
+  imu->used_slow = false;
   switch (imu->state) {
     case MPU9250_RESET:
       imu->config_step = 0;
@@ -158,6 +163,9 @@ bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out) {
       if (--imu->wait_ticks == 0u) imu->state = MPU9250_CONFIGURE;
       return false;
     case MPU9250_CONFIGURE:
+      /* Bring-up is all slow-clock traffic; it is not deferred (the sensor is not usable
+       * until it is done). */
+      imu->used_slow = true;
       configure_step(imu);
       return false;
     case MPU9250_RUNNING:
@@ -165,4 +173,8 @@ bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out) {
       return read_sample(imu, out);
   }
   return false;
+}
+
+bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out) {
+  return foot_mpu9250_tick_slow_ok(imu, out, true);
 }

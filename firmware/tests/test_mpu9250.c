@@ -139,6 +139,23 @@ static void test_health_check_catches_silent_reset(void **state) {
   assert_int_equal(r.model.regs[MPU9250_GYRO_CONFIG], 0x18);
 }
 
+static void test_health_check_waits_for_a_slow_slot(void **state) {
+  (void)state;
+  run_ticks(BRINGUP_TICKS + 10u);
+  mpu_model_reset_regs(&r.model);
+  for (int i = 0; i < 1000; ++i) {
+    mpu_model_sample(&r.model);
+    (void)foot_mpu9250_tick_slow_ok(&r.imu, &r.sample, false);
+    assert_false(r.imu.used_slow);
+  }
+  assert_int_equal(r.imu.counters.health_errors, 0); /* held back, not lost */
+  mpu_model_sample(&r.model);
+  (void)foot_mpu9250_tick_slow_ok(&r.imu, &r.sample, true);
+  assert_true(r.imu.used_slow); /* the overdue check runs on the first allowed tick */
+  run_ticks(10u * MPU9250_HEALTH_PERIOD_TICKS);
+  assert_true(r.imu.counters.health_errors >= 1u);
+}
+
 static void test_spi_failure_then_recovery(void **state) {
   (void)state;
   run_ticks(BRINGUP_TICKS);
@@ -181,6 +198,7 @@ int main(void) {
       cmocka_unit_test_setup(test_stuck_data_then_recovery, setup),
       cmocka_unit_test_setup(test_single_duplicate_is_not_a_fault, setup),
       cmocka_unit_test_setup(test_health_check_catches_silent_reset, setup),
+      cmocka_unit_test_setup(test_health_check_waits_for_a_slow_slot, setup),
       cmocka_unit_test_setup(test_spi_failure_then_recovery, setup),
       cmocka_unit_test_setup(test_absent_device_never_comes_up, setup),
       cmocka_unit_test(test_decode_signs_and_scales),

@@ -82,6 +82,8 @@ typedef struct {
   uint32_t health_ticks;
   uint16_t duplicate_run;
   bool have_last;
+  bool slow_allowed;  /* this tick may carry a 664 kHz health-check read */
+  bool used_slow;     /* the last step did a slow-clock transfer */
   uint8_t last_burst[MPU9250_BURST_BYTES];
   foot_mpu9250_counters counters;
 } foot_mpu9250;
@@ -89,6 +91,9 @@ typedef struct {
 void foot_mpu9250_init(foot_mpu9250 *imu, foot_spi_device dev);
 /* One 1 ms step. Returns true when *out holds a fresh sample. */
 bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out);
+/* The same, but a due health check (a 664 kHz read, ~24 us) is held back while
+ * slow_allowed is false, so the caller can keep it off its busiest ticks. */
+bool foot_mpu9250_tick_slow_ok(foot_mpu9250 *imu, foot_imu_sample *out, bool slow_allowed);
 /* Streaming and healthy. */
 bool foot_mpu9250_ok(const foot_mpu9250 *imu);
 /* Converts a 14-byte burst (ACCEL_XOUT_H..GYRO_ZOUT_L) to a sample. */
