@@ -77,7 +77,6 @@ static void handle(foot_app *app, const foot_rx_msg *m, uint64_t now_us) {
     case FOOT_RX_TIME_SYNC:
       /* Polled at the start of the tick: the frame arrived at most one tick earlier. */
       app->host_offset_us = (int64_t)(m->u.host_time_us + FOOT_TIME_SYNC_WIRE_US) - (int64_t)now_us;
-      app->time_synced = true;
       return;
     case FOOT_RX_CONTACT_HINT:
       foot_contact_set_hint(&app->contact, (foot_contact_hint)m->u.hint, now_us);
@@ -119,6 +118,11 @@ void foot_app_process_rx(foot_app *app, uint64_t now_us) {
       handle(app, &m, now_us);
     } else if (st != FOOT_RX_NOT_MINE) {
       app->rx_rejected++;
+      /* Corrupted or malformed frames are a bus fault; repeats and counter jumps are what
+       * a restarting host produces and only counted. */
+      if (st == FOOT_RX_BAD_CRC || st == FOOT_RX_BAD_LENGTH || st == FOOT_RX_BAD_RANGE) {
+        app->can_fault = true;
+      }
     }
   }
 }

@@ -189,6 +189,26 @@ static void test_parameters(void **state) {
   assert_near(st, 4, 0);
 }
 
+static void test_corrupted_frame_latches_can_fault(void **state) {
+  (void)state;
+  rig_boot(3);
+  rig_run(10);
+  foot_can_frame bad = {0x073, 16, {0}};
+  bad.data[3] = 2; /* a tare command with a wrong E2E CRC */
+  assert_true(foot_native_can_push_rx(&bad));
+  rig_run(5);
+  assert_near(rig_value(STATE_LH, "Fault_Can"), 1, 0);
+  assert_false(foot_ft_tare_running(&R.app.ft)); /* not acted on */
+  const char *names[] = {"Command"};
+  const double clear[] = {4};
+  assert_true(rig_send(0x073, names, clear, 1));
+  rig_run(5);
+  assert_near(rig_value(STATE_LH, "Fault_Can"), 0, 0);
+  /* A frame for another foot never reaches the application (acceptance filter). */
+  foot_can_frame other = {0x072, 16, {0}};
+  assert_false(foot_native_can_push_rx(&other));
+}
+
 static void test_reboot_command(void **state) {
   (void)state;
   rig_boot(3);
@@ -308,6 +328,7 @@ int main(void) {
       cmocka_unit_test(test_time_sync_sets_sample_time),
       cmocka_unit_test(test_tare_zeroes_unloaded_wrench),
       cmocka_unit_test(test_parameters),
+      cmocka_unit_test(test_corrupted_frame_latches_can_fault),
       cmocka_unit_test(test_reboot_command),
       cmocka_unit_test(test_imu_fault_flags_and_recovery),
       cmocka_unit_test(test_sole_orientation_from_tilted_foot),

@@ -65,14 +65,13 @@ typedef struct {
   uint32_t force_phase, state_phase, raw_phase, adc_raw_phase;
   uint32_t heartbeat_ms;
 
-  int64_t host_offset_us;        /* host time - local time, from TimeSync */
-  bool time_synced;
+  int64_t host_offset_us;        /* host time - local time, from TimeSync (0 before) */
 
   foot_frames_rx rx;
   uint8_t tx_counter[FOOT_TX_KIND_COUNT];
   uint32_t rx_rejected;          /* CRC, length, range, counter errors */
   uint32_t tx_failed;
-  bool can_fault;                /* latched until clear_faults */
+  bool can_fault;                /* TX refused or a corrupted frame; latched until clear_faults */
   foot_fw_update fw;
   bool reboot_pending;
 
