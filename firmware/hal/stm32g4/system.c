@@ -8,9 +8,14 @@
 #define CYCLES_PER_TICK (FOOT_SYSCLK_HZ / 1000u)
 #define READY_POLLS 1000000u
 
-static uint64_t cycles_high;  /* CYCCNT extended to 64 bits */
+/* Time base from CYCCNT with 32-bit arithmetic only (UDIV is one instruction, a 64-bit
+ * division a library call): elapsed cycles since the last read are turned into whole
+ * microseconds and the remainder carried. Called at least every tick, far inside the
+ * 25 s CYCCNT wrap. */
+static uint64_t time_us;
 static uint32_t cycles_last;
-static uint64_t last_tick_cycles;
+static uint32_t cycles_rem;
+static uint32_t last_tick_cycles;
 
 static void wait_set(volatile uint32_t *reg, uint32_t mask, uint32_t value) {
   /* A clock that never becomes ready leaves the board on HSI16; the watchdog is not yet
@@ -89,8 +94,9 @@ static void timebase_init(void) {
   SYST_RVR = SYSTICK_RELOAD;
   SYST_CVR = 0;
   SYST_CSR = SYST_CSR_CLKSOURCE | SYST_CSR_TICKINT | SYST_CSR_ENABLE;
-  cycles_high = 0;
+  time_us = 0;
   cycles_last = 0;
+  cycles_rem = 0;
   last_tick_cycles = 0;
 }
 
@@ -101,14 +107,15 @@ void foot_hal_init(void) {
   timebase_init();
 }
 
-static uint64_t cycles64(void) {
+uint64_t foot_hal_time_us(void) {
   uint32_t now = DWT_CYCCNT;
-  cycles_high += (uint32_t)(now - cycles_last);  /* called every tick: at most one wrap */
+  cycles_rem += now - cycles_last;
   cycles_last = now;
-  return cycles_high;
+  uint32_t whole = cycles_rem / CYCLES_PER_US;
+  cycles_rem -= whole * CYCLES_PER_US;
+  time_us += whole;
+  return time_us;
 }
-
-uint64_t foot_hal_time_us(void) { return cycles64() / CYCLES_PER_US; }
 
 uint32_t foot_hal_cycles(void) { return DWT_CYCCNT; }
 
@@ -124,10 +131,11 @@ uint32_t foot_hal_wait_tick(void) {
     __asm volatile("wfi" ::: "memory");
     SCB_ICSR = SCB_ICSR_PENDSTCLR;
   }
-  uint64_t now = cycles64();
-  uint64_t ticks = (now - last_tick_cycles + CYCLES_PER_TICK / 2u) / CYCLES_PER_TICK;
+  uint32_t now = DWT_CYCCNT;
+  uint32_t ticks = (now - last_tick_cycles + CYCLES_PER_TICK / 2u) / CYCLES_PER_TICK;
   last_tick_cycles = now;
-  return ticks == 0u ? 1u : (uint32_t)ticks;
+  (void)foot_hal_time_us(); /* keeps the time base inside one CYCCNT wrap while idle */
+  return ticks == 0u ? 1u : ticks;
 }
 
 bool foot_hal_gpio_read(foot_pin pin) {
