@@ -5,7 +5,6 @@ set(FOOT_SOURCES
   src/app.c
   src/config.c
   src/crc32.c
-  src/crc16.c
   src/mpu9250.c
   src/ads131m06.c
   src/quat.c

@@ -2,7 +2,7 @@
 
 #include <string.h>
 
-#include "foot/crc16.h"
+#include "sf/e2e.h" /* sf_crc16_ccitt: the ADS131M06 frame CRC is the same CRC-16/CCITT */
 
 typedef struct {
   bool write;
@@ -26,7 +26,7 @@ static const config_step steps[] = {
 #define STEP_COUNT (sizeof steps / sizeof steps[0])
 
 uint16_t foot_ads131m06_crc(const uint8_t *bytes, uint32_t len) {
-  return foot_crc16_ccitt(0xFFFFu, bytes, len);
+  return sf_crc16_ccitt(0xFFFFu, bytes, len);
 }
 
 static void put_word16(uint8_t *w, uint16_t v) {
