@@ -1,6 +1,7 @@
 #include "core.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cstring>
 
 namespace sf::emu {
@@ -8,6 +9,12 @@ namespace sf::emu {
 namespace {
 constexpr uint16_t kWfi = 0xBF30;
 constexpr uint32_t kAliasBase = 0x00000000;  // main flash aliased at 0 (BOOT0 = 0)
+// Everything but flash, its alias and SRAM: where an unmapped access can happen.
+constexpr std::pair<uint64_t, uint64_t> kUnmappedRanges[] = {
+    {kAliasBase + kFlashSize, kFlashBase - 1},
+    {kFlashBase + kFlashSize, kSramBase - 1},
+    {kSramBase + kSramSize, 0xFFFFFFFFull},
+};
 
 uint32_t load32(const std::vector<uint8_t>& mem, size_t offset) {
   uint32_t v;
@@ -35,12 +42,18 @@ Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint3
   uc_hook h;
   check(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(on_block), this, 1, 0),
         "block hook");
-  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(on_unmapped), this, 1,
-                    0),
-        "unmapped hook");
+  // Memory hooks only over the ranges where they fire: a memory hook whose range covers SRAM
+  // makes Unicorn check it on accesses there (measured ~20 % slower with a whole-space hook).
+  for (const auto& [begin, end] : kUnmappedRanges) {
+    check(uc_hook_add(uc_, &h, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(on_unmapped), this, begin, end),
+          "unmapped hook");
+  }
   check(uc_hook_add(uc_, &h, UC_HOOK_MEM_WRITE_PROT, reinterpret_cast<void*>(on_flash_store), this,
-                    1, 0),
+                    kFlashBase, kFlashBase + kFlashSize - 1),
         "flash store hook");
+  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_WRITE_PROT, reinterpret_cast<void*>(on_flash_store), this,
+                    kAliasBase, kAliasBase + kFlashSize - 1),
+        "flash alias store hook");
   check(uc_hook_add(uc_, &h, UC_HOOK_INTR, reinterpret_cast<void*>(on_interrupt), this, 1, 0),
         "interrupt hook");
 }

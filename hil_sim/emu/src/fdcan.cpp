@@ -177,7 +177,7 @@ void FdCan::push_rx(const CanFdFrame& frame) {
 }
 
 void FdCan::receive(const CanFdFrame& f) {
-  if (!online() || ((f.flags & kCanFdFlagFdf) && !(cccr_ & (1u << 8))) || f.id > 0x7FF) {
+  if (!online() || !(cccr_ & (1u << 8)) || f.id > 0x7FF) {
     // Offline, an FD frame without FDOE (a protocol error for this node), or an extended ID
     // (the foot bus uses 11-bit IDs only): not received.
     ++rx_rejected;
@@ -221,8 +221,8 @@ void FdCan::store(unsigned fifo, const CanFdFrame& f, unsigned filter_index, boo
     --q.fill;
   }
   const uint32_t base = (fifo == 0 ? kRxFifo0 : kRxFifo1) + q.put * kElementBytes;
-  const bool fd = f.flags & kCanFdFlagFdf;
-  const unsigned len = fd ? f.len : std::min<unsigned>(f.len, 8);
+  const bool fd = true;  // the foot bus carries FD frames only
+  const unsigned len = std::min<unsigned>(f.len, 64);
   ram_.set_word(base, (f.id << 18) | ((f.flags & kCanFdFlagEsi) ? 1u << 31 : 0u));
   ram_.set_word(base + 4, (timestamp() & 0xFFFFu) | (len_to_dlc(len) << 16) |
                               ((f.flags & kCanFdFlagBrs) ? 1u << 20 : 0u) | (fd ? 1u << 21 : 0u) |

@@ -33,9 +33,11 @@ struct SensorTruth {
   std::array<double, 6> wrench{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 };
 
-// One CAN frame as it leaves or enters FDCAN1. flags as in Linux struct canfd_frame: bit 0
-// BRS, bit 1 ESI, bit 2 FDF (CAN FD format; clear = classic CAN, len <= 8). t_ns: virtual
-// time the frame's last bit left the MCU (TX) or is delivered to it (RX).
+// One CAN FD frame as it leaves or enters FDCAN1 (the foot bus is a CAN FD bus: every frame
+// pushed in is taken as an FD frame). flags as in Linux struct canfd_frame: bit 0 BRS,
+// bit 1 ESI; on transmitted frames bit 2 (FDF) is set for FD frames and clear if the
+// firmware sent a classic frame (FDOE off or FDF = 0 in the TX element; len <= 8). t_ns:
+// virtual time the frame's last bit left the MCU (TX) or is delivered to it (RX).
 struct CanFdFrame {
   uint32_t id = 0;  // 11-bit standard identifier
   uint8_t len = 0;  // 0..64 bytes (a valid CAN FD length)
