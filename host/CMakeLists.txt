@@ -60,7 +60,9 @@ list(GET CMAKE_PREFIX_PATH 0 SF_CMEEL_PREFIX)
 add_library(sf_host_model STATIC src/wbc/robot_model.cpp src/wbc/robot_params.cpp)
 target_include_directories(sf_host_model PUBLIC include)
 target_link_libraries(sf_host_model PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio yaml-cpp)
-target_compile_definitions(sf_host_model PRIVATE
+# Pinocchio's target brings OpenMP; Eigen would then split large products over threads,
+# which a 400 Hz loop on a shared 2-core machine must not do.
+target_compile_definitions(sf_host_model PRIVATE EIGEN_DONT_PARALLELIZE
   SF_DEFAULT_ROBOT_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/../hil_sim/world/robot/anymal_sf.yaml"
   SF_DEFAULT_SHARE_DIR="${SF_CMEEL_PREFIX}/share")
 sf_host_target(sf_host_model)
@@ -72,3 +74,12 @@ sf_host_target(sf_host_wbc)
 
 sf_host_gtest(host_test_wbc tests/test_wbc.cpp)
 target_link_libraries(host_test_wbc PRIVATE sf_host_wbc)
+
+sf_host_gtest(host_test_no_alloc tests/test_no_alloc.cpp tests/alloc_counter.cpp)
+target_link_libraries(host_test_no_alloc PRIVATE sf_host_wbc)
+
+# --- benchmarks ---------------------------------------------------------------------------
+add_executable(bench_wbc bench/bench_wbc.cpp)
+target_link_libraries(bench_wbc PRIVATE sf_host_wbc)
+sf_host_target(bench_wbc)
+sf_add_bench(bench_wbc)

@@ -149,7 +149,12 @@ TEST(Hqp, MatchesReferenceOnRandomHierarchies) {
     const auto h = random_hierarchy(rng, n, n_levels);
     HierarchicalQp hqp(n, capacities(n_levels));
     load(hqp, h, n);
-    ASSERT_TRUE(hqp.solve()) << "trial " << trial;
+    ASSERT_TRUE(hqp.solve()) << "trial " << trial << " n " << n << " status "
+                             << int(hqp.report(0).qp_status) << int(hqp.report(1).qp_status)
+                             << int(hqp.report(2).qp_status) << " ranks " << hqp.report(0).rank
+                             << hqp.report(1).rank << hqp.report(2).rank << " it "
+                             << hqp.report(0).qp_iterations << " " << hqp.report(1).qp_iterations
+                             << " " << hqp.report(2).qp_iterations;
     const std::vector<double> ref = reference_solve(h, n);
     for (int p = 0; p < n_levels; ++p) {
       EXPECT_NEAR(level_objective(hqp, p), ref[static_cast<size_t>(p)],
@@ -226,7 +231,8 @@ TEST(Hqp, InfeasibleInequalitiesKeepTheirSlackBelow) {
   t1.b << 10;
   ASSERT_TRUE(hqp.solve());
   EXPECT_EQ(hqp.report(0).phase, HqpPhase::kSlack);
-  EXPECT_NEAR(hqp.x()(0), 0.0, 1e-9);
+  // Held constraints get a 1e-9 (1 + |f|) round-off allowance: x0 may move that far.
+  EXPECT_NEAR(hqp.x()(0), 0.0, 1e-8);
   EXPECT_NEAR(hqp.slack(0)(0), 1.0, 1e-9);
   EXPECT_NEAR(hqp.slack(0)(1), 1.0, 1e-9);
   EXPECT_NEAR(hqp.report(1).eq_residual_sq, 100.0, 1e-6);

@@ -1,9 +1,9 @@
 #include "sf/host/hqp.h"
 
 #include <Eigen/Householder>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
-#include <Eigen/QR>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +19,25 @@ void HqpTask::set_rows(int eq_rows, int ineq_rows, int n_vars) {
   f.setZero(ineq_rows);
 }
 
+namespace {
+
+// One QP of a fixed size: min 1/2 y'Hy + g'y s.t. C y + c >= 0.
+struct QpSlot {
+  std::unique_ptr<QpBackend> qp;
+  Eigen::MatrixXd h, c;
+  Eigen::VectorXd g, cv, y;
+  void init(QpSolverKind kind, int dim, int n_ineq) {
+    qp = make_qp_backend(kind, dim, n_ineq);
+    h = Eigen::MatrixXd::Identity(dim, dim);
+    c = Eigen::MatrixXd::Zero(n_ineq, dim);
+    g = Eigen::VectorXd::Zero(dim);
+    cv = Eigen::VectorXd::Zero(n_ineq);
+    y = Eigen::VectorXd::Zero(dim);
+  }
+};
+
+}  // namespace
+
 struct HierarchicalQp::Level {
   explicit Level(int n_vars) : qr_t(n_vars, kHqpMaxRows), qr_b(kHqpMaxRows, n_vars) {}
   HqpLevelCapacity cap;
@@ -27,18 +46,16 @@ struct HierarchicalQp::Level {
   HqpTask task;
   HqpLevelReport report;
   Eigen::VectorXd slack;  // capacity rows; rows beyond the task's ineq_rows stay 0
-
-  // Exact phase: y = z, H = I.
-  std::unique_ptr<QpBackend> qp_a;
-  Eigen::MatrixXd h_a, c_a;
-  Eigen::VectorXd g_a, cv_a, y_a;
-  // Slack phase: y = (z, w).
-  std::unique_ptr<QpBackend> qp_b;
-  Eigen::MatrixXd h_b, c_b;
-  Eigen::VectorXd g_b, cv_b, y_b;
-
-  Eigen::ColPivHouseholderQR<HqpMatrixT> qr_t;  // of (A N)': rank and row-space basis
-  Eigen::HouseholderQR<HqpMatrix> qr_b;         // least squares in that basis
+  // Bound this level's inequalities are held to by the levels below: f + w*, widened to
+  // D x* (+ a round-off margin) wherever a QP returned a point violating them by its own
+  // tolerance; otherwise a lower level could start from an infeasible point in a direction
+  // it cannot move and wrongly call its problem infeasible.
+  Eigen::VectorXd held;
+  // Workspaces by size: exact phase has r' variables (the space left after this level's
+  // equalities), slack phase r + cap.ineq_rows; index = r' or r, 0..n.
+  std::vector<QpSlot> exact, slack_phase;
+  Eigen::ColPivHouseholderQR<HqpMatrixT> qr_t;  // of (A Z)': rank, row space, null space
+  Eigen::HouseholderQR<HqpMatrix> qr_b;         // least squares in the row space
 };
 
 HierarchicalQp::HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity>& levels,
@@ -62,19 +79,15 @@ HierarchicalQp::HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity>& 
     l->ineq_total = offset;
     l->task.set_rows(cap.eq_rows, cap.ineq_rows, n_vars);
     l->slack = Eigen::VectorXd::Zero(cap.ineq_rows);
-    const int nb = n_vars + cap.ineq_rows;
-    l->qp_a = make_qp_backend(solver, n_vars, offset);
-    l->h_a = Eigen::MatrixXd::Identity(n_vars, n_vars);
-    l->g_a = Eigen::VectorXd::Zero(n_vars);
-    l->c_a = Eigen::MatrixXd::Zero(offset, n_vars);
-    l->cv_a = Eigen::VectorXd::Zero(offset);
-    l->y_a = Eigen::VectorXd::Zero(n_vars);
-    l->qp_b = make_qp_backend(solver, nb, offset);
-    l->h_b = Eigen::MatrixXd::Zero(nb, nb);
-    l->g_b = Eigen::VectorXd::Zero(nb);
-    l->c_b = Eigen::MatrixXd::Zero(offset, nb);
-    l->cv_b = Eigen::VectorXd::Zero(offset);
-    l->y_b = Eigen::VectorXd::Zero(nb);
+    l->held = Eigen::VectorXd::Zero(cap.ineq_rows);
+    l->exact.resize(static_cast<size_t>(n_vars) + 1);
+    l->slack_phase.resize(static_cast<size_t>(n_vars) + 1);
+    for (int r = 0; r <= n_vars; ++r) {
+      if (r > 0 && offset > 0) l->exact[static_cast<size_t>(r)].init(solver, r, offset);
+      if (r + cap.ineq_rows > 0) {
+        l->slack_phase[static_cast<size_t>(r)].init(solver, r + cap.ineq_rows, offset);
+      }
+    }
     levels_.push_back(std::move(l));
   }
 }
@@ -96,16 +109,15 @@ bool HierarchicalQp::solve() { return solve_levels(num_levels()); }
 
 bool HierarchicalQp::solve_levels(int n_levels) {
   x_.setZero();
-  null_.setIdentity(n_, n_);
+  basis_.setIdentity(n_, n_);
   for (auto& l : levels_) {
     l->report = HqpLevelReport{};
     l->slack.setZero();
   }
   for (int p = 0; p < n_levels && p < num_levels(); ++p) {
-    const HqpTask& t = levels_[static_cast<size_t>(p)]->task;
-    if (t.eq_rows() > levels_[static_cast<size_t>(p)]->cap.eq_rows ||
-        t.ineq_rows() > levels_[static_cast<size_t>(p)]->cap.ineq_rows || t.a.cols() != n_ ||
-        t.d.cols() != n_) {
+    const Level& l = *levels_[static_cast<size_t>(p)];
+    if (l.task.eq_rows() > l.cap.eq_rows || l.task.ineq_rows() > l.cap.ineq_rows ||
+        l.task.a.cols() != n_ || l.task.d.cols() != n_) {
       return false;  // task resized beyond its capacity: a programming error upstream
     }
     if (!solve_level(p)) return false;
@@ -118,100 +130,124 @@ bool HierarchicalQp::solve_level(int p) {
   const HqpTask& t = lv.task;
   const int m_eq = t.eq_rows();
   const int m_in = t.ineq_rows();
+  const int r = static_cast<int>(basis_.cols());
 
-  // Equality task restricted to the remaining space: M z = r with x = x* + N z.
+  // Equality task in the space left: M z = rhs with x = x* + Z z.
   HqpMatrix m;
-  m.noalias() = t.a * null_;
-  HqpVector r = t.b;
-  r.noalias() -= t.a * x_;
+  m.noalias() = t.a * basis_;
+  HqpVector rhs = t.b;
+  rhs.noalias() -= t.a * x_;
 
-  // Row space of M (Q1, rank k) and its min-norm least-squares step z0 = Q1 y.
-  HqpSquare q1q1t = HqpSquare::Zero(n_, n_);
-  HqpVarVector z0 = HqpVarVector::Zero(n_);
+  // Row space of M (Q1, rank k), its null space (Q2) and the min-norm LS step z0 = Q1 y.
+  HqpVarVector z0 = HqpVarVector::Zero(r);
+  HqpSquare basis_next = basis_;
   int k = 0;
-  if (m_eq > 0) {
+  if (m_eq > 0 && r > 0) {
     lv.qr_t.compute(m.transpose());
     // Rank against an absolute scale (the task's own rows), not Eigen's default relative to
-    // the largest pivot: once the space left is (numerically) empty, M = A N is all
-    // round-off and must come out as rank 0.
+    // the largest pivot: once the space left is (numerically) empty, M is all round-off and
+    // must come out as rank 0.
     const double scale = std::max(1.0, t.a.rowwise().norm().maxCoeff());
     const auto r_diag = lv.qr_t.matrixQR().diagonal();
     while (k < r_diag.size() && std::abs(r_diag(k)) > rank_tol_ * scale) ++k;
     if (k > 0) {
-      HqpSquare q(n_, n_);
-      HqpVarVector work(n_);
+      HqpSquare q(r, r);
+      HqpVarVector work(r);
       lv.qr_t.householderQ().evalTo(q, work);
       HqpMatrix bmat;
       bmat.noalias() = m * q.leftCols(k);
       lv.qr_b.compute(bmat);
-      HqpVarVector y = lv.qr_b.solve(r);
+      const HqpVarVector y = lv.qr_b.solve(rhs);
       z0.noalias() = q.leftCols(k) * y;
-      q1q1t.noalias() = q.leftCols(k) * q.leftCols(k).transpose();
+      basis_next.noalias() = basis_ * q.rightCols(r - k);
     }
   }
   lv.report.rank = k;
-  HqpSquare null_next = null_ - q1q1t;
-  Eigen::VectorXd& x_p = x_p_;
-  x_p = x_ + z0;
+  const int r_next = r - k;
+  x_p_ = x_;
+  x_p_.noalias() += basis_ * z0;
 
-  // Phase A: x = x_p + N' z, min ||z||^2, every inequality hard (this level's without slack).
-  for (int j = 0; j <= p; ++j) {
-    const Level& lj = *levels_[static_cast<size_t>(j)];
-    const int rows = lj.task.ineq_rows();
-    auto c_blk = lv.c_a.block(lj.ineq_offset, 0, lj.cap.ineq_rows, n_);
-    auto cv_blk = lv.cv_a.segment(lj.ineq_offset, lj.cap.ineq_rows);
-    c_blk.setZero();
-    cv_blk.setOnes();  // padding rows: 0 z + 1 >= 0, never active
-    if (rows == 0) continue;
-    c_blk.topRows(rows).noalias() = -lj.task.d * null_next;
-    cv_blk.head(rows) = lj.task.f - lj.task.d * x_p;
-    if (j < p) cv_blk.head(rows) += lj.slack.head(rows);
-  }
-  QpStatus st = lv.qp_a->solve(lv.h_a, lv.g_a, lv.c_a, lv.cv_a, lv.y_a, true);
-  lv.report.qp_iterations = lv.qp_a->last_iterations();
-  if (st == QpStatus::kOptimal) {
-    x_ = x_p;
-    x_.noalias() += null_next * lv.y_a;
-    lv.report.phase = HqpPhase::kExact;
+  // Phase A: x = x_p + Z' z, min ||z||^2, every inequality hard (this level's without slack).
+  bool exact_ok = false;
+  if (lv.ineq_total == 0) {
+    exact_ok = true;  // nothing to satisfy: the LS point is optimal
+  } else if (r_next == 0) {
+    exact_ok = true;  // no freedom left: x_p must satisfy the inequalities as it is
+    for (int j = 0; j <= p && exact_ok; ++j) {
+      const Level& lj = *levels_[static_cast<size_t>(j)];
+      const int rows = lj.task.ineq_rows();
+      if (rows == 0) continue;
+      const double worst = j < p ? (lj.task.d * x_p_ - lj.held.head(rows)).maxCoeff()
+                                 : (lj.task.d * x_p_ - lj.task.f).maxCoeff();
+      exact_ok = worst <= feas_tol_ * (1.0 + lj.task.f.cwiseAbs().maxCoeff());
+    }
   } else {
-    // Phase B: (z, w) with x = x* + N z:
-    //   min ||M z - r||^2 + ||w||^2   s.t.  D_p x - f_p <= w,  D_j x <= f_j + w*_j (j < p).
-    const int nb = n_ + lv.cap.ineq_rows;
-    lv.h_b.setZero();
-    lv.h_b.topLeftCorner(n_, n_).noalias() = m.transpose() * m;
-    // eiquadprog needs H > 0: a relative ridge far below the solve tolerance.
-    const double reg = 1e-12 * std::max(1.0, lv.h_b.diagonal().head(n_).maxCoeff());
-    lv.h_b.topLeftCorner(n_, n_).diagonal().array() += reg;
-    lv.h_b.bottomRightCorner(lv.cap.ineq_rows, lv.cap.ineq_rows).setIdentity();
-    lv.g_b.setZero();
-    lv.g_b.head(n_).noalias() = -m.transpose() * r;
+    QpSlot& s = lv.exact[static_cast<size_t>(r_next)];
     for (int j = 0; j <= p; ++j) {
       const Level& lj = *levels_[static_cast<size_t>(j)];
       const int rows = lj.task.ineq_rows();
-      auto c_blk = lv.c_b.block(lj.ineq_offset, 0, lj.cap.ineq_rows, nb);
-      auto cv_blk = lv.cv_b.segment(lj.ineq_offset, lj.cap.ineq_rows);
+      auto c_blk = s.c.middleRows(lj.ineq_offset, lj.cap.ineq_rows);
+      auto cv_blk = s.cv.segment(lj.ineq_offset, lj.cap.ineq_rows);
+      c_blk.setZero();
+      cv_blk.setOnes();  // padding rows: 0 z + 1 >= 0, never active
+      if (rows == 0) continue;
+      c_blk.topRows(rows).noalias() = -lj.task.d * basis_next;
+      cv_blk.head(rows) = (j < p ? lj.held.head(rows) : lj.task.f) - lj.task.d * x_p_;
+    }
+    lv.report.qp_status = s.qp->solve(s.h, s.g, s.c, s.cv, s.y);
+    exact_ok = lv.report.qp_status == QpStatus::kOptimal;
+    lv.report.qp_iterations = s.qp->last_iterations();
+    if (exact_ok) x_p_.noalias() += basis_next * s.y;
+  }
+
+  if (exact_ok) {
+    x_ = x_p_;
+    lv.report.phase = HqpPhase::kExact;
+  } else {
+    // Phase B: (z, w) with x = x* + Z z:
+    //   min ||M z - rhs||^2 + ||w||^2  s.t.  D_p x - f_p <= w,  D_j x <= f_j + w*_j (j < p).
+    QpSlot& s = lv.slack_phase[static_cast<size_t>(r)];
+    const int cap_in = lv.cap.ineq_rows;
+    s.h.setZero();
+    s.h.topLeftCorner(r, r).noalias() = m.transpose() * m;
+    // eiquadprog needs H > 0: a relative ridge far below the solve tolerance.
+    const double reg = 1e-12 * std::max(1.0, r > 0 ? s.h.diagonal().head(r).maxCoeff() : 0.0);
+    s.h.topLeftCorner(r, r).diagonal().array() += reg;
+    s.h.bottomRightCorner(cap_in, cap_in).setIdentity();
+    s.g.setZero();
+    s.g.head(r).noalias() = -m.transpose() * rhs;
+    for (int j = 0; j <= p; ++j) {
+      const Level& lj = *levels_[static_cast<size_t>(j)];
+      const int rows = lj.task.ineq_rows();
+      auto c_blk = s.c.middleRows(lj.ineq_offset, lj.cap.ineq_rows);
+      auto cv_blk = s.cv.segment(lj.ineq_offset, lj.cap.ineq_rows);
       c_blk.setZero();
       cv_blk.setOnes();
       if (rows == 0) continue;
-      c_blk.topLeftCorner(rows, n_).noalias() = -lj.task.d * null_;
-      cv_blk.head(rows) = lj.task.f - lj.task.d * x_;
-      if (j < p) {
-        cv_blk.head(rows) += lj.slack.head(rows);
-      } else {
-        c_blk.block(0, n_, rows, rows).setIdentity();
-      }
+      c_blk.topLeftCorner(rows, r).noalias() = -lj.task.d * basis_;
+      cv_blk.head(rows) = (j < p ? lj.held.head(rows) : lj.task.f) - lj.task.d * x_;
+      if (j == p) c_blk.block(0, r, rows, rows).setIdentity();
     }
-    st = lv.qp_b->solve(lv.h_b, lv.g_b, lv.c_b, lv.cv_b, lv.y_b, false);
-    lv.report.qp_iterations += lv.qp_b->last_iterations();
+    const QpStatus st = s.qp->solve(s.h, s.g, s.c, s.cv, s.y);
+    lv.report.qp_status = st;
+    lv.report.qp_iterations += s.qp->last_iterations();
     lv.report.phase = HqpPhase::kSlack;
     if (st != QpStatus::kOptimal) {
       lv.report.ok = false;
       return false;
     }
-    x_.noalias() += null_ * lv.y_b.head(n_);
-    lv.slack.head(m_in) = lv.y_b.segment(n_, m_in);
+    x_.noalias() += basis_ * s.y.head(r);
+    lv.slack.head(m_in) = s.y.segment(r, m_in);
   }
-  null_ = null_next;
+  basis_ = basis_next;
+  lv.held.head(m_in) = t.f + lv.slack.head(m_in);
+  for (int j = 0; j <= p; ++j) {
+    Level& lj = *levels_[static_cast<size_t>(j)];
+    const int rows = lj.task.ineq_rows();
+    if (rows == 0) continue;
+    lj.held.head(rows) = lj.held.head(rows).cwiseMax(
+        lj.task.d * x_ + feas_tol_ * (1.0 + lj.task.f.cwiseAbs().array()).matrix());
+  }
   lv.report.ok = true;
   lv.report.eq_residual_sq = m_eq > 0 ? (t.a * x_ - t.b).squaredNorm() : 0.0;
   lv.report.slack_sq = lv.slack.squaredNorm();

@@ -12,15 +12,15 @@ namespace eq = eiquadprog::solvers;
 class EiquadprogBackend final : public QpBackend {
  public:
   EiquadprogBackend(int n_vars, int n_ineq)
-      : ce_(0, n_vars), ce0_(0), identity_(Eigen::MatrixXd::Identity(n_vars, n_vars)) {
+      : ce_(0, n_vars), ce0_(0) {
     solver_.reset(static_cast<size_t>(n_vars), 0, static_cast<size_t>(n_ineq));
   }
 
   QpStatus solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& g, const Eigen::MatrixXd& c_mat,
-                 const Eigen::VectorXd& c_vec, Eigen::VectorXd& y, bool h_is_identity) override {
-    // With H = I the inverse Cholesky factor is I as well: hand it over instead of factoring.
-    solver_.is_inverse_provided_ = h_is_identity;
-    if (h_is_identity) solver_.m_J = identity_;
+                 const Eigen::VectorXd& c_vec, Eigen::VectorXd& y) override {
+    // eiquadprog could take the inverse Cholesky factor (I for the H = I of phase A), but that
+    // code path evaluates J (J' g) through a heap temporary; factoring is allocation-free.
+    solver_.is_inverse_provided_ = false;
     const eq::EiquadprogFast_status st = solver_.solve_quadprog(h, g, ce_, ce0_, c_mat, c_vec, y);
     switch (st) {
       case eq::EIQUADPROG_FAST_OPTIMAL: return QpStatus::kOptimal;
@@ -34,7 +34,6 @@ class EiquadprogBackend final : public QpBackend {
   eq::EiquadprogFast solver_;
   Eigen::MatrixXd ce_;
   Eigen::VectorXd ce0_;
-  Eigen::MatrixXd identity_;
 };
 
 }  // namespace

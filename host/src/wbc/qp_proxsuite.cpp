@@ -24,7 +24,7 @@ class ProxsuiteBackend final : public QpBackend {
   }
 
   QpStatus solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& g, const Eigen::MatrixXd& c_mat,
-                 const Eigen::VectorXd& c_vec, Eigen::VectorXd& y, bool) override {
+                 const Eigen::VectorXd& c_vec, Eigen::VectorXd& y) override {
     lower_ = -c_vec;
     if (!initialised_) {
       qp_.init(h, g, std::nullopt, std::nullopt, c_mat, lower_, upper_);

@@ -3,10 +3,12 @@
 // Level p holds an equality task A_p x = b_p (least squares) and an inequality task
 // D_p x <= f_p (relaxed by slacks w_p, ||w_p||^2 minimised together with the equality
 // residual). Each level is solved optimally inside the optimal set of all levels above:
-//     x = x* + N z,   N = projector onto the null space of the equality tasks above,
+//     x = x* + Z z,   Z = orthonormal basis of the null space of the equality tasks above,
 //     D_j x <= f_j + w*_j for every level j above (their slacks kept, never re-opened).
 // The optimal set of level p is {x : A_p x = A_p x*, D_p x <= f_p + w*_p} (the objective is
-// strictly convex in (A_p x, w)), so the next level only needs N and the fixed slacks.
+// strictly convex in (A_p x, w)), so the next level only needs Z and the fixed slacks.
+// Working in the basis keeps every QP as small as the freedom left (12, 6, 0 variables for
+// the standing WBC instead of 30).
 //
 // Per level, phase A first tries the cheap exact case: the least-squares step of the
 // equality task (QR, min-norm) plus the smallest null-space correction that satisfies every
@@ -14,8 +16,9 @@
 // bound (LS residual, zero slack), so it is optimal. Otherwise phase B solves the level's
 // full QP in (z, w).
 //
-// All buffers have fixed capacity (Eigen's fixed-max-size dynamic matrices and QP backends
-// sized at construction): solve() performs no heap allocation.
+// All buffers have fixed capacity (Eigen's fixed-max-size dynamic matrices, and one QP
+// workspace per possible QP size, all sized at construction): solve() performs no heap
+// allocation whatever the ranks and the active rows.
 #pragma once
 
 #include <Eigen/Core>
@@ -61,6 +64,7 @@ struct HqpLevelReport {
   double slack_sq = 0.0;        // ||w||^2
   int rank = 0;                 // rank of this level's equality task in the remaining space
   int qp_iterations = 0;
+  QpStatus qp_status = QpStatus::kOptimal;  // of the last QP of this level
 };
 
 class HierarchicalQp {
@@ -96,7 +100,8 @@ class HierarchicalQp {
   std::vector<std::unique_ptr<Level>> levels_;
   Eigen::VectorXd x_;
   Eigen::VectorXd x_p_;  // least-squares point of the level being solved
-  HqpSquare null_;  // projector onto the null space of the equality tasks solved so far
+  HqpSquare basis_;      // n x r: orthonormal basis of the space left by the levels solved
+  double feas_tol_ = 1e-9;
 };
 
 }  // namespace sf::host

@@ -21,12 +21,11 @@ enum class QpStatus { kOptimal, kInfeasible, kFailed };
 class QpBackend {
  public:
   virtual ~QpBackend() = default;
-  // H must be symmetric positive definite for eiquadprog (the caller regularises);
-  // h_is_identity lets an active-set solver skip the factorisation. Sizes must equal the
-  // construction sizes; solve() allocates nothing.
+  // H must be symmetric positive definite for eiquadprog (the caller regularises). Sizes
+  // must equal the construction sizes.
   virtual QpStatus solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& g,
                          const Eigen::MatrixXd& c_mat, const Eigen::VectorXd& c_vec,
-                         Eigen::VectorXd& y, bool h_is_identity) = 0;
+                         Eigen::VectorXd& y) = 0;
   virtual int last_iterations() const = 0;
 };
 
