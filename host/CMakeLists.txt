@@ -83,3 +83,13 @@ add_executable(bench_wbc bench/bench_wbc.cpp)
 target_link_libraries(bench_wbc PRIVATE sf_host_wbc)
 sf_host_target(bench_wbc)
 sf_add_bench(bench_wbc)
+
+# --- foot driver and robot bus on the generated protocol codecs ---------------------------
+add_library(sf_host_driver STATIC src/driver/message_codec.cpp src/driver/foot_driver.cpp
+  src/driver/robot_bus.cpp)
+target_include_directories(sf_host_driver PUBLIC include)
+target_link_libraries(sf_host_driver PUBLIC sf_host_link sf_protocol Eigen3::Eigen)
+sf_host_target(sf_host_driver)
+
+sf_host_gtest(host_test_driver tests/test_driver.cpp)
+target_link_libraries(host_test_driver PRIVATE sf_host_driver)

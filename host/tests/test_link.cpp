@@ -10,42 +10,13 @@
 #include <cstring>
 #include <string>
 
+#include "bench_server.h"
 #include "sf/host/can_link.h"
 
 namespace sf::host {
 namespace {
 
-class BenchServer {
- public:
-  BenchServer() {
-    char dir_template[] = "/tmp/sf_link_test_XXXXXX";
-    dir_ = ::mkdtemp(dir_template);
-    path_ = dir_ + "/foot_bus.sock";
-    listen_fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET, 0);
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    std::strncpy(addr.sun_path, path_.c_str(), sizeof addr.sun_path - 1);
-    EXPECT_EQ(::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-    EXPECT_EQ(::listen(listen_fd_, 4), 0);
-  }
-  ~BenchServer() {
-    if (conn_fd_ >= 0) ::close(conn_fd_);
-    ::close(listen_fd_);
-    ::unlink(path_.c_str());
-    ::rmdir(dir_.c_str());
-  }
-  void accept_client() { conn_fd_ = ::accept(listen_fd_, nullptr, nullptr); }
-  void close_client() {
-    ::close(conn_fd_);
-    conn_fd_ = -1;
-  }
-  int conn() const { return conn_fd_; }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string dir_, path_;
-  int listen_fd_ = -1, conn_fd_ = -1;
-};
+using test::BenchServer;
 
 TEST(BenchLink, FramesCrossBothWays) {
   BenchServer server;

@@ -1,0 +1,54 @@
+// Robot bus (bench stand-in for ANYmal's drives and state estimator, protocol/README.md):
+// JointState x4 + BaseStatePose/Twist in, JointTorqueCmd x4 out, and the lockstep handshake
+// (LockstepSync in, LockstepDone out) that makes a bench run independent of machine speed.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "sf/host/can_link.h"
+#include "sf/host/message_codec.h"
+#include "sf/host/robot_model.h"
+
+namespace sf::host {
+
+struct LockstepTick {
+  uint32_t tick = 0;
+  uint64_t sim_time_us = 0;
+};
+
+enum class BusWait { kSync, kTimeout, kClosed };
+
+class RobotBus {
+ public:
+  explicit RobotBus(CanLink& link);
+
+  // Receives state frames until LockstepSync arrives (kSync, `out` filled), the timeout
+  // passes or the link closes.
+  BusWait wait_for_sync(int timeout_ms, LockstepTick& out);
+  // Receives whatever is waiting (hardware: no lockstep); returns the frames handled.
+  int drain();
+
+  const RobotState& state() const { return state_; }
+  // True when every state frame (4 joints, pose, twist) of `tick` has arrived.
+  bool state_complete(uint32_t tick) const;
+  bool any_state_received() const { return seen_mask_ != 0; }
+
+  bool send_torques(uint32_t tick, const std::array<double, kNumJoints>& torque_nm, bool damping);
+  bool send_done(uint32_t tick);
+
+  const FrameDecoder& decoder() const { return decoder_; }
+
+ private:
+  void handle(const CanFrame& f, LockstepTick* sync, bool* got_sync);
+
+  CanLink& link_;
+  FrameDecoder decoder_;
+  FrameEncoder encoder_;
+  RobotState state_;
+  std::array<uint32_t, 6> tick_of_{};  // last tick per state frame: 4 joints, pose, twist
+  uint32_t seen_mask_ = 0;
+  MessageCodec sync_, done_, joint_state_, torque_cmd_, pose_, twist_;
+};
+
+}  // namespace sf::host

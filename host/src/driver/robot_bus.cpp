@@ -1,0 +1,118 @@
+#include "sf/host/robot_bus.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sf::host {
+namespace {
+
+constexpr uint32_t kIdSync = 0x200, kIdDone = 0x201, kIdTorqueBase = 0x210, kIdJointBase = 0x220,
+                   kIdPose = 0x230, kIdTwist = 0x231;
+
+enum JointSig { kJTick, kPosHaa, kPosHfe, kPosKfe, kVelHaa, kVelHfe, kVelKfe };
+enum TorqueSig { kTTick, kTauHaa, kTauHfe, kTauKfe, kTMode };
+enum PoseSig { kPTick, kPx, kPy, kPz, kQw, kQx, kQy, kQz };
+enum TwistSig { kWTick, kVx, kVy, kVz, kWx, kWy, kWz };
+
+}  // namespace
+
+RobotBus::RobotBus(CanLink& link)
+    : link_(link),
+      sync_(kIdSync, {"Tick", "SimTime_us"}),
+      done_(kIdDone, {"Tick"}),
+      joint_state_(kIdJointBase + 1, {"Tick", "Position_HAA", "Position_HFE", "Position_KFE",
+                                      "Velocity_HAA", "Velocity_HFE", "Velocity_KFE"}),
+      torque_cmd_(kIdTorqueBase + 1, {"Tick", "Torque_HAA", "Torque_HFE", "Torque_KFE", "Mode"}),
+      pose_(kIdPose, {"Tick", "Position_X", "Position_Y", "Position_Z", "Quat_W", "Quat_X", "Quat_Y", "Quat_Z"}),
+      twist_(kIdTwist, {"Tick", "LinVel_X", "LinVel_Y", "LinVel_Z", "AngVel_X", "AngVel_Y", "AngVel_Z"}) {}
+
+void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
+  const bool known = f.id == kIdSync || f.id == kIdPose || f.id == kIdTwist ||
+                     (f.id > kIdJointBase && f.id <= kIdJointBase + kNumLegs);
+  if (!known) return;  // e.g. another host's commands echoed on the bus
+  double v[SF_MSG_MAX_SIGNALS];
+  if (decoder_.decode(f, v) != SF_FRAME_OK) return;
+  if (f.id == kIdSync) {
+    sync->tick = static_cast<uint32_t>(sync_.get(v, 0));
+    sync->sim_time_us = static_cast<uint64_t>(sync_.get(v, 1));
+    *got_sync = true;
+  } else if (f.id == kIdPose) {
+    state_.base_pos_w = Eigen::Vector3d(pose_.get(v, kPx), pose_.get(v, kPy), pose_.get(v, kPz));
+    state_.base_quat_wb = Eigen::Quaterniond(pose_.get(v, kQw), pose_.get(v, kQx), pose_.get(v, kQy),
+                                             pose_.get(v, kQz)).normalized();
+    tick_of_[4] = static_cast<uint32_t>(pose_.get(v, kPTick));
+    seen_mask_ |= 1u << 4;
+  } else if (f.id == kIdTwist) {
+    state_.base_linvel_w = Eigen::Vector3d(twist_.get(v, kVx), twist_.get(v, kVy), twist_.get(v, kVz));
+    state_.base_angvel_b = Eigen::Vector3d(twist_.get(v, kWx), twist_.get(v, kWy), twist_.get(v, kWz));
+    tick_of_[5] = static_cast<uint32_t>(twist_.get(v, kWTick));
+    seen_mask_ |= 1u << 5;
+  } else {
+    const size_t leg = f.id - kIdJointBase - 1;  // the four layouts are identical
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      state_.joint_pos_rad[leg * kJointsPerLeg + static_cast<size_t>(j)] = joint_state_.get(v, kPosHaa + j);
+      state_.joint_vel_radps[leg * kJointsPerLeg + static_cast<size_t>(j)] = joint_state_.get(v, kVelHaa + j);
+    }
+    tick_of_[leg] = static_cast<uint32_t>(joint_state_.get(v, kJTick));
+    seen_mask_ |= 1u << leg;
+  }
+}
+
+BusWait RobotBus::wait_for_sync(int timeout_ms, LockstepTick& out) {
+  CanFrame f;
+  bool got = false;
+  while (!got) {
+    const RecvStatus st = link_.receive(f, timeout_ms);
+    if (st == RecvStatus::kTimeout) return BusWait::kTimeout;
+    if (st == RecvStatus::kClosed) return BusWait::kClosed;
+    if (st == RecvStatus::kFrame) handle(f, &out, &got);
+  }
+  return BusWait::kSync;
+}
+
+int RobotBus::drain() {
+  CanFrame f;
+  LockstepTick ignored;
+  bool got = false;
+  int n = 0;
+  for (;;) {
+    const RecvStatus st = link_.receive(f, 0);
+    if (st == RecvStatus::kFrame) {
+      handle(f, &ignored, &got);
+      ++n;
+    } else if (st != RecvStatus::kErrorFrame) {
+      return n;
+    }
+  }
+}
+
+bool RobotBus::state_complete(uint32_t tick) const {
+  if (seen_mask_ != 0x3Fu) return false;
+  return std::all_of(tick_of_.begin(), tick_of_.end(), [tick](uint32_t t) { return t == tick; });
+}
+
+bool RobotBus::send_torques(uint32_t tick, const std::array<double, kNumJoints>& torque_nm, bool damping) {
+  bool ok = true;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    double v[SF_MSG_MAX_SIGNALS] = {};
+    torque_cmd_.set(v, kTTick, tick);
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      // The frame carries +-80 Nm; the controller's limit keeps it inside, this guards NaN.
+      const double t = torque_nm[static_cast<size_t>(leg * kJointsPerLeg + j)];
+      torque_cmd_.set(v, kTauHaa + j, damping || !std::isfinite(t) ? 0.0 : std::clamp(t, -80.0, 80.0));
+    }
+    torque_cmd_.set(v, kTMode, damping ? 1.0 : 0.0);
+    CanFrame f;
+    ok = encoder_.encode(kIdTorqueBase + static_cast<uint32_t>(leg) + 1, v, f) && link_.send(f) && ok;
+  }
+  return ok;
+}
+
+bool RobotBus::send_done(uint32_t tick) {
+  double v[SF_MSG_MAX_SIGNALS] = {};
+  done_.set(v, 0, tick);
+  CanFrame f;
+  return encoder_.encode(kIdDone, v, f) && link_.send(f);
+}
+
+}  // namespace sf::host
