@@ -67,7 +67,8 @@ target_compile_definitions(sf_host_model PRIVATE EIGEN_DONT_PARALLELIZE
   SF_DEFAULT_SHARE_DIR="${SF_CMEEL_PREFIX}/share")
 sf_host_target(sf_host_model)
 
-add_library(sf_host_wbc STATIC src/wbc/wbc.cpp src/wbc/wbc_tasks.cpp)
+add_library(sf_host_wbc STATIC src/wbc/wbc.cpp src/wbc/wbc_tasks.cpp src/wbc/command_guard.cpp
+  src/wbc/standing.cpp)
 target_include_directories(sf_host_wbc PUBLIC include)
 target_link_libraries(sf_host_wbc PUBLIC sf_host_model sf_host_hqp sf_host_estimation)
 sf_host_target(sf_host_wbc)
@@ -93,3 +94,6 @@ sf_host_target(sf_host_driver)
 
 sf_host_gtest(host_test_driver tests/test_driver.cpp)
 target_link_libraries(host_test_driver PRIVATE sf_host_driver)
+
+sf_host_gtest(host_test_supervision tests/test_supervision.cpp)
+target_link_libraries(host_test_supervision PRIVATE sf_host_wbc)

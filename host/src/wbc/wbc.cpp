@@ -88,7 +88,11 @@ void WholeBodyController::build_tasks(const ContactInput& contacts, const WbcRef
 
 bool WholeBodyController::update(const VectorQ& q, const VectorV& v, const ContactInput& contacts,
                                  const WbcReference& ref, WbcOutput& out) {
-  model_.update(q, v);
+  update_model(q, v);
+  return solve(contacts, ref, out);
+}
+
+bool WholeBodyController::solve(const ContactInput& contacts, const WbcReference& ref, WbcOutput& out) {
   build_tasks(contacts, ref, out);
   out.ok = hqp_.solve();
   if (out.ok) {

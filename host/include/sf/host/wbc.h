@@ -80,6 +80,10 @@ class WholeBodyController {
   // allocation.
   bool update(const VectorQ& q, const VectorV& v, const ContactInput& contacts,
               const WbcReference& ref, WbcOutput& out);
+  // The same in two steps, for callers that need the kinematics in between (the daemon's
+  // drift correction needs the shank orientations before the normals are known).
+  void update_model(const VectorQ& q, const VectorV& v) { model_.update(q, v); }
+  bool solve(const ContactInput& contacts, const WbcReference& ref, WbcOutput& out);
 
   void set_mode(ControllerMode m) { settings_.mode = m; }
   ControllerMode mode() const { return settings_.mode; }

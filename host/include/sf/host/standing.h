@@ -1,0 +1,55 @@
+// Standing controller: from the state it starts in, it raises the CoM over the centre of the
+// footholds to the commanded height with a minimum-jerk profile, then holds the commanded
+// base pose (CoM position offset, height, roll/pitch/yaw). Every foot is in stance; the WBC
+// keeps them fixed (no contact motion) where they were when standing started.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "sf/host/robot_model.h"
+#include "sf/host/wbc.h"
+
+namespace sf::host {
+
+struct StandingSettings {
+  double height_m = 0.46;        // CoM above the mean foothold (ankle centre) height
+  double stand_up_duration_s = 2.0;
+};
+
+struct BasePoseCommand {
+  Eigen::Vector2d com_offset_xy_m = Eigen::Vector2d::Zero();  // from the footholds' centre
+  double height_m = 0.46;
+  double roll_rad = 0.0, pitch_rad = 0.0, yaw_offset_rad = 0.0;  // yaw relative to start
+};
+
+class StandingController {
+ public:
+  explicit StandingController(const StandingSettings& s);
+
+  // Captures the footholds, CoM and base orientation of the model's current state.
+  void start(const RobotModel& model, double t_s);
+  bool started() const { return started_; }
+  // A new pose to move to (minimum jerk over stand_up_duration_s from the current target).
+  void command(const BasePoseCommand& pose, double t_s);
+  WbcReference reference(double t_s) const;
+  ContactMask contacts() const { return {true, true, true, true}; }
+  bool settled(double t_s) const { return started_ && t_s >= t0_ + s_.stand_up_duration_s; }
+
+ private:
+  struct Pose {
+    Eigen::Vector3d com;
+    Eigen::Quaterniond quat;
+  };
+  Pose target_of(const BasePoseCommand& c) const;
+
+  StandingSettings s_;
+  bool started_ = false;
+  double t0_ = 0.0;
+  Pose from_, to_;
+  Eigen::Vector3d foothold_centre_ = Eigen::Vector3d::Zero();
+  double start_yaw_ = 0.0;
+  std::array<Eigen::Vector3d, kNumLegs> footholds_{};
+};
+
+}  // namespace sf::host
