@@ -97,3 +97,18 @@ target_link_libraries(host_test_driver PRIVATE sf_host_driver)
 
 sf_host_gtest(host_test_supervision tests/test_supervision.cpp)
 target_link_libraries(host_test_supervision PRIVATE sf_host_wbc)
+
+# --- footd: the controller daemon ---------------------------------------------------------
+add_library(sf_footd STATIC src/footd/footd_config.cpp src/footd/footd.cpp)
+target_include_directories(sf_footd PUBLIC include)
+target_link_libraries(sf_footd PUBLIC sf_host_wbc sf_host_driver PRIVATE yaml-cpp)
+sf_host_target(sf_footd)
+
+add_executable(footd src/footd/main.cpp)
+target_link_libraries(footd PRIVATE sf_footd)
+sf_host_target(footd)
+
+sf_host_gtest(host_test_footd tests/test_footd.cpp)
+target_link_libraries(host_test_footd PRIVATE sf_footd)
+target_compile_definitions(host_test_footd PRIVATE SF_FOOTD_PATH="$<TARGET_FILE:footd>")
+add_dependencies(host_test_footd footd)

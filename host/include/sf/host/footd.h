@@ -1,0 +1,87 @@
+// The controller daemon's loop: links -> foot driver / robot bus -> drift correction ->
+// standing reference -> WBC -> command guard -> torques. Lockstep with the bench (one
+// LockstepSync per 2.5 ms of simulated time, answered by JointTorqueCmd x4 + LockstepDone)
+// or paced by the wall clock at 400 Hz on hardware.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <cstdio>
+#include <memory>
+
+#include "sf/host/can_link.h"
+#include "sf/host/command_guard.h"
+#include "sf/host/drift_correction.h"
+#include "sf/host/foot_driver.h"
+#include "sf/host/footd_config.h"
+#include "sf/host/robot_bus.h"
+#include "sf/host/standing.h"
+#include "sf/host/wbc.h"
+
+namespace sf::host {
+
+// Line logger: "<time> <level> <message>", formatted into a stack buffer (no heap).
+class Logger {
+ public:
+  explicit Logger(std::FILE* out) : out_(out) {}
+  void set_time_s(double t) { t_ = t; }
+  void log(const char* level, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+
+ private:
+  std::FILE* out_;
+  double t_ = 0.0;
+};
+
+struct FootdHealth {
+  uint64_t ticks = 0;
+  uint64_t incomplete_state_ticks = 0;  // a tick without all robot-state frames of that tick
+  uint64_t mode_switches = 0;
+  double compute_us_max = 0.0;
+  double compute_us_sum = 0.0;
+  std::array<uint64_t, kNumLegs> drift_corrections{};
+};
+
+// Requests from signal handlers, read once per tick.
+struct FootdControl {
+  std::atomic<bool> stop{false};
+  std::atomic<int> mode_request{0};  // 0 none, 1 standard, 2 terrain_aware
+};
+
+class Footd {
+ public:
+  // Opens both links and loads the robot model; throws LinkError / ConfigError.
+  Footd(const FootdConfig& config, Logger& log);
+  // Runs until stopped, the bench closes the bus, or run_for_s; returns the exit status
+  // (0 clean, 1 bench hung / link failure).
+  int run(FootdControl& control);
+
+  const FootdHealth& health() const { return health_; }
+  const CommandGuard& guard() const { return guard_; }
+  const FootDriver& feet() const { return feet_; }
+  ControllerMode mode() const { return wbc_.mode(); }
+
+ private:
+  int run_lockstep(FootdControl& control);
+  int run_wall_clock(FootdControl& control);
+  void control_tick(uint32_t tick, uint64_t now_us, bool state_ok);
+  void apply_requests(FootdControl& control);
+  void log_health();
+
+  FootdConfig cfg_;
+  Logger& log_;
+  std::unique_ptr<CanLink> foot_link_, robot_link_;
+  FootDriver feet_;
+  RobotBus robot_;
+  RobotModel model_;
+  WholeBodyController wbc_;
+  StandingController standing_;
+  CommandGuard guard_;
+  std::array<DriftCorrector, kNumLegs> drift_;
+  ContactInput contacts_;
+  WbcOutput out_;
+  FootdHealth health_;
+  double next_health_s_ = 0.0;
+  double t_s_ = 0.0;
+};
+
+}  // namespace sf::host

@@ -1,0 +1,50 @@
+// footd's configuration file (YAML), validated as a whole: every key known, every value of
+// the right type and range. A bad file is refused with one message naming the file, the key
+// and what is wrong (FootdConfigError).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "sf/host/command_guard.h"
+#include "sf/host/foot_driver.h"
+#include "sf/host/standing.h"
+#include "sf/host/wbc.h"
+
+namespace sf::host {
+
+class FootdConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct LinkConfig {
+  enum class Type { kBench, kSocketCan } type = Type::kBench;
+  std::string socket_path;  // bench
+  std::string interface;    // socketcan
+};
+
+enum class LoopClock { kLockstep, kWall };
+
+struct FootdConfig {
+  std::string source;  // the file it was read from
+  std::string robot_params_path;
+  std::string share_dir;
+  LinkConfig foot_bus, robot_bus;
+  LoopClock clock = LoopClock::kLockstep;
+  double rate_hz = 400.0;
+  double sync_timeout_s = 10.0;     // lockstep: no LockstepSync for this long = bench hung
+  double run_for_s = 0.0;           // 0 = until SIGINT/SIGTERM or the bench closes the bus
+  WbcSettings wbc;
+  StandingSettings standing;
+  FootDriverSettings feet;
+  int feet_state_rate_hz = 400;
+  GuardSettings guard;
+  std::string log_file;             // empty = stderr
+  double health_period_s = 1.0;
+};
+
+// Parses and validates; relative paths are relative to the config file's folder.
+FootdConfig load_footd_config(const std::string& path);
+
+}  // namespace sf::host

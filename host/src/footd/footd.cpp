@@ -1,0 +1,214 @@
+#include "sf/host/footd.h"
+
+#include <time.h>
+
+#include <chrono>
+#include <cstdarg>
+
+namespace sf::host {
+namespace {
+
+std::unique_ptr<CanLink> open_link(const LinkConfig& l) {
+  return l.type == LinkConfig::Type::kBench ? open_bench(l.socket_path) : open_socketcan(l.interface);
+}
+
+AnkleLimits ankle_limits(const RobotParams& p) {
+  AnkleLimits a;
+  a.pitch_max_rad = p.ankle_pitch_max_rad;
+  a.roll_max_rad = p.ankle_roll_max_rad;
+  return a;
+}
+
+uint64_t monotonic_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<uint64_t>(ts.tv_sec) * 1000000ull + static_cast<uint64_t>(ts.tv_nsec) / 1000ull;
+}
+
+}  // namespace
+
+void Logger::log(const char* level, const char* fmt, ...) {
+  char msg[512];
+  va_list ap;
+  va_start(ap, fmt);
+  std::vsnprintf(msg, sizeof msg, fmt, ap);
+  va_end(ap);
+  std::fprintf(out_, "[%10.4f] %-5s %s\n", t_, level, msg);
+  std::fflush(out_);
+}
+
+Footd::Footd(const FootdConfig& config, Logger& log)
+    : cfg_(config),
+      log_(log),
+      foot_link_(open_link(config.foot_bus)),
+      robot_link_(open_link(config.robot_bus)),
+      feet_(*foot_link_, config.feet),
+      robot_(*robot_link_),
+      model_(load_robot_params(config.robot_params_path, config.share_dir)),
+      wbc_(model_, config.wbc),
+      standing_(config.standing),
+      guard_(config.guard) {
+  const AnkleLimits limits = ankle_limits(model_.params());
+  for (DriftCorrector& d : drift_) d = DriftCorrector(limits);
+  log_.log("info", "footd: foot bus %s, robot bus %s, %s clock, mode %s, gamma %.2f, solver %s",
+           foot_link_->describe().c_str(), robot_link_->describe().c_str(),
+           cfg_.clock == LoopClock::kLockstep ? "lockstep" : "wall", controller_mode_name(wbc_.mode()),
+           cfg_.wbc.gamma, qp_solver_name(cfg_.wbc.solver));
+  log_.log("info", "robot model: %s, %.2f kg", model_.params().urdf_path.c_str(), model_.total_mass_kg());
+}
+
+void Footd::apply_requests(FootdControl& control) {
+  const int req = control.mode_request.exchange(0);
+  if (req == 0) return;
+  const ControllerMode m = req == 1 ? ControllerMode::kStandard : ControllerMode::kTerrainAware;
+  if (m != wbc_.mode()) {
+    wbc_.set_mode(m);
+    ++health_.mode_switches;
+    log_.log("info", "controller mode -> %s", controller_mode_name(m));
+  }
+}
+
+void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
+  const auto t0 = std::chrono::steady_clock::now();
+  t_s_ = static_cast<double>(now_us) * 1e-6;
+  log_.set_time_s(t_s_);
+  feet_.drain(now_us);
+  bool ok = false;
+  if (state_ok) {
+    VectorQ q;
+    VectorV v;
+    model_.state_to_qv(robot_.state(), q, v);
+    wbc_.update_model(q, v);
+    if (!standing_.started()) {
+      standing_.start(model_, t_s_);
+      log_.log("info", "standing up to %.3f m over %.2f s", cfg_.standing.height_m,
+               cfg_.standing.stand_up_duration_s);
+    }
+    // Sensed normals: the sole's filter orientation, drift-corrected against the shank
+    // orientation from leg kinematics (eq. 3-6); its z axis is the surface normal.
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const size_t i = static_cast<size_t>(leg);
+      const FootState& f = feet_.foot(leg);
+      contacts_.sensed_normal_valid[i] = f.orientation_usable();
+      if (!f.orientation_usable()) continue;
+      const DriftResult dr = drift_[i].update(Eigen::Quaterniond(model_.leg(leg).r_ws), f.q_w1f);
+      if (dr.status == DriftStatus::kCorrected) ++health_.drift_corrections[i];
+      contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
+    }
+    contacts_.in_contact = standing_.contacts();
+    ok = wbc_.solve(contacts_, standing_.reference(t_s_), out_);
+  } else {
+    ++health_.incomplete_state_ticks;
+  }
+  const GuardedCommand& cmd = guard_.filter(ok, out_.torque_nm);
+  robot_.send_torques(tick, cmd.torque_nm, cmd.damping());
+  const std::array<ContactHintValue, kNumLegs> hints{ContactHintValue::kStance, ContactHintValue::kStance,
+                                                     ContactHintValue::kStance, ContactHintValue::kStance};
+  feet_.contact_hint(hints);
+  if (tick % 4 == 0) feet_.time_sync(now_us);  // 100 Hz
+  ++health_.ticks;
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  health_.compute_us_sum += us;
+  if (us > health_.compute_us_max) health_.compute_us_max = us;
+  if (t_s_ >= next_health_s_) {
+    log_health();
+    next_health_s_ = t_s_ + cfg_.health_period_s;
+  }
+}
+
+void Footd::log_health() {
+  const GuardCounters& g = guard_.counters();
+  char feet[64];
+  int n = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const FootState& f = feet_.foot(leg);
+    n += std::snprintf(feet + n, sizeof feet - static_cast<size_t>(n), "%s%s:%s", leg ? " " : "",
+                       kLegNames[static_cast<size_t>(leg)],
+                       f.valid ? "ok" : (f.faulted ? "fault" : "stale"));
+  }
+  log_.log("info",
+           "health {\"ticks\": %llu, \"mode\": \"%s\", \"command\": \"%s\", \"failed_solves\": %llu, "
+           "\"held_ticks\": %llu, \"damping_ticks\": %llu, \"incomplete_state\": %llu, "
+           "\"decode_errors\": %llu, \"compute_us_mean\": %.1f, \"compute_us_max\": %.1f, "
+           "\"feet\": \"%s\"}",
+           static_cast<unsigned long long>(health_.ticks), controller_mode_name(wbc_.mode()),
+           command_mode_name(guard_.mode()), static_cast<unsigned long long>(g.failed_solves),
+           static_cast<unsigned long long>(g.held_ticks), static_cast<unsigned long long>(g.damping_ticks),
+           static_cast<unsigned long long>(health_.incomplete_state_ticks),
+           static_cast<unsigned long long>(feet_.decoder().counters().total_errors() +
+                                           robot_.decoder().counters().total_errors()),
+           health_.ticks ? health_.compute_us_sum / static_cast<double>(health_.ticks) : 0.0,
+           health_.compute_us_max, feet);
+}
+
+int Footd::run(FootdControl& control) {
+  feet_.set_mode(-1, FootMode::kStream, cfg_.feet_state_rate_hz, 0);
+  const int rc = cfg_.clock == LoopClock::kLockstep ? run_lockstep(control) : run_wall_clock(control);
+  log_health();
+  return rc;
+}
+
+int Footd::run_lockstep(FootdControl& control) {
+  const int slice_ms = 50;  // wake up this often to notice SIGINT/SIGTERM while waiting
+  while (!control.stop.load()) {
+    LockstepTick t;
+    double waited_s = 0.0;
+    BusWait w = BusWait::kTimeout;
+    while (!control.stop.load() && (w = robot_.wait_for_sync(slice_ms, t)) == BusWait::kTimeout) {
+      waited_s += slice_ms * 1e-3;
+      if (waited_s >= cfg_.sync_timeout_s) {
+        log_.log("error", "no LockstepSync from the bench for %.1f s (after tick count %llu): giving up",
+                 waited_s, static_cast<unsigned long long>(health_.ticks));
+        return 1;
+      }
+    }
+    if (control.stop.load()) break;
+    if (w == BusWait::kClosed) {
+      log_.log("info", "the bench closed the robot bus after %llu ticks",
+               static_cast<unsigned long long>(health_.ticks));
+      return 0;
+    }
+    apply_requests(control);
+    control_tick(t.tick, t.sim_time_us, robot_.state_complete(t.tick));
+    robot_.send_done(t.tick);
+    if (cfg_.run_for_s > 0.0 && t_s_ >= cfg_.run_for_s) break;
+  }
+  log_.log("info", "stopping after %llu ticks", static_cast<unsigned long long>(health_.ticks));
+  return 0;
+}
+
+int Footd::run_wall_clock(FootdControl& control) {
+  const uint64_t period_ns = static_cast<uint64_t>(1e9 / cfg_.rate_hz);
+  timespec next{};
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  const uint64_t start_us = monotonic_us();
+  uint32_t tick = 0;
+  uint64_t overruns = 0;
+  while (!control.stop.load()) {
+    apply_requests(control);
+    robot_.drain();
+    control_tick(tick++, monotonic_us() - start_us, robot_.any_state_received());
+    if (cfg_.run_for_s > 0.0 && t_s_ >= cfg_.run_for_s) break;
+    next.tv_nsec += static_cast<long>(period_ns);
+    while (next.tv_nsec >= 1000000000L) {
+      next.tv_nsec -= 1000000000L;
+      ++next.tv_sec;
+    }
+    timespec now{};
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    if (now.tv_sec > next.tv_sec || (now.tv_sec == next.tv_sec && now.tv_nsec > next.tv_nsec)) {
+      ++overruns;  // late: do not try to catch up with a burst of ticks
+      next = now;
+    } else {
+      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
+    }
+  }
+  // Leave the drives in damping rather than at the last torque.
+  std::array<double, kNumJoints> zero{};
+  robot_.send_torques(tick, zero, true);
+  log_.log("info", "stopping after %llu ticks (%llu overruns); drives set to damping",
+           static_cast<unsigned long long>(health_.ticks), static_cast<unsigned long long>(overruns));
+  return 0;
+}
+
+}  // namespace sf::host

@@ -1,0 +1,220 @@
+#include "sf/host/footd_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+
+namespace sf::host {
+namespace {
+
+// Reads one YAML mapping, remembering which keys were used so unknown ones (typos) can be
+// refused by name.
+class Section {
+ public:
+  Section(const YAML::Node& node, std::string where, const std::string& file)
+      : node_(node), where_(std::move(where)), file_(file) {
+    // Absent and empty ("key:" with nothing after it) sections both mean "all defaults".
+    if (node_ && !node_.IsNull() && !node_.IsMap()) {
+      fail(where_.empty() ? "the file" : where_, "must be a mapping");
+    }
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw FootdConfigError(file_ + ": '" + key + "' " + what);
+  }
+  std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+  bool has(const std::string& key) {
+    used_.insert(key);
+    return present() && get(key);
+  }
+  Section section(const std::string& key) {
+    used_.insert(key);
+    return Section(present() ? get(key) : YAML::Node(), path(key), file_);
+  }
+  std::string str(const std::string& key, const std::string& def, bool required = false) {
+    if (!has(key)) {
+      if (required) fail(path(key), "is required");
+      return def;
+    }
+    const YAML::Node n = get(key);
+    if (!n.IsScalar()) fail(path(key), "must be a string");
+    return n.as<std::string>();
+  }
+  double num(const std::string& key, double def, double lo, double hi) {
+    if (!has(key)) return def;
+    double v = 0.0;
+    try {
+      v = get(key).as<double>();
+    } catch (const YAML::Exception&) {
+      fail(path(key), "must be a number, got '" + scalar(get(key)) + "'");
+    }
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      fail(path(key), "must be in [" + fmt(lo) + ", " + fmt(hi) + "], got " + fmt(v));
+    }
+    return v;
+  }
+  int integer(const std::string& key, int def, int lo, int hi) {
+    const double v = num(key, def, lo, hi);
+    if (v != std::floor(v)) fail(path(key), "must be an integer, got " + fmt(v));
+    return static_cast<int>(v);
+  }
+  void reject_unknown() const {
+    if (!present()) return;
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_.count(k)) fail(path(k), "is not a known key");
+    }
+  }
+
+ private:
+  bool present() const { return node_ && node_.IsMap(); }
+  // Const lookup: yaml-cpp's non-const operator[] would insert the key.
+  YAML::Node get(const std::string& key) const {
+    const YAML::Node& n = node_;
+    return n[key];
+  }
+  static std::string scalar(const YAML::Node& n) { return n.IsScalar() ? n.as<std::string>() : "<not a scalar>"; }
+  static std::string fmt(double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%g", v);
+    return b;
+  }
+  YAML::Node node_;
+  std::string where_;
+  const std::string& file_;
+  std::set<std::string> used_;
+};
+
+std::string resolve(const std::string& base_dir, const std::string& p) {
+  if (p.empty() || p[0] == '/') return p;
+  return base_dir + "/" + p;
+}
+
+LinkConfig parse_link(Section s, const std::string& base_dir, const std::string& default_socket) {
+  LinkConfig l;
+  const std::string type = s.str("type", "", true);
+  if (type == "bench") {
+    l.type = LinkConfig::Type::kBench;
+    l.socket_path = resolve(base_dir, s.str("socket", default_socket, default_socket.empty()));
+  } else if (type == "socketcan") {
+    l.type = LinkConfig::Type::kSocketCan;
+    l.interface = s.str("interface", "", true);
+  } else {
+    s.fail(s.path("type"), "must be 'bench' or 'socketcan', got '" + type + "'");
+  }
+  s.reject_unknown();
+  return l;
+}
+
+PdGains parse_gains(Section s, PdGains def) {
+  PdGains g{s.num("kp", def.kp, 0.0, 1e5), s.num("kd", def.kd, 0.0, 1e4)};
+  s.reject_unknown();
+  return g;
+}
+
+}  // namespace
+
+FootdConfig load_footd_config(const std::string& file) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw FootdConfigError(file + ": cannot read the configuration file");
+  } catch (const YAML::Exception& e) {
+    throw FootdConfigError(file + ": YAML syntax error: " + e.what());
+  }
+  if (!root || root.IsNull()) throw FootdConfigError(file + ": the configuration file is empty");
+  const std::string base_dir = file.find('/') == std::string::npos ? "." : file.substr(0, file.rfind('/'));
+  FootdConfig c;
+  c.source = file;
+  try {
+    Section top(root, "", file);
+    c.robot_params_path = resolve(base_dir, top.str("robot_params", default_robot_params_path()));
+    c.share_dir = resolve(base_dir, top.str("share_dir", default_share_dir()));
+
+    Section links = top.section("links");
+    if (!top.has("links")) top.fail("links", "is required (foot_bus and robot_bus, or bench_dir)");
+    const std::string bench_dir = resolve(base_dir, links.str("bench_dir", ""));
+    const std::string dflt_foot = bench_dir.empty() ? "" : bench_dir + "/foot_bus.sock";
+    const std::string dflt_robot = bench_dir.empty() ? "" : bench_dir + "/robot_bus.sock";
+    if (links.has("foot_bus")) {
+      c.foot_bus = parse_link(links.section("foot_bus"), base_dir, dflt_foot);
+    } else if (!bench_dir.empty()) {
+      c.foot_bus.socket_path = dflt_foot;
+    } else {
+      links.fail("links.foot_bus", "is required (or give links.bench_dir)");
+    }
+    if (links.has("robot_bus")) {
+      c.robot_bus = parse_link(links.section("robot_bus"), base_dir, dflt_robot);
+    } else if (!bench_dir.empty()) {
+      c.robot_bus.socket_path = dflt_robot;
+    } else {
+      links.fail("links.robot_bus", "is required (or give links.bench_dir)");
+    }
+    links.reject_unknown();
+
+    Section loop = top.section("loop");
+    const std::string clock = loop.str("clock", "lockstep");
+    if (clock == "lockstep") {
+      c.clock = LoopClock::kLockstep;
+    } else if (clock == "wall") {
+      c.clock = LoopClock::kWall;
+    } else {
+      loop.fail("loop.clock", "must be 'lockstep' (bench) or 'wall' (hardware), got '" + clock + "'");
+    }
+    c.rate_hz = loop.num("rate_hz", 400.0, 400.0, 400.0);  // the protocol's control rate
+    c.sync_timeout_s = loop.num("sync_timeout_s", 10.0, 0.01, 3600.0);
+    c.run_for_s = loop.num("run_for_s", 0.0, 0.0, 1e7);
+    loop.reject_unknown();
+
+    Section ctl = top.section("controller");
+    const std::string mode = ctl.str("mode", "terrain_aware");
+    if (!parse_controller_mode(mode, c.wbc.mode)) {
+      ctl.fail("controller.mode", "must be 'standard' or 'terrain_aware', got '" + mode + "'");
+    }
+    const std::string solver = ctl.str("solver", "eiquadprog");
+    if (!parse_qp_solver(solver, c.wbc.solver)) {
+      ctl.fail("controller.solver", "must be 'eiquadprog' or 'proxsuite', got '" + solver + "'");
+    }
+    c.wbc.gamma = ctl.num("gamma", 0.25, 0.0, 1.0);
+    c.wbc.mu = ctl.num("mu", 0.5, 0.01, 2.0);
+    c.wbc.lambda_min_n = ctl.num("lambda_min_n", 5.0, 0.0, 200.0);
+    c.wbc.torque_limit_nm = ctl.num("torque_limit_nm", 80.0, 1.0, 80.0);
+    Section gains = ctl.section("gains");
+    c.wbc.com = parse_gains(gains.section("com"), c.wbc.com);
+    c.wbc.base_angular = parse_gains(gains.section("base_angular"), c.wbc.base_angular);
+    c.wbc.swing = parse_gains(gains.section("swing"), c.wbc.swing);
+    gains.reject_unknown();
+    ctl.reject_unknown();
+
+    Section st = top.section("standing");
+    c.standing.height_m = st.num("height_m", c.standing.height_m, 0.2, 0.7);
+    c.standing.stand_up_duration_s = st.num("stand_up_s", c.standing.stand_up_duration_s, 0.1, 60.0);
+    st.reject_unknown();
+
+    Section feet = top.section("feet");
+    c.feet.stale_after_us = static_cast<uint64_t>(1000.0 * feet.num("stale_after_ms", 20.0, 2.5, 1000.0));
+    c.feet_state_rate_hz = feet.integer("state_rate_hz", 400, 50, 400);
+    if (c.feet_state_rate_hz != 400 && c.feet_state_rate_hz != 200 && c.feet_state_rate_hz != 100 &&
+        c.feet_state_rate_hz != 50) {
+      feet.fail("feet.state_rate_hz", "must be one of 400, 200, 100, 50");
+    }
+    feet.reject_unknown();
+
+    Section fs = top.section("failsafe");
+    c.guard.hold_ticks = fs.integer("hold_ticks", 10, 0, 400);
+    c.guard.recover_ticks = fs.integer("recover_ticks", 40, 1, 4000);
+    fs.reject_unknown();
+
+    Section log = top.section("log");
+    c.log_file = resolve(base_dir, log.str("file", ""));
+    c.health_period_s = log.num("health_period_s", 1.0, 0.01, 3600.0);
+    log.reject_unknown();
+    top.reject_unknown();
+  } catch (const YAML::Exception& e) {
+    throw FootdConfigError(file + ": " + e.what());
+  }
+  return c;
+}
+
+}  // namespace sf::host

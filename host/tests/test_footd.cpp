@@ -1,0 +1,253 @@
+// footd: configuration validation (each bad file refused with a message naming the key),
+// the command line, and the lockstep loop against a scripted bench on real sockets.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <thread>
+
+#include "bench_server.h"
+#include "sf/frame.h"
+#include "sf/host/footd.h"
+
+namespace sf::host {
+namespace {
+
+using test::BenchServer;
+
+struct TempDir {
+  TempDir() {
+    char t[] = "/tmp/sf_footd_test_XXXXXX";
+    path = ::mkdtemp(t);
+  }
+  ~TempDir() { std::system(("rm -rf " + path).c_str()); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string p = path + "/" + name;
+    std::ofstream(p) << text;
+    return p;
+  }
+  std::string path;
+};
+
+const char* kValid =
+    "links:\n"
+    "  bench_dir: run\n"
+    "controller:\n"
+    "  mode: standard\n"
+    "  gamma: 0.5\n"
+    "feet:\n"
+    "  stale_after_ms: 30\n";
+
+std::string config_error(const std::string& text) {
+  TempDir d;
+  try {
+    load_footd_config(d.write("footd.yaml", text));
+  } catch (const FootdConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(FootdConfig, ValidFileAndDefaults) {
+  TempDir d;
+  const FootdConfig c = load_footd_config(d.write("footd.yaml", kValid));
+  EXPECT_EQ(c.foot_bus.type, LinkConfig::Type::kBench);
+  EXPECT_EQ(c.foot_bus.socket_path, d.path + "/run/foot_bus.sock");
+  EXPECT_EQ(c.robot_bus.socket_path, d.path + "/run/robot_bus.sock");
+  EXPECT_EQ(c.wbc.mode, ControllerMode::kStandard);
+  EXPECT_EQ(c.wbc.gamma, 0.5);
+  EXPECT_EQ(c.wbc.mu, 0.5);
+  EXPECT_EQ(c.wbc.lambda_min_n, 5.0);
+  EXPECT_EQ(c.feet.stale_after_us, 30000u);
+  EXPECT_EQ(c.clock, LoopClock::kLockstep);
+  EXPECT_EQ(c.robot_params_path, default_robot_params_path());
+}
+
+TEST(FootdConfig, SocketCanLinks) {
+  TempDir d;
+  const FootdConfig c = load_footd_config(d.write(
+      "f.yaml", "links:\n  foot_bus: {type: socketcan, interface: can0}\n"
+                "  robot_bus: {type: socketcan, interface: can1}\nloop: {clock: wall}\n"));
+  EXPECT_EQ(c.foot_bus.type, LinkConfig::Type::kSocketCan);
+  EXPECT_EQ(c.foot_bus.interface, "can0");
+  EXPECT_EQ(c.robot_bus.interface, "can1");
+  EXPECT_EQ(c.clock, LoopClock::kWall);
+}
+
+struct BadCase {
+  const char* yaml;
+  const char* expect;  // substring of the error
+};
+
+TEST(FootdConfig, BadFilesAreRefusedByName) {
+  const BadCase cases[] = {
+      {"", "empty"},
+      {"links: [unclosed\n", "YAML syntax error"},
+      {"controler:\n  mode: standard\nlinks: {bench_dir: r}\n", "'controler' is not a known key"},
+      {"links: {bench_dir: r}\ncontroller: {mu: abc}\n", "'controller.mu' must be a number"},
+      {"links: {bench_dir: r}\ncontroller: {gamma: 1.5}\n", "'controller.gamma' must be in [0, 1]"},
+      {"links: {bench_dir: r}\ncontroller: {mode: fancy}\n", "'controller.mode' must be 'standard' or 'terrain_aware'"},
+      {"links: {bench_dir: r}\ncontroller: {solver: osqp}\n", "'controller.solver'"},
+      {"links: {bench_dir: r}\ncontroller: {torque_limit_nm: 120}\n", "'controller.torque_limit_nm' must be in [1, 80]"},
+      {"links: {bench_dir: r}\ncontroller: {gains: {com: {kp: -1}}}\n", "'controller.gains.com.kp'"},
+      {"controller: {mode: standard}\n", "'links' is required"},
+      {"links: {foot_bus: {type: usb}}\n", "'links.foot_bus.type' must be 'bench' or 'socketcan'"},
+      {"links: {foot_bus: {type: socketcan}, robot_bus: {type: socketcan, interface: can1}}\n",
+       "'links.foot_bus.interface' is required"},
+      {"links: {foot_bus: {type: socketcan, interface: can0}}\n", "'links.robot_bus' is required"},
+      {"links: {bench_dir: r}\nloop: {clock: fast}\n", "'loop.clock' must be 'lockstep'"},
+      {"links: {bench_dir: r}\nloop: {rate_hz: 1000}\n", "'loop.rate_hz' must be in [400, 400]"},
+      {"links: {bench_dir: r}\nfeet: {state_rate_hz: 300}\n", "'feet.state_rate_hz' must be one of"},
+      {"links: {bench_dir: r}\nfailsafe: {hold_ticks: 2.5}\n", "'failsafe.hold_ticks' must be an integer"},
+      {"links: {bench_dir: r}\nstanding: {height: 0.4}\n", "'standing.height' is not a known key"},
+  };
+  for (const BadCase& c : cases) {
+    const std::string err = config_error(c.yaml);
+    EXPECT_NE(err.find(c.expect), std::string::npos) << "yaml:\n" << c.yaml << "\nerror: " << err;
+    EXPECT_NE(err.find("footd.yaml"), std::string::npos) << "the message names the file: " << err;
+  }
+  EXPECT_NE(config_error("").find("empty"), std::string::npos);
+  try {
+    load_footd_config("/nonexistent/footd.yaml");
+    FAIL();
+  } catch (const FootdConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos);
+  }
+}
+
+int run_footd(const std::string& args, std::string* output) {
+  const std::string cmd = std::string(SF_FOOTD_PATH) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  char buf[4096];
+  std::string out;
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, n);
+  const int st = pclose(p);
+  if (output) *output = out;
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+}
+
+TEST(FootdCli, HelpUsageAndBadConfig) {
+  std::string out;
+  EXPECT_EQ(run_footd("--help", &out), 0);
+  EXPECT_NE(out.find("usage: footd --config FILE"), std::string::npos);
+  EXPECT_EQ(run_footd("", &out), 2);
+  EXPECT_NE(out.find("--config FILE is required"), std::string::npos);
+  EXPECT_EQ(run_footd("--frobnicate", &out), 2);
+  TempDir d;
+  const std::string bad = d.write("bad.yaml", "links: {bench_dir: r}\ncontroller: {gamma: 2}\n");
+  EXPECT_EQ(run_footd("--config " + bad, &out), 2);
+  EXPECT_NE(out.find("controller.gamma"), std::string::npos) << out;
+  const std::string good = d.write("good.yaml", kValid);
+  EXPECT_EQ(run_footd("--config " + good + " --check", &out), 0) << out;
+  // Valid file, but no bench listening: a runtime failure naming the socket.
+  EXPECT_EQ(run_footd("--config " + good, &out), 1);
+  EXPECT_NE(out.find("foot_bus.sock"), std::string::npos) << out;
+}
+
+// --- the lockstep loop against a scripted bench ------------------------------------------
+
+struct Packer {
+  explicit Packer(uint32_t id) : id_(id), info_(sf_msg_find(id)) {}
+  Packer& set(const char* name, double v) {
+    for (int i = 0; i < info_->signal_count; ++i) {
+      if (std::strcmp(info_->signals[i].name, name) == 0) values_[i] = v;
+    }
+    return *this;
+  }
+  void send(BenchServer& s, uint8_t counter) {
+    uint8_t buf[64];
+    const int len = sf_frame_encode(id_, values_, counter, buf, sizeof buf);
+    ASSERT_GT(len, 0);
+    s.send_frame(id_, buf, static_cast<uint8_t>(len));
+  }
+  uint32_t id_;
+  const sf_msg_info_t* info_;
+  double values_[SF_MSG_MAX_SIGNALS] = {};
+};
+
+double decoded(const canfd_frame& k, const char* name) {
+  const sf_msg_info_t* info = nullptr;
+  double v[SF_MSG_MAX_SIGNALS];
+  if (sf_frame_decode(nullptr, k.can_id, k.data, k.len, &info, v, nullptr) != SF_FRAME_OK) return NAN;
+  for (int i = 0; i < info->signal_count; ++i) {
+    if (std::strcmp(info->signals[i].name, name) == 0) return v[i];
+  }
+  return NAN;
+}
+
+TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
+  TempDir d;
+  BenchServer foot_bus(d.path, "foot_bus.sock"), robot_bus(d.path, "robot_bus.sock");
+  const FootdConfig cfg = load_footd_config(d.write("footd.yaml", "links: {bench_dir: .}\n"));
+  std::FILE* log_file = std::tmpfile();
+  Logger log(log_file);
+  Footd footd(cfg, log);
+  foot_bus.accept_client();
+  robot_bus.accept_client();
+  FootdControl control;
+  int rc = -1;
+  std::thread loop([&] { rc = footd.run(control); });
+
+  // The robot standing still, as the bench's state estimator would report it.
+  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+  const VectorQ q = model.standing_configuration(0.6, -1.2);
+  const int ticks = 60;
+  for (int tick = 1; tick <= ticks; ++tick) {
+    const uint8_t c = static_cast<uint8_t>(tick);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      Packer fs(0x021 + static_cast<uint32_t>(leg));
+      fs.set("SampleTime_us", tick * 2500).set("SoleQuat_W", 1).set("ShankQuat_W", 1);
+      fs.set("Force_Z", 130).set("Contact", 1).set("OrientationValid", 1).set("ShankValid", 1);
+      fs.set("WrenchValid", 1).send(foot_bus, c);
+      Packer js(0x221 + static_cast<uint32_t>(leg));
+      js.set("Tick", tick);
+      const char* pos[3] = {"Position_HAA", "Position_HFE", "Position_KFE"};
+      for (int j = 0; j < 3; ++j) js.set(pos[j], q(model.joint_v_index(leg, j) + 1));
+      js.send(robot_bus, c);
+    }
+    Packer pose(0x230);
+    pose.set("Tick", tick).set("Position_X", q(0)).set("Position_Y", q(1)).set("Position_Z", q(2));
+    pose.set("Quat_W", q(6)).set("Quat_X", q(3)).set("Quat_Y", q(4)).set("Quat_Z", q(5)).send(robot_bus, c);
+    Packer(0x231).set("Tick", tick).send(robot_bus, c);
+    Packer(0x200).set("Tick", tick).set("SimTime_us", tick * 2500).send(robot_bus, c);
+    if (tick == 30) control.mode_request.store(1);  // SIGUSR1: standard controller
+
+    canfd_frame k{};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      ASSERT_TRUE(robot_bus.recv_frame(k, 5000)) << "tick " << tick;
+      ASSERT_EQ(k.can_id, 0x211u + static_cast<uint32_t>(leg));
+      EXPECT_EQ(decoded(k, "Tick"), tick);
+      EXPECT_EQ(decoded(k, "Mode"), 0.0) << "torque mode, tick " << tick;
+      for (const char* s : {"Torque_HAA", "Torque_HFE", "Torque_KFE"}) {
+        EXPECT_LE(std::abs(decoded(k, s)), 80.0);
+      }
+      if (tick == ticks && leg == 0) {
+        EXPECT_GT(std::abs(decoded(k, "Torque_KFE")), 1.0);
+      }
+    }
+    ASSERT_TRUE(robot_bus.recv_frame(k, 5000));
+    EXPECT_EQ(k.can_id, 0x201u);
+    EXPECT_EQ(decoded(k, "Tick"), tick);
+  }
+  robot_bus.close_client();  // the bench ends the run
+  loop.join();
+  EXPECT_EQ(rc, 0);
+  EXPECT_EQ(footd.health().ticks, static_cast<uint64_t>(ticks));
+  EXPECT_EQ(footd.health().incomplete_state_ticks, 0u);
+  EXPECT_EQ(footd.guard().counters().failed_solves, 0u);
+  EXPECT_EQ(footd.mode(), ControllerMode::kStandard);
+  EXPECT_EQ(footd.health().mode_switches, 1u);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(footd.feet().foot(leg).valid);
+  // The feet were told to stream, then got contact hints and time syncs.
+  canfd_frame k{};
+  ASSERT_TRUE(foot_bus.recv_frame(k, 1000));
+  EXPECT_EQ(k.can_id, 0x07Fu);
+  EXPECT_EQ(decoded(k, "Command"), 1.0);
+  std::fclose(log_file);
+}
+
+}  // namespace
+}  // namespace sf::host
