@@ -41,6 +41,7 @@ def test_boots_identifies_sensors_and_streams_at_400hz(lf_image, tmp_path):
     assert all(v["OrientationValid"] == 1 and v["WrenchValid"] == 1 for t, v in states if t > 1.0)
     foot = summary["feet"][0]
     assert foot["unmodelled"] == 0 and foot["lockups"] == 0 and foot["resets"] == 1
+    assert foot["spi_protocol_errors"] == 0  # SPI modes and clock rates within the parts' limits
 
 
 def test_static_tilt_orientation_within_half_a_degree(lf_image, tmp_path):

@@ -115,6 +115,11 @@ void Board::pins_changed(Port port, uint16_t changed, uint16_t levels) {
   }
 }
 
+uint64_t Board::spi_protocol_errors() const {
+  return imu_sole.mode_errors() + imu_sole.sck_violations() + imu_shank.mode_errors() +
+         imu_shank.sck_violations() + adc.mode_errors() + cs_conflicts_;
+}
+
 uint64_t Board::next_wake_cycle() const {
   uint64_t wake = scs.systick_const().next_interrupt_cycle();
   if (scs.irq_enabled(kIrqFdcan1It0)) wake = std::min(wake, can.next_line_event(0));

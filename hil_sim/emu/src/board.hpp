@@ -33,6 +33,7 @@ class Board {
   void system_reset();  // every peripheral to its reset state (sensors keep theirs)
   // Earliest cycle >= now at which `wfi` wakes (UINT64_MAX: nothing enabled can wake it).
   uint64_t next_wake_cycle() const;
+  uint64_t spi_protocol_errors() const;
 
   VirtualClock& clock;
   UnmodelledLog log;

@@ -142,6 +142,7 @@ class FootMcu::Impl {
     c.spi_bytes[1] = board_.spi2.bytes();
     c.spi_bit_errors = board_.spi1.bit_errors() + board_.spi2.bit_errors();
     c.adc_crc_errors = board_.adc.crc_errors_injected();
+    c.spi_protocol_errors = board_.spi_protocol_errors();
     c.flash_erases = board_.flash_ctrl.erases();
     c.flash_programs = board_.flash_ctrl.programs();
     c.awake_periods = awake_periods_;

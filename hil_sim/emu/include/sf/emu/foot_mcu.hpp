@@ -82,6 +82,9 @@ struct Counters {
   uint64_t can_rx_filtered = 0;   // rejected by the ID filters
   uint64_t spi_bytes[2] = {0, 0};
   uint64_t spi_bit_errors = 0;    // injected MISO bit flips
+  // Bus use outside the parts' specifications: wrong SPI mode for a sensor, MPU-9250
+  // register access above its 1 MHz SCK limit, both IMU chip selects low at once.
+  uint64_t spi_protocol_errors = 0;
   uint64_t adc_crc_errors = 0;    // injected output CRC corruptions
   uint64_t flash_erases = 0;      // pages erased by the firmware through the FLASH controller
   uint64_t flash_programs = 0;    // double words programmed
