@@ -5,7 +5,8 @@ emu.rtf_1foot / emu.rtf_4feet: virtual seconds per wall second of sf_emu_run wit
 foot.elf (one foot standing; four feet trotting in lockstep, 100 us quanta); target for four
 feet: >= 20 on one core. firmware.tick_cycles_mean / max: what the firmware measures with
 DWT CYCCNT on the emulated MCU and reports in its heartbeat (the last heartbeat of the
-one-foot run; emulated cycles, 1 instruction = 1 cycle), target <= 8,500 per 1 ms tick.
+one-foot run; emulated cycles per hil_sim/emu/src/cycle_model.hpp), target <= 8,500 per
+1 ms tick.
 emu.awake_cycles_mean / max: the emulator's own count of cycles from each wfi wake-up to
 the next wfi (one loop pass). Reads $SF_NATIVE / $SF_CROSS (default build/native, build/firmware).
 """

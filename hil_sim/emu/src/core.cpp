@@ -1,5 +1,7 @@
 #include "core.hpp"
 
+#include "cycle_model.hpp"
+
 #include <algorithm>
 #include <utility>
 #include <cstring>
@@ -113,7 +115,7 @@ void Core::reset() {
   uc_reg_write(uc_, UC_ARM_REG_PC, &code);
 }
 
-uint32_t Core::instruction_count(uint32_t address, uint32_t size) {
+uint32_t Core::block_cycles(uint32_t address, uint32_t size) {
   uint32_t* slot = nullptr;
   const uint8_t* code = nullptr;
   if (address >= kFlashBase && address - kFlashBase + size <= kFlashSize) {
@@ -129,12 +131,13 @@ uint32_t Core::instruction_count(uint32_t address, uint32_t size) {
     return (size + 1) / 2;  // code outside flash/SRAM cannot run (fetch faults first)
   }
   if ((*slot >> 16) == size) return *slot & 0xFFFFu;
-  // Thumb-2: a halfword whose top five bits are 0b11101, 0b11110 or 0b11111 starts a
-  // 32-bit instruction; everything else is a 16-bit instruction.
   uint32_t count = 0;
-  for (uint32_t at = 0; at < size; ++count) {
-    const uint16_t hw = static_cast<uint16_t>(code[at] | (code[at + 1] << 8));
-    at += (hw >> 11) >= 0x1D ? 4 : 2;
+  for (uint32_t at = 0; at < size;) {
+    const uint16_t hw1 = static_cast<uint16_t>(code[at] | (code[at + 1] << 8));
+    const uint16_t hw2 = at + 3 < size ? static_cast<uint16_t>(code[at + 2] | (code[at + 3] << 8)) : 0;
+    unsigned halfwords = 1;
+    count += thumb_cycles(hw1, hw2, halfwords);
+    at += 2 * halfwords;
   }
   *slot = (size << 16) | count;
   return count;
@@ -162,7 +165,7 @@ void Core::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) 
   self->block_pc_ = pc;
   // The block's cycles are charged when it starts, so a run may end up to one block past
   // its budget; peripherals read the clock as "end of the current block".
-  self->clock_.cycles += self->instruction_count(pc, size);
+  self->clock_.cycles += self->block_cycles(pc, size);
 }
 
 bool Core::on_unmapped(uc_engine* uc, uc_mem_type type, uint64_t address, int size, int64_t,

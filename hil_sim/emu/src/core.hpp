@@ -62,7 +62,7 @@ class Core {
   static bool on_flash_store(uc_engine* uc, uc_mem_type type, uint64_t address, int size,
                              int64_t value, void* user);
   static void on_interrupt(uc_engine* uc, uint32_t intno, void* user);
-  uint32_t instruction_count(uint32_t address, uint32_t size);
+  uint32_t block_cycles(uint32_t address, uint32_t size);  // cycle_model.hpp, cached
   void lock_up(uint32_t pc, std::string reason);
   void apply_flash_fixups();
   void check(uc_err err, const char* what);
@@ -74,7 +74,7 @@ class Core {
   std::vector<uint8_t>& flash_;
   uint32_t& block_pc_;
   std::vector<uint8_t> sram_;
-  // Per halfword address: (block size << 16) | instruction count of the block starting there.
+  // Per halfword address: (block size << 16) | cycles of the block starting there.
   std::vector<uint32_t> flash_counts_;
   std::vector<uint32_t> sram_counts_;
   // Unicorn completes a store into read-only flash after the protection hook has handled it:

@@ -3,10 +3,10 @@
 // the peripherals the firmware's stm32g4 port uses and of the two MPU-9250 IMUs and the
 // ADS131M06 strain-gauge ADC wired to it as in firmware/BOARD.md.
 //
-// Time is virtual: one instruction = one core cycle at 170 MHz (the M4 with zero-wait flash
-// through the ART accelerator runs most instructions in one cycle; loads, branches and
-// divisions take more, so this model is a lower bound of the silicon's count). `wfi` skips to
-// the next wake event. Nothing reads the wall clock, so equal inputs give equal outputs.
+// Time is virtual: core cycles at 170 MHz, each instruction charged its Cortex-M4 cycle
+// count (src/cycle_model.hpp: zero flash wait states, fixed costs where the silicon's depend
+// on run-time state, e.g. conditional branches 2, SDIV 7). `wfi` skips to the next wake
+// event. Nothing reads the wall clock, so equal inputs give equal outputs.
 #pragma once
 
 #include <array>
@@ -69,7 +69,7 @@ struct UnmodelledAccess {
 };
 
 struct Counters {
-  uint64_t cycles = 0;            // virtual core cycles since power-on (== instructions)
+  uint64_t cycles = 0;            // virtual core cycles since power-on
   uint64_t wfi_sleeps = 0;        // wfi executed
   uint64_t resets = 0;            // every reset: power-on, watchdog, software, injected
   uint64_t watchdog_resets = 0;   // IWDG expiries
