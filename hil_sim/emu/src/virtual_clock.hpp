@@ -1,5 +1,5 @@
 // Virtual time of one emulated MCU, counted in core cycles at 170 MHz.
-// Model: one instruction = one cycle (see foot_mcu.hpp), counted per executed basic block.
+// Cycles per instruction from cycle_model.hpp, charged per executed basic block (foot_mcu.hpp).
 #pragma once
 
 #include <cstdint>
