@@ -35,6 +35,7 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
       imu_shank(clk, seed * 4 + 2, [noise_scale] { Mpu9250Params p; p.noise_scale = noise_scale; return p; }()),
       adc(clk, seed * 4 + 3, [noise_scale] { Ads131m06Params p; p.noise_scale = noise_scale; return p; }()),
       spi_noise(seed * 4 + 4) {
+  scs.on_trace_enable_change([this] { dwt.freeze_count(); });
   spi1.set_noise(&spi_noise);
   spi2.set_noise(&spi_noise);
   bus.attach(kRccBase, 0x400, &rcc);

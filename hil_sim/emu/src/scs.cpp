@@ -80,7 +80,10 @@ bool Scs::write_word(uint32_t off, uint32_t v) {
     case 0xD24: shcsr_ = v & 0x70000u; return true;
     case 0xD28: case 0xD2C: return true;  // write-one-to-clear fault status: nothing set
     case 0xD88: cpacr_ = v & 0x00F00000u; return true;  // CP10/CP11 (Unicorn ignores it)
-    case 0xDFC: demcr_ = v & 0x010F07F1u; return true;
+    case 0xDFC:
+      if (((demcr_ ^ v) >> 24) & 1u && trace_change_) trace_change_();
+      demcr_ = v & 0x010F07F1u;
+      return true;
     case 0xF34: fpccr_ = v & 0xC00001FBu; return true;
     case 0xF38: fpcar_ = v & ~7u; return true;
     case 0xF3C: fpdscr_ = v & 0x07C00000u; return true;
@@ -92,7 +95,11 @@ void Dwt::reset() {
   ctrl_ = 0x40000000u;
   base_ = 0;
   anchor_ = clock_.cycles;
-  was_counting_ = false;
+}
+
+void Dwt::freeze_count() {
+  base_ = cyccnt();
+  anchor_ = clock_.cycles;
 }
 
 uint32_t Dwt::cyccnt() const {

@@ -30,6 +30,8 @@ class Scs : public WordPeripheral {
   bool trace_enabled() const { return (demcr_ >> 24) & 1u; }
   bool sleep_deep() const { return (scr_ >> 2) & 1u; }
   uint32_t cpacr() const { return cpacr_; }
+  // Called before DEMCR.TRCENA changes (the DWT counter stops or starts with it).
+  void on_trace_enable_change(std::function<void()> callback) { trace_change_ = std::move(callback); }
 
  protected:
   bool read_word(uint32_t offset, uint32_t& value) override;
@@ -39,6 +41,7 @@ class Scs : public WordPeripheral {
   const VirtualClock& clock_;
   SysTick systick_;
   std::function<void()> reset_request_;
+  std::function<void()> trace_change_;
   std::array<uint32_t, 16> iser_{};
   std::array<uint32_t, 16> ispr_{};
   std::array<uint8_t, 496> ipr_{};
@@ -52,6 +55,8 @@ class Dwt : public WordPeripheral {
   Dwt(const VirtualClock& clock, const Scs& scs) : clock_(clock), scs_(scs) {}
   const char* name() const override { return "DWT"; }
   void reset() override;
+  // DEMCR.TRCENA is about to change: keep the count reached so far.
+  void freeze_count();
 
  protected:
   bool read_word(uint32_t offset, uint32_t& value) override;
@@ -66,7 +71,6 @@ class Dwt : public WordPeripheral {
   uint32_t ctrl_ = 0x40000000u;  // NUMCOMP = 4, CYCCNTENA = 0
   uint32_t base_ = 0;            // CYCCNT at anchor_
   uint64_t anchor_ = 0;
-  bool was_counting_ = false;
 };
 
 }  // namespace sf::emu

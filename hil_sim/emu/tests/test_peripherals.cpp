@@ -71,6 +71,7 @@ TEST(Dwt, CycleCounterRunsWithTrcenaAndCyccntena) {
   VirtualClock c;
   Scs scs(c, [] {});
   Dwt dwt(c, scs);
+  scs.on_trace_enable_change([&dwt] { dwt.freeze_count(); });
   wr(dwt, 0x000, rd(dwt, 0x000) | 1u);
   c.cycles += 1000;
   EXPECT_EQ(rd(dwt, 0x004), 0u);  // DEMCR.TRCENA still 0
@@ -78,6 +79,12 @@ TEST(Dwt, CycleCounterRunsWithTrcenaAndCyccntena) {
   wr(dwt, 0x004, 0);
   c.cycles += 12'345;
   EXPECT_EQ(rd(dwt, 0x004), 12'345u);
+  wr(scs, 0xDFC, 0);  // TRCENA off: the counter holds
+  c.cycles += 1'000;
+  EXPECT_EQ(rd(dwt, 0x004), 12'345u);
+  wr(scs, 0xDFC, 1u << 24);
+  c.cycles += 5;
+  EXPECT_EQ(rd(dwt, 0x004), 12'350u);
 }
 
 TEST(Iwdg, ExpiresAfterReloadTimesPrescalerOnLsi) {
