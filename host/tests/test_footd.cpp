@@ -3,10 +3,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <thread>
+#include <vector>
 
 #include "bench_server.h"
 #include "sf/frame.h"
@@ -194,7 +196,11 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   // The robot standing still, as the bench's state estimator would report it.
   RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
   const VectorQ q = model.standing_configuration(0.6, -1.2);
-  const int ticks = 60;
+  // 300 ticks = 0.75 s: the settle phase (joint hold, >= 0.5 s with all feet down) hands
+  // over to the WBC at 0.5 s.
+  const int ticks = 300;
+  std::vector<uint32_t> foot_ids;
+  double stream_command = 0.0;
   for (int tick = 1; tick <= ticks; ++tick) {
     const uint8_t c = static_cast<uint8_t>(tick);
     for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -213,7 +219,7 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
     pose.set("Quat_W", q(6)).set("Quat_X", q(3)).set("Quat_Y", q(4)).set("Quat_Z", q(5)).send(robot_bus, c);
     Packer(0x231).set("Tick", tick).send(robot_bus, c);
     Packer(0x200).set("Tick", tick).set("SimTime_us", tick * 2500).send(robot_bus, c);
-    if (tick == 30) control.mode_request.store(1);  // SIGUSR1: standard controller
+    if (tick == 250) control.mode_request.store(1);  // SIGUSR1: standard controller
 
     canfd_frame k{};
     for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -231,6 +237,13 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
     ASSERT_TRUE(robot_bus.recv_frame(k, 5000));
     EXPECT_EQ(k.can_id, 0x201u);
     EXPECT_EQ(decoded(k, "Tick"), tick);
+    // Read what the daemon sent on the foot bus (the bench drains its sockets every tick; a
+    // full socket would block the daemon).
+    canfd_frame ff{};
+    while (::recv(foot_bus.conn(), &ff, sizeof ff, MSG_DONTWAIT) == static_cast<ssize_t>(sizeof ff)) {
+      foot_ids.push_back(ff.can_id);
+      if (ff.can_id == 0x07F) stream_command = decoded(ff, "Command");
+    }
   }
   robot_bus.close_client();  // the bench ends the run
   loop.join();
@@ -240,12 +253,16 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   EXPECT_EQ(footd.guard().counters().failed_solves, 0u);
   EXPECT_EQ(footd.mode(), ControllerMode::kStandard);
   EXPECT_EQ(footd.health().mode_switches, 1u);
+  // Settling starts with the first tick (t = 2.5 ms) and lasts 0.5 s.
+  EXPECT_NEAR(footd.health().wbc_start_s, 0.5025, 0.0026) << "WBC took over after the settle phase";
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(footd.feet().foot(leg).valid);
-  // The feet were told to stream, then got contact hints and time syncs.
-  canfd_frame k{};
-  ASSERT_TRUE(foot_bus.recv_frame(k, 1000));
-  EXPECT_EQ(k.can_id, 0x07Fu);
-  EXPECT_EQ(decoded(k, "Command"), 1.0);
+  // The feet were told to stream first, then got a contact hint every tick and a time sync
+  // every 4th.
+  ASSERT_FALSE(foot_ids.empty());
+  EXPECT_EQ(foot_ids.front(), 0x07Fu);
+  EXPECT_EQ(stream_command, 1.0);
+  EXPECT_EQ(std::count(foot_ids.begin(), foot_ids.end(), 0x03Fu), ticks);
+  EXPECT_EQ(std::count(foot_ids.begin(), foot_ids.end(), 0x01Fu), ticks / 4);
   std::fclose(log_file);
 }
 

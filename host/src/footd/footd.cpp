@@ -2,6 +2,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdarg>
 
@@ -18,6 +19,8 @@ AnkleLimits ankle_limits(const RobotParams& p) {
   a.roll_max_rad = p.ankle_roll_max_rad;
   return a;
 }
+
+constexpr double kContactForce_n = 20.0;  // ankle force along the sole normal meaning "loaded"
 
 uint64_t monotonic_us() {
   timespec ts{};
@@ -79,24 +82,30 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
     VectorV v;
     model_.state_to_qv(robot_.state(), q, v);
     wbc_.update_model(q, v);
-    if (!standing_.started()) {
+    update_contacts();
+    if (!wbc_active_ && settle(out_.torque_nm)) {
+      wbc_active_ = true;
+      health_.wbc_start_s = t_s_;
       standing_.start(model_, t_s_);
-      log_.log("info", "standing up to %.3f m over %.2f s", cfg_.standing.height_m,
+      log_.log("info", "feet down: WBC standing up to %.3f m over %.2f s", cfg_.standing.height_m,
                cfg_.standing.stand_up_duration_s);
     }
-    // Sensed normals: the sole's filter orientation, drift-corrected against the shank
-    // orientation from leg kinematics (eq. 3-6); its z axis is the surface normal.
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      const size_t i = static_cast<size_t>(leg);
-      const FootState& f = feet_.foot(leg);
-      contacts_.sensed_normal_valid[i] = f.orientation_usable();
-      if (!f.orientation_usable()) continue;
-      const DriftResult dr = drift_[i].update(Eigen::Quaterniond(model_.leg(leg).r_ws), f.q_w1f);
-      if (dr.status == DriftStatus::kCorrected) ++health_.drift_corrections[i];
-      contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
+    if (wbc_active_) {
+      // Sensed normals: the sole's filter orientation, drift-corrected against the shank
+      // orientation from leg kinematics (eq. 3-6); its z axis is the surface normal.
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        const size_t i = static_cast<size_t>(leg);
+        const FootState& f = feet_.foot(leg);
+        contacts_.sensed_normal_valid[i] = f.orientation_usable();
+        if (!f.orientation_usable()) continue;
+        const DriftResult dr = drift_[i].update(Eigen::Quaterniond(model_.leg(leg).r_ws), f.q_w1f);
+        if (dr.status == DriftStatus::kCorrected) ++health_.drift_corrections[i];
+        contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
+      }
+      ok = wbc_.solve(contacts_, standing_.reference(t_s_, model_, contacts_.in_contact), out_);
+    } else {
+      ok = true;  // settle torques are in out_.torque_nm
     }
-    contacts_.in_contact = standing_.contacts();
-    ok = wbc_.solve(contacts_, standing_.reference(t_s_), out_);
   } else {
     ++health_.incomplete_state_ticks;
   }
@@ -114,6 +123,45 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
     log_health();
     next_health_s_ = t_s_ + cfg_.health_period_s;
   }
+}
+
+void Footd::update_contacts() {
+  // Contact from the feet (the firmware's force hysteresis, or the wrench itself). While
+  // standing, a foot that has touched down stays a contact (latched): re-classifying it on
+  // every light moment makes the WBC alternate lambda = 0 and no-motion constraints, and
+  // the robot bounces. A foot that never had valid data is taken to be where the plan
+  // wants it (stance).
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const size_t i = static_cast<size_t>(leg);
+    const FootState& f = feet_.foot(leg);
+    if (f.valid) {
+      ever_valid_[i] = true;
+      const bool loaded = f.wrench_usable() && f.force_n.z() > kContactForce_n;
+      if (f.contact == FootContact::kStance || loaded) touched_down_[i] = true;
+    }
+    contacts_.in_contact[i] = touched_down_[i] || !ever_valid_[i];
+  }
+}
+
+bool Footd::settle(std::array<double, kNumJoints>& torque_nm) {
+  const RobotState& s = robot_.state();
+  if (!settle_started_) {
+    settle_started_ = true;
+    settle_t0_s_ = t_s_;
+    hold_q_ = s.joint_pos_rad;
+    log_.log("info", "settling: joints held (kp %.0f Nm/rad, kd %.1f Nms/rad) until all feet are down",
+             cfg_.standing.settle_kp_nm_per_rad, cfg_.standing.settle_kd_nms_per_rad);
+  }
+  const double limit = cfg_.wbc.torque_limit_nm;
+  for (size_t k = 0; k < static_cast<size_t>(kNumJoints); ++k) {
+    const double t = cfg_.standing.settle_kp_nm_per_rad * (hold_q_[k] - s.joint_pos_rad[k]) -
+                     cfg_.standing.settle_kd_nms_per_rad * s.joint_vel_radps[k];
+    torque_nm[k] = std::clamp(t, -limit, limit);
+  }
+  const double elapsed = t_s_ - settle_t0_s_;
+  bool all_down = true;
+  for (int leg = 0; leg < kNumLegs; ++leg) all_down = all_down && contacts_.in_contact[static_cast<size_t>(leg)];
+  return (all_down && elapsed >= cfg_.standing.settle_min_s) || elapsed >= cfg_.standing.settle_max_s;
 }
 
 void Footd::log_health() {

@@ -190,6 +190,13 @@ FootdConfig load_footd_config(const std::string& file) {
     Section st = top.section("standing");
     c.standing.height_m = st.num("height_m", c.standing.height_m, 0.2, 0.7);
     c.standing.stand_up_duration_s = st.num("stand_up_s", c.standing.stand_up_duration_s, 0.1, 60.0);
+    c.standing.settle_kp_nm_per_rad = st.num("settle_kp_nm_per_rad", c.standing.settle_kp_nm_per_rad, 0.0, 2000.0);
+    c.standing.settle_kd_nms_per_rad = st.num("settle_kd_nms_per_rad", c.standing.settle_kd_nms_per_rad, 0.0, 100.0);
+    c.standing.settle_min_s = st.num("settle_min_s", c.standing.settle_min_s, 0.0, 60.0);
+    c.standing.settle_max_s = st.num("settle_max_s", c.standing.settle_max_s, 0.0, 600.0);
+    if (c.standing.settle_max_s < c.standing.settle_min_s) {
+      st.fail("standing.settle_max_s", "must not be below standing.settle_min_s");
+    }
     st.reject_unknown();
 
     Section feet = top.section("feet");

@@ -71,4 +71,23 @@ WbcReference StandingController::reference(double t_s) const {
   return r;
 }
 
+WbcReference StandingController::reference(double t_s, const RobotModel& model,
+                                           const ContactMask& in_contact) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const size_t i = static_cast<size_t>(leg);
+    if (in_contact[i] && !last_contact_[i]) footholds_[i] = model.leg(leg).ankle_pos_w;  // landed
+    last_contact_[i] = in_contact[i];
+  }
+  WbcReference r = reference(t_s);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const size_t i = static_cast<size_t>(leg);
+    if (in_contact[i]) continue;
+    const Eigen::Vector3d p = model.leg(leg).ankle_pos_w;
+    r.foot_pos_w[i] = Eigen::Vector3d(footholds_[i].x(), footholds_[i].y(), p.z() - kTouchdownLead_m);
+    r.foot_vel_w[i] = Eigen::Vector3d(0.0, 0.0, -kTouchdownSpeed_mps);
+    r.foot_acc_w[i].setZero();
+  }
+  return r;
+}
+
 }  // namespace sf::host

@@ -36,6 +36,7 @@ struct FootdHealth {
   uint64_t ticks = 0;
   uint64_t incomplete_state_ticks = 0;  // a tick without all robot-state frames of that tick
   uint64_t mode_switches = 0;
+  double wbc_start_s = -1.0;  // when the settle phase handed over (-1: not yet)
   double compute_us_max = 0.0;
   double compute_us_sum = 0.0;
   std::array<uint64_t, kNumLegs> drift_corrections{};
@@ -64,6 +65,8 @@ class Footd {
   int run_lockstep(FootdControl& control);
   int run_wall_clock(FootdControl& control);
   void control_tick(uint32_t tick, uint64_t now_us, bool state_ok);
+  void update_contacts();
+  bool settle(std::array<double, kNumJoints>& torque_nm);  // true when the WBC may take over
   void apply_requests(FootdControl& control);
   void log_health();
 
@@ -78,6 +81,13 @@ class Footd {
   CommandGuard guard_;
   std::array<DriftCorrector, kNumLegs> drift_;
   ContactInput contacts_;
+  std::array<bool, kNumLegs> touched_down_{};  // latched stance since standing started
+  // Settle phase (joint PD hold) before the WBC.
+  bool wbc_active_ = false;
+  bool settle_started_ = false;
+  double settle_t0_s_ = 0.0;
+  std::array<double, kNumJoints> hold_q_{};
+  std::array<bool, kNumLegs> ever_valid_{};
   WbcOutput out_;
   FootdHealth health_;
   double next_health_s_ = 0.0;

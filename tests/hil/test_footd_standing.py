@@ -1,0 +1,49 @@
+"""Closed loop: footd (host/) stands ANYmal on the V planks of the default scenario, the
+bench running the real firmware on four emulated feet, in lockstep, for 10 s."""
+import json
+import pathlib
+import subprocess
+import time
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def run_closed_loop(hil_sim, native_build, feet_images, tmp_path, scenario, mode):
+    out = tmp_path / "out"
+    bench = subprocess.Popen([str(hil_sim), "--scenario", str(scenario), "--out", str(out),
+                              "--feet", str(feet_images), "--quiet"],
+                             stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while not (out / "robot_bus.sock").exists():
+        assert bench.poll() is None, bench.stderr.read()
+        assert time.monotonic() < deadline, "the bench never opened its sockets"
+        time.sleep(0.05)
+    config = tmp_path / "footd.yaml"
+    config.write_text(f"links: {{bench_dir: {out}}}\ncontroller: {{mode: {mode}}}\n")
+    footd = subprocess.run([str(native_build / "host" / "footd"), "--config", str(config)],
+                           capture_output=True, text=True, timeout=600)
+    bench.wait(timeout=120)
+    return footd, bench, json.loads((out / "summary.json").read_text())
+
+
+@pytest.mark.slow
+def test_terrain_aware_controller_stands_ten_seconds_on_the_v_planks(
+        hil_sim, native_build, feet_images, tmp_path):
+    scenario = ROOT / "hil_sim" / "scenarios" / "v_planks_host.yaml"
+    footd, bench, summary = run_closed_loop(hil_sim, native_build, feet_images, tmp_path,
+                                            scenario, "terrain_aware")
+    assert footd.returncode == 0, footd.stderr
+    assert "the bench closed the robot bus after 4000 ticks" in footd.stderr
+    assert '"failed_solves": 0' in footd.stderr.splitlines()[-1]
+    assert summary["sim_time_s"] == pytest.approx(10.0)
+    assert summary["emulated_feet"] == 4
+    assert not summary["fell"], summary
+    assert bench.returncode == 0
+    feet = summary["feet_at_end"]
+    assert all(feet[leg]["in_contact"] for leg in ("LF", "RF", "LH", "RH"))
+    # Each foot carries a share of the weight (no foot unloaded, none carrying it alone).
+    weight = summary["robot_mass_kg"] * 9.81
+    for leg in ("LF", "RF", "LH", "RH"):
+        assert 0.1 * weight < feet[leg]["normal_force_n"] < 0.5 * weight, (leg, feet[leg])
