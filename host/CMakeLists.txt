@@ -76,8 +76,6 @@ sf_host_target(sf_host_wbc)
 sf_host_gtest(host_test_wbc tests/test_wbc.cpp)
 target_link_libraries(host_test_wbc PRIVATE sf_host_wbc)
 
-sf_host_gtest(host_test_no_alloc tests/test_no_alloc.cpp tests/alloc_counter.cpp)
-target_link_libraries(host_test_no_alloc PRIVATE sf_host_wbc)
 
 # --- benchmarks ---------------------------------------------------------------------------
 add_executable(bench_wbc bench/bench_wbc.cpp)
@@ -112,3 +110,6 @@ sf_host_gtest(host_test_footd tests/test_footd.cpp)
 target_link_libraries(host_test_footd PRIVATE sf_footd)
 target_compile_definitions(host_test_footd PRIVATE SF_FOOTD_PATH="$<TARGET_FILE:footd>")
 add_dependencies(host_test_footd footd)
+
+sf_host_gtest(host_test_no_alloc tests/test_no_alloc.cpp tests/alloc_counter.cpp)
+target_link_libraries(host_test_no_alloc PRIVATE sf_host_wbc sf_host_driver)

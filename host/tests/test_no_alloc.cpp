@@ -5,6 +5,11 @@
 #include <random>
 
 #include "alloc_counter.h"
+#include "bench_server.h"
+#include "sf/frame.h"
+#include "sf/host/command_guard.h"
+#include "sf/host/foot_driver.h"
+#include "sf/host/robot_bus.h"
 #include "sf/host/wbc.h"
 
 namespace sf::host {
@@ -70,6 +75,59 @@ TEST(NoAlloc, ControlTickAllocatesNothing) {
   EXPECT_EQ(alloc_count() - before, 0u) << "heap allocations in the control loop";
   EXPECT_EQ(solved, 400);
   EXPECT_GT(slack_phases, 0) << "the slack phase was exercised too";
+}
+
+TEST(NoAlloc, BusTrafficOfATickAllocatesNothing) {
+  // The I/O half of a footd tick: four FootState frames decoded (E2E + range checks), the
+  // validity check, the guard, torque commands and LockstepDone encoded and sent, hints.
+  test::BenchServer foot_srv("", "foot_bus.sock");
+  test::BenchServer robot_srv(foot_srv.dir(), "robot_bus.sock");
+  auto foot_link = open_bench(foot_srv.path());
+  auto robot_link = open_bench(robot_srv.path());
+  foot_srv.accept_client();
+  robot_srv.accept_client();
+  FootDriver feet(*foot_link, FootDriverSettings{});
+  RobotBus robot(*robot_link);
+  CommandGuard guard(GuardSettings{});
+  std::array<CanFrame, kNumLegs> frames;
+  const sf_msg_info_t* info = sf_msg_find(0x021);
+  ASSERT_NE(info, nullptr);
+  double values[SF_MSG_MAX_SIGNALS] = {};
+  for (int i = 0; i < info->signal_count; ++i) {
+    if (std::strcmp(info->signals[i].name, "SoleQuat_W") == 0) values[i] = 1.0;
+  }
+  std::array<double, kNumJoints> tau{};
+  const std::size_t before = alloc_count();
+  {
+    AllocScope scope;
+    for (int tick = 0; tick < 200; ++tick) {
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        CanFrame& f = frames[static_cast<size_t>(leg)];
+        f.id = 0x021 + static_cast<uint32_t>(leg);
+        const int len = sf_frame_encode(f.id, values, static_cast<uint8_t>(tick), f.data.data(), 64);
+        f.len = static_cast<uint8_t>(len);
+        feet.handle(f, static_cast<uint64_t>(tick) * 2500);
+      }
+      feet.check_validity(static_cast<uint64_t>(tick) * 2500);
+      tau[0] = tick;
+      const GuardedCommand& cmd = guard.filter(tick % 50 != 0, tau);
+      robot.send_torques(static_cast<uint32_t>(tick), cmd.torque_nm, cmd.damping());
+      robot.send_done(static_cast<uint32_t>(tick));
+      feet.contact_hint({ContactHintValue::kStance, ContactHintValue::kStance,
+                         ContactHintValue::kStance, ContactHintValue::kStance});
+      // The bench side drains its sockets (outside the counted code would be cleaner, but
+      // recv() does not allocate either).
+      canfd_frame k{};
+      while (::recv(robot_srv.conn(), &k, sizeof k, MSG_DONTWAIT) > 0) {
+      }
+      while (::recv(foot_srv.conn(), &k, sizeof k, MSG_DONTWAIT) > 0) {
+      }
+    }
+  }
+  EXPECT_EQ(alloc_count() - before, 0u) << "heap allocations in the bus half of the loop";
+  EXPECT_EQ(feet.foot(3).frames, 200u);
+  EXPECT_TRUE(feet.foot(0).valid);
+  EXPECT_EQ(robot_link->stats().tx_frames, 200u * 5u);
 }
 
 }  // namespace
