@@ -63,8 +63,10 @@ TEST_F(StandingFixture, StandUpProfileIsSmoothAndEndsAtTheTarget) {
   EXPECT_LT(r0.com_vel_w.norm(), 1e-12);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) centre += model.leg(leg).ankle_pos_w / 4.0;
+  // Target: the start CoM's x, y (the start pose is held) at the commanded height.
   const WbcReference r1 = sc.reference(12.5);
-  EXPECT_LT((r1.com_pos_w - (centre + Eigen::Vector3d(0, 0, 0.45))).norm(), 1e-12);
+  const Eigen::Vector3d target(model.com_w().x(), model.com_w().y(), centre.z() + 0.45);
+  EXPECT_LT((r1.com_pos_w - target).norm(), 1e-12);
   EXPECT_LT(r1.com_vel_w.norm(), 1e-12);
   EXPECT_TRUE(sc.settled(12.0));
   // Velocity and acceleration are the derivatives of the position (central differences).

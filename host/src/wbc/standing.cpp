@@ -37,8 +37,16 @@ void StandingController::start(const RobotModel& model, double t_s) {
   const Eigen::Vector3d heading = model.r_wb().col(0);
   start_yaw_ = std::atan2(heading.y(), heading.x());
   from_ = {model.com_w(), Eigen::Quaterniond(model.r_wb())};
+  // The first command holds the start pose (CoM over the same point, same roll and pitch)
+  // at the commanded height: moving the body while the footholds stay put turns the shanks,
+  // and the passive ankles have only +-25 deg pitch to follow.
   BasePoseCommand c;
   c.height_m = s_.height_m;
+  c.com_offset_xy_m = (model.com_w() - foothold_centre_).head<2>();
+  const Eigen::Matrix3d no_yaw =
+      Eigen::AngleAxisd(-start_yaw_, Eigen::Vector3d::UnitZ()).toRotationMatrix() * model.r_wb();
+  c.pitch_rad = std::asin(std::clamp(-no_yaw(2, 0), -1.0, 1.0));
+  c.roll_rad = std::atan2(no_yaw(2, 1), no_yaw(2, 2));
   to_ = target_of(c);
   t0_ = t_s;
   started_ = true;

@@ -1,6 +1,8 @@
-// Standing controller: from the state it starts in, it raises the CoM over the centre of the
-// footholds to the commanded height with a minimum-jerk profile, then holds the commanded
-// base pose (CoM position offset, height, roll/pitch/yaw). Every foot is meant to be in
+// Standing controller: from the state it starts in, it moves the CoM to the commanded height
+// above the footholds with a minimum-jerk profile, keeping the start pose's CoM x, y and
+// roll/pitch (the shanks then barely turn, which the passive ankles' +-25 deg need), and
+// then holds the commanded base pose (CoM offset from the footholds' centre, height,
+// roll/pitch/yaw) whenever a new one is given. Every foot is meant to be in
 // stance; the WBC keeps a foot in contact fixed (no contact motion). A foot the sensors see
 // in the air (e.g. dropped onto uneven ground) gets a swing reference that lowers it
 // vertically above its foothold until it touches down (paper Sec. II-C, after [30]); its
