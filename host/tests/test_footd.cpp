@@ -1,12 +1,16 @@
 // footd: configuration validation (each bad file refused with a message naming the key),
 // the command line, and the lockstep loop against a scripted bench on real sockets.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <chrono>
+#include <iterator>
 #include <thread>
 #include <vector>
 
@@ -147,6 +151,28 @@ TEST(FootdCli, HelpUsageAndBadConfig) {
   // Valid file, but no bench listening: a runtime failure naming the socket.
   EXPECT_EQ(run_footd("--config " + good, &out), 1);
   EXPECT_NE(out.find("foot_bus.sock"), std::string::npos) << out;
+}
+
+TEST(FootdCli, SigtermStopsCleanlyWhileWaitingForTheBench) {
+  TempDir d;
+  BenchServer foot_bus(d.path, "foot_bus.sock"), robot_bus(d.path, "robot_bus.sock");
+  const std::string cfg = d.write("footd.yaml", "links: {bench_dir: .}\nlog: {file: footd.log}\n");
+  const std::string exe = SF_FOOTD_PATH;
+  char* argv[] = {const_cast<char*>(exe.c_str()), const_cast<char*>("--config"),
+                  const_cast<char*>(cfg.c_str()), nullptr};
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv, environ), 0);
+  foot_bus.accept_client();
+  robot_bus.accept_client();  // connected: footd now waits for LockstepSync
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  std::ifstream log(d.path + "/footd.log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("stopping after 0 ticks"), std::string::npos) << text;
 }
 
 // --- the lockstep loop against a scripted bench ------------------------------------------
