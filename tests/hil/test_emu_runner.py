@@ -61,3 +61,9 @@ def test_bad_arguments_are_named(image, args, message):
                           capture_output=True, text=True)
     assert proc.returncode != 0
     assert message in proc.stderr + proc.stdout, proc.stderr
+
+
+def test_four_feet_need_four_node_ids(image):
+    proc = subprocess.run([str(emu.RUNNER), *sum((["--image", str(image)] for _ in range(4)), []),
+                           "--duration-s", "0.01"], capture_output=True, text=True)
+    assert proc.returncode != 0 and "both node 1" in proc.stderr

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace sf::emu::runner {
 
@@ -18,6 +19,12 @@ Lockstep::Lockstep(const std::vector<std::string>& images, const Scenario& scena
     feet_.push_back(std::make_unique<FootMcu>(images[i], options));
     // Trot: LF/RH in phase, RF/LH half a cycle later (node IDs 1 LF, 2 RF, 3 LH, 4 RH).
     const uint8_t node = feet_.back()->node_id();
+    for (size_t j = 0; j + 1 < feet_.size(); ++j) {
+      if (feet_[j]->node_id() == node) {
+        throw std::invalid_argument(images[i] + " and " + images[j] + " are both node " + std::to_string(node) +
+                                    ": flash each foot with its own --node");
+      }
+    }
     phase_s_.push_back(node == 2 || node == 3 ? 0.5 : 0.0);  // fraction of the cycle
   }
 }
