@@ -20,7 +20,8 @@ AnkleLimits ankle_limits(const RobotParams& p) {
   return a;
 }
 
-constexpr double kContactForce_n = 20.0;  // ankle force along the sole normal meaning "loaded"
+constexpr double kContactForce_n = 20.0;
+constexpr double kHandover_s = 0.25;  // joint hold -> WBC blend  // ankle force along the sole normal meaning "loaded"
 
 uint64_t monotonic_us() {
   timespec ts{};
@@ -103,6 +104,16 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
         contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
       }
       ok = wbc_.solve(contacts_, standing_.reference(t_s_, model_, contacts_.in_contact), out_);
+      // Hand over from the joint hold to the WBC gradually, so the contact forces are not
+      // redistributed in one step (which the feet answer with a slip).
+      const double alpha = std::clamp((t_s_ - health_.wbc_start_s) / kHandover_s, 0.0, 1.0);
+      if (ok && alpha < 1.0) {
+        std::array<double, kNumJoints> hold{};
+        settle_torques(hold);
+        for (size_t k = 0; k < hold.size(); ++k) {
+          out_.torque_nm[k] = alpha * out_.torque_nm[k] + (1.0 - alpha) * hold[k];
+        }
+      }
     } else {
       ok = true;  // settle torques are in out_.torque_nm
     }
@@ -143,6 +154,16 @@ void Footd::update_contacts() {
   }
 }
 
+void Footd::settle_torques(std::array<double, kNumJoints>& torque_nm) const {
+  const RobotState& s = robot_.state();
+  const double limit = cfg_.wbc.torque_limit_nm;
+  for (size_t k = 0; k < static_cast<size_t>(kNumJoints); ++k) {
+    const double t = cfg_.standing.settle_kp_nm_per_rad * (hold_q_[k] - s.joint_pos_rad[k]) -
+                     cfg_.standing.settle_kd_nms_per_rad * s.joint_vel_radps[k];
+    torque_nm[k] = std::clamp(t, -limit, limit);
+  }
+}
+
 bool Footd::settle(std::array<double, kNumJoints>& torque_nm) {
   const RobotState& s = robot_.state();
   if (!settle_started_) {
@@ -152,12 +173,7 @@ bool Footd::settle(std::array<double, kNumJoints>& torque_nm) {
     log_.log("info", "settling: joints held (kp %.0f Nm/rad, kd %.1f Nms/rad) until all feet are down",
              cfg_.standing.settle_kp_nm_per_rad, cfg_.standing.settle_kd_nms_per_rad);
   }
-  const double limit = cfg_.wbc.torque_limit_nm;
-  for (size_t k = 0; k < static_cast<size_t>(kNumJoints); ++k) {
-    const double t = cfg_.standing.settle_kp_nm_per_rad * (hold_q_[k] - s.joint_pos_rad[k]) -
-                     cfg_.standing.settle_kd_nms_per_rad * s.joint_vel_radps[k];
-    torque_nm[k] = std::clamp(t, -limit, limit);
-  }
+  settle_torques(torque_nm);
   const double elapsed = t_s_ - settle_t0_s_;
   bool all_down = true;
   for (int leg = 0; leg < kNumLegs; ++leg) all_down = all_down && contacts_.in_contact[static_cast<size_t>(leg)];

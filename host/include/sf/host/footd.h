@@ -67,6 +67,7 @@ class Footd {
   void control_tick(uint32_t tick, uint64_t now_us, bool state_ok);
   void update_contacts();
   bool settle(std::array<double, kNumJoints>& torque_nm);  // true when the WBC may take over
+  void settle_torques(std::array<double, kNumJoints>& torque_nm) const;
   void apply_requests(FootdControl& control);
   void log_health();
 
