@@ -6,7 +6,8 @@ foot.elf (one foot standing; four feet trotting in lockstep, 100 us quanta); tar
 feet: >= 20 on one core. firmware.tick_cycles_mean / max: what the firmware measures with
 DWT CYCCNT on the emulated MCU and reports in its heartbeat (the last heartbeat of the
 one-foot run; emulated cycles per hil_sim/emu/src/cycle_model.hpp), target <= 8,500 per
-1 ms tick.
+1 ms tick; the *_1cpi variants count one cycle per instruction (the simpler model, a lower
+bound).
 emu.awake_cycles_mean / max: the emulator's own count of cycles from each wfi wake-up to
 the next wfi (one loop pass). Reads $SF_NATIVE / $SF_CROSS (default build/native, build/firmware).
 """
@@ -60,12 +61,17 @@ def main():
         one = run(runner, images[:1], 20.0, pathlib.Path(tmp) / "one.log", "--scenario", "static",
                   "--roll-deg", 10, "--load-n", 200)
         beat = last_heartbeat(pathlib.Path(tmp) / "one.log")
+        run(runner, images[:1], 5.0, pathlib.Path(tmp) / "cpi.log", "--scenario", "static", "--roll-deg", 10,
+            "--load-n", 200, "--cycle-model", "1cpi")
+        beat_1cpi = last_heartbeat(pathlib.Path(tmp) / "cpi.log")
         four = run(runner, images, 5.0, pathlib.Path(tmp) / "four.log", "--scenario", "gait")
     results = [
         ("emu.rtf_1foot", round(one["rtf"], 2), "x", None),
         ("emu.rtf_4feet", round(four["rtf"], 2), "x", RTF_4FEET_TARGET),
         ("firmware.tick_cycles_mean", beat["TickCyclesMean"], "cycles", TICK_TARGET),
         ("firmware.tick_cycles_max", beat["TickCyclesMax"], "cycles", TICK_TARGET),
+        ("firmware.tick_cycles_mean_1cpi", beat_1cpi["TickCyclesMean"], "cycles", None),
+        ("firmware.tick_cycles_max_1cpi", beat_1cpi["TickCyclesMax"], "cycles", None),
         ("emu.awake_cycles_mean", round(one["feet"][0]["awake_mean"], 1), "cycles", None),
         ("emu.awake_cycles_max", one["feet"][0]["awake_max"], "cycles", None),
     ]

@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   double duration_s = 1.0;
   uint64_t seed = 1, quantum_us = 100;
   bool summary = false;
+  std::string cycle_model = "m4";
   ScenarioParams sp;
   app.add_option("--image", images, "target image written by tools/flash (1 or 4, repeat the option)")
       ->required()->check(CLI::ExistingFile);
@@ -52,6 +53,8 @@ int main(int argc, char** argv) {
   app.add_option("--send", sends, "frame for the feet, '(seconds.micros) can0 ID##FDATA' or 'T ID##FDATA'");
   app.add_option("--send-file", send_file, "candump file of frames for the feet")->check(CLI::ExistingFile);
   app.add_option("--fault", faults, "fault injection '[T@][NODE:]NAME[=VALUE]' (see faults.hpp), repeatable");
+  app.add_option("--cycle-model", cycle_model, "m4 (Cortex-M4 cycles per instruction) or 1cpi (one per instruction)")
+      ->check(CLI::IsMember({"m4", "1cpi"}));
   app.add_flag("--summary", summary, "print a JSON summary (counters per foot, real-time factor)");
   app.add_option("--scenario", sp.kind, "static | tilt_ramp | gait | impacts");
   app.add_option("--roll-deg", sp.roll_deg, "tilt roll (static, end of ramp)");
@@ -75,7 +78,7 @@ int main(int argc, char** argv) {
   }
   try {
     Scenario scenario(sp);
-    Lockstep feet(images, scenario, seed, quantum_us * 1000);
+    Lockstep feet(images, scenario, seed, quantum_us * 1000, cycle_model == "m4");
     for (const std::string& text : faults) feet.schedule(parse_fault(text));
     std::vector<std::string> lines = sends;
     if (!send_file.empty()) {

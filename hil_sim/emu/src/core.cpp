@@ -26,10 +26,11 @@ uint32_t load32(const std::vector<uint8_t>& mem, size_t offset) {
 }  // namespace
 
 Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint32_t& block_pc,
-           FlashStore flash_store)
+           FlashStore flash_store, bool m4_cycles)
     : clock_(clock), bus_(bus), flash_store_(std::move(flash_store)), flash_(flash),
       block_pc_(block_pc), sram_(kSramSize, 0), flash_counts_(kFlashSize / 2, 0),
       sram_counts_(kSramSize / 2, 0) {
+  m4_cycles_ = m4_cycles;
   if (flash_.size() != kFlashSize) throw EmuError("flash array must be 512 KiB");
   check(uc_open(UC_ARCH_ARM, static_cast<uc_mode>(UC_MODE_THUMB | UC_MODE_MCLASS), &uc_),
         "uc_open");
@@ -136,7 +137,8 @@ uint32_t Core::block_cycles(uint32_t address, uint32_t size) {
     const uint16_t hw1 = static_cast<uint16_t>(code[at] | (code[at + 1] << 8));
     const uint16_t hw2 = at + 3 < size ? static_cast<uint16_t>(code[at + 2] | (code[at + 3] << 8)) : 0;
     unsigned halfwords = 1;
-    count += thumb_cycles(hw1, hw2, halfwords);
+    const unsigned cycles = thumb_cycles(hw1, hw2, halfwords);
+    count += m4_cycles_ ? cycles : 1;
     at += 2 * halfwords;
   }
   *slot = (size << 16) | count;

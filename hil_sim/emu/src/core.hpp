@@ -29,8 +29,9 @@ class Core {
 
   // flash: kFlashSize bytes owned by the caller (the image); block_pc: where the core keeps
   // the address of the basic block being executed (the PC the MMIO reports name).
+  // m4_cycles: charge each instruction its Cortex-M4 cycles (cycle_model.hpp), else 1.
   Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint32_t& block_pc,
-       FlashStore flash_store);
+       FlashStore flash_store, bool m4_cycles = true);
   ~Core();
   Core(const Core&) = delete;
   Core& operator=(const Core&) = delete;
@@ -85,6 +86,7 @@ class Core {
     uint8_t bytes[8];
   };
   std::vector<FlashFixup> fixups_;
+  bool m4_cycles_ = true;
   std::vector<std::pair<uint32_t, uint32_t>> stale_code_;  // (address, size) to drop from the cache
   void drop_stale_code();
   uint64_t stop_at_ = 0;

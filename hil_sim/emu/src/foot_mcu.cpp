@@ -43,7 +43,8 @@ class FootMcu::Impl {
                block_pc_, [this](uint32_t a, uint32_t n) { on_flash_changed(a, n); },
                [this] { reset_requested_ = true; core_->request_stop(); }) {
     core_ = std::make_unique<Core>(clock_, board_.bus, flash_, block_pc_,
-                                   [this](uint32_t a, unsigned s, uint32_t v) { board_.flash_ctrl.store(a, s, v); });
+                                   [this](uint32_t a, unsigned s, uint32_t v) { board_.flash_ctrl.store(a, s, v); },
+                                   options.m4_cycle_model);
     config_ = parse_config_page(flash_);
     board_.power_on_sensors(config_);
     board_.rcc.power_on();

@@ -109,6 +109,8 @@ class FootMcu {
     bool persist_flash = true;      // write flash changes the firmware makes back to the image
     bool report_unmodelled = true;  // print each distinct unmodelled access to stderr once
     double sensor_noise_scale = 1.0;  // scales every noise and bias-walk term (1 = datasheet)
+    // false: every instruction costs one cycle (the simpler model, for comparisons).
+    bool m4_cycle_model = true;
   };
 
   // Loads the target image (512 KiB flash image incl. config page, as tools/flash writes it)
