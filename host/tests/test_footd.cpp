@@ -292,5 +292,41 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   std::fclose(log_file);
 }
 
+TEST(FootdLoop, WallClockRunsAt400HzAndLeavesTheDrivesDamping) {
+  // Hardware mode on the bench sockets: no robot state arrives, so every tick is answered
+  // with damping; after run_for_s the daemon stops and sends a last damping command.
+  TempDir d;
+  BenchServer foot_bus(d.path, "foot_bus.sock"), robot_bus(d.path, "robot_bus.sock");
+  const FootdConfig cfg = load_footd_config(
+      d.write("footd.yaml", "links: {bench_dir: .}\nloop: {clock: wall, run_for_s: 0.25}\n"));
+  std::FILE* log_file = std::tmpfile();
+  Logger log(log_file);
+  Footd footd(cfg, log);
+  foot_bus.accept_client();
+  robot_bus.accept_client();
+  FootdControl control;
+  int frames = 0, damping = 0;
+  std::thread reader([&] {
+    canfd_frame k{};
+    while (robot_bus.recv_frame(k, 500)) {
+      ++frames;
+      damping += decoded(k, "Mode") == 1.0 ? 1 : 0;
+    }
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(footd.run(control), 0);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  reader.join();
+  EXPECT_GE(wall_s, 0.24);
+  // At most 0.25 s x 400 Hz (+1): never faster than the rate. Fewer only on a machine too
+  // loaded to keep up (a late tick is not caught up), so no lower bound beyond "it ran".
+  EXPECT_LE(footd.health().ticks, 101u);
+  EXPECT_GE(footd.health().ticks, 10u);
+  EXPECT_EQ(footd.health().incomplete_state_ticks, footd.health().ticks);
+  EXPECT_EQ(frames, damping) << "nothing but damping without a robot state";
+  EXPECT_EQ(frames, 4 * static_cast<int>(footd.health().ticks + 1));
+  std::fclose(log_file);
+}
+
 }  // namespace
 }  // namespace sf::host
