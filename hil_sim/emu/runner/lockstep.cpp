@@ -7,7 +7,7 @@
 namespace sf::emu::runner {
 
 Lockstep::Lockstep(const std::vector<std::string>& images, const Scenario& scenario, uint64_t seed,
-                   uint64_t quantum_ns, bool m4_cycle_model)
+                   uint64_t quantum_ns, bool m4_cycle_model, bool profile)
     : scenario_(scenario), quantum_ns_(quantum_ns) {
   if (images.empty() || images.size() > 4) throw std::invalid_argument("one to four foot images");
   if (quantum_ns == 0 || quantum_ns > FootMcu::kMaxQuantumNs) {
@@ -17,6 +17,7 @@ Lockstep::Lockstep(const std::vector<std::string>& images, const Scenario& scena
     FootMcu::Options options;
     options.seed = seed * 16 + i;
     options.m4_cycle_model = m4_cycle_model;
+    options.profile = profile;
     feet_.push_back(std::make_unique<FootMcu>(images[i], options));
     // Trot: LF/RH in phase, RF/LH half a cycle later (node IDs 1 LF, 2 RF, 3 LH, 4 RH).
     const uint8_t node = feet_.back()->node_id();

@@ -33,12 +33,26 @@ void print_summary(Lockstep& feet, double virtual_s, double wall_s, size_t frame
   }
   std::printf("]}\n");
 }
+// One line per block: pc size executions instructions stores cycles (hex pc, decimal rest);
+// the header names the run's virtual time so per-tick figures can be derived.
+bool write_profile(const std::string& path, const FootMcu& foot, double virtual_s) {
+  std::ofstream out(path);
+  if (!out) return false;
+  out << "# sf_emu_run profile: virtual_s " << virtual_s << "\n# pc size executions instructions stores cycles\n";
+  char line[96];
+  for (const BlockProfile& b : foot.profile()) {
+    std::snprintf(line, sizeof line, "%08x %u %llu %u %u %u\n", b.pc, b.size, (unsigned long long)b.executions,
+                  b.instructions, b.stores, b.cycles);
+    out << line;
+  }
+  return static_cast<bool>(out);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"Run emulated feet (flashed images) under scripted motion; log CAN frames as candump"};
   std::vector<std::string> images, sends, faults;
-  std::string log_path, send_file;
+  std::string log_path, send_file, profile_path;
   double duration_s = 1.0;
   uint64_t seed = 1, quantum_us = 100;
   bool summary = false;
@@ -55,6 +69,9 @@ int main(int argc, char** argv) {
   app.add_option("--fault", faults, "fault injection '[T@][NODE:]NAME[=VALUE]' (see faults.hpp), repeatable");
   app.add_option("--cycle-model", cycle_model, "m4 (Cortex-M4 cycles per instruction) or 1cpi (one per instruction)")
       ->check(CLI::IsMember({"m4", "1cpi"}));
+  app.add_option("--profile", profile_path,
+                 "write executions, instructions, stores and cycles per translated block of the first foot "
+                 "(hil_sim/emu/tools/profile_report.py maps them to firmware functions)");
   app.add_flag("--summary", summary, "print a JSON summary (counters per foot, real-time factor)");
   app.add_option("--scenario", sp.kind, "static | tilt_ramp | gait | impacts");
   app.add_option("--roll-deg", sp.roll_deg, "tilt roll (static, end of ramp)");
@@ -78,7 +95,7 @@ int main(int argc, char** argv) {
   }
   try {
     Scenario scenario(sp);
-    Lockstep feet(images, scenario, seed, quantum_us * 1000, cycle_model == "m4");
+    Lockstep feet(images, scenario, seed, quantum_us * 1000, cycle_model == "m4", !profile_path.empty());
     for (const std::string& text : faults) feet.schedule(parse_fault(text));
     std::vector<std::string> lines = sends;
     if (!send_file.empty()) {
@@ -132,6 +149,10 @@ int main(int argc, char** argv) {
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (summary) print_summary(feet, duration_s, wall_s, frames);
+    if (!profile_path.empty() && !write_profile(profile_path, feet.foot(0), duration_s)) {
+      std::cerr << "sf_emu_run: cannot write " << profile_path << "\n";
+      return 2;
+    }
   } catch (const std::exception& e) {
     std::cerr << "sf_emu_run: " << e.what() << "\n";
     return 1;

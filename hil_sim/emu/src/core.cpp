@@ -168,6 +168,40 @@ void Core::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) 
   // The block's cycles are charged when it starts, so a run may end up to one block past
   // its budget; peripherals read the clock as "end of the current block".
   self->clock_.cycles += self->block_cycles(pc, size);
+  if (self->profiling_) ++self->block_runs_[(static_cast<uint64_t>(size) << 32) | pc];
+}
+
+const uint8_t* Core::code_at(uint32_t address, uint32_t size) const {
+  if (address >= kFlashBase && address - kFlashBase + size <= kFlashSize) return flash_.data() + (address - kFlashBase);
+  if (address - kAliasBase + size <= kFlashSize) return flash_.data() + address;
+  if (address >= kSramBase && address - kSramBase + size <= kSramSize) return sram_.data() + (address - kSramBase);
+  return nullptr;
+}
+
+std::vector<BlockProfile> Core::profile() const {
+  std::vector<BlockProfile> out;
+  for (const auto& [key, runs] : block_runs_) {
+    BlockProfile b;
+    b.pc = static_cast<uint32_t>(key);
+    b.size = static_cast<uint32_t>(key >> 32);
+    b.executions = runs;
+    const uint8_t* code = code_at(b.pc, b.size);
+    for (uint32_t at = 0; code && at + 1 < b.size;) {
+      const uint16_t hw1 = static_cast<uint16_t>(code[at] | (code[at + 1] << 8));
+      const uint16_t hw2 = at + 3 < b.size ? static_cast<uint16_t>(code[at + 2] | (code[at + 3] << 8)) : 0;
+      unsigned halfwords = 1;
+      const unsigned cycles = thumb_cycles(hw1, hw2, halfwords);
+      b.cycles += m4_cycles_ ? cycles : 1;
+      b.stores += thumb_stores(hw1, hw2);
+      ++b.instructions;
+      at += 2 * halfwords;
+    }
+    out.push_back(b);
+  }
+  std::sort(out.begin(), out.end(), [](const BlockProfile& a, const BlockProfile& b) {
+    return a.pc != b.pc ? a.pc < b.pc : a.size < b.size;
+  });
+  return out;
 }
 
 bool Core::on_unmapped(uc_engine* uc, uc_mem_type type, uint64_t address, int size, int64_t,

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "mmio.hpp"
@@ -56,6 +57,11 @@ class Core {
   uint32_t reg(int uc_reg) const;
   uc_engine* uc() { return uc_; }
 
+  // Profiling (off unless enabled): how often each translated block ran, with the block's
+  // instructions, stores and cycles decoded from its code (cycle_model.hpp).
+  void enable_profile() { profiling_ = true; }
+  std::vector<BlockProfile> profile() const;
+
  private:
   static void on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user);
   static bool on_unmapped(uc_engine* uc, uc_mem_type type, uint64_t address, int size,
@@ -87,6 +93,9 @@ class Core {
   };
   std::vector<FlashFixup> fixups_;
   bool m4_cycles_ = true;
+  bool profiling_ = false;
+  std::unordered_map<uint64_t, uint64_t> block_runs_;  // (size << 32 | pc) -> executions
+  const uint8_t* code_at(uint32_t address, uint32_t size) const;
   std::vector<std::pair<uint32_t, uint32_t>> stale_code_;  // (address, size) to drop from the cache
   void drop_stale_code();
   uint64_t stop_at_ = 0;

@@ -66,3 +66,28 @@ unsigned thumb_cycles(uint16_t hw1, uint16_t hw2, unsigned& halfwords) {
 }
 
 }  // namespace sf::emu
+
+namespace sf::emu {
+
+unsigned thumb_stores(uint16_t hw1, uint16_t hw2) {
+  if ((hw1 >> 11) >= 0x1D) {  // 32-bit encodings; bit 4 of hw1 is L (load) in all of these
+    if (hw1 & 0x0010) return 0;
+    if ((hw1 & 0xFF00) == 0xF800) return (hw1 & 0x0060) != 0x0060 ? 1 : 0;  // STRB/STRH/STR
+    if ((hw1 & 0xFE40) == 0xE840) return (hw1 & 0x0120) ? 2 : 1;  // STRD (P or W) / STREX
+    if ((hw1 & 0xFE40) == 0xE800) return popcount16(hw2);          // STM / PUSH.W
+    if ((hw2 & 0x0E00) == 0x0A00) {                                // FPv4-SP
+      if ((hw1 & 0xFF30) == 0xED00) return (hw2 & 0x0100) ? 2 : 1;  // VSTR S / D
+      if ((hw1 & 0xFE00) == 0xEC00 && (hw1 & 0x01A0) != 0) return hw2 & 0xFFu;  // VSTM / VPUSH (words)
+    }
+    return 0;
+  }
+  if ((hw1 & 0xF000) == 0x5000) return (hw1 & 0x0E00) <= 0x0400 ? 1 : 0;  // STR/STRH/STRB reg
+  if ((hw1 & 0xE800) == 0x6000 || (hw1 & 0xF800) == 0x8000 || (hw1 & 0xF800) == 0x9000) {
+    return 1;  // STR/STRB/STRH immediate, STR SP-relative
+  }
+  if ((hw1 & 0xFE00) == 0xB400) return popcount16(hw1 & 0xFFu) + ((hw1 >> 8) & 1u);  // PUSH
+  if ((hw1 & 0xF800) == 0xC000) return popcount16(hw1 & 0xFFu);                     // STMIA
+  return 0;
+}
+
+}  // namespace sf::emu

@@ -16,3 +16,9 @@ namespace sf::emu {
 unsigned thumb_cycles(uint16_t hw1, uint16_t hw2, unsigned& halfwords);
 
 }  // namespace sf::emu
+
+namespace sf::emu {
+// Memory words (or narrower units) the instruction stores: 0 for anything that does not
+// write memory; PUSH/STM/VSTM/VPUSH count their registers (for the profiler).
+unsigned thumb_stores(uint16_t hw1, uint16_t hw2);
+}  // namespace sf::emu

@@ -45,6 +45,7 @@ class FootMcu::Impl {
     core_ = std::make_unique<Core>(clock_, board_.bus, flash_, block_pc_,
                                    [this](uint32_t a, unsigned s, uint32_t v) { board_.flash_ctrl.store(a, s, v); },
                                    options.m4_cycle_model);
+    if (options.profile) core_->enable_profile();
     config_ = parse_config_page(flash_);
     board_.power_on_sensors(config_);
     board_.rcc.power_on();
@@ -223,6 +224,7 @@ const Counters& FootMcu::counters() const { return impl_->counters(); }
 void FootMcu::clear_awake_stats() { impl_->clear_awake_stats(); }
 const std::vector<UnmodelledAccess>& FootMcu::unmodelled_accesses() const { return impl_->board_.log.distinct(); }
 const LockupInfo& FootMcu::lockup() const { return impl_->lockup(); }
+std::vector<BlockProfile> FootMcu::profile() const { return impl_->core_->profile(); }
 const std::vector<uint8_t>& FootMcu::flash() const { return impl_->flash_; }
 uint8_t FootMcu::node_id() const { return impl_->config_.valid ? impl_->config_.node_id : 1; }
 bool FootMcu::config_valid() const { return impl_->config_.valid; }

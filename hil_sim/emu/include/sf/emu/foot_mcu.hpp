@@ -102,6 +102,13 @@ struct LockupInfo {
   std::string reason;
 };
 
+// One translated basic block in a profile (Options::profile): where it starts, its code
+// bytes, what one execution costs (decoded from the code) and how often it ran.
+struct BlockProfile {
+  uint32_t pc = 0, size = 0, instructions = 0, stores = 0, cycles = 0;
+  uint64_t executions = 0;
+};
+
 class FootMcu {
  public:
   struct Options {
@@ -111,6 +118,8 @@ class FootMcu {
     double sensor_noise_scale = 1.0;  // scales every noise and bias-walk term (1 = datasheet)
     // false: every instruction costs one cycle (the simpler model, for comparisons).
     bool m4_cycle_model = true;
+    // Count executions per translated block (one hash-map update per block: slower).
+    bool profile = false;
   };
 
   // Loads the target image (512 KiB flash image incl. config page, as tools/flash writes it)
@@ -156,6 +165,8 @@ class FootMcu {
   bool clock_tree_ok(std::string* why = nullptr) const;
   const std::vector<UnmodelledAccess>& unmodelled_accesses() const;  // first 256 distinct
   const LockupInfo& lockup() const;
+  // Blocks executed since power-on, sorted by pc (empty unless Options::profile).
+  std::vector<BlockProfile> profile() const;
   // Bytes of the emulated flash (what a reboot would boot), 512 KiB from 0x0800_0000.
   const std::vector<uint8_t>& flash() const;
 
