@@ -31,7 +31,7 @@ target_compile_definitions(foot_headers INTERFACE
   FOOT_FW_VERSION_MINOR=${FOOT_FW_VERSION_MINOR}
   FOOT_FW_VERSION_PATCH=${FOOT_FW_VERSION_PATCH})
 # errno is never read: let sqrtf compile to a single vsqrt.f32.
-target_compile_options(foot_headers INTERFACE -fno-math-errno)
+target_compile_options(foot_headers INTERFACE -fno-math-errno -fbuiltin)
 
 # Portable drivers and application; they call the HAL, which the port provides.
 add_library(foot_core STATIC ${FOOT_SOURCES})

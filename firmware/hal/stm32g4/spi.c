@@ -74,25 +74,43 @@ static foot_hal_status spi1_set_speed(uint32_t br) {
   return FOOT_HAL_OK;
 }
 
+/* Where a transfer stands; finish() keeps both buses' cursors in locals (registers) while it
+ * polls, so a poll costs a few loads and no stores to RAM besides the received bytes. */
+typedef struct {
+  const uint8_t *tx;
+  uint8_t *rx;
+  size_t len, sent, received;
+} spi_cursor;
+
+static inline __attribute__((always_inline)) spi_cursor cursor_of(const spi_job *j) {
+  return (spi_cursor){j->tx, j->rx, j->active ? j->len : 0u, j->sent, j->received};
+}
+
 /* One look at the status register: drain a received byte, feed the next one. */
-static bool service(unsigned bus) {
-  spi_job *j = &jobs[bus];
-  if (!j->active) return false;
-  uint32_t base = base_of(bus);
+static inline __attribute__((always_inline)) bool step(uint32_t base, spi_cursor *c) {
   uint32_t sr = SPI_SR(base);
   bool progress = false;
-  if ((sr & SPI_SR_RXNE) != 0u && j->received < j->sent) {
+  if ((sr & SPI_SR_RXNE) != 0u && c->received < c->sent) {
     uint8_t b = SPI_DR8(base);
-    if (j->rx != NULL) j->rx[j->received] = b;
-    j->received++;
+    if (c->rx != NULL) c->rx[c->received] = b;
+    c->received++;
     progress = true;
   }
-  if ((sr & SPI_SR_TXE) != 0u && j->sent < j->len && j->sent - j->received < SPI_MAX_IN_FLIGHT) {
-    SPI_DR8(base) = j->tx != NULL ? j->tx[j->sent] : 0u;
-    j->sent++;
+  if ((sr & SPI_SR_TXE) != 0u && c->sent < c->len && c->sent - c->received < SPI_MAX_IN_FLIGHT) {
+    SPI_DR8(base) = c->tx != NULL ? c->tx[c->sent] : 0u;
+    c->sent++;
     progress = true;
   }
   return progress;
+}
+
+static void service(unsigned bus) {
+  spi_job *j = &jobs[bus];
+  if (!j->active) return;
+  spi_cursor c = cursor_of(j);
+  (void)step(base_of(bus), &c);
+  j->sent = c.sent;
+  j->received = c.received;
 }
 
 static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
@@ -109,28 +127,38 @@ static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const ui
   return FOOT_HAL_OK;
 }
 
-/* Runs bus's job to completion, servicing the other bus's background job meanwhile. */
+/* Runs bus's job to completion, servicing the other bus's background job meanwhile (an
+ * inactive job has length 0, so its steps only read SR). */
 static foot_hal_status finish(unsigned bus) {
   spi_job *j = &jobs[bus];
   if (!j->active) return FOOT_HAL_OK;
+  spi_job *other = &jobs[1u - bus];
+  const uint32_t base = base_of(bus), other_base = base_of(1u - bus);
+  spi_cursor c = cursor_of(j), o = cursor_of(other);
   foot_hal_status status = FOOT_HAL_OK;
   uint32_t stalled = 0;
-  while (j->received < j->len) {
-    bool progress = service(bus);
-    (void)service(1u - bus);
+  while (c.received < c.len) {
+    bool progress = step(base, &c);
+    if (o.received < o.len) (void)step(other_base, &o);
     stalled = progress ? 0u : stalled + 1u;
     if (stalled > SPI_STALL_POLLS) {
       status = FOOT_HAL_TIMEOUT;
       break;
     }
   }
-  if (!wait_flag(base_of(bus), SPI_SR_BSY, 0u) && status == FOOT_HAL_OK) status = FOOT_HAL_TIMEOUT;
+  j->sent = c.sent;
+  j->received = c.received;
+  if (other->active) {
+    other->sent = o.sent;
+    other->received = o.received;
+  }
+  if (!wait_flag(base, SPI_SR_BSY, 0u) && status == FOOT_HAL_OK) status = FOOT_HAL_TIMEOUT;
   cs_write(j->dev, true);
   j->active = false;
   if (status != FOOT_HAL_OK) {
     /* Drop whatever is left in the RX FIFO so the next transfer starts aligned. */
-    for (uint32_t i = 0; i < 4u && (SPI_SR(base_of(bus)) & SPI_SR_FRLVL_MASK) != 0u; ++i) {
-      (void)SPI_DR8(base_of(bus));
+    for (uint32_t i = 0; i < 4u && (SPI_SR(base) & SPI_SR_FRLVL_MASK) != 0u; ++i) {
+      (void)SPI_DR8(base);
     }
   }
   return status;
@@ -145,7 +173,7 @@ foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
 foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
                                    uint8_t *rx, size_t len) {
   foot_hal_status st = begin(dev, speed, tx, rx, len);
-  if (st == FOOT_HAL_OK) (void)service(bus_of(dev)); /* first byte out right away */
+  if (st == FOOT_HAL_OK) service(bus_of(dev)); /* first byte out right away */
   return st;
 }
 
