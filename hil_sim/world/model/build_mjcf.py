@@ -279,9 +279,16 @@ def build(urdf_path, params):
     ET.SubElement(mj, "compiler", angle="radian", eulerseq="XYZ",
                   inertiafromgeom="false", discardvisual="true",
                   balanceinertia="true")  # some URDF camera inertias violate A + B >= C
+    # impratio 10 (robot parameters): with MuJoCo's default of 1 the soft friction constraint
+    # let a loaded sole creep whenever the contact force is not along the normal, so the
+    # standard controller's near-vertical forces on the 30 deg plank (force ratio ~0.6, below
+    # the rubber's friction of 0.8) slid every foot off within 4 s. A stiffer friction row
+    # keeps static friction nearly static. (Elliptic cones hold even better but also pin a
+    # sole landing on its edge there, where the foam and studs of the real sole conform.)
     ET.SubElement(mj, "option", timestep=f"{float(sim['timestep_s']):.9g}",
                   integrator=str(sim["integrator"]),
-                  gravity=fmt([0, 0, -float(sim["gravity_mps2"])]))
+                  gravity=fmt([0, 0, -float(sim["gravity_mps2"])]),
+                  cone=str(sim["friction_cone"]), impratio=f"{float(sim['impratio']):.9g}")
     ET.SubElement(mj, "size", nconmax="400", njmax="1200")
     default = ET.SubElement(mj, "default")
     # Robot geoms collide with the terrain only (contype 1 / conaffinity 0 against the

@@ -45,3 +45,5 @@ simulation:
   timestep_s: 0.0005               # physics step: 0.5 ms (5 steps per 400 Hz control tick)
   integrator: Euler               # semi-implicit; joint damping is integrated implicitly
   gravity_mps2: 9.80665
+  friction_cone: pyramidal         # MuJoCo contact friction model (see build_mjcf.py)
+  impratio: 10                     # friction-to-normal impedance ratio: no creep under static load
