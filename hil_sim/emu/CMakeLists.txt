@@ -12,7 +12,7 @@ target_link_libraries(sf_unicorn INTERFACE ${UNICORN_DIR}/lib/libunicorn.so.2)
 target_link_options(sf_unicorn INTERFACE -Wl,-rpath,${UNICORN_DIR}/lib)
 
 add_library(sf_emu STATIC
-  src/mmio.cpp src/core.cpp src/cycle_model.cpp src/systick.cpp src/scs.cpp src/rcc.cpp src/gpio.cpp src/spi.cpp
+  src/mmio.cpp src/core.cpp src/cycle_model.cpp src/systick.cpp src/scs.cpp src/rcc.cpp src/pwr.cpp src/gpio.cpp src/spi.cpp
   src/fdcan.cpp src/iwdg.cpp src/flash_ctrl.cpp src/mpu9250.cpp src/ads131m06.cpp
   src/config_page.cpp src/board.cpp src/foot_mcu.cpp)
 target_include_directories(sf_emu PUBLIC include PRIVATE src)

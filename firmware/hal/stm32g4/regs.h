@@ -9,6 +9,13 @@
 #define REG32(addr) (*(volatile uint32_t *)(uintptr_t)(addr))
 #define REG8(addr) (*(volatile uint8_t *)(uintptr_t)(addr))
 
+/* ---- PWR (0x4000_7000), RM0440 6.4 ---- */
+#define PWR_BASE 0x40007000u
+#define PWR_SR2 REG32(PWR_BASE + 0x14u)
+#define PWR_SR2_VOSF (1u << 10) /* regulator still moving to the requested level */
+#define PWR_CR5 REG32(PWR_BASE + 0x80u)
+#define PWR_CR5_R1MODE (1u << 8) /* 1 = range 1 normal (reset), 0 = range 1 boost */
+
 /* ---- RCC (0x4002_1000) ---- */
 #define RCC_BASE 0x40021000u
 #define RCC_CR REG32(RCC_BASE + 0x00u)
@@ -38,6 +45,7 @@
 #define RCC_APB1ENR1 REG32(RCC_BASE + 0x58u)
 #define RCC_APB1ENR1_SPI2EN (1u << 14)
 #define RCC_APB1ENR1_FDCANEN (1u << 25)
+#define RCC_APB1ENR1_PWREN (1u << 28)
 #define RCC_APB2ENR REG32(RCC_BASE + 0x60u)
 #define RCC_APB2ENR_SPI1EN (1u << 12)
 #define RCC_CCIPR REG32(RCC_BASE + 0x88u)

@@ -34,15 +34,22 @@ static void clock_init(void) {
                 (0u << RCC_PLLCFGR_PLLR_SHIFT);
   RCC_CR |= RCC_CR_PLLON;
   wait_set(&RCC_CR, RCC_CR_PLLRDY, RCC_CR_PLLRDY);
-  /* Wait states before the clock goes up (RM0440 flash latency table: 4 WS at 170 MHz). */
+  /* RM0440 6.1.5, range 1 normal -> boost (needed above 150 MHz): AHB /2 first (the
+   * intermediate step RM0440 also asks for when jumping above 80 MHz), R1MODE = 0 and wait
+   * for the regulator (VOSF), then wait states (4 WS at 170 MHz), the switch, >= 1 us, AHB /1. */
+  RCC_CFGR = (RCC_CFGR & ~RCC_CFGR_HPRE_MASK) | RCC_CFGR_HPRE_DIV2;
+  RCC_APB1ENR1 |= RCC_APB1ENR1_PWREN;
+  PWR_CR5 &= ~PWR_CR5_R1MODE;
+  wait_set(&PWR_SR2, PWR_SR2_VOSF, 0u);
   FLASH_ACR = (FLASH_ACR & ~FLASH_ACR_LATENCY_MASK) | 4u | FLASH_ACR_PRFTEN | FLASH_ACR_ICEN |
               FLASH_ACR_DCEN;
   wait_set(&FLASH_ACR, FLASH_ACR_LATENCY_MASK, 4u);
-  /* RM0440 asks for an intermediate AHB /2 step when jumping above 80 MHz. */
-  RCC_CFGR = (RCC_CFGR & ~RCC_CFGR_HPRE_MASK) | RCC_CFGR_HPRE_DIV2;
   RCC_CFGR = (RCC_CFGR & ~RCC_CFGR_SW_MASK) | RCC_CFGR_SW_PLL;
   wait_set(&RCC_CFGR, RCC_CFGR_SW_MASK << RCC_CFGR_SWS_SHIFT,
            RCC_CFGR_SW_PLL << RCC_CFGR_SWS_SHIFT);
+  /* >= 1 us before the full AHB speed: 64 register reads, each >= 4 core cycles with the
+   * loop, are >= 256 cycles (1.5 us at 170 MHz). */
+  for (uint32_t i = 0; i < 64u; ++i) (void)RCC_CFGR;
   RCC_CFGR &= ~RCC_CFGR_HPRE_MASK;
   RCC_CCIPR = (RCC_CCIPR & ~RCC_CCIPR_FDCANSEL_MASK) | RCC_CCIPR_FDCANSEL_PLLQ;
   RCC_AHB2ENR |= RCC_AHB2ENR_GPIOAEN | RCC_AHB2ENR_GPIOBEN | RCC_AHB2ENR_GPIOCEN;

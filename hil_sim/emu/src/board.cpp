@@ -15,6 +15,7 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
       log(report_unmodelled),
       bus(log, block_pc),
       rcc(clk),
+      pwr(clk, [this] { return rcc.sysclk_is_pll(); }),
       gpio([this](Port p, uint16_t c, uint16_t l) { pins_changed(p, c, l); },
            [this](Port p, unsigned pin) -> int {
              if (p == Port::b && pin == kPinAdcDrdy) return adc.drdy_low(clock.cycles) ? 0 : 1;
@@ -39,6 +40,7 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
   spi1.set_noise(&spi_noise);
   spi2.set_noise(&spi_noise);
   bus.attach(kRccBase, 0x400, &rcc);
+  attach_gated(kPwrBase, 0x400, pwr, kGatePwr, "PWR (clock disabled in RCC_APB1ENR1)");
   attach_gated(kGpioBase, 3 * kGpioPortStride, gpio, kGateGpioA, "GPIO (clock disabled in RCC_AHB2ENR)");
   attach_gated(kSpi1Base, 0x400, spi1, kGateSpi1, "SPI1 (clock disabled in RCC_APB2ENR)");
   attach_gated(kSpi2Base, 0x400, spi2, kGateSpi2, "SPI2 (clock disabled in RCC_APB1ENR1)");

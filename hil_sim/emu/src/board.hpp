@@ -15,6 +15,7 @@
 #include "iwdg.hpp"
 #include "mmio.hpp"
 #include "mpu9250.hpp"
+#include "pwr.hpp"
 #include "rcc.hpp"
 #include "scs.hpp"
 #include "spi.hpp"
@@ -39,6 +40,7 @@ class Board {
   UnmodelledLog log;
   MmioBus bus;
   Rcc rcc;
+  Pwr pwr;
   Gpio gpio;
   Spi spi1, spi2;
   FdCanRam can_ram;

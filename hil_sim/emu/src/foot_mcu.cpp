@@ -228,6 +228,8 @@ std::vector<BlockProfile> FootMcu::profile() const { return impl_->core_->profil
 const std::vector<uint8_t>& FootMcu::flash() const { return impl_->flash_; }
 uint8_t FootMcu::node_id() const { return impl_->config_.valid ? impl_->config_.node_id : 1; }
 bool FootMcu::config_valid() const { return impl_->config_.valid; }
-bool FootMcu::clock_tree_ok(std::string* why) const { return impl_->board_.rcc.clock_tree_ok(why); }
+bool FootMcu::clock_tree_ok(std::string* why) const {
+  return impl_->board_.rcc.clock_tree_ok(why) && impl_->board_.pwr.boost_ok(why);
+}
 
 }  // namespace sf::emu

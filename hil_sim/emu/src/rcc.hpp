@@ -26,6 +26,7 @@ struct ClockGate {
 };
 constexpr ClockGate kGateGpioA{0x4C, 0}, kGateGpioB{0x4C, 1}, kGateGpioC{0x4C, 2};
 constexpr ClockGate kGateSpi1{0x60, 12}, kGateSpi2{0x58, 14}, kGateFdcan{0x58, 25};
+constexpr ClockGate kGatePwr{0x58, 28};
 
 enum class ResetCause { power_on, pin, software, watchdog };
 
@@ -42,6 +43,8 @@ class Rcc : public WordPeripheral {
   // with FDCAN on PLLQ; otherwise `why` says what differs.
   bool clock_tree_ok(std::string* why) const;
   uint32_t csr() const { return csr_; }
+  // SYSCLK runs from the PLL (CFGR.SWS = 3).
+  bool sysclk_is_pll() const { return (read_cfgr() >> 2 & 3u) == 3u; }
 
  protected:
   bool read_word(uint32_t offset, uint32_t& value) override;

@@ -80,6 +80,9 @@ static void clocks(void) {
   REG(RCC + 0x0C) = 0x01105513u;
   REG(RCC + 0x00) |= 1u << 24;
   while (!(REG(RCC + 0x00) & (1u << 25))) {}
+  REG(RCC + 0x58) |= 1u << 28;              /* PWREN */
+  REG(0x40007080u) &= ~(1u << 8);           /* PWR_CR5.R1MODE = 0: range 1 boost */
+  while (REG(0x40007014u) & (1u << 10)) {}  /* PWR_SR2.VOSF */
   REG(FLASHC + 0x00) = 4u | (1u << 8) | (1u << 9) | (1u << 10);
   REG(RCC + 0x08) = (REG(RCC + 0x08) & ~3u) | 3u;
   while (((REG(RCC + 0x08) >> 2) & 3u) != 3u) {}

@@ -8,6 +8,7 @@
 #include "flash_ctrl.hpp"
 #include "iwdg.hpp"
 #include "mmio.hpp"
+#include "pwr.hpp"
 #include "scs.hpp"
 #include "spi.hpp"
 
@@ -102,6 +103,30 @@ TEST(Iwdg, ExpiresAfterReloadTimesPrescalerOnLsi) {
   EXPECT_EQ(dog.expiry_cycle(), c.cycles + 51 * 170'000u);
   wr(dog, 0x08, 7);  // locked again after the reload key: ignored
   EXPECT_EQ(rd(dog, 0x08), 50u);
+}
+
+TEST(Pwr, BoostModeBeforeTheSwitchWithVosfWhileSettling) {
+  VirtualClock clock;
+  bool sysclk_high = false;
+  Pwr pwr(clock, [&] { return sysclk_high; });
+  std::string why;
+  EXPECT_EQ(rd(pwr, 0x80), 0x100u);  // R1MODE = 1 at reset: range 1 normal
+  EXPECT_EQ(rd(pwr, 0x00), 0x200u);  // VOS = range 1
+  EXPECT_FALSE(pwr.boost_ok(&why));
+  EXPECT_NE(why.find("R1MODE"), std::string::npos);
+  wr(pwr, 0x80, 0);
+  EXPECT_EQ(rd(pwr, 0x14), 1u << 10);  // VOSF while the regulator settles
+  clock.cycles += Pwr::kSettleCycles;
+  EXPECT_EQ(rd(pwr, 0x14), 0u);
+  EXPECT_TRUE(pwr.boost_ok(&why)) << why;
+  uint32_t v = 0;
+  EXPECT_FALSE(pwr.read(0x04, 4, v));  // CR2: not modelled
+
+  pwr.reset();
+  sysclk_high = true;  // boost requested only after the switch to 170 MHz: wrong order
+  wr(pwr, 0x80, 0);
+  EXPECT_FALSE(pwr.boost_ok(&why));
+  EXPECT_NE(why.find("after"), std::string::npos);
 }
 
 TEST(Spi, ByteTimeFromBaudRateAndFifoFlags) {

@@ -161,7 +161,8 @@ class FootMcu {
   // From the config page in the image (what tools/flash wrote): node 1..4, or 1 if invalid.
   uint8_t node_id() const;
   bool config_valid() const;
-  // The clock tree the firmware set up matches firmware/BOARD.md (170 MHz from the PLL).
+  // The clock tree the firmware set up matches firmware/BOARD.md (170 MHz from the PLL),
+  // with the regulator in range 1 boost mode (PWR_CR5.R1MODE = 0) set before the switch.
   bool clock_tree_ok(std::string* why = nullptr) const;
   const std::vector<UnmodelledAccess>& unmodelled_accesses() const;  // first 256 distinct
   const LockupInfo& lockup() const;
