@@ -1,0 +1,31 @@
+"""`make run` end to end (tools/run_paper.py): both controllers stand on the default scenario
+and summary.json holds the promised numbers for every controller and foot."""
+import json
+import math
+
+import pytest
+
+import run_paper
+
+
+@pytest.mark.slow
+def test_make_run_writes_the_table_numbers_for_both_controllers(tmp_path, capsys):
+    assert run_paper.main(["--out", str(tmp_path)]) == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    for mode in ("standard", "terrain_aware"):
+        assert not summary[mode]["fell"]
+        assert summary[mode]["foot_frame_decode_errors"] == {}
+        assert 0.15 < summary[mode]["foot_bus_load"] < 0.30
+        for leg in ("LF", "RF", "LH", "RH"):
+            foot = summary[mode]["feet"][leg]
+            for key in ("ft_ratio_mean", "normal_error_deg", "plane_normal_error_deg"):
+                assert math.isfinite(foot[key]), (mode, leg, key)
+            assert foot["samples"] > 1500  # 5 s after settling at 400 Hz
+    for leg in ("LF", "RF", "LH", "RH"):
+        std, ta = summary["standard"]["feet"][leg], summary["terrain_aware"]["feet"][leg]
+        assert ta["ft_ratio_mean"] <= 0.35 * std["ft_ratio_mean"], leg
+        assert ta["normal_error_deg"] <= 2.0 <= 15.0 <= ta["plane_normal_error_deg"], leg
+    for png in ("forces.png", "normals.png"):
+        assert (tmp_path / png).stat().st_size > 10_000
+    table = capsys.readouterr().out
+    assert table.count("terrain_aware ") == 4 and table.count("standard ") == 4

@@ -1,0 +1,156 @@
+#!/usr/bin/env python3
+"""`make run`: the paper's main stance experiment on the HIL bench.
+
+Flashes the firmware ELF onto four emulated feet, then runs the bench's default scenario
+(ANYmal standing on the V planks, 30/19 deg) with the controller daemon in lockstep, first
+with the standard controller (plane-fit normal, force minimisation) and then with the
+terrain-aware one (sensed normals, gamma = 0.25). Prints one row per controller and foot,
+and writes out/run/summary.json, out/run/forces.png, out/run/normals.png and every log of
+both runs (candump logs of both buses, truth CSV, footd log) under out/run/<controller>/.
+"""
+import argparse
+import json
+import pathlib
+import sys
+import threading
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+from sf_paper import LEGS, flash_feet, foot_metrics, run_closed_loop  # noqa: E402
+from sf_paper.runner import SCENARIOS  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+CONTROLLERS = ("standard", "terrain_aware")
+
+
+def progress(label, out, duration_s, stop):
+    """Prints the simulated time reached (last row of the bench's truth CSV) every 2 s."""
+    truth = out / "truth.csv"
+    while not stop.wait(2.0):
+        try:
+            with open(truth, "rb") as f:
+                f.seek(0, 2)
+                f.seek(max(0, f.tell() - 4096))
+                lines = f.read().splitlines()
+            sim_s = float(lines[-2].split(b",", 1)[0])  # the last line may be half-written
+        except (OSError, ValueError, IndexError):
+            continue
+        print(f"      {label}: {sim_s:5.1f} / {duration_s:.1f} s simulated", flush=True)
+
+
+def run_controller(mode, scenario, out, feet, duration_s, step, steps):
+    print(f"[{step}/{steps}] {mode}: bench + footd in lockstep on {scenario.name}", flush=True)
+    stop = threading.Event()
+    ticker = threading.Thread(target=progress, args=(mode, out, duration_s, stop), daemon=True)
+    t0 = time.monotonic()
+    ticker.start()
+    try:
+        run = run_closed_loop(scenario, out, feet, mode)
+    finally:
+        stop.set()
+    print(f"      done in {time.monotonic() - t0:.1f} s wall: "
+          f"{'FELL' if run.summary['fell'] else 'stood'}, footd exit {run.footd_rc}", flush=True)
+    return run
+
+
+def plot(results, out):
+    x = np.arange(len(LEGS))
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for i, mode in enumerate(CONTROLLERS):
+        ax.bar(x + (i - 0.5) * 0.38, [results[mode]["feet"][l]["ft_ratio_mean"] for l in LEGS],
+               0.38, label=mode.replace("_", "-"))
+    ax.set_xticks(x, LEGS)
+    ax.set_ylabel("F_par / F_perp (measured)")
+    ax.set_title("Tangential-to-normal force ratio, V planks 30/19 deg")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out / "forces.png", dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    for i, (key, label) in enumerate((("plane_normal_error_deg", "plane fit"),
+                                      ("normal_error_deg", "sensorized foot"))):
+        ax.bar(x + (i - 0.5) * 0.38,
+               [results["terrain_aware"]["feet"][l][key] for l in LEGS], 0.38, label=label)
+    ax.set_xticks(x, LEGS)
+    ax.set_ylabel("normal error vs truth [deg]")
+    ax.set_title("Surface normal estimate (terrain-aware run)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(out / "normals.png", dpi=120)
+    plt.close(fig)
+
+
+def main(argv=()):
+    parser = argparse.ArgumentParser(prog="make run", description=__doc__.splitlines()[0])
+    parser.add_argument("--scenario", default=str(SCENARIOS / "v_planks_host.yaml"),
+                        help="closed-loop scenario (controller mode host)")
+    parser.add_argument("--out", default=str(ROOT / "out" / "run"), help="output folder")
+    parser.add_argument("--settle-s", type=float, default=5.0,
+                        help="metrics use the samples after this much simulated time")
+    args = parser.parse_args(list(argv))
+    scenario = pathlib.Path(args.scenario)
+    if not scenario.is_file():
+        print(f"make run: scenario file {scenario} not found", file=sys.stderr)
+        return 2
+    out = pathlib.Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    import yaml
+    duration_s = float(yaml.safe_load(scenario.read_text()).get("duration_s", 0.0))
+
+    steps = 2 + len(CONTROLLERS)
+    print(f"[1/{steps}] flashing build/firmware/foot.elf onto LF, RF, LH, RH", flush=True)
+    feet = flash_feet(out / "feet")
+    results, failures = {}, []
+    for i, mode in enumerate(CONTROLLERS):
+        run = run_controller(mode, scenario, out / mode, feet, duration_s, i + 2, steps)
+        if run.summary["fell"] or run.footd_rc != 0 or run.bench_rc != 0:
+            failures.append(f"{mode}: fell={run.summary['fell']} footd={run.footd_rc} "
+                            f"bench={run.bench_rc} (logs in {out / mode})")
+        metrics = foot_metrics(out / mode, args.settle_s)
+        decode_errors = metrics.pop("_decode_errors")
+        health = run.health
+        results[mode] = {
+            "feet": metrics,
+            "fell": run.summary["fell"],
+            "foot_bus_load": run.summary["buses"]["foot"]["load"],
+            "robot_bus_load": run.summary["buses"]["robot"]["load"],
+            "foot_frame_decode_errors": decode_errors,
+            "wbc_compute_us_mean": health.get("compute_us_mean"),
+            "wbc_compute_us_max": health.get("compute_us_max"),
+            "failed_solves": health.get("failed_solves"),
+        }
+
+    print(f"[{steps}/{steps}] results (after {args.settle_s:.0f} s settling; "
+          f"normals vs MuJoCo truth)")
+    header = (f"{'controller':<14}{'foot':<6}{'F_par/F_perp':>13}{'normal err':>12}"
+              f"{'plane err':>11}{'bus load':>10}{'WBC us':>9}")
+    print(header)
+    print("-" * len(header))
+    for mode in CONTROLLERS:
+        r = results[mode]
+        for leg in LEGS:
+            f = r["feet"][leg]
+            print(f"{mode:<14}{leg:<6}{f['ft_ratio_mean']:>13.3f}{f['normal_error_deg']:>10.2f} d"
+                  f"{f['plane_normal_error_deg']:>9.2f} d{100 * r['foot_bus_load']:>8.1f} %"
+                  f"{r['wbc_compute_us_mean'] or float('nan'):>9.1f}")
+    summary = {"scenario": str(scenario.relative_to(ROOT) if scenario.is_relative_to(ROOT)
+                               else scenario),
+               "settle_s": args.settle_s, **results}
+    tmp = out / "summary.json.tmp"
+    tmp.write_text(json.dumps(summary, indent=2) + "\n")
+    tmp.replace(out / "summary.json")
+    plot(results, out)
+    print(f"wrote {out / 'summary.json'}, {out / 'forces.png'}, {out / 'normals.png'}")
+    for f in failures:
+        print(f"make run: {f}", file=sys.stderr)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
