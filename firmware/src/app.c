@@ -80,8 +80,7 @@ static void update_wrench(foot_app *app, uint64_t now_us) {
       mean[ch] = app->adc_sum[ch] / (float)app->adc_count;
       app->adc_sum[ch] = 0.0f;
     }
-    foot_ft_track_zero(&app->ft, mean, app->contact.state == FOOT_CONTACT_SWING);
-    foot_ft_compute(&app->ft, mean, &app->wrench);
+    foot_ft_update(&app->ft, mean, app->contact.state == FOOT_CONTACT_SWING, &app->wrench);
   }
   app->wrench_samples = app->adc_count;
   app->adc_count = 0;

@@ -13,12 +13,13 @@
 
 /* Round to the nearest raw step and saturate at the DBC range (never wrap). Rounding by
  * adding +-0.5 and truncating (vcvt) instead of roundf(): the M4F has no rounding
- * instruction and roundf is a library call, 14 of them per FootState. */
-static int16_t raw16(float value, float step, float range) {
+ * instruction and roundf is a library call, 14 of them per FootState. per_step = 1 / the
+ * DBC factor (an exact float for every factor used): a multiply, not a 14-cycle divide. */
+static int16_t raw16(float value, float per_step, float range) {
   if (isnan(value)) return 0;
   if (value > range) value = range;
   if (value < -range) value = -range;
-  float r = value / step;
+  float r = value * per_step;
   r += r >= 0.0f ? 0.5f : -0.5f;
   if (r > 32767.0f) r = 32767.0f;
   if (r < -32768.0f) r = -32768.0f;
@@ -31,25 +32,25 @@ static void finish(uint32_t id, int len, uint8_t counter, foot_can_frame *out) {
   sf_e2e_protect(id, out->data, (size_t)len, counter);
 }
 
-#define QUAT_STEP (1.0f / 32767.0f)
+#define QUAT_PER_STEP 32767.0f
 
 #define FILL_STATE(m, v)                                                     \
   do {                                                                       \
     (m).sample_time_us = (v)->sample_time_us;                                \
-    (m).sole_quat_w = raw16((v)->sole_q[0], QUAT_STEP, 1.0f);                \
-    (m).sole_quat_x = raw16((v)->sole_q[1], QUAT_STEP, 1.0f);                \
-    (m).sole_quat_y = raw16((v)->sole_q[2], QUAT_STEP, 1.0f);                \
-    (m).sole_quat_z = raw16((v)->sole_q[3], QUAT_STEP, 1.0f);                \
-    (m).shank_quat_w = raw16((v)->shank_q[0], QUAT_STEP, 1.0f);              \
-    (m).shank_quat_x = raw16((v)->shank_q[1], QUAT_STEP, 1.0f);              \
-    (m).shank_quat_y = raw16((v)->shank_q[2], QUAT_STEP, 1.0f);              \
-    (m).shank_quat_z = raw16((v)->shank_q[3], QUAT_STEP, 1.0f);              \
-    (m).force_x = raw16((v)->force_n[0], 0.02f, 600.0f);                     \
-    (m).force_y = raw16((v)->force_n[1], 0.02f, 600.0f);                     \
-    (m).force_z = raw16((v)->force_n[2], 0.04f, 1300.0f);                    \
-    (m).torque_x = raw16((v)->torque_nm[0], 0.001f, 20.0f);                  \
-    (m).torque_y = raw16((v)->torque_nm[1], 0.001f, 20.0f);                  \
-    (m).torque_z = raw16((v)->torque_nm[2], 0.001f, 20.0f);                  \
+    (m).sole_quat_w = raw16((v)->sole_q[0], QUAT_PER_STEP, 1.0f);                \
+    (m).sole_quat_x = raw16((v)->sole_q[1], QUAT_PER_STEP, 1.0f);                \
+    (m).sole_quat_y = raw16((v)->sole_q[2], QUAT_PER_STEP, 1.0f);                \
+    (m).sole_quat_z = raw16((v)->sole_q[3], QUAT_PER_STEP, 1.0f);                \
+    (m).shank_quat_w = raw16((v)->shank_q[0], QUAT_PER_STEP, 1.0f);              \
+    (m).shank_quat_x = raw16((v)->shank_q[1], QUAT_PER_STEP, 1.0f);              \
+    (m).shank_quat_y = raw16((v)->shank_q[2], QUAT_PER_STEP, 1.0f);              \
+    (m).shank_quat_z = raw16((v)->shank_q[3], QUAT_PER_STEP, 1.0f);              \
+    (m).force_x = raw16((v)->force_n[0], 50.0f, 600.0f);                     \
+    (m).force_y = raw16((v)->force_n[1], 50.0f, 600.0f);                     \
+    (m).force_z = raw16((v)->force_n[2], 25.0f, 1300.0f);                    \
+    (m).torque_x = raw16((v)->torque_nm[0], 1000.0f, 20.0f);                  \
+    (m).torque_y = raw16((v)->torque_nm[1], 1000.0f, 20.0f);                  \
+    (m).torque_z = raw16((v)->torque_nm[2], 1000.0f, 20.0f);                  \
     (m).contact = (v)->contact;                                              \
     (m).contact_hint = (v)->contact_hint;                                    \
     (m).orientation_valid = (v)->orientation_valid;                          \
@@ -98,8 +99,8 @@ bool foot_frames_pack_state(uint8_t node, uint8_t counter, const foot_state_msg 
     (m).shank_gyro_x = (v)->shank_gyro[0];                          \
     (m).shank_gyro_y = (v)->shank_gyro[1];                          \
     (m).shank_gyro_z = (v)->shank_gyro[2];                          \
-    (m).sole_temp = raw16((v)->sole_temp_c, 0.01f, 150.0f);         \
-    (m).shank_temp = raw16((v)->shank_temp_c, 0.01f, 150.0f);       \
+    (m).sole_temp = raw16((v)->sole_temp_c, 100.0f, 150.0f);         \
+    (m).shank_temp = raw16((v)->shank_temp_c, 100.0f, 150.0f);       \
   } while (0)
 
 bool foot_frames_pack_raw_imu(uint8_t node, uint8_t counter, const foot_raw_imu_msg *v, foot_can_frame *out) {

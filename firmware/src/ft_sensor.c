@@ -21,9 +21,7 @@ static void calibrated(const foot_ft *ft, const float bridge[6], float w[6]) {
   }
 }
 
-void foot_ft_compute(const foot_ft *ft, const float bridge[6], foot_wrench *out) {
-  float w[6];
-  calibrated(ft, bridge, w);
+static void wrench_from(const foot_ft *ft, const float bridge[6], const float w[6], foot_wrench *out) {
   for (int i = 0; i < 3; ++i) {
     out->force_n[i] = w[i] - ft->zero[i];
     out->torque_nm[i] = w[3 + i] - ft->zero[3 + i];
@@ -39,6 +37,12 @@ void foot_ft_compute(const foot_ft *ft, const float bridge[6], foot_wrench *out)
   }
 }
 
+void foot_ft_compute(const foot_ft *ft, const float bridge[6], foot_wrench *out) {
+  float w[6];
+  calibrated(ft, bridge, w);
+  wrench_from(ft, bridge, w, out);
+}
+
 void foot_ft_start_tare(foot_ft *ft) {
   ft->tare_left = FOOT_FT_TARE_SAMPLES;
   ft->tare_count = 0;
@@ -47,9 +51,7 @@ void foot_ft_start_tare(foot_ft *ft) {
 
 bool foot_ft_tare_running(const foot_ft *ft) { return ft->tare_left > 0u; }
 
-void foot_ft_track_zero(foot_ft *ft, const float bridge[6], bool in_swing) {
-  float w[6];
-  calibrated(ft, bridge, w);
+static void track_zero(foot_ft *ft, const float w[6], bool in_swing) {
   if (ft->tare_left > 0u) {
     for (int i = 0; i < 6; ++i) ft->tare_sum[i] += w[i];
     ft->tare_count++;
@@ -77,4 +79,17 @@ void foot_ft_track_zero(foot_ft *ft, const float bridge[6], bool in_swing) {
     return;
   }
   for (int i = 0; i < 6; ++i) ft->zero[i] += FOOT_FT_REZERO_GAIN * r[i];
+}
+
+void foot_ft_track_zero(foot_ft *ft, const float bridge[6], bool in_swing) {
+  float w[6];
+  calibrated(ft, bridge, w);
+  track_zero(ft, w, in_swing);
+}
+
+void foot_ft_update(foot_ft *ft, const float bridge[6], bool in_swing, foot_wrench *out) {
+  float w[6]; /* C (x - x0) does not depend on the zero: one 6x6 product for both steps */
+  calibrated(ft, bridge, w);
+  track_zero(ft, w, in_swing);
+  wrench_from(ft, bridge, w, out);
 }

@@ -54,10 +54,11 @@ foot_quat foot_quat_from_two_vectors(const float u[3], const float v[3]) {
   float nu = sqrtf(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
   float nv = sqrtf(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
   if (nu <= 0.0f || nv <= 0.0f) return foot_quat_identity();
-  float d = (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (nu * nv);
-  float cx = (u[1] * v[2] - u[2] * v[1]) / (nu * nv);
-  float cy = (u[2] * v[0] - u[0] * v[2]) / (nu * nv);
-  float cz = (u[0] * v[1] - u[1] * v[0]) / (nu * nv);
+  float inv = 1.0f / (nu * nv); /* one divide (14 cycles on the M4F) instead of four */
+  float d = (u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) * inv;
+  float cx = (u[1] * v[2] - u[2] * v[1]) * inv;
+  float cy = (u[2] * v[0] - u[0] * v[2]) * inv;
+  float cz = (u[0] * v[1] - u[1] * v[0]) * inv;
   if (d < -0.999999f) {
     /* Opposite vectors: a half turn about any axis perpendicular to u; cross u with the
      * coordinate axis it is least aligned with. */

@@ -49,5 +49,8 @@ void foot_ft_start_tare(foot_ft *ft);
 bool foot_ft_tare_running(const foot_ft *ft);
 /* Feeds one computed wrench sample to the running tare and to the swing re-zero. */
 void foot_ft_track_zero(foot_ft *ft, const float bridge[6], bool in_swing);
+/* foot_ft_track_zero() then foot_ft_compute() on the same bridge values (one calibration
+ * product instead of two). */
+void foot_ft_update(foot_ft *ft, const float bridge[6], bool in_swing, foot_wrench *out);
 
 #endif
