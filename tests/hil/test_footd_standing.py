@@ -29,11 +29,12 @@ def run_closed_loop(hil_sim, native_build, feet_images, tmp_path, scenario, mode
 
 
 @pytest.mark.slow
-def test_terrain_aware_controller_stands_ten_seconds_on_the_v_planks(
-        hil_sim, native_build, feet_images, tmp_path):
+@pytest.mark.parametrize("mode", ["terrain_aware", "standard"])
+def test_controller_stands_ten_seconds_on_the_v_planks(
+        hil_sim, native_build, feet_images, tmp_path, mode):
     scenario = ROOT / "hil_sim" / "scenarios" / "v_planks_host.yaml"
     footd, bench, summary = run_closed_loop(hil_sim, native_build, feet_images, tmp_path,
-                                            scenario, "terrain_aware")
+                                            scenario, mode)
     assert footd.returncode == 0, footd.stderr
     assert "the bench closed the robot bus after 4000 ticks" in footd.stderr
     assert '"failed_solves": 0' in footd.stderr.splitlines()[-1]
