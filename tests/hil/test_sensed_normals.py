@@ -11,27 +11,11 @@ import can
 import numpy as np
 import pytest
 
+from sf_analysis import angle_deg, normal_from_quaternion, plane_fit_normal
 from sf_protocol.codec import Codec
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 LEGS = ("LF", "RF", "LH", "RH")
-
-
-def z_axis(w, x, y, z):
-    return np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
-
-
-def angle_deg(a, b):
-    c = float(a @ b / np.linalg.norm(a) / np.linalg.norm(b))
-    return math.degrees(math.acos(max(-1.0, min(1.0, c))))
-
-
-def plane_normal(points):
-    """Least-squares plane through the contact points (the standard controller's estimate)."""
-    p = np.asarray(points)
-    _, _, vt = np.linalg.svd(p - p.mean(axis=0))
-    n = vt[2]
-    return n if n[2] > 0 else -n
 
 
 def analyse(out, settle_s=2.0):
@@ -48,11 +32,12 @@ def analyse(out, settle_s=2.0):
         leg = name.split("_")[1]
         assert v["OrientationValid"] == 1 and v["Contact"] == 1, (leg, msg.timestamp)
         row = by_tick[math.floor(msg.timestamp / 0.0025)]
-        sensed = z_axis(v["SoleQuat_W"], v["SoleQuat_X"], v["SoleQuat_Y"], v["SoleQuat_Z"])
+        sensed = normal_from_quaternion([v["SoleQuat_W"], v["SoleQuat_X"], v["SoleQuat_Y"],
+                                         v["SoleQuat_Z"]])
         true_n = np.array([float(row[f"{leg}_n{a}"]) for a in "xyz"])
         points = [[float(row[f"{l}_p{a}_m"]) for a in "xyz"] for l in LEGS]
         errors[leg].append(angle_deg(sensed, true_n))
-        plane_errors[leg].append(angle_deg(plane_normal(points), true_n))
+        plane_errors[leg].append(angle_deg(plane_fit_normal(points), true_n))
         inclination[leg].append(angle_deg(true_n, np.array([0.0, 0.0, 1.0])))
     return errors, plane_errors, inclination
 
