@@ -44,30 +44,29 @@ static float sample_dt_s(uint64_t *last_us, uint64_t now_us) {
 
 static void read_imus(foot_app *app, uint64_t now_us, bool slow_allowed) {
   bool stance = app->contact.state == FOOT_CONTACT_STANCE;
-  foot_imu_sample s;
-  if (foot_mpu9250_tick_slow_ok(&app->imu_sole, &s, slow_allowed)) {
-    app->sole = s;
+  /* The drivers write the sample only when they return true: decoded in place, no copy. */
+  const foot_imu_sample *s = &app->sole;
+  if (foot_mpu9250_tick_slow_ok(&app->imu_sole, &app->sole, slow_allowed)) {
     float dt = sample_dt_s(&app->sole_time_us, now_us);
-    foot_cf_update(&app->cf_sole, &app->cf_params, stance, s.gyro_radps, s.accel_g, dt);
+    foot_cf_update(&app->cf_sole, &app->cf_params, stance, s->gyro_radps, s->accel_g, dt);
   } else if (!foot_mpu9250_ok(&app->imu_sole)) {
     foot_cf_reset(&app->cf_sole); /* re-initialise from gravity once the IMU is back */
   }
   /* At most one slow-clock register read per tick. */
   slow_allowed = slow_allowed && !app->imu_sole.used_slow;
-  if (foot_mpu9250_tick_slow_ok(&app->imu_shank, &s, slow_allowed)) {
-    app->shank = s;
+  s = &app->shank;
+  if (foot_mpu9250_tick_slow_ok(&app->imu_shank, &app->shank, slow_allowed)) {
     float dt = sample_dt_s(&app->shank_time_us, now_us);
-    foot_cf_update(&app->cf_shank, &app->cf_params, stance, s.gyro_radps, s.accel_g, dt);
+    foot_cf_update(&app->cf_shank, &app->cf_params, stance, s->gyro_radps, s->accel_g, dt);
   } else if (!foot_mpu9250_ok(&app->imu_shank)) {
     foot_cf_reset(&app->cf_shank);
   }
 }
 
 static void read_adc(foot_app *app) {
-  foot_adc_sample s;
-  if (!foot_ads131m06_tick(&app->adc, &s)) return;
-  app->adc_last = s;
-  for (uint32_t ch = 0; ch < ADS131M06_CHANNELS; ++ch) app->adc_sum[ch] += s.norm[ch];
+  const foot_adc_sample *s = &app->adc_last; /* written only when the driver returns true */
+  if (!foot_ads131m06_tick(&app->adc, &app->adc_last)) return;
+  for (uint32_t ch = 0; ch < ADS131M06_CHANNELS; ++ch) app->adc_sum[ch] += s->norm[ch];
   if (app->adc_count < 255u) app->adc_count++;
 }
 

@@ -99,7 +99,8 @@ void foot_ads131m06_init(foot_ads131m06 *adc);
  * read in the background (foot_hal_spi_start) so it shifts on SPI2 while the caller reads
  * the IMUs on SPI1; foot_ads131m06_tick() then completes it. */
 void foot_ads131m06_begin(foot_ads131m06 *adc);
-/* One 1 ms step; reads a conversion when DRDY is low. True when *out is fresh. */
+/* One 1 ms step; reads a conversion when DRDY is low. True when *out is fresh; *out is
+ * written only then (callers decode in place). */
 bool foot_ads131m06_tick(foot_ads131m06 *adc, foot_adc_sample *out);
 bool foot_ads131m06_ok(const foot_ads131m06 *adc);
 

@@ -89,7 +89,7 @@ typedef struct {
 } foot_mpu9250;
 
 void foot_mpu9250_init(foot_mpu9250 *imu, foot_spi_device dev);
-/* One 1 ms step. Returns true when *out holds a fresh sample. */
+/* One 1 ms step. Returns true when *out holds a fresh sample; *out is written only then. */
 bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out);
 /* The same, but a due health check (a 664 kHz read, ~24 us) is held back while
  * slow_allowed is false, so the caller can keep it off its busiest ticks. */
