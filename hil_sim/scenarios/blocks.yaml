@@ -1,4 +1,4 @@
-# 15 cm blocks under the left feet.
+# Paper Fig. 5a / Fig. 7 (blocks in roll): 15 cm blocks under the left feet (LF, LH).
 name: blocks
 seed: 1
 duration_s: 5.0

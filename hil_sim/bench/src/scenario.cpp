@@ -107,8 +107,8 @@ class Node {
 };
 
 void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
-  t.only({"type", "friction", "direction", "slopes_deg", "block_height_m", "ramp_rate_degps",
-          "ramp_max_deg", "tube_diameter_m", "tube_length_m", "stone_count",
+  t.only({"type", "friction", "direction", "slopes_deg", "block_height_m", "side",
+          "ramp_rate_degps", "ramp_max_deg", "tube_diameter_m", "tube_length_m", "stone_count",
           "stone_radius_m", "stone_area_m"});
   using sf::world::TerrainType;
   const std::string type = t.require("type").choice(
@@ -122,6 +122,7 @@ void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
   only_for("direction", planks, "v_planks, variable_pitch");
   only_for("slopes_deg", planks, "v_planks, variable_pitch");
   only_for("block_height_m", spec.type == TerrainType::blocks, "blocks");
+  only_for("side", spec.type == TerrainType::blocks, "blocks");
   only_for("ramp_rate_degps", spec.type == TerrainType::variable_pitch, "variable_pitch");
   only_for("ramp_max_deg", spec.type == TerrainType::variable_pitch, "variable_pitch");
   for (const char* k : {"tube_diameter_m", "tube_length_m"})
@@ -137,6 +138,9 @@ void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
     spec.slope_b_deg = s[1];
   }
   spec.block_height_m = t.number("block_height_m", spec.block_height_m, 0.01, 0.4);
+  if (t.has("side"))
+    spec.block_side = t.child("side").choice({"left", "front"}) == "front"
+                          ? sf::world::BlockSide::front : sf::world::BlockSide::left;
   spec.ramp_rate_degps = t.number("ramp_rate_degps", spec.ramp_rate_degps, 0.0, 20.0);
   spec.ramp_max_deg = t.number("ramp_max_deg", spec.ramp_max_deg, 0.0, 60.0);
   spec.tube_diameter_m = t.number("tube_diameter_m", spec.tube_diameter_m, 0.6, 3.0);

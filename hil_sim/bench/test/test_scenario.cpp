@@ -71,6 +71,17 @@ TEST(Scenario, ErrorsNameTheKeyAndTheProblem) {
             std::string::npos);
 }
 
+TEST(Scenario, BlocksSideIsLeftOrFront) {
+  const char* front = "name: b\nduration_s: 1\nterrain: {type: blocks, side: front}\n";
+  EXPECT_EQ(parse_scenario(front, "t.yaml").terrain.block_side, sf::world::BlockSide::front);
+  EXPECT_EQ(parse_scenario("name: b\nduration_s: 1\nterrain: {type: blocks}\n", "t.yaml")
+                .terrain.block_side, sf::world::BlockSide::left);
+  EXPECT_EQ(error_of("name: b\nduration_s: 1\nterrain: {type: blocks, side: back}\n"),
+            "scenario t.yaml: key 'terrain.side': 'back' is not one of: front, left");
+  EXPECT_NE(error_of("name: b\nduration_s: 1\nterrain: {type: flat, side: left}\n")
+                .find("key 'terrain.side': only applies to terrain blocks"), std::string::npos);
+}
+
 TEST(Scenario, EveryShippedScenarioIsValid) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator("hil_sim/scenarios")) {

@@ -131,7 +131,7 @@ bool parse_terrain_type(const std::string& name, TerrainType& out) {
   return false;
 }
 
-std::string terrain_mjcf(const TerrainSpec& s, const std::array<double, 4>& left_feet_xy) {
+std::string terrain_mjcf(const TerrainSpec& s, const std::array<double, 4>& block_feet_xy) {
   std::ostringstream o;
   o.precision(9);
   switch (s.type) {
@@ -142,7 +142,7 @@ std::string terrain_mjcf(const TerrainSpec& s, const std::array<double, 4>& left
       emit_ground(o, s, 0.0);
       for (int k = 0; k < 2; ++k) {
         o << "<geom name=\"block" << k << "\" class=\"terrain\" group=\"" << kTerrainGeomGroup
-          << "\" type=\"box\" pos=\"" << left_feet_xy[2 * k] << ' ' << left_feet_xy[2 * k + 1]
+          << "\" type=\"box\" pos=\"" << block_feet_xy[2 * k] << ' ' << block_feet_xy[2 * k + 1]
           << ' ' << s.block_height_m / 2.0 << "\" size=\"" << s.block_size_m / 2.0 << ' '
           << s.block_size_m / 2.0 << ' ' << s.block_height_m / 2.0 << "\" "
           << friction_attr(s.friction) << "/>\n";

@@ -60,18 +60,19 @@ World::World(const std::string& model_xml_path, const TerrainSpec& terrain,
   const std::string robot_xml = read_file(model_xml_path);
   if (robot_xml.find(kTerrainMarker) == std::string::npos)
     throw WorldError("world: " + model_xml_path + " lacks the terrain marker " + kTerrainMarker);
-  std::array<double, 4> left_feet_xy{0.36, 0.2, -0.36, 0.2};
+  std::array<double, 4> block_feet_xy{0.36, 0.2, -0.36, 0.2};
   if (terrain.type == TerrainType::blocks) {
-    // The blocks go under the left feet's nominal footholds: find them on flat ground first.
+    // The blocks go under two feet's nominal footholds: find them on flat ground first.
     TerrainSpec flat = terrain;
     flat.type = TerrainType::flat;
     World probe(model_xml_path, flat, start);
-    const FootTruth lf = probe.foot(0), lh = probe.foot(2);
-    left_feet_xy = {lf.ankle_pos_m[0], lf.ankle_pos_m[1], lh.ankle_pos_m[0], lh.ankle_pos_m[1]};
+    const int second = terrain.block_side == BlockSide::front ? 1 : 2;  // RF or LH, with LF
+    const FootTruth a = probe.foot(0), b = probe.foot(second);
+    block_feet_xy = {a.ankle_pos_m[0], a.ankle_pos_m[1], b.ankle_pos_m[0], b.ankle_pos_m[1]};
   }
   std::string xml = robot_xml;
   xml.replace(xml.find(kTerrainMarker), std::strlen(kTerrainMarker),
-              terrain_mjcf(terrain, left_feet_xy));
+              terrain_mjcf(terrain, block_feet_xy));
   load(xml);
   place(start);
 }

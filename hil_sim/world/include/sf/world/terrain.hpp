@@ -11,12 +11,16 @@ namespace sf::world {
 
 enum class TerrainType { flat, blocks, v_planks, variable_pitch, sewer_tube, stones };
 enum class SlopeDirection { pitch, roll };  // V valley across the robot's x (pitch) or y (roll)
+// blocks: under the left feet (LF, LH: the robot rolls) or the front feet (LF, RF: it pitches).
+enum class BlockSide { left, front };
 
 struct TerrainSpec {
   TerrainType type = TerrainType::flat;
   double friction = 0.8;  // sliding friction of terrain and soles alike
-  // blocks: 15 cm blocks under the left feet (centred on their nominal footholds).
+  // blocks: 15 cm blocks under two feet (centred on their nominal footholds): the left feet
+  // by default (paper Fig. 5a), or the front feet (Fig. 7, blocks in pitch).
   double block_height_m = 0.15;
+  BlockSide block_side = BlockSide::left;
   double block_size_m = 0.30;  // square top
   // v_planks / variable_pitch: two planks meeting in a valley line through the origin;
   // slope_a_deg is the plank on the +x (pitch) / +y (roll) side.
@@ -45,8 +49,8 @@ const char* terrain_name(TerrainType type);
 bool parse_terrain_type(const std::string& name, TerrainType& out);
 
 // MJCF elements (geoms, and the mocap body of variable_pitch) to put into <worldbody>.
-// left_feet_xy: nominal footholds of LF and LH (for blocks).
-std::string terrain_mjcf(const TerrainSpec& spec, const std::array<double, 4>& left_feet_xy);
+// block_feet_xy: nominal footholds (x, y, x, y) of the two feet on the blocks (for blocks).
+std::string terrain_mjcf(const TerrainSpec& spec, const std::array<double, 4>& block_feet_xy);
 
 // variable_pitch: slope of plank a at time t, and the mocap pose of that plank (the plank
 // rotates about the valley line).

@@ -1,0 +1,44 @@
+"""Helpers of the paper-figure tests (test_fig*.py): where figures and numbers go, the host
+controller section of a closed-loop scenario, and the per-foot reductions the figures plot.
+The runs themselves and the metrics are tools/sf_paper (shared with `make run`)."""
+import json
+import pathlib
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only: the tests run headless
+import matplotlib.pyplot as plt  # noqa: E402
+
+from sf_paper import LEGS  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+OUT = ROOT / "out" / "paper"
+# footd in lockstep; kd as in v_planks_host.yaml (the bench's joint damping under the WBC).
+HOST_CONTROLLER = {"mode": "host", "host_timeout_s": 10, "kd_nms_per_rad": 8}
+
+
+def run_dir(figure, name):
+    """out/paper/<figure>_runs/<name>: one run's logs, kept next to the figure for a reader."""
+    return OUT / f"{figure}_runs" / name
+
+
+def save_figure(figure, numbers, fig):
+    """Writes out/paper/<figure>.json (the plotted numbers) and <figure>.png; returns paths."""
+    OUT.mkdir(parents=True, exist_ok=True)
+    json_path, png_path = OUT / f"{figure}.json", OUT / f"{figure}.png"
+    json_path.write_text(json.dumps(numbers, indent=2, sort_keys=True) + "\n")
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=110)
+    plt.close(fig)
+    return json_path, png_path
+
+
+def over_feet(metrics, key):
+    """{mean, min, max} of one per-foot metric over the four feet."""
+    values = [metrics[leg][key] for leg in LEGS]
+    return {"mean": sum(values) / len(values), "min": min(values), "max": max(values)}
+
+
+def feet_only(metrics):
+    """The per-foot part of foot_metrics() (drops bookkeeping entries like _decode_errors)."""
+    return {leg: metrics[leg] for leg in LEGS}
