@@ -117,6 +117,10 @@ void Core::reset() {
 }
 
 uint32_t Core::block_cycles(uint32_t address, uint32_t size) {
+  if (const uint32_t off = address - kFlashBase; off < kFlashSize - size) {  // the usual case
+    const uint32_t cached = flash_counts_[off / 2];
+    if ((cached >> 16) == size) return cached & 0xFFFFu;
+  }
   uint32_t* slot = nullptr;
   const uint8_t* code = nullptr;
   if (address >= kFlashBase && address - kFlashBase + size <= kFlashSize) {
@@ -148,14 +152,17 @@ uint32_t Core::block_cycles(uint32_t address, uint32_t size) {
 void Core::apply_flash_fixups() {
   for (const FlashFixup& f : fixups_) std::memcpy(flash_.data() + f.offset, f.bytes, f.size);
   fixups_.clear();
+  flash_pending_ = !stale_code_.empty();
 }
 
 void Core::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) {
   auto* self = static_cast<Core*>(user);
-  if (!self->fixups_.empty()) self->apply_flash_fixups();
-  if (!self->stale_code_.empty()) {
-    uc_emu_stop(uc);  // return to drop the changed code before anything else runs
-    return;
+  if (__builtin_expect(self->flash_pending_, 0)) {  // one test per block for the rare cases
+    if (!self->fixups_.empty()) self->apply_flash_fixups();
+    if (!self->stale_code_.empty()) {
+      uc_emu_stop(uc);  // return to drop the changed code before anything else runs
+      return;
+    }
   }
   if (self->clock_.cycles >= self->stop_at_) {
     // Unicorn does not execute a block whose hook stopped the run; it runs on the next call.
@@ -229,6 +236,7 @@ bool Core::on_flash_store(uc_engine*, uc_mem_type, uint64_t address, int size, i
     FlashFixup fix{offset, static_cast<uint8_t>(size), {}};
     std::memcpy(fix.bytes, self->flash_.data() + offset, static_cast<size_t>(size));
     self->fixups_.push_back(fix);
+    self->flash_pending_ = true;
   }
   return true;  // what flash holds is the controller's business, not the store's
 }
@@ -250,6 +258,7 @@ void Core::request_stop() {
 
 void Core::flash_changed(uint32_t address, uint32_t size) {
   stale_code_.push_back({address, size});  // the next block boundary stops the run
+  flash_pending_ = true;
 }
 
 void Core::drop_stale_code() {
@@ -264,6 +273,7 @@ void Core::drop_stale_code() {
     std::fill(flash_counts_.begin() + back, flash_counts_.begin() + last, 0);
   }
   stale_code_.clear();
+  flash_pending_ = !fixups_.empty();
 }
 
 Core::Stop Core::run(uint64_t stop_at) {

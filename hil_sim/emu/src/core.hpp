@@ -93,6 +93,7 @@ class Core {
   };
   std::vector<FlashFixup> fixups_;
   bool m4_cycles_ = true;
+  bool flash_pending_ = false;  // fixups_ or stale_code_ not empty (checked once per block)
   bool profiling_ = false;
   std::unordered_map<uint64_t, uint64_t> block_runs_;  // (size << 32 | pc) -> executions
   const uint8_t* code_at(uint32_t address, uint32_t size) const;
