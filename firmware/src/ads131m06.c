@@ -46,7 +46,6 @@ void foot_ads131m06_build_frame(uint16_t cmd, const uint16_t *data, uint32_t dat
 
 void foot_ads131m06_begin(foot_ads131m06 *adc) {
   if (adc->state != ADS131M06_RUNNING || adc->pending || foot_hal_gpio_read(FOOT_PIN_ADC_DRDY)) return;
-  foot_ads131m06_build_frame(ADS131M06_CMD_NULL, NULL, 0u, adc->tx);
   adc->pending = foot_hal_spi_start(FOOT_SPI_ADC, FOOT_SPI_FAST, adc->tx, adc->rx,
                                     ADS131M06_FRAME_BYTES) == FOOT_HAL_OK;
 }
@@ -54,6 +53,8 @@ void foot_ads131m06_begin(foot_ads131m06 *adc) {
 void foot_ads131m06_init(foot_ads131m06 *adc) {
   memset(adc, 0, sizeof *adc);
   adc->state = ADS131M06_PULSE_RESET;
+  /* The streaming frame never changes: built once, not every tick. */
+  foot_ads131m06_build_frame(ADS131M06_CMD_NULL, NULL, 0u, adc->tx);
 }
 
 bool foot_ads131m06_ok(const foot_ads131m06 *adc) { return adc->state == ADS131M06_RUNNING; }
