@@ -10,6 +10,7 @@
 #include "feet.hpp"
 #include "outputs.hpp"
 #include "robot_node.hpp"
+#include "slip.hpp"
 #include "sf/bus/candump.hpp"
 #include "sf/bus/socket_port.hpp"
 #include "sf/world/pd_hold.hpp"
@@ -73,11 +74,7 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   const double z0 = world.base().pos_m[2];
   RunStats st;
   sf::world::JointArray torque{};
-  // Slip: a settled sole's contact point (after 0.5 s) moving by more than 2 cm.
-  constexpr uint64_t kSettleNs = 500'000'000;
-  constexpr double kSlipM = 0.02;
-  std::array<sf::world::Vec3, sf::world::kLegs> anchor{};
-  std::array<bool, sf::world::kLegs> anchored{};
+  SlipDetector slip;
   const auto wall0 = std::chrono::steady_clock::now();
   for (uint64_t k = 0; k < ticks; ++k) {
     const uint64_t t = world.time_ns();
@@ -125,22 +122,7 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     }
     robot_bus.advance_to(world.time_ns());
     if (truth) truth->row(world);
-    for (int l = 0; l < sf::world::kLegs; ++l) {
-      const sf::world::FootTruth f = world.foot(l);
-      if (!f.in_contact || st.slip_onset_s[l] >= 0) continue;
-      if (!anchored[l]) {
-        if (world.time_ns() >= kSettleNs) {
-          anchor[l] = f.contact_point_m;
-          anchored[l] = true;
-        }
-        continue;
-      }
-      const double dx = f.contact_point_m[0] - anchor[l][0], dy = f.contact_point_m[1] - anchor[l][1];
-      if (dx * dx + dy * dy > kSlipM * kSlipM) {
-        st.slip_onset_s[l] = world.time_ns() * 1e-9;
-        st.slope_at_slip_deg[l] = plank_a_slope_deg(world);
-      }
-    }
+    slip.update(world);
     const auto base = world.base();
     st.min_base_height_change_m = std::min(st.min_base_height_change_m, base.pos_m[2] - z0);
     st.max_tilt_deg = std::max(st.max_tilt_deg, tilt_deg(base.quat));
@@ -149,6 +131,9 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     }
   }
   st.ticks = ticks;
+  st.slip_onset_s = slip.onset_s;
+  st.slope_at_slip_deg = slip.slope_at_slip_deg;
+  st.slide_max_m = slip.slide_max_m;
   st.sim_time_s = world.time_ns() * 1e-9;
   // fell: the base dropped by a third of its standing height or tipped past 45 deg
   st.fell = st.min_base_height_change_m < -0.2 || st.max_tilt_deg > 45.0;

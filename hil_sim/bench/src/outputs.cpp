@@ -107,6 +107,7 @@ void write_summary(const std::string& path, const Scenario& sc, const sf::world:
     feet[kLegNames[l]] = {{"in_contact", f.in_contact},
                           {"slip_onset_s", st.slip_onset_s[l]},
                           {"slope_at_slip_deg", std::round(st.slope_at_slip_deg[l] * 1e3) / 1e3},
+                          {"slide_max_m", std::round(st.slide_max_m[l] * 1e5) / 1e5},
                           {"normal_force_n", std::round(f.normal_force_n * 1000) / 1000},
                           {"contact_normal", {std::round(f.contact_normal[0] * 1e6) / 1e6,
                                               std::round(f.contact_normal[1] * 1e6) / 1e6,

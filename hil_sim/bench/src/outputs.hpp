@@ -35,10 +35,12 @@ struct RunStats {
   double max_tilt_deg = 0.0;
   uint64_t bad_robot_frames = 0, torque_commands = 0, stale_commands = 0;
   int emulated_feet = 0;
-  // First time each foot's contact point slid 2 cm from where it settled (-1: never), and the
-  // slope of plank a then (variable_pitch: the ramp angle at slip, paper Fig. 8).
+  // Slip (SlipDetector, slip.hpp): first time each sole slid 2 cm over the surface from where
+  // it stood 2 s into the run (-1: never), the slope of plank a then (variable_pitch: the ramp
+  // angle at slip, paper Figs. 8 and 12), and the largest slide from there.
   std::array<double, sf::world::kLegs> slip_onset_s{-1, -1, -1, -1};
   std::array<double, sf::world::kLegs> slope_at_slip_deg{0, 0, 0, 0};
+  std::array<double, sf::world::kLegs> slide_max_m{0, 0, 0, 0};
   uint64_t foot_resets = 0, foot_lockups = 0;
 };
 

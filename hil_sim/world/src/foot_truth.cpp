@@ -50,6 +50,7 @@ FootTruth World::foot(int leg) const {
   for (int i = 0; i < 4; ++i) t.sole_quat[i] = data_->xquat[4 * g.sole_body + i];
   mju_mat2Quat(t.shank_quat.data(), data_->site_xmat + 9 * g.shank_site);
   t.ankle_pos_m = vec(data_->site_xpos + 3 * g.foot_site);
+  t.sole_pos_m = vec(data_->xpos + 3 * g.sole_body);
   t.ankle_pitch_rad = data_->qpos[g.pitch_qpos];
   t.ankle_roll_rad = data_->qpos[g.roll_qpos];
 

@@ -51,6 +51,7 @@ struct FootTruth {
   Quat sole_quat{1, 0, 0, 0};   // orientation of F in the world
   Quat shank_quat{1, 0, 0, 0};  // orientation of S in the world
   Vec3 ankle_pos_m{};           // ankle centre in the world
+  Vec3 sole_pos_m{};            // origin of the sole body in the world (slip tracking)
   double ankle_pitch_rad = 0.0, ankle_roll_rad = 0.0;
   // Contact of the sole with the terrain: force-weighted mean normal (out of the terrain)
   // and point, total normal force.
