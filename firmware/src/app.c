@@ -42,25 +42,14 @@ static float sample_dt_s(uint64_t *last_us, uint64_t now_us) {
   return (float)dt * 1e-6f;
 }
 
-static void read_imus(foot_app *app, uint64_t now_us, bool slow_allowed) {
-  bool stance = app->contact.state == FOOT_CONTACT_STANCE;
-  /* The drivers write the sample only when they return true: decoded in place, no copy. */
-  const foot_imu_sample *s = &app->sole;
-  if (foot_mpu9250_tick_slow_ok(&app->imu_sole, &app->sole, slow_allowed)) {
-    float dt = sample_dt_s(&app->sole_time_us, now_us);
-    foot_cf_update(&app->cf_sole, &app->cf_params, stance, s->gyro_radps, s->accel_g, dt);
-  } else if (!foot_mpu9250_ok(&app->imu_sole)) {
-    foot_cf_reset(&app->cf_sole); /* re-initialise from gravity once the IMU is back */
-  }
-  /* At most one slow-clock register read per tick. */
-  slow_allowed = slow_allowed && !app->imu_sole.used_slow;
-  s = &app->shank;
-  if (foot_mpu9250_tick_slow_ok(&app->imu_shank, &app->shank, slow_allowed)) {
-    float dt = sample_dt_s(&app->shank_time_us, now_us);
-    foot_cf_update(&app->cf_shank, &app->cf_params, stance, s->gyro_radps, s->accel_g, dt);
-  } else if (!foot_mpu9250_ok(&app->imu_shank)) {
-    foot_cf_reset(&app->cf_shank);
-  }
+/* One IMU's filter step; with poll, SPI is serviced between its two halves so a
+ * background burst keeps shifting. */
+static void filter_step(foot_cf *cf, const foot_cf_params *p, bool stance, const foot_imu_sample *s,
+                        uint64_t *last_us, uint64_t now_us, bool poll) {
+  float dt = sample_dt_s(last_us, now_us);
+  bool initialised = foot_cf_propagate(cf, p, stance, s->gyro_radps, s->accel_g, dt);
+  if (poll) foot_hal_spi_poll();
+  if (initialised) foot_cf_correct(cf, p, stance, s->accel_g);
 }
 
 static void read_adc(foot_app *app) {
@@ -68,6 +57,30 @@ static void read_adc(foot_app *app) {
   if (!foot_ads131m06_tick(&app->adc, &app->adc_last)) return;
   for (uint32_t ch = 0; ch < ADS131M06_CHANNELS; ++ch) app->adc_sum[ch] += s->norm[ch];
   if (app->adc_count < 255u) app->adc_count++;
+}
+
+/* Both IMUs and the ADC frame. The sole is read first; the shank's burst then shifts in
+ * the background (serviced by foot_hal_spi_poll and every SPI wait) while the sole's
+ * filter runs and the ADC frame is completed and summed, so the CPU work of those overlaps
+ * the 1.4 k cycles of the burst instead of adding to it. */
+static void read_sensors(foot_app *app, uint64_t now_us, bool slow_allowed) {
+  bool stance = app->contact.state == FOOT_CONTACT_STANCE;
+  /* The drivers write the sample only when they return true: decoded in place, no copy. */
+  bool sole_fresh = foot_mpu9250_tick_slow_ok(&app->imu_sole, &app->sole, slow_allowed);
+  /* At most one slow-clock register read per tick. */
+  slow_allowed = slow_allowed && !app->imu_sole.used_slow;
+  bool shank_started = foot_mpu9250_begin(&app->imu_shank, slow_allowed);
+  if (sole_fresh) {
+    filter_step(&app->cf_sole, &app->cf_params, stance, &app->sole, &app->sole_time_us, now_us, shank_started);
+  } else if (!foot_mpu9250_ok(&app->imu_sole)) {
+    foot_cf_reset(&app->cf_sole); /* re-initialise from gravity once the IMU is back */
+  }
+  read_adc(app);
+  if (shank_started && foot_mpu9250_end(&app->imu_shank, &app->shank)) {
+    filter_step(&app->cf_shank, &app->cf_params, stance, &app->shank, &app->shank_time_us, now_us, false);
+  } else if (!foot_mpu9250_ok(&app->imu_shank)) {
+    foot_cf_reset(&app->cf_shank);
+  }
 }
 
 /* 400 Hz: boxcar mean of the conversions since the last update -> wrench -> contact. */
@@ -123,8 +136,7 @@ void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
   if (app->heartbeat_ms < FOOT_HEARTBEAT_PERIOD_MS) app->heartbeat_ms++;
   bool heartbeat_due = app->heartbeat_ms >= FOOT_HEARTBEAT_PERIOD_MS && !state_due;
   foot_ads131m06_begin(&app->adc); /* the ADC frame shifts on SPI2 while SPI1 reads the IMUs */
-  read_imus(app, now, !state_due && !heartbeat_due);
-  read_adc(app);
+  read_sensors(app, now, !state_due && !heartbeat_due);
   if (rate_due(&app->force_phase, FOOT_FORCE_RATE_HZ)) update_wrench(app, now);
   if (state_due) foot_app_send_state(app, now);
   if (app->mode == FOOT_MODE_STREAM_RAW) {

@@ -24,11 +24,11 @@ static void initialise(foot_cf *f, const float accel_g[3]) {
   f->initialised = true;
 }
 
-void foot_cf_update(foot_cf *f, const foot_cf_params *p, bool stance, const float gyro_radps[3],
-                    const float accel_g[3], float dt_s) {
+bool foot_cf_propagate(foot_cf *f, const foot_cf_params *p, bool stance, const float gyro_radps[3],
+                       const float accel_g[3], float dt_s) {
   if (!f->initialised) {
     initialise(f, accel_g);
-    return;
+    return false;
   }
   const foot_cf_gains *g = stance ? &p->stance : &p->swing;
   float rate[3], step[3];
@@ -38,7 +38,11 @@ void foot_cf_update(foot_cf *f, const foot_cf_params *p, bool stance, const floa
     step[i] = rate[i] * dt_s;
   }
   f->q = foot_quat_normalize(foot_quat_mul(f->q, foot_quat_from_rotvec(step)));
+  return true;
+}
 
+void foot_cf_correct(foot_cf *f, const foot_cf_params *p, bool stance, const float accel_g[3]) {
+  const foot_cf_gains *g = stance ? &p->stance : &p->swing;
   float norm = sqrtf(accel_g[0] * accel_g[0] + accel_g[1] * accel_g[1] + accel_g[2] * accel_g[2]);
   f->accel_accepted = fabsf(norm - 1.0f) <= p->beta_a_g;
   if (!f->accel_accepted) return;
@@ -47,6 +51,11 @@ void foot_cf_update(foot_cf *f, const foot_cf_params *p, bool stance, const floa
   foot_quat dq_acc = foot_quat_from_two_vectors(a_world, world_up);
   foot_quat dq_corr = foot_quat_slerp_identity(dq_acc, g->alpha_a);
   f->q = foot_quat_normalize(foot_quat_mul(dq_corr, f->q));
+}
+
+void foot_cf_update(foot_cf *f, const foot_cf_params *p, bool stance, const float gyro_radps[3],
+                    const float accel_g[3], float dt_s) {
+  if (foot_cf_propagate(f, p, stance, gyro_radps, accel_g, dt_s)) foot_cf_correct(f, p, stance, accel_g);
 }
 
 void foot_cf_normal(const foot_cf *f, float n[3]) { foot_quat_rotate(f->q, world_up, n); }

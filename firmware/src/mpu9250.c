@@ -122,14 +122,23 @@ void foot_mpu9250_decode(const uint8_t b[MPU9250_BURST_BYTES], foot_imu_sample *
   out->temp_c = (float)w[3] / MPU9250_TEMP_LSB_PER_C + MPU9250_TEMP_OFFSET_C;
 }
 
-static bool read_sample(foot_mpu9250 *imu, foot_imu_sample *out) {
-  uint8_t tx[1 + MPU9250_BURST_BYTES] = {MPU9250_ACCEL_XOUT_H | MPU9250_READ};
-  uint8_t rx[1 + MPU9250_BURST_BYTES];
-  if (foot_hal_spi_transfer(imu->dev, FOOT_SPI_FAST, tx, rx, sizeof tx) != FOOT_HAL_OK) {
+/* The burst's MOSI bytes: the register address, then don't-care zeros. */
+static const uint8_t burst_tx[1u + MPU9250_BURST_BYTES] = {MPU9250_ACCEL_XOUT_H | MPU9250_READ};
+
+static bool start_sample(foot_mpu9250 *imu) {
+  if (foot_hal_spi_start(imu->dev, FOOT_SPI_FAST, burst_tx, imu->rx, sizeof imu->rx) != FOOT_HAL_OK) {
     fault(imu, MPU9250_FAULT_SPI);
     return false;
   }
-  const uint8_t *burst = rx + 1;
+  return true;
+}
+
+bool foot_mpu9250_end(foot_mpu9250 *imu, foot_imu_sample *out) {
+  if (foot_hal_spi_wait(imu->dev) != FOOT_HAL_OK) {
+    fault(imu, MPU9250_FAULT_SPI);
+    return false;
+  }
+  const uint8_t *burst = imu->rx + 1;
   if (imu->have_last && memcmp(burst, imu->last_burst, MPU9250_BURST_BYTES) == 0) {
     imu->counters.duplicates++;
     if (++imu->duplicate_run >= MPU9250_STUCK_LIMIT) fault(imu, MPU9250_FAULT_STUCK);
@@ -142,7 +151,7 @@ static bool read_sample(foot_mpu9250 *imu, foot_imu_sample *out) {
   return true;
 }
 
-bool foot_mpu9250_tick_slow_ok(foot_mpu9250 *imu, foot_imu_sample *out, bool slow_allowed) {
+bool foot_mpu9250_begin(foot_mpu9250 *imu, bool slow_allowed) {
   imu->slow_allowed = slow_allowed;
   imu->used_slow = false;
   switch (imu->state) {
@@ -170,9 +179,13 @@ bool foot_mpu9250_tick_slow_ok(foot_mpu9250 *imu, foot_imu_sample *out, bool slo
       return false;
     case MPU9250_RUNNING:
       if (!health_check(imu)) return false;
-      return read_sample(imu, out);
+      return start_sample(imu);
   }
   return false;
+}
+
+bool foot_mpu9250_tick_slow_ok(foot_mpu9250 *imu, foot_imu_sample *out, bool slow_allowed) {
+  return foot_mpu9250_begin(imu, slow_allowed) && foot_mpu9250_end(imu, out);
 }
 
 bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out) {

@@ -82,6 +82,9 @@ foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, co
   return FOOT_HAL_OK;
 }
 
+/* Transfers complete at start here: nothing to service. */
+void foot_hal_spi_poll(void) {}
+
 foot_hal_status foot_hal_spi_wait(foot_spi_device dev) {
   if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
   if (!board.spi_pending[dev]) return FOOT_HAL_OK;

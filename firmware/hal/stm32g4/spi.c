@@ -1,7 +1,7 @@
 /* stm32g4 port: SPI1 (both MPU-9250s, mode 3) and SPI2 (ADS131M06, mode 1), polled through
  * the 8-bit FIFOs as on silicon: a byte is written when TXE is set, read when RXNE is set,
- * and the chip select is released only after BSY drops. Up to two bytes are in flight per
- * bus (shift register + FIFO), so bytes go out back to back.
+ * and the chip select is released only after BSY drops. Up to four bytes are in flight per
+ * bus (shift register + TX FIFO), so bytes go out back to back.
  * A transfer started with foot_hal_spi_start() runs "in the background": every poll loop of
  * the other bus also services it, so the ADC frame on SPI2 shifts while the IMUs are read
  * on SPI1, and the two buses' byte times overlap instead of adding up. */
@@ -12,7 +12,10 @@
 /* Polls without any progress before a transfer is declared dead. One byte at 664 kHz is
  * 2,050 core cycles, a poll a handful: 20,000 polls is far beyond a healthy byte. */
 #define SPI_STALL_POLLS 20000u
-#define SPI_MAX_IN_FLIGHT 2u
+/* Bytes written but not yet read back: the shift register plus three in the TX FIFO (TXE
+ * stays set up to half full); the 4-byte RX FIFO holds all of them, so a transfer left
+ * alone for 4 byte times (foot_hal_spi_poll) never overruns. */
+#define SPI_MAX_IN_FLIGHT 4u
 
 typedef struct {
   bool active;
@@ -108,7 +111,9 @@ static void service(unsigned bus) {
   spi_job *j = &jobs[bus];
   if (!j->active) return;
   spi_cursor c = cursor_of(j);
-  (void)step(base_of(bus), &c);
+  const uint32_t base = base_of(bus);
+  while (step(base, &c)) {
+  } /* drain what has arrived, fill the FIFO */
   j->sent = c.sent;
   j->received = c.received;
 }
@@ -175,6 +180,11 @@ foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, co
   foot_hal_status st = begin(dev, speed, tx, rx, len);
   if (st == FOOT_HAL_OK) service(bus_of(dev)); /* first byte out right away */
   return st;
+}
+
+void foot_hal_spi_poll(void) {
+  service(0u);
+  service(1u);
 }
 
 foot_hal_status foot_hal_spi_wait(foot_spi_device dev) {

@@ -67,6 +67,10 @@ foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
 foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
                                    uint8_t *rx, size_t len);
 foot_hal_status foot_hal_spi_wait(foot_spi_device dev);
+/* One non-blocking look at both buses for started transfers (drain / feed bytes). Called
+ * between pieces of other work so a background transfer keeps shifting: without it, at
+ * most the FIFO's worth of bytes (4, ~0.5 k cycles at 10.6 MHz) goes out. */
+void foot_hal_spi_poll(void);
 
 bool foot_hal_gpio_read(foot_pin pin);
 void foot_hal_gpio_write(foot_pin pin, bool level_high);

@@ -85,6 +85,7 @@ typedef struct {
   bool slow_allowed;  /* this tick may carry a 664 kHz health-check read */
   bool used_slow;     /* the last step did a slow-clock transfer */
   uint8_t last_burst[MPU9250_BURST_BYTES];
+  uint8_t rx[1u + MPU9250_BURST_BYTES]; /* the burst being read (address byte + data) */
   foot_mpu9250_counters counters;
 } foot_mpu9250;
 
@@ -94,6 +95,12 @@ bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out);
 /* The same, but a due health check (a 664 kHz read, ~24 us) is held back while
  * slow_allowed is false, so the caller can keep it off its busiest ticks. */
 bool foot_mpu9250_tick_slow_ok(foot_mpu9250 *imu, foot_imu_sample *out, bool slow_allowed);
+/* foot_mpu9250_tick_slow_ok() in two halves, so the sample burst can shift while the CPU
+ * does other work: begin() runs the step and, when streaming, only starts the burst
+ * (foot_hal_spi_start) and returns true; end() then completes it (true: *out is a fresh
+ * sample, written only then). begin() false: the step is done, no sample this tick. */
+bool foot_mpu9250_begin(foot_mpu9250 *imu, bool slow_allowed);
+bool foot_mpu9250_end(foot_mpu9250 *imu, foot_imu_sample *out);
 /* Streaming and healthy. */
 bool foot_mpu9250_ok(const foot_mpu9250 *imu);
 /* Converts a 14-byte burst (ACCEL_XOUT_H..GYRO_ZOUT_L) to a sample. */
