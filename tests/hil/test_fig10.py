@@ -1,0 +1,79 @@
+"""Paper Fig. 10: the terrain-aware controller standing on the V planks (pitch, 30/19 deg) for
+gamma in {0, 0.1, 0.25, 0.5, 1} (eq. 10's regularisation): F_par/F_perp (mean over the feet,
+error bars min and max over the feet) and the normal force relative to its maximum over the
+runs. footd in lockstep with the bench, firmware on four emulated feet.
+Writes out/paper/fig10.png and fig10.json."""
+import pytest
+
+from paper_support import HOST_CONTROLLER, feet_only, over_feet, run_dir, save_figure
+from sf_paper import LEGS, foot_metrics, run_closed_loop, scenario_text
+
+import matplotlib.pyplot as plt
+
+GAMMAS = (0.0, 0.1, 0.25, 0.5, 1.0)
+DURATION_S = 7.0
+SETTLE_S = 4.0  # the WBC takes over at ~0.75 s and its CoM settles within ~2 s
+# Below gamma = 0.25 the ratio sits on a floor of ~0.01-0.03 (paper: "lower values do not
+# significantly decrease the magnitude of tangential forces"); at gamma 0 and 0.1 it measures
+# ~0.03 against ~0.012 at 0.25. Monotone within this tolerance (tan 1.5 deg, a force direction
+# within 1.5 deg of the normal) rather than exactly.
+RATIO_TOLERANCE = 0.026
+FORCE_TOLERANCE = 0.01  # relative
+
+
+@pytest.fixture(scope="module")
+def fig10(feet_images):
+    scenario = scenario_text("v_planks_host", duration_s=DURATION_S, controller=HOST_CONTROLLER)
+    runs = {}
+    for gamma in GAMMAS:
+        run = run_closed_loop(scenario, run_dir("fig10", f"gamma_{gamma}"), feet_images,
+                              "terrain_aware", gamma)
+        assert run.footd_rc == 0 and not run.summary["fell"], (gamma, run.footd_log[-2000:])
+        metrics = feet_only(foot_metrics(run.out, SETTLE_S))
+        runs[gamma] = {
+            "gamma": gamma,
+            "ft_ratio": over_feet(metrics, "ft_ratio_mean"),
+            "normal_force_n": over_feet(metrics, "normal_force_mean_n"),
+            "force_sum_n": sum(metrics[leg]["force_mean_n"] for leg in LEGS),
+            "feet": metrics,
+            "failed_solves": run.health.get("failed_solves"),
+        }
+    peak_n = max(r["normal_force_n"]["max"] for r in runs.values())
+    for r in runs.values():
+        r["normal_force_max_relative"] = r["normal_force_n"]["max"] / peak_n
+    fig, ax = plt.subplots(figsize=(6, 3.8))
+    means = [runs[g]["ft_ratio"]["mean"] for g in GAMMAS]
+    below = [m - runs[g]["ft_ratio"]["min"] for g, m in zip(GAMMAS, means)]
+    above = [runs[g]["ft_ratio"]["max"] - m for g, m in zip(GAMMAS, means)]
+    ax.errorbar(GAMMAS, means, yerr=[below, above], marker="o", capsize=4,
+                label="F_par / F_perp (mean, min-max over feet)")
+    ax.plot(GAMMAS, [runs[g]["normal_force_max_relative"] for g in GAMMAS], "s--",
+            color="tab:gray", label="max normal force / max over gammas")
+    ax.set_xlabel("gamma (eq. 10)")
+    ax.set_ylabel("ratio")
+    ax.set_title("Fig. 10: terrain-aware on the V planks (30/19 deg, pitch)")
+    ax.legend(fontsize=8)
+    save_figure("fig10", {"settle_s": SETTLE_S, "duration_s": DURATION_S,
+                          "runs": [runs[g] for g in GAMMAS]}, fig)
+    return runs
+
+
+@pytest.mark.slow
+def test_force_ratio_falls_as_gamma_falls(fig10):
+    means = [fig10[g]["ft_ratio"]["mean"] for g in GAMMAS]
+    for lower, higher, gamma in zip(means, means[1:], GAMMAS[1:]):
+        assert lower <= higher + RATIO_TOLERANCE, (gamma, means)
+    assert means[0] < 0.5 * means[-1], means  # the trade-off is real, not noise
+
+
+@pytest.mark.slow
+def test_gamma_one_minimises_the_contact_forces(fig10):
+    sums = {g: fig10[g]["force_sum_n"] for g in GAMMAS}
+    for gamma, total in sums.items():
+        assert sums[1.0] <= total * (1 + FORCE_TOLERANCE), (gamma, sums)
+
+
+@pytest.mark.slow
+def test_every_run_solves_every_tick(fig10):
+    for gamma in GAMMAS:
+        assert fig10[gamma]["failed_solves"] == 0, (gamma, fig10[gamma])
