@@ -127,6 +127,7 @@ void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
   if (app->reboot_pending) foot_hal_reboot(); /* the reply went out last tick */
   uint64_t now = foot_hal_time_us();
   app->tick_count++;
+  if (++app->led_phase_ms >= 1000u) app->led_phase_ms = 0;
   if (elapsed_ticks > 1u) app->overruns += elapsed_ticks - 1u;
 
   foot_app_process_rx(app, now);
@@ -156,7 +157,7 @@ void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
     foot_fw_status_msg m = {(uint8_t)app->fw.state, app->fw.next_offset, (uint8_t)app->fw.error};
     foot_app_send(app, FOOT_TX_FW_STATUS, &m);
   }
-  foot_hal_gpio_write(FOOT_PIN_LED, (app->tick_count / 500u) % 2u == 0u);
+  foot_hal_gpio_write(FOOT_PIN_LED, app->led_phase_ms < 500u); /* 1 Hz blink, 50 % duty */
   foot_hal_watchdog_kick();
   record_cycles(&app->cycles, foot_hal_cycles() - start);
 }

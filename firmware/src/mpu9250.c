@@ -119,7 +119,7 @@ void foot_mpu9250_decode(const uint8_t b[MPU9250_BURST_BYTES], foot_imu_sample *
     out->gyro_radps[i] = (float)w[4 + i] * gyro_scale;
   }
   out->temp_raw = w[3];
-  out->temp_c = (float)w[3] / MPU9250_TEMP_LSB_PER_C + MPU9250_TEMP_OFFSET_C;
+  out->temp_c = (float)w[3] * (1.0f / MPU9250_TEMP_LSB_PER_C) + MPU9250_TEMP_OFFSET_C;
 }
 
 /* The burst's MOSI bytes: the register address, then don't-care zeros. */

@@ -76,6 +76,7 @@ typedef struct {
   bool reboot_pending;
 
   uint64_t tick_count;
+  uint32_t led_phase_ms;         /* tick_count % 1000, kept apart: no 64-bit divide per tick */
   uint32_t overruns;
   foot_cycle_stats cycles;
   uint32_t reboots;              /* resets since power-on (RAM retained across resets) */
