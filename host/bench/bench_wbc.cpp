@@ -2,23 +2,23 @@
 // fit, task assembly, all three HQP levels, torques) for ANYmal standing on four feet on the
 // V planks (30 / 19 deg, terrain-aware mode, sensed normals), with small deterministic state
 // noise so every tick is a fresh problem. The same run is repeated with proxsuite as the QP
-// backend (wbc.update_us_median_proxsuite) to justify the solver choice, and the model terms
-// alone are timed (wbc.model_us_median).
-//
-// TSID (wbc.tsid_us_median) is not measured: PyPI's `tsid` wheel holds only the Python
-// bindings and needs `libtsid`, which PyPI ships as a source distribution only (no wheel);
-// building it from source is outside the project's install step. See host/README.md.
+// backend (wbc.update_us_median_proxsuite) and with TSID's weighted formulation on the same
+// robot and states (wbc.tsid_us_median, bench_wbc_tsid.cpp) to justify the solver choice, and
+// the model terms alone are timed (wbc.model_us_median).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <random>
+#include <string>
 #include <vector>
 
+#include "bench_wbc_tsid.h"
 #include "sf/host/wbc.h"
+#include "wbc_bench_scenario.h"
 
 namespace {
 
 using namespace sf::host;
+using namespace sf::host::bench;
 using Clock = std::chrono::steady_clock;
 
 struct Stats {
@@ -34,49 +34,24 @@ void emit(const char* name, double value, const char* unit) {
   std::printf("{\"name\": \"%s\", \"value\": %.3f, \"unit\": \"%s\"}\n", name, value, unit);
 }
 
-struct Scenario {
-  VectorQ q0;
-  WbcReference ref;
-  ContactInput contacts;
-};
-
-Scenario v_planks(RobotModel& model) {
-  Scenario s;
-  s.q0 = model.standing_configuration(0.6, -1.2);
-  model.update(s.q0, VectorV::Zero());
-  s.ref.com_pos_w = model.com_w();
-  s.ref.base_quat_wb = Eigen::Quaterniond(model.r_wb());
-  const double l = 30.0 * M_PI / 180.0, r = 19.0 * M_PI / 180.0;
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    s.ref.foot_pos_w[leg] = model.leg(leg).ankle_pos_w;
-    const bool left = leg == 0 || leg == 2;
-    s.contacts.sensed_normal_w[leg] =
-        left ? Eigen::Vector3d(0, -std::sin(l), std::cos(l)) : Eigen::Vector3d(0, std::sin(r), std::cos(r));
-    s.contacts.sensed_normal_valid[leg] = true;
-  }
-  return s;
-}
-
 std::vector<double> run(RobotModel& model, const Scenario& sc, QpSolverKind solver, int ticks,
                         int* failures) {
   WbcSettings settings;
   settings.solver = solver;
   WholeBodyController wbc(model, settings);
   WbcOutput out;
-  std::mt19937 rng(1234);
-  std::normal_distribution<double> g(0.0, 1.0);
+  StateSequence states(sc.q0);
+  VectorQ q;
+  VectorV v;
   std::vector<double> t;
   t.reserve(static_cast<size_t>(ticks));
   *failures = 0;
-  for (int i = 0; i < ticks + 200; ++i) {
-    VectorQ q = sc.q0;
-    VectorV v;
-    for (int k = 0; k < kNv; ++k) v(k) = 0.05 * g(rng);
-    for (int k = 7; k < kNq; ++k) q(k) += 0.01 * g(rng);
+  for (int i = 0; i < kWarmupTicks + ticks; ++i) {
+    states.next(q, v);
     const auto t0 = Clock::now();
     const bool ok = wbc.update(q, v, sc.contacts, sc.ref, out);
     const auto t1 = Clock::now();
-    if (i < 200) continue;  // warm-up: caches, page faults
+    if (i < kWarmupTicks) continue;
     *failures += ok ? 0 : 1;
     t.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
@@ -86,7 +61,8 @@ std::vector<double> run(RobotModel& model, const Scenario& sc, QpSolverKind solv
 }  // namespace
 
 int main() {
-  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+  const RobotParams params = load_robot_params(default_robot_params_path(), default_share_dir());
+  RobotModel model(params);
   const Scenario sc = v_planks(model);
 
   int failures = 0;
@@ -108,7 +84,24 @@ int main() {
     tm.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   }
   emit("wbc.model_us_median", stats(tm).median_us, "us");
-  std::fprintf(stderr, "bench_wbc: wbc.tsid_us_median not measured: libtsid has no wheel on PyPI "
-                       "(sdist only), see host/README.md\n");
-  return failures == 0 ? 0 : 1;
+
+  // TSID on the same robot, settings and state sequence, in the same run (same machine load).
+  const TsidRun tsid = run_tsid(params, WbcSettings{}, sc, 5000);
+  const Stats ts = stats(tsid.tick_us);
+  emit("wbc.tsid_us_median", ts.median_us, "us");
+  emit("wbc.tsid_us_p99", ts.p99_us, "us");
+  emit("wbc.tsid_failures", tsid.failures, "count");
+  emit("wbc.tsid_force_balance_error_max_ppm", 1e6 * tsid.max_balance_error_rel, "ppm");
+  emit("wbc.tsid_weight_deviation_max", tsid.max_weight_deviation_rel, "ratio");
+  emit("wbc.tsid_weight_deviation_at_rest_ppm", 1e6 * tsid.rest_weight_deviation_rel, "ppm");
+  std::fprintf(stderr, "bench_wbc: TSID solves one QP of %d variables, %d equalities, %d inequalities per tick\n",
+               tsid.qp.variables, tsid.qp.equalities, tsid.qp.inequalities);
+  emit("wbc.tsid_over_update_median", ts.median_us / eiq.median_us, "ratio");
+
+  if (failures != 0) std::fprintf(stderr, "bench_wbc: %d of our WBC ticks failed\n", failures);
+  if (tsid.failures != 0) {
+    std::fprintf(stderr, "bench_wbc: %d TSID ticks failed, first: %s\n", tsid.failures,
+                 tsid.first_failure.c_str());
+  }
+  return failures == 0 && tsid.failures == 0 ? 0 : 1;
 }

@@ -1,6 +1,8 @@
 // The one translation unit that includes Pinocchio (compiles in about a minute).
 #include "sf/host/robot_model.h"
 
+#include "pinocchio_robot.h"
+
 #include "pinocchio/algorithm/center-of-mass.hpp"
 #include "pinocchio/algorithm/crba.hpp"
 #include "pinocchio/algorithm/frames.hpp"
@@ -21,8 +23,10 @@ struct RobotModel::Impl {
   VectorV zero_v = VectorV::Zero();
 };
 
-RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>()), params_(params) {
-  pinocchio::Model& m = impl_->model;
+std::string ankle_frame_name(int leg) { return std::string(kLegNames[static_cast<size_t>(leg)]) + "_ANKLE"; }
+
+pinocchio::Model build_pinocchio_robot(const RobotParams& params) {
+  pinocchio::Model m;
   try {
     pinocchio::urdf::buildModel(params.urdf_path, pinocchio::JointModelFreeFlyer(), m);
   } catch (const std::exception& e) {
@@ -34,11 +38,6 @@ RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>
   }
   m.gravity.linear(Eigen::Vector3d(0.0, 0.0, -params.gravity_mps2));
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    for (int j = 0; j < kJointsPerLeg; ++j) {
-      const std::string name = std::string(kLegNames[leg]) + "_" + kJointNames[j];
-      if (!m.existJointName(name)) throw ConfigError("robot model: URDF lacks joint " + name);
-      joint_v_index_[leg][j] = m.joints[m.getJointId(name)].idx_v();
-    }
     const std::string foot = std::string(kLegNames[leg]) + "_" + params.foot_frame;
     if (!m.existFrame(foot)) throw ConfigError("robot model: URDF lacks frame " + foot);
     const pinocchio::FrameIndex fid = m.getFrameId(foot);
@@ -50,10 +49,25 @@ RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>
     const double r = 0.05;
     const pinocchio::Inertia foot_inertia(params.foot_mass_kg, Eigen::Vector3d::Zero(),
                                           Eigen::Matrix3d::Identity() * 0.4 * params.foot_mass_kg * r * r);
-    m.appendBodyToJoint(ff.parentJoint, foot_inertia, ankle_in_joint);
-    impl_->shank_frame[static_cast<size_t>(leg)] = fid;
-    impl_->ankle_frame[static_cast<size_t>(leg)] = m.addFrame(pinocchio::Frame(
-        std::string(kLegNames[leg]) + "_ANKLE", ff.parentJoint, fid, ankle_in_joint, pinocchio::OP_FRAME));
+    const pinocchio::JointIndex parent = ff.parentJoint;
+    m.appendBodyToJoint(parent, foot_inertia, ankle_in_joint);
+    m.addFrame(pinocchio::Frame(ankle_frame_name(leg), parent, fid, ankle_in_joint, pinocchio::OP_FRAME));
+  }
+  return m;
+}
+
+RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>()), params_(params) {
+  pinocchio::Model& m = impl_->model;
+  m = build_pinocchio_robot(params);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    for (int j = 0; j < kJointsPerLeg; ++j) {
+      const std::string name = std::string(kLegNames[leg]) + "_" + kJointNames[j];
+      if (!m.existJointName(name)) throw ConfigError("robot model: URDF lacks joint " + name);
+      joint_v_index_[leg][j] = m.joints[m.getJointId(name)].idx_v();
+    }
+    impl_->shank_frame[static_cast<size_t>(leg)] =
+        m.getFrameId(std::string(kLegNames[leg]) + "_" + params.foot_frame);
+    impl_->ankle_frame[static_cast<size_t>(leg)] = m.getFrameId(ankle_frame_name(leg));
   }
   impl_->data = std::make_unique<pinocchio::Data>(m);
   impl_->frame_jac = pinocchio::Data::Matrix6x::Zero(6, kNv);
