@@ -1,10 +1,10 @@
 // wbc.update_us_median / wbc.update_us_p99: one full controller tick (Pinocchio terms, plane
 // fit, task assembly, all three HQP levels, torques) for ANYmal standing on four feet on the
 // V planks (30 / 19 deg, terrain-aware mode, sensed normals), with small deterministic state
-// noise so every tick is a fresh problem. The same run is repeated with proxsuite as the QP
-// backend (wbc.update_us_median_proxsuite) and with TSID's weighted formulation on the same
-// robot and states (wbc.tsid_us_median, bench_wbc_tsid.cpp) to justify the solver choice, and
-// the model terms alone are timed (wbc.model_us_median).
+// noise so every tick is a fresh problem. TSID's weighted formulation solves the same robot
+// and states interleaved with it (wbc.tsid_us_median, bench_wbc_tsid.cpp); the run is repeated
+// with proxsuite as our QP backend (wbc.update_us_median_proxsuite) to justify the solver
+// choice, and the model terms alone are timed (wbc.model_us_median).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -34,29 +34,45 @@ void emit(const char* name, double value, const char* unit) {
   std::printf("{\"name\": \"%s\", \"value\": %.3f, \"unit\": \"%s\"}\n", name, value, unit);
 }
 
-std::vector<double> run(RobotModel& model, const Scenario& sc, QpSolverKind solver, int ticks,
-                        int* failures) {
-  WbcSettings settings;
-  settings.solver = solver;
-  WholeBodyController wbc(model, settings);
-  WbcOutput out;
-  StateSequence states(sc.q0);
-  VectorQ q;
-  VectorV v;
-  std::vector<double> t;
-  t.reserve(static_cast<size_t>(ticks));
-  *failures = 0;
-  for (int i = 0; i < kWarmupTicks + ticks; ++i) {
-    states.next(q, v);
-    const auto t0 = Clock::now();
-    const bool ok = wbc.update(q, v, sc.contacts, sc.ref, out);
-    const auto t1 = Clock::now();
-    if (i < kWarmupTicks) continue;
-    *failures += ok ? 0 : 1;
-    t.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+// Our controller stepped through StateSequence(sc.q0): kWarmupTicks untimed at
+// construction, then run(n) times the next n ticks.
+class OurWbcBench {
+ public:
+  OurWbcBench(RobotModel& model, const Scenario& sc, QpSolverKind solver)
+      : wbc_(model, settings_for(solver)), sc_(sc), states_(sc.q0) {
+    for (int i = 0; i < kWarmupTicks; ++i) tick();
+    failures = 0;  // warm-up solves are not counted, as before
   }
-  return t;
-}
+  void run(int ticks) {
+    tick_us.reserve(tick_us.size() + static_cast<size_t>(ticks));
+    for (int i = 0; i < ticks; ++i) tick_us.push_back(tick());
+  }
+
+  std::vector<double> tick_us;
+  int failures = 0;
+
+ private:
+  static WbcSettings settings_for(QpSolverKind solver) {
+    WbcSettings s;
+    s.solver = solver;
+    return s;
+  }
+  double tick() {
+    states_.next(q_, v_);
+    const auto t0 = Clock::now();
+    const bool ok = wbc_.update(q_, v_, sc_.contacts, sc_.ref, out_);
+    const auto t1 = Clock::now();
+    failures += ok ? 0 : 1;
+    return std::chrono::duration<double, std::micro>(t1 - t0).count();
+  }
+
+  WholeBodyController wbc_;
+  const Scenario& sc_;
+  StateSequence states_;
+  WbcOutput out_;
+  VectorQ q_;
+  VectorV v_;
+};
 
 }  // namespace
 
@@ -65,17 +81,25 @@ int main() {
   RobotModel model(params);
   const Scenario sc = v_planks(model);
 
-  int failures = 0;
-  const Stats eiq = stats(run(model, sc, QpSolverKind::kEiquadprog, 5000, &failures));
+  // Ours and TSID alternate in blocks of 500 ticks over the same state sequence, so a load
+  // change on this shared machine hits both and the ratio stays meaningful.
+  OurWbcBench ours(model, sc, QpSolverKind::kEiquadprog);
+  TsidBench tsid_bench(params, WbcSettings{}, sc);
+  for (int block = 0; block < 10; ++block) {
+    ours.run(500);
+    tsid_bench.run(500);
+  }
+  const Stats eiq = stats(ours.tick_us);
   emit("wbc.update_us_median", eiq.median_us, "us");
   emit("wbc.update_us_p99", eiq.p99_us, "us");
-  emit("wbc.update_failures", failures, "count");
+  emit("wbc.update_failures", ours.failures, "count");
 
-  int prox_failures = 0;
-  const Stats prox = stats(run(model, sc, QpSolverKind::kProxsuite, 1000, &prox_failures));
+  OurWbcBench prox_bench(model, sc, QpSolverKind::kProxsuite);
+  prox_bench.run(1000);
+  const Stats prox = stats(prox_bench.tick_us);
   emit("wbc.update_us_median_proxsuite", prox.median_us, "us");
   emit("wbc.update_us_p99_proxsuite", prox.p99_us, "us");
-  emit("wbc.update_failures_proxsuite", prox_failures, "count");
+  emit("wbc.update_failures_proxsuite", prox_bench.failures, "count");
 
   std::vector<double> tm;
   for (int i = 0; i < 5000; ++i) {
@@ -85,8 +109,7 @@ int main() {
   }
   emit("wbc.model_us_median", stats(tm).median_us, "us");
 
-  // TSID on the same robot, settings and state sequence, in the same run (same machine load).
-  const TsidRun tsid = run_tsid(params, WbcSettings{}, sc, 5000);
+  const TsidRun& tsid = tsid_bench.result();
   const Stats ts = stats(tsid.tick_us);
   emit("wbc.tsid_us_median", ts.median_us, "us");
   emit("wbc.tsid_us_p99", ts.p99_us, "us");
@@ -98,10 +121,10 @@ int main() {
                tsid.qp.variables, tsid.qp.equalities, tsid.qp.inequalities);
   emit("wbc.tsid_over_update_median", ts.median_us / eiq.median_us, "ratio");
 
-  if (failures != 0) std::fprintf(stderr, "bench_wbc: %d of our WBC ticks failed\n", failures);
+  if (ours.failures != 0) std::fprintf(stderr, "bench_wbc: %d of our WBC ticks failed\n", ours.failures);
   if (tsid.failures != 0) {
     std::fprintf(stderr, "bench_wbc: %d TSID ticks failed, first: %s\n", tsid.failures,
                  tsid.first_failure.c_str());
   }
-  return failures == 0 && tsid.failures == 0 ? 0 : 1;
+  return ours.failures == 0 && tsid.failures == 0 ? 0 : 1;
 }

@@ -34,8 +34,10 @@ constexpr char kBaseFrame[] = "base";               // URDF base link
 
 Eigen::VectorXd constant(int n, double value) { return Eigen::VectorXd::Constant(n, value); }
 
+}  // namespace
+
 // The whole TSID problem; members in construction order (the tasks refer to the robot).
-struct TsidProblem {
+struct TsidBench::Problem {
   tsid::robots::RobotWrapper robot;
   tsid::InverseDynamicsFormulationAccForce formulation;
   tsid::tasks::TaskComEquality com_task;
@@ -44,8 +46,9 @@ struct TsidProblem {
   std::vector<std::unique_ptr<tsid::contacts::ContactPoint>> contacts;
   tsid::solvers::SolverHQuadProgFast solver{"eiquadprog-fast"};
   TsidQpSize size;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(kNq), v = Eigen::VectorXd::Zero(kNv);  // TSID's types
 
-  TsidProblem(const RobotParams& params, const WbcSettings& settings, const Scenario& sc)
+  Problem(const RobotParams& params, const WbcSettings& settings, const Scenario& sc)
       : robot(build_pinocchio_robot(params), tsid::robots::RobotWrapper::FLOATING_BASE_SYSTEM),
         formulation("tsid", robot),
         com_task("com", robot),
@@ -126,60 +129,65 @@ struct TsidProblem {
   }
 };
 
-}  // namespace
-
-TsidRun run_tsid(const RobotParams& params, const WbcSettings& settings, const Scenario& sc, int ticks) {
-  TsidProblem p(params, settings, sc);
-  TsidRun run;
-  run.qp = p.size;
-  run.tick_us.reserve(static_cast<size_t>(ticks));
+TsidBench::TsidBench(const RobotParams& params, const WbcSettings& settings, const Scenario& sc)
+    : p_(std::make_unique<Problem>(params, settings, sc)), states_(sc.q0) {
+  run_.qp = p_->size;
   // At rest in the nominal stance every task is met with zero acceleration: the feet must
   // carry exactly the weight. (Under the state noise the CoM PD asks for up to ~0.4 g, so
   // the per-tick check is Newton's law instead.)
-  {
-    const Eigen::VectorXd q0 = sc.q0, v0 = Eigen::VectorXd::Zero(kNv);
-    const tsid::solvers::HQPOutput& sol = p.solver.solve(p.formulation.computeProblemData(0.0, q0, v0));
-    double err = 0.0, dev = 0.0;
-    if (sol.status == tsid::solvers::HQP_STATUS_OPTIMAL) p.check_forces(sol, err, dev);
-    run.rest_weight_deviation_rel = dev;
-    if (sol.status != tsid::solvers::HQP_STATUS_OPTIMAL || !(dev < kWeightToleranceRel)) {
-      ++run.failures;
-      run.first_failure = "at rest: status " + std::to_string(static_cast<int>(sol.status)) +
-                          ", vertical contact force off the weight by " + std::to_string(dev) + " m g";
-    }
+  const Eigen::VectorXd q0 = sc.q0, v0 = Eigen::VectorXd::Zero(kNv);
+  const tsid::solvers::HQPOutput& sol = p_->solver.solve(p_->formulation.computeProblemData(0.0, q0, v0));
+  double err = 0.0, dev = 0.0;
+  if (sol.status == tsid::solvers::HQP_STATUS_OPTIMAL) p_->check_forces(sol, err, dev);
+  run_.rest_weight_deviation_rel = dev;
+  if (sol.status != tsid::solvers::HQP_STATUS_OPTIMAL || !(dev < kWeightToleranceRel)) {
+    ++run_.failures;
+    run_.first_failure = "at rest: status " + std::to_string(static_cast<int>(sol.status)) +
+                         ", vertical contact force off the weight by " + std::to_string(dev) + " m g";
   }
-  StateSequence states(sc.q0);
+  for (int i = 0; i < kWarmupTicks; ++i) tick(false);
+}
+
+TsidBench::~TsidBench() = default;
+
+void TsidBench::run(int ticks) {
+  run_.tick_us.reserve(run_.tick_us.size() + static_cast<size_t>(ticks));
+  for (int i = 0; i < ticks; ++i) tick(true);
+}
+
+bool TsidBench::tick(bool timed) {
+  Problem& p = *p_;
   VectorQ q;
   VectorV v;
-  Eigen::VectorXd qx(kNq), vx(kNv);
-  for (int i = 0; i < kWarmupTicks + ticks; ++i) {
-    states.next(q, v);
-    qx = q;
-    vx = v;
-    const auto t0 = Clock::now();
-    const tsid::solvers::HQPData& data = p.formulation.computeProblemData(0.0, qx, vx);
-    const tsid::solvers::HQPOutput& sol = p.solver.solve(data);
-    const auto t1 = Clock::now();
-    // Checked on every tick, warm-up included: a wrong answer fast is not a result.
-    std::string failure;
-    if (sol.status != tsid::solvers::HQP_STATUS_OPTIMAL) {
-      failure = "solver status " + std::to_string(static_cast<int>(sol.status));
-    } else {
-      double err = 0.0, dev = 0.0;
-      p.check_forces(sol, err, dev);
-      run.max_balance_error_rel = std::max(run.max_balance_error_rel, err);
-      run.max_weight_deviation_rel = std::max(run.max_weight_deviation_rel, dev);
-      if (!(err < kBalanceToleranceRel)) {
-        failure = "contact forces off m (a_com - g) by " + std::to_string(err) + " m g";
-      }
+  states_.next(q, v);
+  p.q = q;
+  p.v = v;
+  const auto t0 = Clock::now();
+  const tsid::solvers::HQPData& data = p.formulation.computeProblemData(0.0, p.q, p.v);
+  const tsid::solvers::HQPOutput& sol = p.solver.solve(data);
+  const auto t1 = Clock::now();
+  // Checked on every tick, warm-up included: a wrong answer fast is not a result.
+  std::string failure;
+  if (sol.status != tsid::solvers::HQP_STATUS_OPTIMAL) {
+    failure = "solver status " + std::to_string(static_cast<int>(sol.status));
+  } else {
+    double err = 0.0, dev = 0.0;
+    p.check_forces(sol, err, dev);
+    run_.max_balance_error_rel = std::max(run_.max_balance_error_rel, err);
+    run_.max_weight_deviation_rel = std::max(run_.max_weight_deviation_rel, dev);
+    if (!(err < kBalanceToleranceRel)) {
+      failure = "contact forces off m (a_com - g) by " + std::to_string(err) + " m g";
     }
-    if (!failure.empty()) {
-      ++run.failures;
-      if (run.first_failure.empty()) run.first_failure = "tick " + std::to_string(i) + ": " + failure;
-    }
-    if (i >= kWarmupTicks) run.tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   }
-  return run;
+  if (!failure.empty()) {
+    ++run_.failures;
+    if (run_.first_failure.empty()) {
+      run_.first_failure = "state " + std::to_string(run_.ticks_stepped) + ": " + failure;
+    }
+  }
+  ++run_.ticks_stepped;
+  if (timed) run_.tick_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  return failure.empty();
 }
 
 }  // namespace sf::host::bench
