@@ -35,3 +35,25 @@ TEST(CycleModel, FloatingPointInstructions) {
   EXPECT_EQ(cycles(0xED90, 0x0A00, 2), 2u);   // vldr
   EXPECT_EQ(cycles(0xED2D, 0x8A02, 2), 3u);   // vpush {s16-s17}
 }
+
+TEST(CycleModel, StoresCountedForTheProfiler) {
+  using sf::emu::thumb_stores;
+  EXPECT_EQ(thumb_stores(0xB5F0, 0), 5u);       // push {r4-r7, lr}
+  EXPECT_EQ(thumb_stores(0x6008, 0), 1u);       // str r0, [r1]
+  EXPECT_EQ(thumb_stores(0x6808, 0), 0u);       // ldr r0, [r1]
+  EXPECT_EQ(thumb_stores(0x7008, 0), 1u);       // strb r0, [r1]
+  EXPECT_EQ(thumb_stores(0x8008, 0), 1u);       // strh r0, [r1]
+  EXPECT_EQ(thumb_stores(0x9000, 0), 1u);       // str r0, [sp]
+  EXPECT_EQ(thumb_stores(0x5048, 0), 1u);       // str r0, [r1, r1]
+  EXPECT_EQ(thumb_stores(0x5848, 0), 0u);       // ldr r0, [r1, r1]
+  EXPECT_EQ(thumb_stores(0xC00E, 0), 3u);       // stmia r0!, {r1-r3}
+  EXPECT_EQ(thumb_stores(0xF8C1, 0x0004), 1u);  // str.w r0, [r1, #4]
+  EXPECT_EQ(thumb_stores(0xF8D1, 0x0004), 0u);  // ldr.w r0, [r1, #4]
+  EXPECT_EQ(thumb_stores(0xE9CD, 0x0100), 2u);  // strd r0, r1, [sp]
+  EXPECT_EQ(thumb_stores(0xE92D, 0x41F0), 6u);  // push.w {r4-r8, lr}
+  EXPECT_EQ(thumb_stores(0xE8BD, 0x81F0), 0u);  // pop.w {r4-r8, pc}
+  EXPECT_EQ(thumb_stores(0xED2D, 0x8A02), 2u);  // vpush {s16-s17}
+  EXPECT_EQ(thumb_stores(0xED8D, 0x0A00), 1u);  // vstr s0, [sp]
+  EXPECT_EQ(thumb_stores(0xED9D, 0x0A00), 0u);  // vldr s0, [sp]
+  EXPECT_EQ(thumb_stores(0xEE20, 0x0A20), 0u);  // vmul.f32
+}
