@@ -52,7 +52,8 @@ if(CMAKE_CROSSCOMPILING)
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   # The per-tick hot path (profile: sf_emu_run --profile) at -O2, the rest stays -Os for size.
   set_source_files_properties(src/quat.c src/comp_filter.c src/ft_sensor.c src/ads131m06.c
-    src/mpu9250.c hal/stm32g4/spi.c PROPERTIES COMPILE_OPTIONS -O2)
+    src/mpu9250.c src/app.c hal/stm32g4/spi.c
+    PROPERTIES COMPILE_OPTIONS -O2)
   find_program(FOOT_NM arm-none-eabi-nm REQUIRED)
   add_custom_command(TARGET foot POST_BUILD
     COMMAND ${CMAKE_COMMAND} -DNM=${FOOT_NM} -DELF=$<TARGET_FILE:foot>
