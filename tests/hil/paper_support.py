@@ -8,13 +8,19 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only: the tests run headless
 import matplotlib.pyplot as plt  # noqa: E402
+import yaml  # noqa: E402
 
 from sf_paper import LEGS  # noqa: E402
+from sf_paper.runner import SCENARIOS  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 OUT = ROOT / "out" / "paper"
-# footd in lockstep; kd as in v_planks_host.yaml (the bench's joint damping under the WBC).
-HOST_CONTROLLER = {"mode": "host", "host_timeout_s": 10, "kd_nms_per_rad": 8}
+# The controller section of the default scenario (v_planks_host.yaml): footd in lockstep, the
+# bench's joint damping under the WBC. scenario_text(base, **HOST) makes a passive scenario's
+# host-mode variant. (Not its base-state noise: with it the terrain-aware run on the stones
+# from test_fig11's start falls; reported, not hidden.)
+_DEFAULT = yaml.safe_load((SCENARIOS / "v_planks_host.yaml").read_text())
+HOST = {"controller": _DEFAULT["controller"]}
 
 
 def run_dir(figure, name):

@@ -5,7 +5,7 @@ runs. footd in lockstep with the bench, firmware on four emulated feet.
 Writes out/paper/fig10.png and fig10.json."""
 import pytest
 
-from paper_support import HOST_CONTROLLER, feet_only, over_feet, run_dir, save_figure
+from paper_support import HOST, feet_only, over_feet, run_dir, save_figure
 from sf_paper import LEGS, foot_metrics, run_closed_loop, scenario_text
 
 import matplotlib.pyplot as plt
@@ -23,7 +23,7 @@ FORCE_TOLERANCE = 0.01  # relative
 
 @pytest.fixture(scope="module")
 def fig10(feet_images):
-    scenario = scenario_text("v_planks_host", duration_s=DURATION_S, controller=HOST_CONTROLLER)
+    scenario = scenario_text("v_planks_host", duration_s=DURATION_S, **HOST)
     runs = {}
     for gamma in GAMMAS:
         run = run_closed_loop(scenario, run_dir("fig10", f"gamma_{gamma}"), feet_images,

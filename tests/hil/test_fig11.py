@@ -4,7 +4,7 @@ the bench (host-mode variants of the passive scenarios), firmware on four emulat
 Writes out/paper/fig11.png and fig11.json."""
 import pytest
 
-from paper_support import HOST_CONTROLLER, feet_only, over_feet, run_dir, save_figure
+from paper_support import HOST, feet_only, over_feet, run_dir, save_figure
 from sf_paper import LEGS, foot_metrics, run_closed_loop, scenario_text
 
 import matplotlib.pyplot as plt
@@ -31,7 +31,7 @@ V_PLANKS_FACTOR = 0.35  # issue 7: terrain-aware <= 0.35 x standard on the V pla
 def fig11(feet_images):
     numbers = {}
     for label, base, overrides in TERRAINS:
-        scenario = scenario_text(base, duration_s=DURATION_S, controller=HOST_CONTROLLER,
+        scenario = scenario_text(base, duration_s=DURATION_S, **HOST,
                                  **overrides)
         numbers[label] = {"scenario": base, "overrides": overrides}
         for mode in MODES:

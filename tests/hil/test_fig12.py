@@ -7,7 +7,7 @@ hand-over to the WBC has settled. Writes out/paper/fig12.png and fig12.json."""
 import numpy as np
 import pytest
 
-from paper_support import HOST_CONTROLLER, run_dir, save_figure
+from paper_support import HOST, run_dir, save_figure
 from sf_paper import LEGS, foot_series, run_closed_loop, scenario_text
 
 import matplotlib.pyplot as plt
@@ -37,7 +37,7 @@ def _front_ratio_by_slope(series, until_s):
 @pytest.fixture(scope="module")
 def fig12(feet_images):
     scenario = scenario_text("variable_pitch", duration_s=DURATION_S, start=START,
-                             controller=HOST_CONTROLLER)
+                             **HOST)
     numbers = {}
     for mode in MODES:
         run = run_closed_loop(scenario, run_dir("fig12", mode), feet_images, mode)
