@@ -98,6 +98,10 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
                          " from the host within " + std::to_string(sc.host_timeout_s) +
                          " s (wall clock); the run is void");
       robot_socket.forward();
+      // What the host put on the foot bus during its tick (contact hints, time sync,
+      // commands) is in the socket now, since it was sent before LockstepDone: take it at
+      // this tick boundary, whatever the wall-clock timing of the two processes.
+      foot_socket.poll(sync_done);
     } else {
       robot_socket.poll(sync_done);  // tools may listen and talk; nothing waits for them
       drain(robot_bus, sync_done);
@@ -114,7 +118,7 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
       }
       world.set_joint_torques(torque);
       world.step();
-      foot_socket.poll(now);
+      if (!host_mode) foot_socket.poll(now);  // tools talking to a passive bench
       if (feet) feet->run_until(world.time_ns(), world);
       foot_bus.advance_to(world.time_ns());
       if (feet) feet->deliver();

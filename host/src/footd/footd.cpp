@@ -72,8 +72,14 @@ void Footd::apply_requests(FootdControl& control) {
   }
 }
 
+void Footd::request_streaming() {
+  feet_.set_mode(-1, FootMode::kStream, cfg_.feet_state_rate_hz, 0);
+  streaming_requested_ = true;
+}
+
 void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (!streaming_requested_) request_streaming();
   t_s_ = static_cast<double>(now_us) * 1e-6;
   log_.set_time_s(t_s_);
   feet_.drain(now_us);
@@ -206,7 +212,10 @@ void Footd::log_health() {
 }
 
 int Footd::run(FootdControl& control) {
-  feet_.set_mode(-1, FootMode::kStream, cfg_.feet_state_rate_hz, 0);
+  // On the wall clock the feet are told to stream right away. In lockstep the same command
+  // goes out inside the first tick (control_tick), so the bench receives every host frame
+  // at a tick boundary and a run does not depend on how fast footd started.
+  if (cfg_.clock != LoopClock::kLockstep) request_streaming();
   const int rc = cfg_.clock == LoopClock::kLockstep ? run_lockstep(control) : run_wall_clock(control);
   log_health();
   return rc;

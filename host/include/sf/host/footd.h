@@ -64,6 +64,7 @@ class Footd {
  private:
   int run_lockstep(FootdControl& control);
   int run_wall_clock(FootdControl& control);
+  void request_streaming();
   void control_tick(uint32_t tick, uint64_t now_us, bool state_ok);
   void update_contacts();
   bool settle(std::array<double, kNumJoints>& torque_nm);  // true when the WBC may take over
@@ -85,6 +86,7 @@ class Footd {
   std::array<bool, kNumLegs> touched_down_{};  // latched stance since standing started
   // Settle phase (joint PD hold) before the WBC.
   bool wbc_active_ = false;
+  bool streaming_requested_ = false;  // FootCommand set_mode(stream) sent to all feet
   bool settle_started_ = false;
   double settle_t0_s_ = 0.0;
   std::array<double, kNumJoints> hold_q_{};
