@@ -58,32 +58,31 @@ def run_controller(mode, scenario, out, feet, duration_s, step, steps):
     return run
 
 
-def plot(results, out):
+def bar_chart(path, title, ylabel, series):
+    """Grouped bars per foot: series is [(label, [value per foot in LEGS order]), ...]."""
     x = np.arange(len(LEGS))
+    width = 0.8 / len(series)
     fig, ax = plt.subplots(figsize=(6, 3.5))
-    for i, mode in enumerate(CONTROLLERS):
-        ax.bar(x + (i - 0.5) * 0.38, [results[mode]["feet"][l]["ft_ratio_mean"] for l in LEGS],
-               0.38, label=mode.replace("_", "-"))
+    for i, (label, values) in enumerate(series):
+        ax.bar(x + (i - (len(series) - 1) / 2) * width, values, width, label=label)
     ax.set_xticks(x, LEGS)
-    ax.set_ylabel("F_par / F_perp (measured)")
-    ax.set_title("Tangential-to-normal force ratio, V planks 30/19 deg")
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(out / "forces.png", dpi=120)
+    fig.savefig(path, dpi=120)
     plt.close(fig)
 
-    fig, ax = plt.subplots(figsize=(6, 3.5))
-    for i, (key, label) in enumerate((("plane_normal_error_deg", "plane fit"),
-                                      ("normal_error_deg", "sensorized foot"))):
-        ax.bar(x + (i - 0.5) * 0.38,
-               [results["terrain_aware"]["feet"][l][key] for l in LEGS], 0.38, label=label)
-    ax.set_xticks(x, LEGS)
-    ax.set_ylabel("normal error vs truth [deg]")
-    ax.set_title("Surface normal estimate (terrain-aware run)")
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(out / "normals.png", dpi=120)
-    plt.close(fig)
+
+def plot(results, out):
+    per_foot = lambda mode, key: [results[mode]["feet"][leg][key] for leg in LEGS]
+    bar_chart(out / "forces.png", "Tangential-to-normal force ratio, V planks 30/19 deg",
+              "F_par / F_perp (measured)",
+              [(mode.replace("_", "-"), per_foot(mode, "ft_ratio_mean")) for mode in CONTROLLERS])
+    bar_chart(out / "normals.png", "Surface normal estimate (terrain-aware run)",
+              "normal error vs truth [deg]",
+              [("plane fit", per_foot("terrain_aware", "plane_normal_error_deg")),
+               ("sensorized foot", per_foot("terrain_aware", "normal_error_deg"))])
 
 
 def main(argv=()):
