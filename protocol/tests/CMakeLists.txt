@@ -37,4 +37,8 @@ target_compile_options(protocol_robustness_test PRIVATE -fsanitize=address,undef
   -fno-sanitize-recover=all -fno-omit-frame-pointer)
 target_link_options(protocol_robustness_test PRIVATE -fsanitize=address,undefined)
 target_link_libraries(protocol_robustness_test PRIVATE PkgConfig::CMOCKA m)
+# The generated sources come from the custom command in protocol/: build it first.
+set_source_files_properties(${SF_GEN_DIR}/foot_bus.c ${SF_GEN_DIR}/foot_bus_msgtable.c
+  PROPERTIES GENERATED TRUE)
+add_dependencies(protocol_robustness_test sf_protocol_gen)
 sf_add_test(protocol_robustness_test LABEL unit KIND cmocka)
