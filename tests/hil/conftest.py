@@ -5,6 +5,8 @@ import sys
 
 import pytest
 
+from sf_paper import flash_feet
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "protocol" / "python"))
 
@@ -38,9 +40,5 @@ def feet_images(firmware_build, tmp_path_factory):
     elf = firmware_build / "foot.elf"
     if not elf.exists():
         pytest.fail(f"{elf} not built (make build)")
-    folder = tmp_path_factory.mktemp("feet")
-    for node in ("LF", "RF", "LH", "RH"):
-        subprocess.run([sys.executable, str(ROOT / "tools" / "flash"), str(elf), "--image",
-                        str(folder / f"{node}.img"), "--node", node], check=True,
-                       capture_output=True, cwd=ROOT)
+    folder = flash_feet(tmp_path_factory.mktemp("feet"), elf)
     return folder
