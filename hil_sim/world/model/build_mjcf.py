@@ -153,26 +153,25 @@ class Converter:
 
         deg = math.pi / 180.0
         cross = ET.SubElement(foot_body, "body", name=f"{leg}_ankle", pos=fmt(centre))
-        ET.SubElement(cross, "joint", {
-            "name": f"{leg}_ANKLE_PITCH", "type": "hinge", "axis": "0 1 0", "limited": "true",
-            "range": fmt([float(v) * deg for v in ankle["pitch_range_deg"]]),
-            "stiffness": f"{float(ankle['pitch_stiffness_nm_per_rad']):.9g}",
-            "damping": f"{float(ankle['pitch_damping_nms_per_rad']):.9g}",
-            "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0",
-            "solreflimit": LIMIT_SOLREF, "solimplimit": LIMIT_SOLIMP})
+        def ankle_joint(body, axis_name, axis):
+            """Passive ankle hinge: the rubber tube's spring and damping, end stops at the ROM."""
+            ET.SubElement(body, "joint", {
+                "name": f"{leg}_ANKLE_{axis_name.upper()}", "type": "hinge", "axis": axis,
+                "limited": "true",
+                "range": fmt([float(v) * deg for v in ankle[f"{axis_name}_range_deg"]]),
+                "stiffness": f"{float(ankle[f'{axis_name}_stiffness_nm_per_rad']):.9g}",
+                "damping": f"{float(ankle[f'{axis_name}_damping_nms_per_rad']):.9g}",
+                "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0",
+                "solreflimit": LIMIT_SOLREF, "solimplimit": LIMIT_SOLIMP})
+
+        ankle_joint(cross, "pitch", "0 1 0")
         m = float(f["cross_mass_kg"])
         ET.SubElement(cross, "inertial", pos="0 0 0", mass=f"{m:.9g}",
                       diaginertia=fmt(box_inertia(m, 0.03, 0.03, 0.03)))
         ET.SubElement(cross, "site", name=f"{leg}_ft", pos="0 0 0", size="0.005")
 
         sole_body = ET.SubElement(cross, "body", name=f"{leg}_sole", pos="0 0 0")
-        ET.SubElement(sole_body, "joint", {
-            "name": f"{leg}_ANKLE_ROLL", "type": "hinge", "axis": "1 0 0", "limited": "true",
-            "range": fmt([float(v) * deg for v in ankle["roll_range_deg"]]),
-            "stiffness": f"{float(ankle['roll_stiffness_nm_per_rad']):.9g}",
-            "damping": f"{float(ankle['roll_damping_nms_per_rad']):.9g}",
-            "armature": f"{float(ankle['armature_kgm2']):.9g}", "springref": "0",
-            "solreflimit": LIMIT_SOLREF, "solimplimit": LIMIT_SOLIMP})
+        ankle_joint(sole_body, "roll", "1 0 0")
         m = float(f["sole_part_mass_kg"])
         ET.SubElement(sole_body, "inertial", pos=fmt([0, 0, sole_z]), mass=f"{m:.9g}",
                       diaginertia=fmt(box_inertia(m, length, width, thick)))
