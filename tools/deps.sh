@@ -22,7 +22,7 @@ APT_PACKAGES=(
   cmake ninja-build g++ make
   libeigen3-dev libgtest-dev googletest libcmocka-dev libbenchmark-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libfmt-dev
-  can-utils libsocketcan-dev valgrind unzip
+  can-utils libsocketcan-dev valgrind unzip tmux
 )
 
 step() { CURRENT_STEP="$1"; }

@@ -85,3 +85,26 @@ def test_can_logger_records_a_running_bench(hil_sim, tmp_path):
     frames = list(can.LogReader(str(log)))
     assert len(frames) > 7 * 400, logger.stderr[-2000:]
     assert {m.arbitration_id for m in frames} >= {0x200, 0x221, 0x230, 0x231}
+
+
+def test_can_viewer_shows_the_feet_of_a_running_bench(hil_sim, feet_images, tmp_path):
+    """python -m can.viewer (a curses program) in a real terminal (tmux) on the foot bus."""
+    proc, out = start(hil_sim, tmp_path, "name: viewed\nduration_s: 6.0\nterrain: {type: flat}\n",
+                      ["--realtime", "--feet", str(feet_images)])
+    sock = out / "foot_bus.sock"
+    deadline = time.monotonic() + 10
+    while not sock.exists() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    session = f"sfview{proc.pid}"
+    subprocess.run(["tmux", "new-session", "-d", "-s", session, "-x", "160", "-y", "30",
+                    f"{sys.executable} -m can.viewer -i sfbench -c {sock}"], check=True)
+    try:
+        time.sleep(3.0)
+        screen = subprocess.run(["tmux", "capture-pane", "-p", "-t", session], check=True,
+                                capture_output=True, text=True).stdout
+    finally:
+        subprocess.run(["tmux", "kill-session", "-t", session], check=False)
+    assert proc.wait(timeout=30) == 0
+    assert "Count" in screen and "Data" in screen, screen
+    for foot_state_id in ("0x021", "0x022", "0x023", "0x024"):
+        assert foot_state_id in screen, screen
