@@ -2,7 +2,6 @@
 // one Linux `struct canfd_frame` (72 bytes). The bench is the listener and the time master;
 // this side only connects, sends and receives.
 #include <linux/can.h>
-#include <poll.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -10,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "canfd_io.h"
 #include "errno_name.h"
 #include "sf/host/can_link.h"
 
@@ -39,15 +39,11 @@ class BenchLink final : public CanLink {
   }
 
   bool send(const CanFrame& frame) override {
-    if (frame.len > CANFD_MAX_DLEN || frame.id > CAN_SFF_MASK) {
+    canfd_frame k;
+    if (!to_canfd_frame(frame, k)) {
       ++stats_.tx_failures;
       return false;
     }
-    canfd_frame k{};
-    k.can_id = frame.id;
-    k.len = frame.len;
-    k.flags = frame.flags;
-    std::memcpy(k.data, frame.data.data(), frame.len);
     // Blocking send: the bench drains its sockets every tick, and a dropped command would be
     // a silent divergence from the lockstep schedule.
     const ssize_t n = ::send(fd_, &k, sizeof k, MSG_NOSIGNAL);
@@ -60,10 +56,8 @@ class BenchLink final : public CanLink {
   }
 
   RecvStatus receive(CanFrame& out, int timeout_ms) override {
-    pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, timeout_ms);
-    if (r == 0) return RecvStatus::kTimeout;
-    if (r < 0) return errno == EINTR ? RecvStatus::kTimeout : RecvStatus::kClosed;
+    const RecvStatus ready = wait_readable(fd_, timeout_ms);
+    if (ready != RecvStatus::kFrame) return ready;
     canfd_frame k{};
     const ssize_t n = ::recv(fd_, &k, sizeof k, MSG_DONTWAIT | MSG_TRUNC);
     if (n == 0) return RecvStatus::kClosed;

@@ -4,7 +4,6 @@
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
 #include <net/if.h>
-#include <poll.h>
 #include <sys/ioctl.h>
 #include <sys/socket.h>
 #include <sys/time.h>
@@ -13,6 +12,7 @@
 #include <cerrno>
 #include <cstring>
 
+#include "canfd_io.h"
 #include "errno_name.h"
 #include "sf/host/can_link.h"
 
@@ -83,15 +83,11 @@ class SocketCanLink final : public CanLink {
   ~SocketCanLink() override { close_fd(); }
 
   bool send(const CanFrame& frame) override {
-    if (frame.len > CANFD_MAX_DLEN || frame.id > CAN_SFF_MASK) {
+    canfd_frame k;
+    if (!to_canfd_frame(frame, k)) {
       ++stats_.tx_failures;
       return false;
     }
-    canfd_frame k{};
-    k.can_id = frame.id;
-    k.len = frame.len;
-    k.flags = frame.flags;
-    std::memcpy(k.data, frame.data.data(), frame.len);
     const ssize_t n = ::send(fd_, &k, CANFD_MTU, MSG_DONTWAIT);
     if (n != static_cast<ssize_t>(CANFD_MTU)) {
       ++stats_.tx_failures;
@@ -102,10 +98,8 @@ class SocketCanLink final : public CanLink {
   }
 
   RecvStatus receive(CanFrame& out, int timeout_ms) override {
-    pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, timeout_ms);
-    if (r == 0) return RecvStatus::kTimeout;
-    if (r < 0) return errno == EINTR ? RecvStatus::kTimeout : RecvStatus::kClosed;
+    const RecvStatus ready = wait_readable(fd_, timeout_ms);
+    if (ready != RecvStatus::kFrame) return ready;
     canfd_frame k{};
     iovec iov{&k, sizeof k};
     alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval))];
