@@ -25,6 +25,24 @@ std::array<Vector3d, kNumLegs> v_plank_normals() {
   return {left, right, left, right};
 }
 
+// Every foot reports its plank's normal (as the feet do standing on the V planks).
+ContactInput sensed_v_plank_normals() {
+  ContactInput ci;
+  const auto normals = v_plank_normals();
+  for (int i = 0; i < kNumLegs; ++i) {
+    ci.sensed_normal_w[i] = normals[i];
+    ci.sensed_normal_valid[i] = true;
+  }
+  return ci;
+}
+
+std::array<SurfaceFrame, kNumLegs> v_plank_frames() {
+  std::array<SurfaceFrame, kNumLegs> frames;
+  const auto normals = v_plank_normals();
+  for (int i = 0; i < kNumLegs; ++i) frames[i] = surface_frame(normals[i], Eigen::Matrix3d::Identity());
+  return frames;
+}
+
 struct Fixture : ::testing::Test {
   Fixture() : model(params()) {}
   void standing(VectorQ& q, VectorV& v) {
@@ -63,9 +81,7 @@ TEST_F(Fixture, ModelMatchesTheUrdfPlusFeet) {
 
 TEST_F(Fixture, FrictionPyramidRowsAreEq7To9) {
   ContactMask c{true, false, true, true};
-  std::array<SurfaceFrame, kNumLegs> frames;
-  const auto normals = v_plank_normals();
-  for (int i = 0; i < kNumLegs; ++i) frames[i] = surface_frame(normals[i], Eigen::Matrix3d::Identity());
+  const std::array<SurfaceFrame, kNumLegs> frames = v_plank_frames();
   HqpTask t;
   TaskWriter w(t, 0, 15);
   friction_pyramid(c, frames, 0.5, 5.0, w);
@@ -91,9 +107,7 @@ TEST_F(Fixture, FrictionPyramidRowsAreEq7To9) {
 
 TEST_F(Fixture, ContactForceTaskIsEq11) {
   ContactMask c{true, true, false, true};
-  std::array<SurfaceFrame, kNumLegs> frames;
-  const auto normals = v_plank_normals();
-  for (int i = 0; i < kNumLegs; ++i) frames[i] = surface_frame(normals[i], Eigen::Matrix3d::Identity());
+  const std::array<SurfaceFrame, kNumLegs> frames = v_plank_frames();
   HqpTask t;
   TaskWriter w(t, 9, 0);
   contact_force_optimization(c, frames, 0.25, w);
@@ -157,12 +171,7 @@ TEST_P(WbcOnPlanks, SolutionSatisfiesEomFrictionAndTorqueLimits) {
   WholeBodyController wbc(model, s);
   WbcReference ref = hold_reference(q);
   ref.com_pos_w.z() += 0.02;  // ask for some motion so the tasks are not trivially zero
-  ContactInput ci;
-  const auto normals = v_plank_normals();
-  for (int i = 0; i < kNumLegs; ++i) {
-    ci.sensed_normal_w[i] = normals[i];
-    ci.sensed_normal_valid[i] = true;
-  }
+  ContactInput ci = sensed_v_plank_normals();
   WbcOutput out;
   ASSERT_TRUE(wbc.update(q, v, ci, ref, out));
   const VectorV qdd = out.x.head<kNv>();
@@ -210,12 +219,7 @@ TEST_F(Fixture, TerrainAwareAlignsForcesWithNormals) {
   VectorV v;
   standing(q, v);
   const WbcReference ref = hold_reference(q);
-  ContactInput ci;
-  const auto normals = v_plank_normals();
-  for (int i = 0; i < kNumLegs; ++i) {
-    ci.sensed_normal_w[i] = normals[i];
-    ci.sensed_normal_valid[i] = true;
-  }
+  ContactInput ci = sensed_v_plank_normals();
   auto tangential_ratio = [&](ControllerMode mode, double gamma) {
     WbcSettings s;
     s.mode = mode;
@@ -226,7 +230,7 @@ TEST_F(Fixture, TerrainAwareAlignsForcesWithNormals) {
     double ratio = 0.0;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const Vector3d l = out.x.segment<3>(lambda_index(leg));
-      const Vector3d n = normals[leg];  // the true plank normal
+      const Vector3d n = ci.sensed_normal_w[leg];  // the true plank normal
       ratio += (l - n.dot(l) * n).norm() / n.dot(l) / kNumLegs;
     }
     return ratio;
@@ -298,12 +302,7 @@ TEST_F(Fixture, ModeSwitchAtRunTimeChangesNormalsAndGamma) {
   VectorV v;
   standing(q, v);
   const WbcReference ref = hold_reference(q);
-  ContactInput ci;
-  const auto normals = v_plank_normals();
-  for (int i = 0; i < kNumLegs; ++i) {
-    ci.sensed_normal_w[i] = normals[i];
-    ci.sensed_normal_valid[i] = true;
-  }
+  ContactInput ci = sensed_v_plank_normals();
   WbcSettings s;
   s.mode = ControllerMode::kStandard;
   WholeBodyController wbc(model, s);
@@ -314,7 +313,7 @@ TEST_F(Fixture, ModeSwitchAtRunTimeChangesNormalsAndGamma) {
   wbc.set_mode(ControllerMode::kTerrainAware);
   ASSERT_TRUE(wbc.update(q, v, ci, ref, out));
   EXPECT_EQ(out.gamma, 0.25);
-  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_LT((out.frames[leg].n - normals[leg]).norm(), 1e-12);
+  for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_LT((out.frames[leg].n - ci.sensed_normal_w[leg]).norm(), 1e-12);
 }
 
 }  // namespace
