@@ -86,13 +86,16 @@ def test_malformed_scenario_is_refused_naming_the_key(run_bench, text, key):
     assert not (out / "summary.json").exists()
 
 
-def test_identical_logs_with_the_emulated_feet(run_bench, feet_images, tmp_path):
+def test_identical_logs_with_the_emulated_feet_on_any_thread_count(run_bench, feet_images, tmp_path):
     scenario = tmp_path / "feet.yaml"
     scenario.write_text("name: feet\nseed: 9\nduration_s: 0.5\nterrain: {type: flat}\n"
                         f"feet: {{images: {feet_images}}}\n")
-    a, out_a = run_bench(scenario, "fa")
-    b, out_b = run_bench(scenario, "fb")
-    assert a.returncode == 0 and b.returncode == 0, a.stderr + b.stderr
+    # Two runs, and the feet on one thread vs on four: the outputs may not depend on either.
+    a, out_a = run_bench(scenario, "fa", extra=("--threads", "1"))
+    b, out_b = run_bench(scenario, "fb", extra=("--threads", "1"))
+    c, out_c = run_bench(scenario, "fc", extra=("--threads", "4"))
+    assert a.returncode == 0 and b.returncode == 0 and c.returncode == 0, a.stderr + b.stderr + c.stderr
     for name in ("foot_bus.log", "robot_bus.log", "truth.csv", "summary.json"):
         assert (out_a / name).read_bytes() == (out_b / name).read_bytes(), name
+        assert (out_a / name).read_bytes() == (out_c / name).read_bytes(), name
     assert sum(1 for _ in open(out_a / "foot_bus.log")) > 4 * 190  # FootState of 4 feet

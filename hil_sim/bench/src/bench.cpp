@@ -35,6 +35,11 @@ uint64_t drain(sf::bus::SimBus& bus, uint64_t from_ns) {
 
 }  // namespace
 
+unsigned default_feet_threads() {
+  const unsigned cores = std::thread::hardware_concurrency();
+  return cores == 0 ? 1u : std::min(cores, static_cast<unsigned>(sf::world::kLegs));
+}
+
 RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   namespace fs = std::filesystem;
   fs::create_directories(opt.out_dir);
@@ -54,7 +59,7 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   RobotNode robot(robot_bus, sc.base_noise, sc.seed);
   std::unique_ptr<Feet> feet;
   const std::string feet_dir = !opt.feet_dir.empty() ? opt.feet_dir : sc.feet_dir;
-  if (!feet_dir.empty()) feet = std::make_unique<Feet>(foot_bus, feet_dir, sc.seed);
+  if (!feet_dir.empty()) feet = std::make_unique<Feet>(foot_bus, feet_dir, sc.seed, opt.feet_threads);
   sf::bus::SocketPort foot_socket(foot_bus, (fs::path(opt.out_dir) / "foot_bus.sock").string());
   sf::bus::SocketPort robot_socket(robot_bus, (fs::path(opt.out_dir) / "robot_bus.sock").string());
   std::optional<TruthCsv> truth;

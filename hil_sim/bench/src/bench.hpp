@@ -17,7 +17,11 @@ struct RunOptions {
   bool force_passive = false;
   std::string feet_dir;    // overrides the scenario's feet.images (LF.img .. RH.img)
   bool quiet = false;
+  unsigned feet_threads = 1;  // threads the four emulated feet run on (outputs unchanged)
 };
+
+// Threads for the feet by default: one per core, at most one per foot.
+unsigned default_feet_threads();
 
 struct RunResult {
   bool fell = false;

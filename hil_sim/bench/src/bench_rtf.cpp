@@ -50,13 +50,18 @@ int main() try {
   opt.force_passive = true;
   opt.quiet = true;
   opt.feet_dir = flash_feet("out/bench/hil_feet");
-  const sf::bench::RunResult r = sf::bench::run_bench(sc, opt);
-  const double bench = sc.duration_s / r.wall_s;
+  opt.feet_threads = 1;
+  const double bench_1thread = sc.duration_s / sf::bench::run_bench(sc, opt).wall_s;
+  opt.feet_threads = sf::bench::default_feet_threads();
+  const double bench = sc.duration_s / sf::bench::run_bench(sc, opt).wall_s;
   std::printf("{\"name\": \"mujoco.rtf\", \"value\": %.3f, \"unit\": \"x real time\", "
               "\"scenario\": \"%s\", \"physics_step_s\": 0.0005}\n", mujoco, sc.name.c_str());
   std::printf("{\"name\": \"bench.rtf\", \"value\": %.3f, \"unit\": \"x real time\", "
-              "\"scenario\": \"%s\", \"mode\": \"passive\", \"emulated_feet\": 4}\n", bench,
-              sc.name.c_str());
+              "\"scenario\": \"%s\", \"mode\": \"passive\", \"emulated_feet\": 4, \"feet_threads\": %u}\n",
+              bench, sc.name.c_str(), opt.feet_threads);
+  std::printf("{\"name\": \"bench.rtf_1thread\", \"value\": %.3f, \"unit\": \"x real time\", "
+              "\"scenario\": \"%s\", \"mode\": \"passive\", \"emulated_feet\": 4, \"feet_threads\": 1}\n",
+              bench_1thread, sc.name.c_str());
   std::printf("{\"name\": \"bench.cost_ratio\", \"value\": %.3f, \"unit\": \"mujoco.rtf / bench.rtf\"}\n",
               mujoco / bench);
   return 0;

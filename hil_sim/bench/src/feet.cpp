@@ -15,7 +15,8 @@ sf::emu::SensorTruth to_sensor_truth(const sf::world::FootTruth& t) {
   return s;
 }
 
-Feet::Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed) : bus_(bus) {
+Feet::Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed, unsigned threads)
+    : bus_(bus), pool_(threads) {
   for (int l = 0; l < sf::world::kLegs; ++l) {
     const auto path = std::filesystem::path(image_dir) / (std::string(sf::world::kLegNames[l]) + ".img");
     if (!std::filesystem::exists(path))
@@ -36,26 +37,33 @@ Feet::Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed) : 
 
 Feet::~Feet() = default;
 
+void Feet::run_leg(int leg, uint64_t t_ns) {
+  sf::emu::FootMcu& mcu = *mcus_[leg];
+  // Quantum by quantum, as the emulator's lockstep does; nothing else runs on this MCU.
+  for (uint64_t now = mcu.now_ns(); now < t_ns;) {
+    now = std::min(t_ns, now + sf::emu::FootMcu::kMaxQuantumNs);
+    mcu.run_until(now);
+  }
+  sf::emu::CanFdFrame f;
+  while (mcu.pop_tx(f)) sent_[leg].push_back(f);
+}
+
 void Feet::run_until(uint64_t t_ns, const sf::world::World& world) {
   for (int l = 0; l < sf::world::kLegs; ++l) mcus_[l]->set_truth(to_sensor_truth(world.foot(l)));
-  // Advance all MCUs quantum by quantum so their frames interleave as on a shared bus.
-  uint64_t now = mcus_[0]->now_ns();
-  while (now < t_ns) {
-    const uint64_t next = std::min(t_ns, now + sf::emu::FootMcu::kMaxQuantumNs);
-    for (int l = 0; l < sf::world::kLegs; ++l) {
-      mcus_[l]->run_until(next);
-      sf::emu::CanFdFrame f;
-      while (mcus_[l]->pop_tx(f)) {
-        sf::bus::Frame b;
-        b.id = f.id;
-        b.len = f.len;
-        b.flags = f.flags;
-        std::copy(f.data, f.data + 64, b.data.begin());
-        b.t_ns = f.t_ns;
-        bus_.submit(ports_[l], b);
-      }
+  pool_.run(sf::world::kLegs, [&](int leg) { run_leg(leg, t_ns); });
+  // The bus arbitrates by ready time, then ID (each foot's IDs are its own): the order of
+  // submission across feet does not change what goes on the wire.
+  for (int l = 0; l < sf::world::kLegs; ++l) {
+    for (const sf::emu::CanFdFrame& f : sent_[l]) {
+      sf::bus::Frame b;
+      b.id = f.id;
+      b.len = f.len;
+      b.flags = f.flags;
+      std::copy(f.data, f.data + 64, b.data.begin());
+      b.t_ns = f.t_ns;
+      bus_.submit(ports_[l], b);
     }
-    now = next;
+    sent_[l].clear();
   }
 }
 

@@ -1,15 +1,19 @@
 // The four emulated feet (sf::emu::FootMcu running the firmware image flashed by tools/flash)
 // on the foot bus: MuJoCo's truth drives their sensor models every quantum, what they send
-// goes onto the simulated bus, what the bus delivers reaches their FDCAN.
+// goes onto the simulated bus, what the bus delivers reaches their FDCAN. Within a physics
+// step the MCUs run on up to `threads` threads (StepPool); their frames go onto the bus
+// afterwards, foot by foot in order, so the bus sees the same frames in every case.
 #pragma once
 
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sf/bus/sim_bus.hpp"
 #include "sf/emu/foot_mcu.hpp"
 #include "sf/world/world.hpp"
+#include "step_pool.hpp"
 
 namespace sf::bench {
 
@@ -17,7 +21,7 @@ class Feet {
  public:
   // image_dir holds LF.img, RF.img, LH.img, RH.img. The images are not written back
   // (persist_flash off), so every run starts from the same flash.
-  Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed);
+  Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed, unsigned threads = 1);
   ~Feet();
 
   // Runs the MCUs from their current time to t_ns with the truth of the last physics step.
@@ -26,11 +30,16 @@ class Feet {
   void deliver();
 
   const sf::emu::FootMcu& mcu(int leg) const { return *mcus_[leg]; }
+  unsigned threads() const { return pool_.threads(); }
 
  private:
+  void run_leg(int leg, uint64_t t_ns);
+
   sf::bus::SimBus& bus_;
   std::array<std::unique_ptr<sf::emu::FootMcu>, sf::world::kLegs> mcus_;
   std::array<int, sf::world::kLegs> ports_{};
+  std::array<std::vector<sf::emu::CanFdFrame>, sf::world::kLegs> sent_;  // this step's frames
+  StepPool pool_;
 };
 
 sf::emu::SensorTruth to_sensor_truth(const sf::world::FootTruth& t);

@@ -12,12 +12,15 @@ int main(int argc, char** argv) {
   CLI::App app{"HIL bench: ANYmal C on sensorized feet in MuJoCo, simulated CAN FD buses"};
   std::string scenario_path, out_dir, model, feet;
   bool realtime = false, passive = false, quiet = false;
+  unsigned threads = sf::bench::default_feet_threads();
   app.add_option("--scenario", scenario_path, "scenario file (YAML)")->required();
   app.add_option("--out", out_dir, "output directory (default out/hil/<scenario name>)");
   app.add_flag("--realtime", realtime, "pace the run to the wall clock (outputs unchanged)");
   app.add_flag("--passive", passive, "no host: the bench holds the joints with its own PD");
   app.add_option("--model", model, "MuJoCo model (default: the one generated at build time)");
   app.add_option("--feet", feet, "folder with the feet's images LF.img .. RH.img (tools/flash)");
+  app.add_option("--threads", threads, "threads for the emulated feet (default: one per core, at most 4); outputs do not depend on it")
+      ->check(CLI::Range(1u, 4u));
   app.add_flag("--quiet", quiet, "no progress messages");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -29,6 +32,7 @@ int main(int argc, char** argv) {
     opt.force_passive = passive;
     opt.quiet = quiet;
     opt.feet_dir = feet;
+    opt.feet_threads = threads;
     const sf::bench::RunResult r = sf::bench::run_bench(sc, opt);
     if (!quiet)
       std::fprintf(stderr, "hil_sim: %s: %llu ticks, %.2f s simulated in %.2f s wall (%.1fx), %s\n",

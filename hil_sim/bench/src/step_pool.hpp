@@ -1,0 +1,51 @@
+// Runs the same small set of independent jobs once per physics step on a few threads. Within
+// one step the four emulated feet do not see each other (their frames meet only on the bus,
+// after the step), so they can run at once; the job-to-thread assignment is fixed (job i on
+// thread i % threads, thread 0 being the caller), which keeps every run's work identical,
+// and the bench's outputs do not depend on the thread count.
+//
+// A step is ~100 us of work, thousands per second, so the hand-off is an atomic generation
+// counter; a waiting thread spins a few tens of microseconds, then yields (the machine may
+// be shared), and a worker blocks on a condition variable when no step comes for ~2 ms (a
+// futex wake-up alone costs tens of microseconds).
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace sf::bench {
+
+class StepPool {
+ public:
+  // threads >= 1 (1: everything on the caller, no worker threads).
+  explicit StepPool(unsigned threads);
+  ~StepPool();
+  StepPool(const StepPool&) = delete;
+  StepPool& operator=(const StepPool&) = delete;
+
+  // Runs job(0) .. job(count - 1) and returns when all are done; rethrows the first
+  // exception a job threw (by job index).
+  void run(int count, const std::function<void(int)>& job);
+  unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
+
+ private:
+  void worker_loop(unsigned index);
+  void run_share(unsigned thread);
+
+  std::vector<std::thread> workers_;
+  std::atomic<uint64_t> generation_{0};
+  std::atomic<unsigned> busy_{0};
+  std::atomic<bool> stopping_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  const std::function<void(int)>* job_ = nullptr;
+  int count_ = 0;
+  std::vector<std::exception_ptr> errors_;
+};
+
+}  // namespace sf::bench
