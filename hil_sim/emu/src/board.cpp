@@ -27,6 +27,11 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
       spi2("SPI2", kSpi2Base, clk, [this]() -> SpiSlave* { return cs_adc_low_ ? &adc : nullptr; },
            [this] { return gpio.is_af(Port::b, 13, 5) && gpio.is_af(Port::b, 14, 5) && gpio.is_af(Port::b, 15, 5); },
            log, block_pc),
+      dmamux(log, block_pc, [this] { serve_dma(); }),
+      dma(clk, dmamux, log, block_pc,
+          Dma::Hooks{[this] { sync_dma(); }, [this] { serve_dma(); },
+                     [this](unsigned irq) { scs.set_irq_pending(irq); }, [this] { return dma_event_cycle(); },
+                     [this] { return rcc.enabled(kGateDma1) && rcc.enabled(kGateDmamux); }}),
       can(clk, can_ram),
       iwdg(clk),
       flash_ctrl(clk, flash, std::move(flash_changed)),
@@ -39,11 +44,19 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
   scs.on_trace_enable_change([this] { dwt.freeze_count(); });
   spi1.set_noise(&spi_noise);
   spi2.set_noise(&spi_noise);
+  spi1.set_dma(&dma, kReqSpi1Rx, kReqSpi1Tx);
+  spi2.set_dma(&dma, kReqSpi2Rx, kReqSpi2Tx);
+  scs.set_irq_lines([this](unsigned word) {
+    sync_dma();
+    return dma.lines(word);
+  });
   bus.attach(kRccBase, 0x400, &rcc);
   attach_gated(kPwrBase, 0x400, pwr, kGatePwr, "PWR (clock disabled in RCC_APB1ENR1)");
   attach_gated(kGpioBase, 3 * kGpioPortStride, gpio, kGateGpioA, "GPIO (clock disabled in RCC_AHB2ENR)");
   attach_gated(kSpi1Base, 0x400, spi1, kGateSpi1, "SPI1 (clock disabled in RCC_APB2ENR)");
   attach_gated(kSpi2Base, 0x400, spi2, kGateSpi2, "SPI2 (clock disabled in RCC_APB1ENR1)");
+  attach_gated(kDma1Base, 0x400, dma, kGateDma1, "DMA1 (clock disabled in RCC_AHB1ENR)");
+  attach_gated(kDmamuxBase, 0x400, dmamux, kGateDmamux, "DMAMUX1 (clock disabled in RCC_AHB1ENR)");
   attach_gated(kFdcanBase, kFdcanWindow, can, kGateFdcan, "FDCAN1 (clock disabled in RCC_APB1ENR1)");
   attach_gated(kFdcanRamBase, kFdcanRamBytes, can_ram, kGateFdcan, "FDCAN1 RAM (clock disabled in RCC_APB1ENR1)");
   bus.attach(kIwdgBase, 0x400, &iwdg);
@@ -129,5 +142,36 @@ uint64_t Board::next_wake_cycle() const {
   if (scs.irq_enabled(kIrqFdcan1It1)) wake = std::min(wake, can.next_line_event(1));
   return std::max(wake, clock.cycles);
 }
+
+}  // namespace sf::emu
+
+namespace sf::emu {
+
+void Board::sync_dma() {
+  if (spi1.dma_requests_enabled()) spi1.advance();
+  if (spi2.dma_requests_enabled()) spi2.advance();
+}
+
+void Board::serve_dma() {
+  sync_dma();
+  spi1.serve_dma();
+  spi2.serve_dma();
+}
+
+uint64_t Board::dma_event_cycle() {
+  sync_dma();
+  return std::min(spi1.next_dma_event(), spi2.next_dma_event());
+}
+
+bool Board::dma_irq_enabled() const {
+  for (unsigned i = 0; i < kDmaChannels; ++i) {
+    if (scs.irq_enabled(Dma::irq(i))) return true;
+  }
+  return false;
+}
+
+uint64_t Board::next_event_cycle() { return dma_irq_enabled() ? dma_event_cycle() : UINT64_MAX; }
+
+bool Board::wake_pending() { return scs.enabled_irq_pending(); }
 
 }  // namespace sf::emu

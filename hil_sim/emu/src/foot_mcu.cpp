@@ -45,6 +45,7 @@ class FootMcu::Impl {
     core_ = std::make_unique<Core>(clock_, board_.bus, flash_, block_pc_,
                                    [this](uint32_t a, unsigned s, uint32_t v) { board_.flash_ctrl.store(a, s, v); },
                                    options.m4_cycle_model);
+    board_.dma.set_memory(&flash_, &core_->sram());
     if (options.profile) core_->enable_profile();
     config_ = parse_config_page(flash_);
     board_.power_on_sensors(config_);
@@ -95,8 +96,15 @@ class FootMcu::Impl {
     while (clock_.cycles < target) {
       const uint64_t dog = board_.iwdg.expiry_cycle();
       if (core_->locked() || sleeping_) {
+        if (!core_->locked() && board_.wake_pending()) {  // wfi with an enabled IRQ pending
+          sleeping_ = false;
+          awake_since_ = clock_.cycles;
+          continue;
+        }
         const uint64_t wake = core_->locked() ? UINT64_MAX : board_.next_wake_cycle();
-        const uint64_t until = std::min({wake, dog, target});
+        // A DMA request may assert an interrupt line there: stop, let it happen, look again.
+        const uint64_t event = core_->locked() ? UINT64_MAX : board_.next_event_cycle();
+        const uint64_t until = std::min({wake, dog, target, event});
         clock_.cycles = std::max(clock_.cycles, until);
         if (until == dog && dog <= target) {
           reset(ResetCause::watchdog);

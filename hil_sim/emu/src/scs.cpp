@@ -13,11 +13,23 @@ void Scs::reset() {
   fpccr_ = 0xC0000000u;
 }
 
+uint32_t Scs::pending_word(unsigned word) {
+  if (lines_) ispr_[word] |= lines_(word);
+  return ispr_[word];
+}
+
+bool Scs::enabled_irq_pending() {
+  for (unsigned w = 0; w < iser_.size(); ++w) {
+    if (iser_[w] && (pending_word(w) & iser_[w])) return true;
+  }
+  return false;
+}
+
 bool Scs::read_word(uint32_t off, uint32_t& v) {
   if (off >= 0x100 && off < 0x140) { v = iser_[(off - 0x100) / 4]; return true; }  // ISER
   if (off >= 0x180 && off < 0x1C0) { v = iser_[(off - 0x180) / 4]; return true; }  // ICER
-  if (off >= 0x200 && off < 0x240) { v = ispr_[(off - 0x200) / 4]; return true; }  // ISPR
-  if (off >= 0x280 && off < 0x2C0) { v = ispr_[(off - 0x280) / 4]; return true; }  // ICPR
+  if (off >= 0x200 && off < 0x240) { v = pending_word((off - 0x200) / 4); return true; }  // ISPR
+  if (off >= 0x280 && off < 0x2C0) { v = pending_word((off - 0x280) / 4); return true; }  // ICPR
   if (off >= 0x300 && off < 0x340) { v = 0; return true; }                          // IABR
   if (off >= 0x400 && off < 0x5F0) {
     const uint32_t i = off - 0x400;
@@ -55,7 +67,11 @@ bool Scs::write_word(uint32_t off, uint32_t v) {
   if (off >= 0x100 && off < 0x140) { iser_[(off - 0x100) / 4] |= v; return true; }
   if (off >= 0x180 && off < 0x1C0) { iser_[(off - 0x180) / 4] &= ~v; return true; }
   if (off >= 0x200 && off < 0x240) { ispr_[(off - 0x200) / 4] |= v; return true; }
-  if (off >= 0x280 && off < 0x2C0) { ispr_[(off - 0x280) / 4] &= ~v; return true; }
+  if (off >= 0x280 && off < 0x2C0) {
+    ispr_[(off - 0x280) / 4] &= ~v;
+    pending_word((off - 0x280) / 4);  // a line still asserted pends again at once
+    return true;
+  }
   if (off >= 0x400 && off < 0x5F0) {
     const uint32_t i = off - 0x400;
     for (int b = 0; b < 4; ++b) ipr_[i + b] = static_cast<uint8_t>((v >> (8 * b)) & 0xF0u);

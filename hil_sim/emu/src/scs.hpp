@@ -27,6 +27,11 @@ class Scs : public WordPeripheral {
   const SysTick& systick_const() const { return systick_; }
   bool irq_enabled(unsigned irq) const { return (iser_[irq / 32] >> (irq % 32)) & 1u; }
   void set_irq_pending(unsigned irq) { ispr_[irq / 32] |= 1u << (irq % 32); }
+  // Level-sensitive interrupt lines (word w: IRQs 32 w .. 32 w + 31 asserted now): an asserted
+  // line reads as pending in ISPR/ICPR and pends again right after an ICPR write.
+  void set_irq_lines(std::function<uint32_t(unsigned word)> lines) { lines_ = std::move(lines); }
+  // An interrupt enabled in ISER is pending (latched or its line asserted): wakes `wfi`.
+  bool enabled_irq_pending();
   bool trace_enabled() const { return (demcr_ >> 24) & 1u; }
   bool sleep_deep() const { return (scr_ >> 2) & 1u; }
   uint32_t cpacr() const { return cpacr_; }
@@ -42,6 +47,8 @@ class Scs : public WordPeripheral {
   SysTick systick_;
   std::function<void()> reset_request_;
   std::function<void()> trace_change_;
+  std::function<uint32_t(unsigned)> lines_;
+  uint32_t pending_word(unsigned word);
   std::array<uint32_t, 16> iser_{};
   std::array<uint32_t, 16> ispr_{};
   std::array<uint8_t, 496> ipr_{};

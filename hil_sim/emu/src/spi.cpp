@@ -5,7 +5,8 @@ namespace sf::emu {
 namespace {
 constexpr uint32_t kCr1Mstr = 1u << 2, kCr1Spe = 1u << 6, kCr1Ssi = 1u << 8, kCr1Ssm = 1u << 9;
 constexpr uint32_t kCr1Unsupported = (1u << 7) | (1u << 10) | (1u << 13) | (1u << 15);  // LSBFIRST RXONLY CRCEN BIDIMODE
-constexpr uint32_t kCr2Ssoe = 1u << 2, kCr2Frxth = 1u << 12;
+constexpr uint32_t kCr2Rxdmaen = 1u << 0, kCr2Txdmaen = 1u << 1, kCr2Ssoe = 1u << 2, kCr2Frxth = 1u << 12;
+constexpr uint32_t kCr2Ldma = 3u << 13;  // LDMA_RX/LDMA_TX: odd counts of 16-bit packed items
 constexpr size_t kFifoBytes = 4;
 }  // namespace
 
@@ -54,7 +55,25 @@ void Spi::advance() {
       ovr_ = true;  // RX FIFO full: the new byte is lost
     }
     busy_ = false;
-    if (!tx_.empty() && enabled()) start_next(done_at_);
+    const uint64_t at = done_at_;
+    if (!tx_.empty() && enabled()) start_next(at);
+    serve_dma(at);
+  }
+}
+
+void Spi::serve_dma(uint64_t at) {
+  if (!dma_requests_enabled()) return;
+  const uint32_t dr = base_ + 0x0C;
+  if (cr2_ & kCr2Rxdmaen) {
+    const size_t rxne = (cr2_ & kCr2Frxth) ? 1 : 2;
+    while (rx_.size() >= rxne && dma_->peripheral_to_memory(rx_request_, dr, rx_.front())) rx_.pop_front();
+  }
+  if (cr2_ & kCr2Txdmaen) {
+    uint8_t byte = 0;
+    while (tx_.size() <= kFifoBytes / 2 && dma_->memory_to_peripheral(tx_request_, dr, byte)) {
+      tx_.push_back(byte);
+      if (enabled() && (cr1_ & kCr1Mstr) && !busy_) start_next(at);
+    }
   }
 }
 
@@ -86,6 +105,7 @@ void Spi::write_cr1(uint32_t v) {
     }
   }
   if (enabled() && !busy_ && !tx_.empty()) start_next(clock_.cycles);
+  serve_dma(clock_.cycles);
 }
 
 bool Spi::read(uint32_t offset, unsigned size, uint32_t& v) {
@@ -126,8 +146,9 @@ bool Spi::write(uint32_t offset, unsigned size, uint32_t v) {
   switch (offset) {
     case 0x00: write_cr1(v); return true;
     case 0x04:
-      if (((v >> 8) & 0xFu) != 7u) report(0x04, size, v, true);  // only 8-bit frames modelled
+      if (((v >> 8) & 0xFu) != 7u || (v & kCr2Ldma)) report(0x04, size, v, true);  // 8-bit frames only
       cr2_ = v & 0x7FFFu;
+      serve_dma(clock_.cycles);
       return true;
     case 0x08:
       if (v & (1u << 4)) return true;  // CRCERR is write-zero-to-clear; nothing sets it

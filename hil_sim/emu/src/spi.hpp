@@ -8,6 +8,11 @@
 // the firmware is spinning on it; the read then stalls the core until the byte completes
 // (the virtual clock jumps there), which is what the spin would have cost, without
 // emulating each iteration.
+//
+// DMA (CR2 RXDMAEN/TXDMAEN): while RXNE the RX request hands the oldest received byte to the
+// DMA channel routed to it (at the byte's completion cycle); while TXE (at most 2 of 4 bytes
+// in the TX FIFO) the TX request takes the next byte from the DMA. Without those bits the
+// polled behaviour is unchanged.
 #pragma once
 
 #include <cstdint>
@@ -23,6 +28,17 @@ namespace sf::emu {
 
 constexpr uint32_t kSpi1Base = 0x40013000;
 constexpr uint32_t kSpi2Base = 0x40003800;
+
+// The DMA controller as an SPI's requests see it (one 8-bit item per request).
+class SpiDmaTarget {
+ public:
+  virtual ~SpiDmaTarget() = default;
+  // RX request: true if an enabled channel routed to `request` took `byte` from the DR at
+  // `dr_address` (it leaves the RX FIFO), false if none is ready (the byte stays).
+  virtual bool peripheral_to_memory(unsigned request, uint32_t dr_address, uint8_t byte) = 0;
+  // TX request: true with the byte a channel wrote to the DR, false if none is ready.
+  virtual bool memory_to_peripheral(unsigned request, uint32_t dr_address, uint8_t& byte) = 0;
+};
 
 class Spi : public Peripheral {
  public:
@@ -42,11 +58,23 @@ class Spi : public Peripheral {
   void set_noise(Prng* prng) { prng_ = prng; }
   uint64_t bytes() const { return bytes_; }
   uint64_t bit_errors() const { return bit_errors_; }
+  // DMA requests of this SPI (DMAMUX request IDs) go to `dma`.
+  void set_dma(SpiDmaTarget* dma, unsigned rx_request, unsigned tx_request) {
+    dma_ = dma;
+    rx_request_ = rx_request;
+    tx_request_ = tx_request;
+  }
+  bool dma_requests_enabled() const { return dma_ && (cr2_ & 3u); }
+  // Serve the requests raised now (a DMA channel was enabled or re-routed).
+  void serve_dma() { serve_dma(clock_.cycles); }
+  // Completion cycle of the byte shifting while DMA requests are enabled (UINT64_MAX if none).
+  uint64_t next_dma_event() const { return dma_requests_enabled() && busy_ ? done_at_ : UINT64_MAX; }
 
  private:
   bool enabled() const { return (cr1_ & (1u << 6)) != 0; }
   uint64_t byte_cycles() const { return 8ull << (((cr1_ >> 3) & 7u) + 1); }
   void start_next(uint64_t at);
+  void serve_dma(uint64_t at);
   uint32_t status();
   void write_cr1(uint32_t value);
   void report(uint32_t offset, unsigned size, uint32_t value, bool write);
@@ -68,6 +96,8 @@ class Spi : public Peripheral {
   double bit_error_rate_ = 0.0;
   Prng* prng_ = nullptr;
   uint64_t bytes_ = 0, bit_errors_ = 0;
+  SpiDmaTarget* dma_ = nullptr;
+  unsigned rx_request_ = 0, tx_request_ = 0;
 };
 
 }  // namespace sf::emu

@@ -7,6 +7,8 @@
  *   - serves commands received in FIFO 0 (IDs 0x120..0x12F):
  *       0xDE hang (stop kicking the watchdog), 0x5E reboot (SYSRESETREQ),
  *       0xF1 erase + program a double word at 0x0804_0000 and report FLASH_SR (ID 0x7A1),
+ *       0xD3 read 15 bytes from the sole IMU (WHO_AM_I on) by DMA, asleep in wfi until the
+ *            RX channel's interrupt is pending, and report what it saw (ID 0x7A3),
  *       anything else: echoed back on ID 0x7A2. */
 #include <stdint.h>
 
@@ -22,6 +24,10 @@
 #define CANRAM 0x4000A400u
 #define IWDG 0x40003000u
 #define FLASHC 0x40022000u
+#define DMA1 0x40020000u
+#define DMAMUX 0x40020800u
+#define NVIC_ISPR0 0xE000E200u
+#define NVIC_ICPR0 0xE000E280u
 
 extern uint32_t _sdata, _edata, _ldata, _sbss, _ebss, _estack;
 void reset_handler(void);
@@ -139,6 +145,61 @@ static uint32_t flash_test(const uint8_t *d) {
   return sr;
 }
 
+static void put32(uint8_t *p, uint32_t v) {
+  for (int i = 0; i < 4; ++i) p[i] = (uint8_t)(v >> (8 * i));
+}
+
+static const uint8_t dma_tx[15] = {0xF5}; /* WHO_AM_I read, burst on: the DMA reads flash */
+static uint8_t dma_rx[15];
+
+/* RM0440's SPI + DMA sequence on SPI1 (DMA1 channel 1 = SPI1_RX, channel 2 = SPI1_TX), with
+ * PRIMASK set and no handlers: wfi until DMA1_Channel1 (IRQ 11) is pending in the NVIC. */
+static void dma_test(void) {
+  REG(RCC + 0x48) |= 5u; /* DMA1EN, DMAMUX1EN */
+  REG(DMAMUX + 0x00) = 10u;
+  REG(DMAMUX + 0x04) = 11u;
+  REG(DMA1 + 0x10) = SPI1 + 0x0Cu;
+  REG(DMA1 + 0x14) = (uint32_t)dma_rx;
+  REG(DMA1 + 0x0C) = 15u;
+  REG(DMA1 + 0x24) = SPI1 + 0x0Cu;
+  REG(DMA1 + 0x28) = (uint32_t)dma_tx;
+  REG(DMA1 + 0x20) = 15u;
+  REG(0xE000E100) = 1u << 11; /* ISER: DMA1_Channel1 */
+  pin(GPIOA, 4, 0);
+  REG(SPI1 + 4) |= 1u;                             /* RXDMAEN */
+  REG(DMA1 + 0x08) = (1u << 7) | (1u << 1) | 1u;   /* MINC, TCIE, EN */
+  REG(DMA1 + 0x1C) = (1u << 7) | (1u << 4) | 1u;   /* MINC, DIR (memory to SPI), EN */
+  const uint32_t t0 = REG(0xE0001004);
+  REG(SPI1 + 4) |= 2u;                             /* TXDMAEN: the transfer starts */
+  uint32_t sleeps = 0;
+  while (!(REG(NVIC_ISPR0) & (1u << 11))) {
+    __asm volatile("wfi");
+    sleeps++;
+  }
+  const uint32_t t1 = REG(0xE0001004);
+  const uint32_t isr = REG(DMA1);
+  while (REG(SPI1 + 8) & ((3u << 11) | (1u << 7))) {} /* FTLVL = 0, BSY = 0 */
+  pin(GPIOA, 4, 1);
+  REG(DMA1 + 0x08) &= ~1u;
+  REG(DMA1 + 0x1C) &= ~1u;
+  REG(SPI1 + 4) &= ~3u;
+  REG(NVIC_ICPR0) = 1u << 11; /* TCIF1 & TCIE still assert the line: pending again */
+  const uint32_t repended = REG(NVIC_ISPR0) & (1u << 11);
+  REG(DMA1 + 0x04) = 0x11u; /* CGIF1, CGIF2 */
+  REG(NVIC_ICPR0) = 1u << 11;
+  const uint32_t cleared = REG(NVIC_ISPR0) & (1u << 11);
+  REG(0xE000E180) = 1u << 11; /* ICER */
+  static uint8_t out[64]; /* (static: no memset in this libc-free build) */
+  for (int i = 0; i < 15; ++i) out[i] = dma_rx[i];
+  put32(out + 16, t1 - t0);
+  put32(out + 20, isr);
+  put32(out + 24, sleeps);
+  out[28] = repended != 0;
+  out[29] = cleared != 0;
+  out[30] = (uint8_t)REG(DMA1 + 0x0C);
+  can_send(0x7A3, out, 15, 64);
+}
+
 static void serve_rx(void) {
   while (REG(FDCAN + 0x90) & 0xFu) {
     uint32_t get = (REG(FDCAN + 0x90) >> 8) & 3u;
@@ -154,6 +215,8 @@ static void serve_rx(void) {
       hang = 1;
     } else if (d[0] == 0x5E) {
       REG(0xE000ED0C) = 0x05FA0004u;
+    } else if (d[0] == 0xD3) {
+      dma_test();
     } else if (d[0] == 0xF1) {
       uint32_t sr = flash_test(d);
       uint8_t out[8] = {(uint8_t)sr, (uint8_t)(sr >> 8), (uint8_t)(sr >> 16), (uint8_t)(sr >> 24)};

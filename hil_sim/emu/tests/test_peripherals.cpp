@@ -9,19 +9,16 @@
 #include "iwdg.hpp"
 #include "mmio.hpp"
 #include "pwr.hpp"
+#include "register_access.hpp"
 #include "scs.hpp"
 #include "spi.hpp"
 
 using namespace sf::emu;
 
-namespace {
-uint32_t rd(Peripheral& p, uint32_t off) {
-  uint32_t v = 0;
-  EXPECT_TRUE(p.read(off, 4, v)) << "register 0x" << std::hex << off;
-  return v;
-}
-void wr(Peripheral& p, uint32_t off, uint32_t v) { EXPECT_TRUE(p.write(off, 4, v)) << "register 0x" << std::hex << off; }
+using sf::emu::test::rd;
+using sf::emu::test::wr;
 
+namespace {
 class EchoSlave : public SpiSlave {
  public:
   void select(uint64_t) override { ++selects; }

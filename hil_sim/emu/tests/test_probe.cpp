@@ -162,6 +162,34 @@ TEST(ProbeFirmware, FlashProgrammingIsPersistedInTheImage) {
   EXPECT_EQ(static_cast<uint8_t>(bytes[0x40008]), 0xFF);
 }
 
+TEST(ProbeFirmware, SpiDmaTransferWakesWfiAtTransferComplete) {
+  FootMcu mcu(flash_probe("dma"), quiet());
+  run(mcu, 20 * kMs);
+  mcu.push_rx(command(0xD3, 20 * kMs));
+  const auto reply = with_id(run(mcu, 25 * kMs), 0x7A3);
+  ASSERT_EQ(reply.size(), 1u);
+  const uint8_t* d = reply[0].data;
+  auto u32 = [d](int at) { return static_cast<uint32_t>(d[at] | d[at + 1] << 8 | d[at + 2] << 16 | d[at + 3] << 24); };
+  EXPECT_EQ(d[1], 0x71);  // WHO_AM_I, moved into SRAM by DMA1 channel 1
+  // Woken at the last byte's completion: 15 bytes of 8 x 256 cycles, plus the few cycles
+  // between the wake and the firmware's CYCCNT read (a byte late would be 2048 more).
+  const uint32_t elapsed = u32(16);
+  EXPECT_GE(elapsed, 15u * 2048u);
+  EXPECT_LT(elapsed, 15u * 2048u + 64u);
+  EXPECT_EQ(u32(20) & 0xFFu, 0x77u);  // GIF, TCIF, HTIF of channels 1 and 2, no TEIF
+  EXPECT_EQ(u32(24), 1u);             // one wfi: nothing woke it before the transfer completed
+  EXPECT_EQ(d[28], 1);                // ICPR with the line still asserted: pending again
+  EXPECT_EQ(d[29], 0);                // after IFCR and ICPR: not pending
+  EXPECT_EQ(d[30], 0);                // CNDTR1
+  EXPECT_EQ(mcu.counters().unmodelled_accesses, 0u);
+  EXPECT_EQ(mcu.counters().spi_protocol_errors, 0u);
+  EXPECT_FALSE(mcu.lockup().locked);
+  // The probe's own polled SPI traffic goes on as before.
+  const auto status = with_id(run(mcu, 60 * kMs), 0x7A0);
+  ASSERT_FALSE(status.empty());
+  EXPECT_EQ(status.back().data[4], 0x71);
+}
+
 TEST(ProbeFirmware, SameSeedSameFramesWhateverTheQuantum) {
   const std::string image = flash_probe("determinism");
   FootMcu a(image, quiet()), b(image, quiet());
