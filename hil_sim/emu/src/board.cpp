@@ -172,6 +172,10 @@ bool Board::dma_irq_enabled() const {
 
 uint64_t Board::next_event_cycle() { return dma_irq_enabled() ? dma_event_cycle() : UINT64_MAX; }
 
-bool Board::wake_pending() { return scs.enabled_irq_pending(); }
+bool Board::wake_pending() {
+  // With no DMA IRQ enabled no line can matter: do not advance the DMA buses here, so that
+  // the sleep loop's stops (which follow the lockstep quantum) never reorder SPI bytes.
+  return dma_irq_enabled() ? scs.enabled_irq_pending() : scs.enabled_irq_latched();
+}
 
 }  // namespace sf::emu

@@ -25,6 +25,13 @@ bool Scs::enabled_irq_pending() {
   return false;
 }
 
+bool Scs::enabled_irq_latched() const {
+  for (unsigned w = 0; w < iser_.size(); ++w) {
+    if (iser_[w] & ispr_[w]) return true;
+  }
+  return false;
+}
+
 bool Scs::read_word(uint32_t off, uint32_t& v) {
   if (off >= 0x100 && off < 0x140) { v = iser_[(off - 0x100) / 4]; return true; }  // ISER
   if (off >= 0x180 && off < 0x1C0) { v = iser_[(off - 0x180) / 4]; return true; }  // ICER

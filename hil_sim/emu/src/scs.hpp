@@ -32,6 +32,7 @@ class Scs : public WordPeripheral {
   void set_irq_lines(std::function<uint32_t(unsigned word)> lines) { lines_ = std::move(lines); }
   // An interrupt enabled in ISER is pending (latched or its line asserted): wakes `wfi`.
   bool enabled_irq_pending();
+  bool enabled_irq_latched() const;  // the same from ISPR alone (no line sampled)
   bool trace_enabled() const { return (demcr_ >> 24) & 1u; }
   bool sleep_deep() const { return (scr_ >> 2) & 1u; }
   uint32_t cpacr() const { return cpacr_; }

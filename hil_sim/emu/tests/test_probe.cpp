@@ -190,6 +190,30 @@ TEST(ProbeFirmware, SpiDmaTransferWakesWfiAtTransferComplete) {
   EXPECT_EQ(status.back().data[4], 0x71);
 }
 
+TEST(ProbeFirmware, DmaTransfersAreTheSameWhateverTheQuantum) {
+  const std::string image = flash_probe("dma_determinism");
+  FootMcu a(image, quiet()), b(image, quiet());
+  for (FootMcu* m : {&a, &b}) {  // bit errors on both buses: their shared generator's order shows
+    m->inject_spi_bit_errors(SpiBus::spi1_imus, 0.01);
+    m->inject_spi_bit_errors(SpiBus::spi2_adc, 0.01);
+  }
+  std::vector<CanFdFrame> fa = run(a, 20 * kMs, 100'000), fb = run(b, 20 * kMs, 7'000);
+  for (int i = 0; i < 3; ++i) {
+    a.push_rx(command(0xD3, a.now_ns()));
+    b.push_rx(command(0xD3, b.now_ns()));
+    for (const auto& f : run(a, a.now_ns() + 3 * kMs, 100'000)) fa.push_back(f);
+    for (const auto& f : run(b, b.now_ns() + 3 * kMs, 7'000)) fb.push_back(f);
+  }
+  EXPECT_EQ(with_id(fa, 0x7A3).size(), 3u);
+  ASSERT_EQ(fa.size(), fb.size());
+  for (size_t i = 0; i < fa.size(); ++i) {
+    EXPECT_EQ(fa[i].t_ns, fb[i].t_ns) << "frame " << i;
+    EXPECT_EQ(0, std::memcmp(fa[i].data, fb[i].data, fa[i].len)) << "frame " << i;
+  }
+  EXPECT_GT(a.counters().spi_bit_errors, 0u);
+  EXPECT_EQ(a.counters().spi_bit_errors, b.counters().spi_bit_errors);
+}
+
 TEST(ProbeFirmware, SameSeedSameFramesWhateverTheQuantum) {
   const std::string image = flash_probe("determinism");
   FootMcu a(image, quiet()), b(image, quiet());
