@@ -135,6 +135,27 @@ TEST(Dma, Spi1FifteenBytesFlashToSramBackToBackWithTcAtTheLastByte) {
   EXPECT_EQ(r.slave2.times.size(), 0u);
 }
 
+TEST(Dma, BothBusesAtOnceEachOnItsOwnChannels) {
+  Rig r;
+  wr(r.spi2, 0x00, 3u | (1u << 2) | (1u << 3) | (1u << 8) | (1u << 9) | (1u << 6));  // SPI2 /4: 32 cycles
+  const uint64_t t0 = r.start_spi1(15, kTcie);
+  wr(r.spi2, 0x04, kCr2Base | kRxdmaen);
+  r.channel(3, kReqSpi2Rx, kSpi2Base + kSpiDr, kRxInSram + 0x100, 24, kTcie);
+  r.channel(4, kReqSpi2Tx, kSpi2Base + kSpiDr, kTxInFlash, 24, kDir);
+  wr(r.spi2, 0x04, kCr2Base | kRxdmaen | kTxdmaen);
+  r.clock.cycles = t0 + 24 * 32 - 1;
+  EXPECT_EQ(r.isr() & (tcif(1) | tcif(3)), 0u);
+  r.clock.cycles = t0 + 24 * 32;
+  EXPECT_EQ(r.isr() & (tcif(1) | tcif(3)), tcif(3));
+  EXPECT_EQ(r.ispr0() & ((1u << 11) | (1u << 13)), 1u << 13);  // DMA1_Channel3
+  r.clock.cycles = t0 + 15 * kByteCycles;
+  EXPECT_EQ(r.isr() & (tcif(1) | tcif(3)), tcif(1) | tcif(3));
+  EXPECT_EQ(r.slave2.times.back(), t0 + 24 * 32);
+  EXPECT_EQ(r.sram[kRxInSram - kSramBase + 0x100 + 23], 0xA0 + 24);
+  EXPECT_EQ(r.sram[kRxInSram - kSramBase + 14], 0xA0 + 15);
+  EXPECT_EQ(r.log.count(), 0u);
+}
+
 TEST(Dma, TxFromSramAndHalfTransferAtHalf) {
   Rig r;
   for (int i = 0; i < 15; ++i) r.sram[0x40 + i] = static_cast<uint8_t>(0x80 + i);
