@@ -42,8 +42,8 @@ static float sample_dt_s(uint64_t *last_us, uint64_t now_us) {
   return (float)dt * 1e-6f;
 }
 
-/* One IMU's filter step; with poll, SPI is serviced between its two halves so a
- * background burst keeps shifting. */
+/* One IMU's filter step; with poll, a port that services SPI by CPU gets a look between
+ * its two halves so a background burst keeps shifting (with DMA that is a no-op). */
 static void filter_step(foot_cf *cf, const foot_cf_params *p, bool stance, const foot_imu_sample *s,
                         uint64_t *last_us, uint64_t now_us, bool poll) {
   float dt = sample_dt_s(last_us, now_us);
@@ -60,9 +60,9 @@ static void read_adc(foot_app *app) {
 }
 
 /* Both IMUs and the ADC frame. The sole is read first; the shank's burst then shifts in
- * the background (serviced by foot_hal_spi_poll and every SPI wait) while the sole's
- * filter runs and the ADC frame is completed and summed, so the CPU work of those overlaps
- * the 1.4 k cycles of the burst instead of adding to it. */
+ * the background (moved by DMA on the MCU) while the sole's filter runs and the ADC frame
+ * is completed and summed, so that CPU work overlaps the burst's 1.9 k cycles of SPI time
+ * instead of adding to it. */
 static void read_sensors(foot_app *app, uint64_t now_us, bool slow_allowed) {
   bool stance = app->contact.state == FOOT_CONTACT_STANCE;
   /* The drivers write the sample only when they return true: decoded in place, no copy. */
@@ -123,7 +123,7 @@ static void record_cycles(foot_cycle_stats *c, uint32_t cycles) {
 }
 
 void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
-  uint32_t start = foot_hal_cycles();
+  uint32_t start = foot_hal_cycles(), slept_at_start = foot_hal_sleep_cycles();
   if (app->reboot_pending) foot_hal_reboot(); /* the reply went out last tick */
   uint64_t now = foot_hal_time_us();
   app->tick_count++;
@@ -159,5 +159,7 @@ void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
   }
   foot_hal_gpio_write(FOOT_PIN_LED, app->led_phase_ms < 500u); /* 1 Hz blink, 50 % duty */
   foot_hal_watchdog_kick();
-  record_cycles(&app->cycles, foot_hal_cycles() - start);
+  /* CPU load: the tick's cycles minus those asleep waiting for SPI DMA. */
+  uint32_t slept = foot_hal_sleep_cycles() - slept_at_start;
+  record_cycles(&app->cycles, foot_hal_cycles() - start - slept);
 }

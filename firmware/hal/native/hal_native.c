@@ -112,6 +112,9 @@ uint32_t foot_hal_cycles(void) {
   return board.cycles;
 }
 
+/* SPI here completes at start, so no wait ever sleeps. */
+uint32_t foot_hal_sleep_cycles(void) { return 0u; }
+
 static bool filter_accepts(uint32_t id) {
   uint32_t node = id & 0xFu;
   return board.node >= 0 && id <= 0x7FFu && (node == (uint32_t)board.node || node == 0xFu);

@@ -38,6 +38,9 @@
 #define RCC_PLLCFGR_PLLQ_SHIFT 21u /* 0 = /2 */
 #define RCC_PLLCFGR_PLLREN (1u << 24)
 #define RCC_PLLCFGR_PLLR_SHIFT 25u /* 0 = /2 */
+#define RCC_AHB1ENR REG32(RCC_BASE + 0x48u)
+#define RCC_AHB1ENR_DMA1EN (1u << 0)
+#define RCC_AHB1ENR_DMAMUX1EN (1u << 2)
 #define RCC_AHB2ENR REG32(RCC_BASE + 0x4Cu)
 #define RCC_AHB2ENR_GPIOAEN (1u << 0)
 #define RCC_AHB2ENR_GPIOBEN (1u << 1)
@@ -103,6 +106,8 @@
 #define SPI_CR1_SSM (1u << 9)
 #define SPI_CR2(b) REG32((b) + 0x04u)
 #define SPI_CR2_DS_8BIT (0x7u << 8)
+#define SPI_CR2_RXDMAEN (1u << 0)
+#define SPI_CR2_TXDMAEN (1u << 1)
 #define SPI_CR2_FRXTH (1u << 12)
 #define SPI_SR(b) REG32((b) + 0x08u)
 #define SPI_SR_RXNE (1u << 0)
@@ -114,6 +119,31 @@
 #define SPI_DR8(b) REG8((b) + 0x0Cu)
 #define SPI_BR_DIV16 3u
 #define SPI_BR_DIV256 7u
+
+/* ---- DMA1 (0x4002_0000, RM0440 12) and DMAMUX1 (0x4002_0800, RM0440 13) ---- */
+#define DMA1_BASE 0x40020000u
+#define DMA_ISR REG32(DMA1_BASE + 0x00u)
+#define DMA_IFCR REG32(DMA1_BASE + 0x04u)
+/* Channel ch = 1..8: flags GIF, TCIF, HTIF, TEIF at bits 4 (ch - 1) + 0..3. */
+#define DMA_FLAG_GIF(ch) (1u << (4u * ((ch) - 1u)))
+#define DMA_FLAG_TCIF(ch) (2u << (4u * ((ch) - 1u)))
+#define DMA_FLAG_TEIF(ch) (8u << (4u * ((ch) - 1u)))
+#define DMA_CCR(ch) REG32(DMA1_BASE + 0x08u + 0x14u * ((ch) - 1u))
+#define DMA_CNDTR(ch) REG32(DMA1_BASE + 0x0Cu + 0x14u * ((ch) - 1u))
+#define DMA_CPAR(ch) REG32(DMA1_BASE + 0x10u + 0x14u * ((ch) - 1u))
+#define DMA_CMAR(ch) REG32(DMA1_BASE + 0x14u + 0x14u * ((ch) - 1u))
+#define DMA_CCR_EN (1u << 0)
+#define DMA_CCR_TCIE (1u << 1)
+#define DMA_CCR_TEIE (1u << 3)
+#define DMA_CCR_DIR_FROM_MEMORY (1u << 4)
+#define DMA_CCR_MINC (1u << 7)
+#define DMA_CCR_PL_HIGH (2u << 12) /* PSIZE = MSIZE = 0: 8-bit items */
+#define DMAMUX1_CCR(x) REG32(0x40020800u + 4u * (x)) /* DMAMUX channel x drives DMA1 channel x + 1 */
+#define DMAMUX_REQ_SPI1_RX 10u
+#define DMAMUX_REQ_SPI1_TX 11u
+#define DMAMUX_REQ_SPI2_RX 12u
+#define DMAMUX_REQ_SPI2_TX 13u
+#define IRQ_DMA1_CH(ch) (10u + (ch)) /* DMA1_Channel1..7 = IRQ 11..17 */
 
 /* ---- FDCAN1 (0x4000_6400) and its message RAM (0x4000_A400) ---- */
 #define FDCAN1_BASE 0x40006400u
@@ -174,6 +204,8 @@
 #define SYST_CSR_COUNTFLAG (1u << 16)
 #define SYST_RVR REG32(0xE000E014u)
 #define SYST_CVR REG32(0xE000E018u)
+#define NVIC_ISER0 REG32(0xE000E100u)
+#define NVIC_ICPR0 REG32(0xE000E280u)
 #define SCB_ICSR REG32(0xE000ED04u)
 #define SCB_ICSR_PENDSTCLR (1u << 25)
 #define SCB_AIRCR REG32(0xE000ED0Cu)

@@ -1,35 +1,55 @@
-/* stm32g4 port: SPI1 (both MPU-9250s, mode 3) and SPI2 (ADS131M06, mode 1), polled through
- * the 8-bit FIFOs as on silicon: a byte is written when TXE is set, read when RXNE is set,
- * and the chip select is released only after BSY drops. Up to four bytes are in flight per
- * bus (shift register + TX FIFO), so bytes go out back to back.
- * A transfer started with foot_hal_spi_start() runs "in the background": every poll loop of
- * the other bus also services it, so the ADC frame on SPI2 shifts while the IMUs are read
- * on SPI1, and the two buses' byte times overlap instead of adding up. */
+/* stm32g4 port: SPI1 (both MPU-9250s, mode 3) and SPI2 (ADS131M06, mode 1), every transfer
+ * moved by DMA1 (RM0440 39.4.9 "Communication using DMA"): one channel feeds MOSI bytes
+ * from memory into the TX FIFO while TXE is set, another empties the RX FIFO into memory
+ * on each RXNE, so bytes go out back to back with no CPU work per byte. A wait sleeps in
+ * wfi until the RX channel's transfer-complete interrupt is pending (PRIMASK is set, so no
+ * handler runs: an enabled, pending interrupt only wakes the core), and the cycles spent
+ * asleep are counted so the tick's CPU load excludes them (foot_hal_sleep_cycles).
+ *
+ * Channels (DMAMUX1 channel x drives DMA1 channel x + 1):
+ *   SPI1 RX -> DMA1 ch1, SPI1 TX -> ch2, SPI2 RX -> ch3, SPI2 TX -> ch4.
+ * A transfer started with foot_hal_spi_start() runs on its own until foot_hal_spi_wait(),
+ * so the ADC frame on SPI2 shifts while the IMUs are read on SPI1. */
 #include "foot/hal.h"
 #include "regs.h"
 #include "stm32g4_internal.h"
 
-/* Polls without any progress before a transfer is declared dead. One byte at 664 kHz is
- * 2,050 core cycles, a poll a handful: 20,000 polls is far beyond a healthy byte. */
-#define SPI_STALL_POLLS 20000u
-/* Bytes written but not yet read back: the shift register plus three in the TX FIFO (TXE
- * stays set up to half full); the 4-byte RX FIFO holds all of them, so a transfer left
- * alone for 4 byte times (foot_hal_spi_poll) never overruns. */
-#define SPI_MAX_IN_FLIGHT 4u
+/* A transfer may take twice its byte time plus this before it is declared dead (100 us);
+ * the check runs whenever the core wakes, at the latest on the next SysTick. */
+#define SPI_TIMEOUT_MARGIN_CYCLES 17000u
+/* BSY/FIFO polls after the last byte arrived (the last SCK edge is already past). */
+#define SPI_IDLE_POLLS 20000u
+
+typedef struct {
+  uint32_t spi_base;
+  uint32_t rx_channel, tx_channel; /* DMA1 channel numbers 1..8 */
+} spi_bus;
+
+static const spi_bus buses[2] = {
+    {SPI1_BASE, 1u, 2u}, /* [0] SPI1: IMUs */
+    {SPI2_BASE, 3u, 4u}, /* [1] SPI2: ADC */
+};
 
 typedef struct {
   bool active;
   foot_spi_device dev;
-  const uint8_t *tx;
-  uint8_t *rx;
-  size_t len, sent, received;
+  size_t len;
+  uint32_t started_at;     /* CYCCNT */
+  uint32_t timeout_cycles;
 } spi_job;
 
-static spi_job jobs[2]; /* [0] SPI1, [1] SPI2 */
+static spi_job jobs[2];
 static uint32_t spi1_br = SPI_BR_DIV256;
+static uint32_t slept_cycles;
+/* MOSI filler when the caller sends no data, sink when it wants no answer: the channel
+ * then runs with memory increment off on this one byte. */
+static const uint8_t tx_filler = 0u;
+static uint8_t rx_sink;
 
-static uint32_t base_of(unsigned bus) { return bus == 0u ? SPI1_BASE : SPI2_BASE; }
 static unsigned bus_of(foot_spi_device dev) { return dev == FOOT_SPI_ADC ? 1u : 0u; }
+static uint32_t irq_bits(const spi_bus *b) {
+  return (1u << IRQ_DMA1_CH(b->rx_channel)) | (1u << IRQ_DMA1_CH(b->tx_channel));
+}
 
 static void cs_write(foot_spi_device dev, bool high) {
   uint32_t port = GPIOA_BASE, bit;
@@ -42,15 +62,21 @@ static void cs_write(foot_spi_device dev, bool high) {
 }
 
 static bool wait_flag(uint32_t base, uint32_t mask, uint32_t value) {
-  for (uint32_t i = 0; i < SPI_STALL_POLLS; ++i) {
+  for (uint32_t i = 0; i < SPI_IDLE_POLLS; ++i) {
     if ((SPI_SR(base) & mask) == value) return true;
   }
   return false;
 }
 
+static void drain_rx_fifo(uint32_t base) {
+  for (uint32_t i = 0; i < 4u && (SPI_SR(base) & SPI_SR_FRLVL_MASK) != 0u; ++i) {
+    (void)SPI_DR8(base);
+  }
+}
+
 static void spi_configure(uint32_t base, uint32_t mode_bits, uint32_t br) {
   SPI_CR1(base) = 0;
-  SPI_CR2(base) = SPI_CR2_DS_8BIT | SPI_CR2_FRXTH; /* RXNE at one byte in the RX FIFO */
+  SPI_CR2(base) = SPI_CR2_DS_8BIT | SPI_CR2_FRXTH; /* RXNE (the RX DMA request) per byte */
   SPI_CR1(base) = mode_bits | SPI_CR1_MSTR | SPI_CR1_SSM | SPI_CR1_SSI | (br << SPI_CR1_BR_SHIFT);
   SPI_CR1(base) |= SPI_CR1_SPE;
 }
@@ -60,6 +86,18 @@ void foot_stm32g4_spi_init(void) {
   spi1_br = SPI_BR_DIV256;
   spi_configure(SPI1_BASE, SPI_CR1_CPOL | SPI_CR1_CPHA, spi1_br);
   spi_configure(SPI2_BASE, SPI_CR1_CPHA, SPI_BR_DIV16);
+  for (unsigned i = 0; i < 2u; ++i) {
+    DMA_CCR(buses[i].rx_channel) = 0;
+    DMA_CCR(buses[i].tx_channel) = 0;
+    DMA_IFCR = DMA_FLAG_GIF(buses[i].rx_channel) | DMA_FLAG_GIF(buses[i].tx_channel);
+  }
+  DMAMUX1_CCR(0u) = DMAMUX_REQ_SPI1_RX;
+  DMAMUX1_CCR(1u) = DMAMUX_REQ_SPI1_TX;
+  DMAMUX1_CCR(2u) = DMAMUX_REQ_SPI2_RX;
+  DMAMUX1_CCR(3u) = DMAMUX_REQ_SPI2_TX;
+  /* Enabled in the NVIC so a pending channel interrupt wakes wfi; never taken (PRIMASK). */
+  NVIC_ICPR0 = irq_bits(&buses[0]) | irq_bits(&buses[1]);
+  NVIC_ISER0 = irq_bits(&buses[0]) | irq_bits(&buses[1]);
 }
 
 /* RM0440 disable procedure: wait until the TX FIFO is empty and BSY is low, clear SPE,
@@ -68,104 +106,86 @@ static foot_hal_status spi1_set_speed(uint32_t br) {
   if (br == spi1_br) return FOOT_HAL_OK;
   if (!wait_flag(SPI1_BASE, SPI_SR_FTLVL_MASK | SPI_SR_BSY, 0u)) return FOOT_HAL_TIMEOUT;
   SPI_CR1(SPI1_BASE) &= ~SPI_CR1_SPE;
-  for (uint32_t i = 0; i < 4u && (SPI_SR(SPI1_BASE) & SPI_SR_FRLVL_MASK) != 0u; ++i) {
-    (void)SPI_DR8(SPI1_BASE);
-  }
+  drain_rx_fifo(SPI1_BASE);
   SPI_CR1(SPI1_BASE) = (SPI_CR1(SPI1_BASE) & ~SPI_CR1_BR_MASK) | (br << SPI_CR1_BR_SHIFT);
   SPI_CR1(SPI1_BASE) |= SPI_CR1_SPE;
   spi1_br = br;
   return FOOT_HAL_OK;
 }
 
-/* Where a transfer stands; finish() keeps both buses' cursors in locals (registers) while it
- * polls, so a poll costs a few loads and no stores to RAM besides the received bytes. */
-typedef struct {
-  const uint8_t *tx;
-  uint8_t *rx;
-  size_t len, sent, received;
-} spi_cursor;
-
-static inline __attribute__((always_inline)) spi_cursor cursor_of(const spi_job *j) {
-  return (spi_cursor){j->tx, j->rx, j->active ? j->len : 0u, j->sent, j->received};
+static uint32_t byte_cycles(unsigned bus) {
+  uint32_t br = bus == 0u ? spi1_br : SPI_BR_DIV16;
+  return 8u << (br + 1u); /* SCK = PCLK (= SYSCLK) / 2^(BR+1) */
 }
 
-/* One look at the status register: drain a received byte, feed the next one. */
-static inline __attribute__((always_inline)) bool step(uint32_t base, spi_cursor *c) {
-  uint32_t sr = SPI_SR(base);
-  bool progress = false;
-  if ((sr & SPI_SR_RXNE) != 0u && c->received < c->sent) {
-    uint8_t b = SPI_DR8(base);
-    if (c->rx != NULL) c->rx[c->received] = b;
-    c->received++;
-    progress = true;
-  }
-  if ((sr & SPI_SR_TXE) != 0u && c->sent < c->len && c->sent - c->received < SPI_MAX_IN_FLIGHT) {
-    SPI_DR8(base) = c->tx != NULL ? c->tx[c->sent] : 0u;
-    c->sent++;
-    progress = true;
-  }
-  return progress;
-}
-
-static void service(unsigned bus) {
-  spi_job *j = &jobs[bus];
-  if (!j->active) return;
-  spi_cursor c = cursor_of(j);
-  const uint32_t base = base_of(bus);
-  while (step(base, &c)) {
-  } /* drain what has arrived, fill the FIFO */
-  j->sent = c.sent;
-  j->received = c.received;
+static void dma_stop(const spi_bus *b) {
+  DMA_CCR(b->rx_channel) = 0;
+  DMA_CCR(b->tx_channel) = 0;
+  SPI_CR2(b->spi_base) &= ~(SPI_CR2_RXDMAEN | SPI_CR2_TXDMAEN);
+  DMA_IFCR = DMA_FLAG_GIF(b->rx_channel) | DMA_FLAG_GIF(b->tx_channel);
+  NVIC_ICPR0 = irq_bits(b); /* after the flags: a still-set flag would pend it again */
 }
 
 static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
                              uint8_t *rx, size_t len) {
-  if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
+  if (dev >= FOOT_SPI_DEVICE_COUNT || len > 0xFFFFu) return FOOT_HAL_BAD_ARG;
   unsigned bus = bus_of(dev);
   if (jobs[bus].active) return FOOT_HAL_BUSY;
   if (bus == 0u) {
     foot_hal_status st = spi1_set_speed(speed == FOOT_SPI_FAST ? SPI_BR_DIV16 : SPI_BR_DIV256);
     if (st != FOOT_HAL_OK) return st;
   }
-  jobs[bus] = (spi_job){true, dev, tx, rx, len, 0u, 0u};
+  const spi_bus *b = &buses[bus];
+  jobs[bus] = (spi_job){true, dev, len, foot_hal_cycles(),
+                        (uint32_t)len * 2u * byte_cycles(bus) + SPI_TIMEOUT_MARGIN_CYCLES};
   cs_write(dev, false);
+  if (len == 0u) return FOOT_HAL_OK;
+  const uint32_t dr = b->spi_base + 0x0Cu;
+  /* RM0440 order: RXDMAEN, then the channels, then TXDMAEN (SPE is already set). */
+  SPI_CR2(b->spi_base) |= SPI_CR2_RXDMAEN;
+  DMA_CPAR(b->rx_channel) = dr;
+  DMA_CMAR(b->rx_channel) = rx != NULL ? (uint32_t)(uintptr_t)rx : (uint32_t)(uintptr_t)&rx_sink;
+  DMA_CNDTR(b->rx_channel) = (uint32_t)len;
+  DMA_CCR(b->rx_channel) = DMA_CCR_PL_HIGH | (rx != NULL ? DMA_CCR_MINC : 0u) | DMA_CCR_TCIE |
+                           DMA_CCR_TEIE | DMA_CCR_EN;
+  DMA_CPAR(b->tx_channel) = dr;
+  DMA_CMAR(b->tx_channel) = tx != NULL ? (uint32_t)(uintptr_t)tx : (uint32_t)(uintptr_t)&tx_filler;
+  DMA_CNDTR(b->tx_channel) = (uint32_t)len;
+  DMA_CCR(b->tx_channel) = DMA_CCR_DIR_FROM_MEMORY | (tx != NULL ? DMA_CCR_MINC : 0u) |
+                           DMA_CCR_TEIE | DMA_CCR_EN;
+  SPI_CR2(b->spi_base) |= SPI_CR2_TXDMAEN;
   return FOOT_HAL_OK;
 }
 
-/* Runs bus's job to completion, servicing the other bus's background job meanwhile (an
- * inactive job has length 0, so its steps only read SR). */
+/* Sleeps until the RX channel has written the last byte (or a channel failed). A wake-up
+ * for something else (the next SysTick when the loop overran) just checks again. */
+static foot_hal_status wait_received(const spi_bus *b, const spi_job *j) {
+  for (;;) {
+    uint32_t isr = DMA_ISR;
+    if ((isr & (DMA_FLAG_TEIF(b->rx_channel) | DMA_FLAG_TEIF(b->tx_channel))) != 0u) {
+      return FOOT_HAL_HW_ERROR;
+    }
+    if ((isr & DMA_FLAG_TCIF(b->rx_channel)) != 0u) return FOOT_HAL_OK;
+    uint32_t before = foot_hal_cycles();
+    if (before - j->started_at > j->timeout_cycles) return FOOT_HAL_TIMEOUT;
+    __asm volatile("wfi" ::: "memory");
+    slept_cycles += foot_hal_cycles() - before;
+  }
+}
+
 static foot_hal_status finish(unsigned bus) {
   spi_job *j = &jobs[bus];
   if (!j->active) return FOOT_HAL_OK;
-  spi_job *other = &jobs[1u - bus];
-  const uint32_t base = base_of(bus), other_base = base_of(1u - bus);
-  spi_cursor c = cursor_of(j), o = cursor_of(other);
-  foot_hal_status status = FOOT_HAL_OK;
-  uint32_t stalled = 0;
-  while (c.received < c.len) {
-    bool progress = step(base, &c);
-    if (o.received < o.len) (void)step(other_base, &o);
-    stalled = progress ? 0u : stalled + 1u;
-    if (stalled > SPI_STALL_POLLS) {
-      status = FOOT_HAL_TIMEOUT;
-      break;
-    }
+  const spi_bus *b = &buses[bus];
+  foot_hal_status status = j->len > 0u ? wait_received(b, j) : FOOT_HAL_OK;
+  if (!wait_flag(b->spi_base, SPI_SR_FTLVL_MASK | SPI_SR_BSY, 0u) && status == FOOT_HAL_OK) {
+    status = FOOT_HAL_TIMEOUT;
   }
-  j->sent = c.sent;
-  j->received = c.received;
-  if (other->active) {
-    other->sent = o.sent;
-    other->received = o.received;
-  }
-  if (!wait_flag(base, SPI_SR_BSY, 0u) && status == FOOT_HAL_OK) status = FOOT_HAL_TIMEOUT;
+  dma_stop(b);
   cs_write(j->dev, true);
   j->active = false;
-  if (status != FOOT_HAL_OK) {
-    /* Drop whatever is left in the RX FIFO so the next transfer starts aligned. */
-    for (uint32_t i = 0; i < 4u && (SPI_SR(base) & SPI_SR_FRLVL_MASK) != 0u; ++i) {
-      (void)SPI_DR8(base);
-    }
-  }
+  /* After a failure, drop what is left in the RX FIFO so the next transfer starts aligned. */
+  if (status != FOOT_HAL_OK) drain_rx_fifo(b->spi_base);
   return status;
 }
 
@@ -177,17 +197,15 @@ foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
 
 foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
                                    uint8_t *rx, size_t len) {
-  foot_hal_status st = begin(dev, speed, tx, rx, len);
-  if (st == FOOT_HAL_OK) service(bus_of(dev)); /* first byte out right away */
-  return st;
+  return begin(dev, speed, tx, rx, len);
 }
 
-void foot_hal_spi_poll(void) {
-  service(0u);
-  service(1u);
-}
+/* Nothing to service: the DMA moves the bytes of a started transfer by itself. */
+void foot_hal_spi_poll(void) {}
 
 foot_hal_status foot_hal_spi_wait(foot_spi_device dev) {
   if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
   return finish(bus_of(dev));
 }
+
+uint32_t foot_hal_sleep_cycles(void) { return slept_cycles; }

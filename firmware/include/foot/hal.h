@@ -60,16 +60,15 @@ void foot_hal_init(void);
 foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
                                       const uint8_t *tx, uint8_t *rx, size_t len);
 
-/* Starts a transfer that keeps shifting while the CPU works on the other SPI bus (the
- * stm32g4 port services it from every SPI poll loop); foot_hal_spi_wait() completes it and
- * returns its status. One transfer per bus at a time (FOOT_HAL_BUSY otherwise); buffers
- * must stay valid until the wait. */
+/* Starts a transfer that keeps shifting while the CPU does other work (the stm32g4 port
+ * moves it with DMA); foot_hal_spi_wait() completes it and returns its status (the
+ * stm32g4 port sleeps until the last byte is in). One transfer per bus at a time
+ * (FOOT_HAL_BUSY otherwise); buffers must stay valid until the wait. */
 foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
                                    uint8_t *rx, size_t len);
 foot_hal_status foot_hal_spi_wait(foot_spi_device dev);
-/* One non-blocking look at both buses for started transfers (drain / feed bytes). Called
- * between pieces of other work so a background transfer keeps shifting: without it, at
- * most the FIFO's worth of bytes (4, ~0.5 k cycles at 10.6 MHz) goes out. */
+/* One non-blocking look at both buses for started transfers, called between pieces of
+ * other work; a port whose transfers progress by themselves (DMA) has nothing to do. */
 void foot_hal_spi_poll(void);
 
 bool foot_hal_gpio_read(foot_pin pin);
@@ -84,6 +83,10 @@ void foot_hal_delay_us(uint32_t us);
 uint32_t foot_hal_wait_tick(void);
 /* Free-running core cycle counter (DWT CYCCNT on the MCU), wraps at 2^32. */
 uint32_t foot_hal_cycles(void);
+/* Cycles the core has slept inside HAL waits (wfi until a DMA transfer completes), wraps
+ * at 2^32: the CPU load of a stretch of code is its foot_hal_cycles() delta minus this
+ * one's. */
+uint32_t foot_hal_sleep_cycles(void);
 
 /* CAN FD with bit-rate switching. The acceptance filter passes only identifiers whose
  * node nibble (id & 0xF) is node_id or 0xF (broadcast). */
