@@ -82,8 +82,9 @@ foot_hal_status foot_hal_can_send(const foot_can_frame *frame) {
   const uint8_t *d = frame->data;
   uint32_t i = 0;
   for (; i + 4u <= frame->len; i += 4u) { /* whole words: the common case (DBC lengths) */
-    REG32(el + 8u + i) = (uint32_t)d[i] | ((uint32_t)d[i + 1u] << 8) | ((uint32_t)d[i + 2u] << 16) |
-                         ((uint32_t)d[i + 3u] << 24);
+    uint32_t w;
+    memcpy(&w, d + i, 4u); /* one (unaligned) LDR: little-endian, as the message RAM wants */
+    REG32(el + 8u + i) = w;
   }
   for (; i < padded; i += 4u) {
     uint32_t w = 0;

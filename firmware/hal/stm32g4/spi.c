@@ -74,9 +74,13 @@ static void drain_rx_fifo(uint32_t base) {
   }
 }
 
+/* Both DMA requests stay enabled: every transfer is a DMA transfer, and a request only
+ * moves data while its channel is enabled. The RX channel is always enabled before the TX
+ * channel, which is the order RM0440 asks for (no byte goes out before its answer has a
+ * place to go). */
 static void spi_configure(uint32_t base, uint32_t mode_bits, uint32_t br) {
   SPI_CR1(base) = 0;
-  SPI_CR2(base) = SPI_CR2_DS_8BIT | SPI_CR2_FRXTH; /* RXNE (the RX DMA request) per byte */
+  SPI_CR2(base) = SPI_CR2_DS_8BIT | SPI_CR2_FRXTH | SPI_CR2_RXDMAEN | SPI_CR2_TXDMAEN;
   SPI_CR1(base) = mode_bits | SPI_CR1_MSTR | SPI_CR1_SSM | SPI_CR1_SSI | (br << SPI_CR1_BR_SHIFT);
   SPI_CR1(base) |= SPI_CR1_SPE;
 }
@@ -87,9 +91,12 @@ void foot_stm32g4_spi_init(void) {
   spi_configure(SPI1_BASE, SPI_CR1_CPOL | SPI_CR1_CPHA, spi1_br);
   spi_configure(SPI2_BASE, SPI_CR1_CPHA, SPI_BR_DIV16);
   for (unsigned i = 0; i < 2u; ++i) {
-    DMA_CCR(buses[i].rx_channel) = 0;
-    DMA_CCR(buses[i].tx_channel) = 0;
-    DMA_IFCR = DMA_FLAG_GIF(buses[i].rx_channel) | DMA_FLAG_GIF(buses[i].tx_channel);
+    const spi_bus *b = &buses[i];
+    DMA_CCR(b->rx_channel) = 0;
+    DMA_CCR(b->tx_channel) = 0;
+    DMA_IFCR = DMA_FLAG_GIF(b->rx_channel) | DMA_FLAG_GIF(b->tx_channel);
+    DMA_CPAR(b->rx_channel) = b->spi_base + 0x0Cu; /* DR; kept while the channel is off */
+    DMA_CPAR(b->tx_channel) = b->spi_base + 0x0Cu;
   }
   DMAMUX1_CCR(0u) = DMAMUX_REQ_SPI1_RX;
   DMAMUX1_CCR(1u) = DMAMUX_REQ_SPI1_TX;
@@ -121,7 +128,6 @@ static uint32_t byte_cycles(unsigned bus) {
 static void dma_stop(const spi_bus *b) {
   DMA_CCR(b->rx_channel) = 0;
   DMA_CCR(b->tx_channel) = 0;
-  SPI_CR2(b->spi_base) &= ~(SPI_CR2_RXDMAEN | SPI_CR2_TXDMAEN);
   DMA_IFCR = DMA_FLAG_GIF(b->rx_channel) | DMA_FLAG_GIF(b->tx_channel);
   NVIC_ICPR0 = irq_bits(b); /* after the flags: a still-set flag would pend it again */
 }
@@ -140,20 +146,14 @@ static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const ui
                         (uint32_t)len * 2u * byte_cycles(bus) + SPI_TIMEOUT_MARGIN_CYCLES};
   cs_write(dev, false);
   if (len == 0u) return FOOT_HAL_OK;
-  const uint32_t dr = b->spi_base + 0x0Cu;
-  /* RM0440 order: RXDMAEN, then the channels, then TXDMAEN (SPE is already set). */
-  SPI_CR2(b->spi_base) |= SPI_CR2_RXDMAEN;
-  DMA_CPAR(b->rx_channel) = dr;
   DMA_CMAR(b->rx_channel) = rx != NULL ? (uint32_t)(uintptr_t)rx : (uint32_t)(uintptr_t)&rx_sink;
   DMA_CNDTR(b->rx_channel) = (uint32_t)len;
   DMA_CCR(b->rx_channel) = DMA_CCR_PL_HIGH | (rx != NULL ? DMA_CCR_MINC : 0u) | DMA_CCR_TCIE |
                            DMA_CCR_TEIE | DMA_CCR_EN;
-  DMA_CPAR(b->tx_channel) = dr;
   DMA_CMAR(b->tx_channel) = tx != NULL ? (uint32_t)(uintptr_t)tx : (uint32_t)(uintptr_t)&tx_filler;
   DMA_CNDTR(b->tx_channel) = (uint32_t)len;
   DMA_CCR(b->tx_channel) = DMA_CCR_DIR_FROM_MEMORY | (tx != NULL ? DMA_CCR_MINC : 0u) |
-                           DMA_CCR_TEIE | DMA_CCR_EN;
-  SPI_CR2(b->spi_base) |= SPI_CR2_TXDMAEN;
+                           DMA_CCR_TEIE | DMA_CCR_EN; /* the first byte goes out now */
   return FOOT_HAL_OK;
 }
 
