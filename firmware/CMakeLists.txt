@@ -42,7 +42,7 @@ if(CMAKE_CROSSCOMPILING)
   # The port's objects go straight into the ELF so the core's HAL calls always resolve.
   set(FOOT_LD ${CMAKE_CURRENT_SOURCE_DIR}/hal/stm32g4/foot.ld)
   add_executable(foot src/main.c hal/stm32g4/startup.c
-    hal/stm32g4/system.c hal/stm32g4/spi.c hal/stm32g4/fdcan.c hal/stm32g4/flash.c)
+    hal/stm32g4/system.c hal/stm32g4/spi.c hal/stm32g4/crc.c hal/stm32g4/fdcan.c hal/stm32g4/flash.c)
   target_include_directories(foot PRIVATE hal/stm32g4)
   target_link_libraries(foot PRIVATE foot_core m)
   sf_project_warnings(foot)
@@ -52,7 +52,7 @@ if(CMAKE_CROSSCOMPILING)
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
   # The per-tick hot path (profile: sf_emu_run --profile) at -O2, the rest stays -Os for size.
   set_source_files_properties(src/quat.c src/comp_filter.c src/ft_sensor.c src/ads131m06.c
-    src/mpu9250.c src/app.c hal/stm32g4/spi.c
+    src/mpu9250.c src/app.c hal/stm32g4/spi.c hal/stm32g4/crc.c
     PROPERTIES COMPILE_OPTIONS -O2)
   find_program(FOOT_NM arm-none-eabi-nm REQUIRED)
   add_custom_command(TARGET foot POST_BUILD
@@ -64,7 +64,7 @@ if(CMAKE_CROSSCOMPILING)
 else()
   add_library(foot_hal_native STATIC hal/native/hal_native.c)
   target_include_directories(foot_hal_native PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/hal/native)
-  target_link_libraries(foot_hal_native PUBLIC foot_headers)
+  target_link_libraries(foot_hal_native PUBLIC foot_headers sf_protocol)
   sf_project_warnings(foot_hal_native)
   target_link_libraries(foot_core PUBLIC foot_hal_native)
   add_subdirectory(tests)

@@ -2,8 +2,6 @@
 
 #include <string.h>
 
-#include "sf/e2e.h" /* sf_crc16_ccitt: the ADS131M06 frame CRC is the same CRC-16/CCITT */
-
 typedef struct {
   bool write;
   uint8_t reg;
@@ -25,8 +23,9 @@ static const config_step steps[] = {
 };
 #define STEP_COUNT (sizeof steps / sizeof steps[0])
 
+/* The frame CRC is the protocol's CRC-16/CCITT-FALSE (on the MCU's CRC unit). */
 uint16_t foot_ads131m06_crc(const uint8_t *bytes, uint32_t len) {
-  return sf_crc16_ccitt(0xFFFFu, bytes, len);
+  return foot_hal_crc16_ccitt(0xFFFFu, bytes, len);
 }
 
 static void put_word16(uint8_t *w, uint16_t v) {

@@ -29,7 +29,7 @@ static int16_t raw16(float value, float per_step, float range) {
 static void finish(uint32_t id, int len, uint8_t counter, foot_can_frame *out) {
   out->id = id;
   out->len = (uint8_t)len;
-  sf_e2e_protect(id, out->data, (size_t)len, counter);
+  sf_e2e_protect_with(foot_hal_crc16_ccitt, id, out->data, (size_t)len, counter);
 }
 
 #define QUAT_PER_STEP 32767.0f

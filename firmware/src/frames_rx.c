@@ -141,7 +141,7 @@ foot_rx_status foot_frames_decode(foot_frames_rx *rx, uint8_t node, const foot_c
   uint8_t len;
   if (node < 1u || node > 4u || !classify(node, frame->id, &kind, &len)) return FOOT_RX_NOT_MINE;
   if (frame->len != len) return FOOT_RX_BAD_LENGTH;
-  switch (sf_e2e_check(&rx->e2e[kind], frame->id, frame->data, frame->len)) {
+  switch (sf_e2e_check_with(foot_hal_crc16_ccitt, &rx->e2e[kind], frame->id, frame->data, frame->len)) {
     case SF_E2E_OK: break;
     case SF_E2E_ERR_REPEATED: return FOOT_RX_REPEATED;
     case SF_E2E_ERR_COUNTER_JUMP: return FOOT_RX_COUNTER_JUMP;

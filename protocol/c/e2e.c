@@ -47,29 +47,46 @@ uint16_t sf_crc16_ccitt(uint16_t crc, const uint8_t *data, size_t len)
     return crc;
 }
 
-uint16_t sf_e2e_crc(uint32_t can_id, const uint8_t *frame, size_t len)
+uint16_t sf_e2e_crc_with(sf_crc16_fn_t crc16, uint32_t can_id, const uint8_t *frame, size_t len)
 {
     const uint8_t id_bytes[2] = {(uint8_t)(can_id & 0xFFu), (uint8_t)((can_id >> 8) & 0xFFu)};
-    uint16_t crc = sf_crc16_ccitt(0xFFFFu, id_bytes, sizeof id_bytes);
-    crc = sf_crc16_ccitt(crc, frame, 1u);
-    return sf_crc16_ccitt(crc, frame + SF_E2E_HEADER_BYTES, len - SF_E2E_HEADER_BYTES);
+    uint16_t crc = crc16(0xFFFFu, id_bytes, sizeof id_bytes);
+    crc = crc16(crc, frame, 1u);
+    return crc16(crc, frame + SF_E2E_HEADER_BYTES, len - SF_E2E_HEADER_BYTES);
 }
 
-void sf_e2e_protect(uint32_t can_id, uint8_t *frame, size_t len, uint8_t counter)
+uint16_t sf_e2e_crc(uint32_t can_id, const uint8_t *frame, size_t len)
+{
+    return sf_e2e_crc_with(sf_crc16_ccitt, can_id, frame, len);
+}
+
+void sf_e2e_protect_with(sf_crc16_fn_t crc16, uint32_t can_id, uint8_t *frame, size_t len,
+                         uint8_t counter)
 {
     frame[0] = counter;
-    const uint16_t crc = sf_e2e_crc(can_id, frame, len);
+    const uint16_t crc = sf_e2e_crc_with(crc16, can_id, frame, len);
     frame[1] = (uint8_t)(crc & 0xFFu);
     frame[2] = (uint8_t)(crc >> 8);
 }
 
+void sf_e2e_protect(uint32_t can_id, uint8_t *frame, size_t len, uint8_t counter)
+{
+    sf_e2e_protect_with(sf_crc16_ccitt, can_id, frame, len, counter);
+}
+
 sf_e2e_status_t sf_e2e_check(sf_e2e_rx_t *rx, uint32_t can_id, const uint8_t *frame, size_t len)
+{
+    return sf_e2e_check_with(sf_crc16_ccitt, rx, can_id, frame, len);
+}
+
+sf_e2e_status_t sf_e2e_check_with(sf_crc16_fn_t crc16, sf_e2e_rx_t *rx, uint32_t can_id,
+                                  const uint8_t *frame, size_t len)
 {
     if (len < SF_E2E_HEADER_BYTES) {
         return SF_E2E_ERR_SHORT;
     }
     const uint16_t received = (uint16_t)(frame[1] | ((uint16_t)frame[2] << 8));
-    if (received != sf_e2e_crc(can_id, frame, len)) {
+    if (received != sf_e2e_crc_with(crc16, can_id, frame, len)) {
         return SF_E2E_ERR_CRC;
     }
     const uint8_t counter = frame[0];

@@ -9,7 +9,8 @@ one-foot run; emulated cycles per hil_sim/emu/src/cycle_model.hpp), target <= 8,
 1 ms tick; the *_1cpi variants count one cycle per instruction (the simpler model, a lower
 bound).
 emu.awake_cycles_mean / max: the emulator's own count of cycles from each wfi wake-up to
-the next wfi (one loop pass). Reads $SF_NATIVE / $SF_CROSS (default build/native, build/firmware).
+the next wfi (several per loop pass: the firmware also sleeps through its SPI DMA
+transfers). Reads $SF_NATIVE / $SF_CROSS (default build/native, build/firmware).
 """
 import json
 import os

@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "foot_native.h"
+#include "sf/e2e.h" /* sf_crc16_ccitt: the software CRC stands in for the CRC unit */
 
 typedef struct {
   foot_native_spi_model model;
@@ -110,6 +111,10 @@ uint32_t foot_hal_wait_tick(void) {
 uint32_t foot_hal_cycles(void) {
   board.cycles += board.cycles_per_read;
   return board.cycles;
+}
+
+uint16_t foot_hal_crc16_ccitt(uint16_t crc, const uint8_t *data, size_t len) {
+  return sf_crc16_ccitt(crc, data, len);
 }
 
 /* SPI here completes at start, so no wait ever sleeps. */

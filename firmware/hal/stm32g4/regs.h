@@ -145,6 +145,17 @@
 #define DMAMUX_REQ_SPI2_TX 13u
 #define IRQ_DMA1_CH(ch) (10u + (ch)) /* DMA1_Channel1..7 = IRQ 11..17 */
 
+/* ---- CRC calculation unit (0x4002_3000, RM0440 15) ---- */
+#define CRC_BASE 0x40023000u
+#define CRC_DR32 REG32(CRC_BASE + 0x00u)
+#define CRC_DR8 REG8(CRC_BASE + 0x00u) /* the access width is the data width */
+#define CRC_CR REG32(CRC_BASE + 0x08u)
+#define CRC_CR_RESET (1u << 0)
+#define CRC_CR_POLYSIZE_16 (1u << 3)
+#define CRC_INIT REG32(CRC_BASE + 0x10u)
+#define CRC_POL REG32(CRC_BASE + 0x14u)
+#define RCC_AHB1ENR_CRCEN (1u << 12)
+
 /* ---- FDCAN1 (0x4000_6400) and its message RAM (0x4000_A400) ---- */
 #define FDCAN1_BASE 0x40006400u
 #define FDCAN_DBTP REG32(FDCAN1_BASE + 0x0Cu)
@@ -205,6 +216,7 @@
 #define SYST_RVR REG32(0xE000E014u)
 #define SYST_CVR REG32(0xE000E018u)
 #define NVIC_ISER0 REG32(0xE000E100u)
+#define NVIC_ICER0 REG32(0xE000E180u)
 #define NVIC_ICPR0 REG32(0xE000E280u)
 #define SCB_ICSR REG32(0xE000ED04u)
 #define SCB_ICSR_PENDSTCLR (1u << 25)

@@ -102,9 +102,9 @@ void foot_stm32g4_spi_init(void) {
   DMAMUX1_CCR(1u) = DMAMUX_REQ_SPI1_TX;
   DMAMUX1_CCR(2u) = DMAMUX_REQ_SPI2_RX;
   DMAMUX1_CCR(3u) = DMAMUX_REQ_SPI2_TX;
-  /* Enabled in the NVIC so a pending channel interrupt wakes wfi; never taken (PRIMASK). */
+  /* A wait enables its bus's channel interrupts in the NVIC so their pending state wakes
+   * wfi; they are never taken (PRIMASK). */
   NVIC_ICPR0 = irq_bits(&buses[0]) | irq_bits(&buses[1]);
-  NVIC_ISER0 = irq_bits(&buses[0]) | irq_bits(&buses[1]);
 }
 
 /* RM0440 disable procedure: wait until the TX FIFO is empty and BSY is low, clear SPE,
@@ -160,6 +160,11 @@ static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const ui
 /* Sleeps until the RX channel has written the last byte (or a channel failed). A wake-up
  * for something else (the next SysTick when the loop overran) just checks again. */
 static foot_hal_status wait_received(const spi_bus *b, const spi_job *j) {
+  /* Only this bus's channels may wake the core: a transfer on the other bus that is done
+   * but not yet waited for keeps its interrupt pending, which would turn every wfi here
+   * into a busy loop. Its pending state survives being disabled, so its own wait sees it. */
+  NVIC_ICER0 = irq_bits(&buses[b == &buses[0] ? 1 : 0]);
+  NVIC_ISER0 = irq_bits(b);
   for (;;) {
     uint32_t isr = DMA_ISR;
     if ((isr & (DMA_FLAG_TEIF(b->rx_channel) | DMA_FLAG_TEIF(b->tx_channel))) != 0u) {

@@ -3,5 +3,6 @@
 #define FOOT_STM32G4_INTERNAL_H
 
 void foot_stm32g4_spi_init(void);
+void foot_stm32g4_crc_init(void);
 
 #endif

@@ -52,7 +52,7 @@ static void clock_init(void) {
   for (uint32_t i = 0; i < 64u; ++i) (void)RCC_CFGR;
   RCC_CFGR &= ~RCC_CFGR_HPRE_MASK;
   RCC_CCIPR = (RCC_CCIPR & ~RCC_CCIPR_FDCANSEL_MASK) | RCC_CCIPR_FDCANSEL_PLLQ;
-  RCC_AHB1ENR |= RCC_AHB1ENR_DMA1EN | RCC_AHB1ENR_DMAMUX1EN;
+  RCC_AHB1ENR |= RCC_AHB1ENR_DMA1EN | RCC_AHB1ENR_DMAMUX1EN | RCC_AHB1ENR_CRCEN;
   RCC_AHB2ENR |= RCC_AHB2ENR_GPIOAEN | RCC_AHB2ENR_GPIOBEN | RCC_AHB2ENR_GPIOCEN;
   RCC_APB2ENR |= RCC_APB2ENR_SPI1EN;
   RCC_APB1ENR1 |= RCC_APB1ENR1_SPI2EN | RCC_APB1ENR1_FDCANEN;
@@ -112,6 +112,7 @@ void foot_hal_init(void) {
   clock_init();
   pins_init();
   foot_stm32g4_spi_init();
+  foot_stm32g4_crc_init();
   timebase_init();
 }
 

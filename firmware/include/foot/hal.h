@@ -88,6 +88,10 @@ uint32_t foot_hal_cycles(void);
  * one's. */
 uint32_t foot_hal_sleep_cycles(void);
 
+/* CRC-16/CCITT-FALSE continued from crc (the contract of sf_crc16_ccitt, which the native
+ * port uses; the stm32g4 port runs it on the CRC calculation unit). */
+uint16_t foot_hal_crc16_ccitt(uint16_t crc, const uint8_t *data, size_t len);
+
 /* CAN FD with bit-rate switching. The acceptance filter passes only identifiers whose
  * node nibble (id & 0xF) is node_id or 0xF (broadcast). */
 foot_hal_status foot_hal_can_init(uint8_t node_id);

@@ -32,6 +32,7 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
           Dma::Hooks{[this] { sync_dma(); }, [this] { serve_dma(); },
                      [this](unsigned irq) { scs.set_irq_pending(irq); }, [this] { return dma_event_cycle(); },
                      [this] { return rcc.enabled(kGateDma1) && rcc.enabled(kGateDmamux); }}),
+      crc(clk),
       can(clk, can_ram),
       iwdg(clk),
       flash_ctrl(clk, flash, std::move(flash_changed)),
@@ -57,6 +58,7 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
   attach_gated(kSpi2Base, 0x400, spi2, kGateSpi2, "SPI2 (clock disabled in RCC_APB1ENR1)");
   attach_gated(kDma1Base, 0x400, dma, kGateDma1, "DMA1 (clock disabled in RCC_AHB1ENR)");
   attach_gated(kDmamuxBase, 0x400, dmamux, kGateDmamux, "DMAMUX1 (clock disabled in RCC_AHB1ENR)");
+  attach_gated(kCrcBase, 0x400, crc, kGateCrc, "CRC (clock disabled in RCC_AHB1ENR)");
   attach_gated(kFdcanBase, kFdcanWindow, can, kGateFdcan, "FDCAN1 (clock disabled in RCC_APB1ENR1)");
   attach_gated(kFdcanRamBase, kFdcanRamBytes, can_ram, kGateFdcan, "FDCAN1 RAM (clock disabled in RCC_APB1ENR1)");
   bus.attach(kIwdgBase, 0x400, &iwdg);

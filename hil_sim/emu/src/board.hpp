@@ -9,6 +9,7 @@
 
 #include "ads131m06.hpp"
 #include "config_page.hpp"
+#include "crc_unit.hpp"
 #include "dma.hpp"
 #include "dmamux.hpp"
 #include "fdcan.hpp"
@@ -53,6 +54,7 @@ class Board {
   Spi spi1, spi2;
   DmaMux dmamux;
   Dma dma;
+  CrcUnit crc;
   FdCanRam can_ram;
   FdCan can;
   Iwdg iwdg;

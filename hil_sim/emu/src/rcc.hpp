@@ -27,7 +27,7 @@ struct ClockGate {
 constexpr ClockGate kGateGpioA{0x4C, 0}, kGateGpioB{0x4C, 1}, kGateGpioC{0x4C, 2};
 constexpr ClockGate kGateSpi1{0x60, 12}, kGateSpi2{0x58, 14}, kGateFdcan{0x58, 25};
 constexpr ClockGate kGatePwr{0x58, 28};
-constexpr ClockGate kGateDma1{0x48, 0}, kGateDmamux{0x48, 2};
+constexpr ClockGate kGateDma1{0x48, 0}, kGateDmamux{0x48, 2}, kGateCrc{0x48, 12};
 
 enum class ResetCause { power_on, pin, software, watchdog };
 

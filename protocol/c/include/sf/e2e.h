@@ -30,6 +30,14 @@ uint16_t sf_e2e_crc(uint32_t can_id, const uint8_t *frame, size_t len);
 /* Writes counter and CRC into bytes 0..2 of a packed frame. */
 void sf_e2e_protect(uint32_t can_id, uint8_t *frame, size_t len, uint8_t counter);
 
+/* Another implementation of the same CRC, with sf_crc16_ccitt's contract (continues from
+ * crc): the foot MCU passes its CRC calculation unit. The *_with functions below are the
+ * ones above with that engine; the layout stays defined here only. */
+typedef uint16_t (*sf_crc16_fn_t)(uint16_t crc, const uint8_t *data, size_t len);
+uint16_t sf_e2e_crc_with(sf_crc16_fn_t crc16, uint32_t can_id, const uint8_t *frame, size_t len);
+void sf_e2e_protect_with(sf_crc16_fn_t crc16, uint32_t can_id, uint8_t *frame, size_t len,
+                         uint8_t counter);
+
 typedef enum {
     SF_E2E_OK = 0,
     SF_E2E_ERR_SHORT = 1,           /* shorter than the E2E header */
@@ -48,6 +56,8 @@ typedef struct {
 /* Checks CRC and counter. On a counter jump the state re-synchronises to the new counter, so
  * the next in-order frame is accepted again; on CRC error the state is left unchanged. */
 sf_e2e_status_t sf_e2e_check(sf_e2e_rx_t *rx, uint32_t can_id, const uint8_t *frame, size_t len);
+sf_e2e_status_t sf_e2e_check_with(sf_crc16_fn_t crc16, sf_e2e_rx_t *rx, uint32_t can_id,
+                                  const uint8_t *frame, size_t len);
 
 #ifdef __cplusplus
 }
