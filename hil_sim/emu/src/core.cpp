@@ -43,6 +43,16 @@ Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint3
   check(uc_mem_map_ptr(uc_, kSramBase, kSramSize, UC_PROT_ALL, sram_.data()), "map SRAM");
   bus_.map(uc_);
   uc_hook h;
+  // Unicorn's own TLB takes page permissions from the ARMv7-M default memory map, which
+  // makes SRAM executable: every SRAM page's TLB entry then carries its code address, and
+  // Unicorn 2.1.4 keeps such pages on the slow store path for good (TLB_NOTDIRTY is never
+  // cleared: ~1/4 of the emulator's time). Filling the TLB ourselves, a data access gets a
+  // data-only entry (stores take the fast path after the first one), a fetch gets an
+  // executable entry (code in SRAM still invalidates its translations when written). What
+  // memory is mapped, and with which protection, is unchanged: that stays Unicorn's check.
+  check(uc_ctl_tlb_mode(uc_, UC_TLB_VIRTUAL), "virtual TLB mode");
+  check(uc_hook_add(uc_, &h, UC_HOOK_TLB_FILL, reinterpret_cast<void*>(on_tlb_fill), this, 1, 0),
+        "TLB fill hook");
   check(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(on_block), this, 1, 0),
         "block hook");
   // Memory hooks only over the ranges where they fire: a memory hook whose range covers SRAM
@@ -249,6 +259,12 @@ void Core::on_interrupt(uc_engine* uc, uint32_t intno, void* user) {
   std::snprintf(why, sizeof why, "exception %u (undefined instruction, svc or bkpt)", intno);
   self->lock_up(self->block_pc_, why);
   uc_emu_stop(uc);
+}
+
+bool Core::on_tlb_fill(uc_engine*, uint64_t vaddr, uc_mem_type type, uc_tlb_entry* entry, void*) {
+  entry->paddr = vaddr;  // no MPU: physical = virtual
+  entry->perms = type == UC_MEM_FETCH ? UC_PROT_ALL : static_cast<uc_prot>(UC_PROT_READ | UC_PROT_WRITE);
+  return true;
 }
 
 void Core::request_stop() {

@@ -69,6 +69,8 @@ class Core {
   static bool on_flash_store(uc_engine* uc, uc_mem_type type, uint64_t address, int size,
                              int64_t value, void* user);
   static void on_interrupt(uc_engine* uc, uint32_t intno, void* user);
+  static bool on_tlb_fill(uc_engine* uc, uint64_t vaddr, uc_mem_type type, uc_tlb_entry* entry,
+                          void* user);
   uint32_t block_cycles(uint32_t address, uint32_t size);  // cycle_model.hpp, cached
   void lock_up(uint32_t pc, std::string reason);
   void apply_flash_fixups();

@@ -9,6 +9,8 @@
  *       0xF1 erase + program a double word at 0x0804_0000 and report FLASH_SR (ID 0x7A1),
  *       0xD3 read 15 bytes from the sole IMU (WHO_AM_I on) by DMA, asleep in wfi until the
  *            RX channel's interrupt is pending, and report what it saw (ID 0x7A3),
+ *       0x5C run a function copied into SRAM, rewrite its immediate, run it again, and
+ *            report both results (ID 0x7A4: 0x11 then 0x22 when the rewrite is seen),
  *       anything else: echoed back on ID 0x7A2. */
 #include <stdint.h>
 
@@ -200,6 +202,23 @@ static void dma_test(void) {
   can_send(0x7A3, out, 15, 64);
 }
 
+/* Code in SRAM: `movs r0, #imm; bx lr`, run, patched, run again. */
+static uint16_t sram_code[2] __attribute__((aligned(4)));
+
+static void sram_code_test(void) {
+  typedef uint32_t (*fn_t)(void);
+  fn_t fn = (fn_t)((uintptr_t)sram_code | 1u);
+  sram_code[0] = 0x2011u; /* movs r0, #0x11 */
+  sram_code[1] = 0x4770u; /* bx lr */
+  __asm volatile("dsb\n isb" ::: "memory");
+  uint32_t first = fn();
+  sram_code[0] = 0x2022u; /* movs r0, #0x22 */
+  __asm volatile("dsb\n isb" ::: "memory");
+  uint32_t second = fn();
+  uint8_t out[8] = {(uint8_t)first, (uint8_t)second};
+  can_send(0x7A4, out, 8, 8);
+}
+
 static void serve_rx(void) {
   while (REG(FDCAN + 0x90) & 0xFu) {
     uint32_t get = (REG(FDCAN + 0x90) >> 8) & 3u;
@@ -217,6 +236,8 @@ static void serve_rx(void) {
       REG(0xE000ED0C) = 0x05FA0004u;
     } else if (d[0] == 0xD3) {
       dma_test();
+    } else if (d[0] == 0x5C) {
+      sram_code_test();
     } else if (d[0] == 0xF1) {
       uint32_t sr = flash_test(d);
       uint8_t out[8] = {(uint8_t)sr, (uint8_t)(sr >> 8), (uint8_t)(sr >> 16), (uint8_t)(sr >> 24)};

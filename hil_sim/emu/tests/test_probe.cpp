@@ -190,6 +190,19 @@ TEST(ProbeFirmware, SpiDmaTransferWakesWfiAtTransferComplete) {
   EXPECT_EQ(status.back().data[4], 0x71);
 }
 
+// The TLB is filled by the emulator (core.cpp): data pages without execute permission so
+// stores stay on Unicorn's fast path; code run from SRAM must still see its own rewrite.
+TEST(ProbeFirmware, CodeRunFromSramSeesItsRewrite) {
+  FootMcu mcu(flash_probe("sram_code"), quiet());
+  run(mcu, 20 * kMs);
+  mcu.push_rx(command(0x5C, 20 * kMs));
+  const auto reply = with_id(run(mcu, 25 * kMs), 0x7A4);
+  ASSERT_EQ(reply.size(), 1u);
+  EXPECT_EQ(reply[0].data[0], 0x11);
+  EXPECT_EQ(reply[0].data[1], 0x22);
+  EXPECT_FALSE(mcu.lockup().locked) << mcu.lockup().reason;
+}
+
 TEST(ProbeFirmware, DmaTransfersAreTheSameWhateverTheQuantum) {
   const std::string image = flash_probe("dma_determinism");
   FootMcu a(image, quiet()), b(image, quiet());
