@@ -39,7 +39,7 @@ bool wait_for(Done done, bool give_up) {
 
 StepPool::StepPool(unsigned threads) {
   if (threads == 0) throw std::invalid_argument("step pool: at least one thread");
-  for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this, i] { worker_loop(i); });
+  for (unsigned i = 1; i < threads; ++i) workers_.emplace_back([this] { worker_loop(); });
 }
 
 StepPool::~StepPool() {
@@ -52,13 +52,19 @@ StepPool::~StepPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void StepPool::run_share(unsigned thread) {
-  for (int i = static_cast<int>(thread); i < count_; i += static_cast<int>(threads())) {
+void StepPool::take_jobs(uint64_t generation) {
+  for (;;) {
+    uint64_t t = ticket_.load(std::memory_order_acquire);
+    // A thread still holding an older step's generation takes nothing from this one.
+    if ((t >> 32) != (generation & 0xFFFFFFFFu) || static_cast<int>(t & 0xFFFFFFFFu) >= count_) return;
+    if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel)) continue;
+    const int i = static_cast<int>(t & 0xFFFFFFFFu);
     try {
       (*job_)(i);
     } catch (...) {
       errors_[static_cast<size_t>(i)] = std::current_exception();
     }
+    done_.fetch_add(1, std::memory_order_acq_rel);
   }
 }
 
@@ -66,22 +72,23 @@ void StepPool::run(int count, const std::function<void(int)>& job) {
   job_ = &job;
   count_ = count;
   errors_.assign(static_cast<size_t>(count), nullptr);
-  if (!workers_.empty()) {
-    busy_.store(static_cast<unsigned>(workers_.size()));
-    {
-      std::lock_guard<std::mutex> lock(mutex_);  // a worker about to block sees the change
-      generation_.fetch_add(1, std::memory_order_release);
-    }
-    wake_.notify_all();
+  done_.store(0, std::memory_order_relaxed);
+  uint64_t generation;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);  // a worker about to block sees the change
+    generation = generation_.load() + 1;
+    ticket_.store((generation & 0xFFFFFFFFu) << 32, std::memory_order_release);
+    generation_.store(generation, std::memory_order_release);
   }
-  run_share(0);
-  wait_for([this] { return busy_.load(std::memory_order_acquire) == 0; }, false);
+  if (!workers_.empty()) wake_.notify_all();
+  take_jobs(generation);
+  wait_for([&] { return done_.load(std::memory_order_acquire) == count; }, false);
   for (const std::exception_ptr& e : errors_) {
     if (e) std::rethrow_exception(e);
   }
 }
 
-void StepPool::worker_loop(unsigned index) {
+void StepPool::worker_loop() {
   uint64_t seen = 0;
   for (;;) {
     auto changed = [&] { return generation_.load(std::memory_order_acquire) != seen; };
@@ -89,11 +96,9 @@ void StepPool::worker_loop(unsigned index) {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, changed);
     }
-    const uint64_t now = generation_.load(std::memory_order_acquire);
-    seen = now;
+    seen = generation_.load(std::memory_order_acquire);
     if (stopping_.load()) return;
-    run_share(index);
-    busy_.fetch_sub(1, std::memory_order_acq_rel);
+    take_jobs(seen);
   }
 }
 

@@ -1,13 +1,15 @@
 // Runs the same small set of independent jobs once per physics step on a few threads. Within
 // one step the four emulated feet do not see each other (their frames meet only on the bus,
-// after the step), so they can run at once; the job-to-thread assignment is fixed (job i on
-// thread i % threads, thread 0 being the caller), which keeps every run's work identical,
-// and the bench's outputs do not depend on the thread count.
+// after the step), so they can run at once, in any order and on any thread: each job's
+// result depends only on its own inputs, so the bench's outputs do not depend on the thread
+// count or on which thread ran what.
 //
-// A step is ~100 us of work, thousands per second, so the hand-off is an atomic generation
-// counter; a waiting thread spins a few tens of microseconds, then yields (the machine may
-// be shared), and a worker blocks on a condition variable when no step comes for ~2 ms (a
-// futex wake-up alone costs tens of microseconds).
+// Jobs are taken one at a time from a shared ticket, so a thread that is descheduled (the
+// machine may be shared) does not hold the step up: the others take its jobs. A step is
+// ~100 us of work, thousands per second, so the hand-off is an atomic generation counter;
+// a waiting thread spins a few tens of microseconds, then yields, and a worker blocks on a
+// condition variable when no step comes for ~2 ms (a futex wake-up alone costs tens of
+// microseconds).
 #pragma once
 
 #include <atomic>
@@ -34,12 +36,13 @@ class StepPool {
   unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
  private:
-  void worker_loop(unsigned index);
-  void run_share(unsigned thread);
+  void worker_loop();
+  void take_jobs(uint64_t generation);
 
   std::vector<std::thread> workers_;
   std::atomic<uint64_t> generation_{0};
-  std::atomic<unsigned> busy_{0};
+  std::atomic<uint64_t> ticket_{0};  // generation << 32 | next job index
+  std::atomic<int> done_{0};
   std::atomic<bool> stopping_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
