@@ -11,6 +11,7 @@ namespace sf::emu {
 namespace {
 constexpr uint16_t kWfi = 0xBF30;
 constexpr uint32_t kAliasBase = 0x00000000;  // main flash aliased at 0 (BOOT0 = 0)
+constexpr uint32_t kTcgBufferBytes = 16u << 20;
 // Everything but flash, its alias and SRAM: where an unmapped access can happen.
 constexpr std::pair<uint64_t, uint64_t> kUnmappedRanges[] = {
     {kAliasBase + kFlashSize, kFlashBase - 1},
@@ -35,6 +36,11 @@ Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint3
   check(uc_open(UC_ARCH_ARM, static_cast<uc_mode>(UC_MODE_THUMB | UC_MODE_MCLASS), &uc_),
         "uc_open");
   check(uc_ctl_set_cpu_model(uc_, UC_CPU_ARM_CORTEX_M4), "set CPU model Cortex-M4");
+  // Unicorn's default code buffer is 1 GiB per engine, which spreads the JIT code of several
+  // feet over gigabytes of address space (measured: four feet ~14 % faster with 32 MiB, no
+  // change between 4 and 32 MiB). The firmware's translations fit easily; a full buffer
+  // would only mean a flush and retranslation, not a wrong result.
+  check(uc_ctl_set_tcg_buffer_size(uc_, kTcgBufferBytes), "TCG buffer size");
 
   check(uc_mem_map_ptr(uc_, kFlashBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()),
         "map flash");
