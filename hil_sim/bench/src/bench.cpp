@@ -113,7 +113,8 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
       robot.receive();
       robot_socket.forward();
     }
-    for (uint64_t s = 0; s < steps_per_tick; ++s) {
+    // One physics step; returns its start time.
+    auto step_physics = [&] {
       const uint64_t now = world.time_ns();
       const sf::world::JointTruth joints = world.joints();
       if (host_mode) {
@@ -123,9 +124,20 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
       }
       world.set_joint_torques(torque);
       world.step();
-      if (!host_mode) foot_socket.poll(now);  // tools talking to a passive bench
-      if (feet) feet->run_until(world.time_ns(), world);
-      foot_bus.advance_to(world.time_ns());
+      return now;
+    };
+    // Within a tick the physics uses nothing from the foot bus (torques change at tick
+    // boundaries), so step s + 1 runs while the feet emulate step s with its truth, which
+    // they were handed before; the bus and the sockets see every step in the same order as
+    // without the overlap, and the tick ends with physics, feet and bus all at its end.
+    uint64_t step_start = step_physics();
+    for (uint64_t s = 0; s < steps_per_tick; ++s) {
+      const uint64_t step_end = world.time_ns();
+      if (!host_mode) foot_socket.poll(step_start);  // tools talking to a passive bench
+      if (feet) feet->begin(step_end, world);
+      if (s + 1 < steps_per_tick) step_start = step_physics();
+      if (feet) feet->finish();
+      foot_bus.advance_to(step_end);
       if (feet) feet->deliver();
       foot_socket.forward();
     }

@@ -48,9 +48,13 @@ void Feet::run_leg(int leg, uint64_t t_ns) {
   while (mcu.pop_tx(f)) sent_[leg].push_back(f);
 }
 
-void Feet::run_until(uint64_t t_ns, const sf::world::World& world) {
+void Feet::begin(uint64_t t_ns, const sf::world::World& world) {
   for (int l = 0; l < sf::world::kLegs; ++l) mcus_[l]->set_truth(to_sensor_truth(world.foot(l)));
-  pool_.run(sf::world::kLegs, [&](int leg) { run_leg(leg, t_ns); });
+  pool_.start(sf::world::kLegs, [this, t_ns](int leg) { run_leg(leg, t_ns); });
+}
+
+void Feet::finish() {
+  pool_.wait();
   // The bus arbitrates by ready time, then ID (each foot's IDs are its own): the order of
   // submission across feet does not change what goes on the wire.
   for (int l = 0; l < sf::world::kLegs; ++l) {
@@ -65,6 +69,11 @@ void Feet::run_until(uint64_t t_ns, const sf::world::World& world) {
     }
     sent_[l].clear();
   }
+}
+
+void Feet::run_until(uint64_t t_ns, const sf::world::World& world) {
+  begin(t_ns, world);
+  finish();
 }
 
 void Feet::deliver() {

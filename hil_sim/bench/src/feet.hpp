@@ -26,6 +26,11 @@ class Feet {
 
   // Runs the MCUs from their current time to t_ns with the truth of the last physics step.
   void run_until(uint64_t t_ns, const sf::world::World& world);
+  // The same in two halves: begin() hands the MCUs the truth (copied) and starts them on the
+  // worker threads; finish() joins them and puts their frames on the bus. Between the two
+  // the caller may step the physics on (the MCUs no longer read the world).
+  void begin(uint64_t t_ns, const sf::world::World& world);
+  void finish();
   // Hands the frames the bus delivered to each foot's port to that MCU.
   void deliver();
 

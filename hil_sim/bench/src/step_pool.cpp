@@ -60,7 +60,7 @@ void StepPool::take_jobs(uint64_t generation) {
     if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel)) continue;
     const int i = static_cast<int>(t & 0xFFFFFFFFu);
     try {
-      (*job_)(i);
+      job_(i);
     } catch (...) {
       errors_[static_cast<size_t>(i)] = std::current_exception();
     }
@@ -68,24 +68,34 @@ void StepPool::take_jobs(uint64_t generation) {
   }
 }
 
-void StepPool::run(int count, const std::function<void(int)>& job) {
-  job_ = &job;
+void StepPool::start(int count, std::function<void(int)> job) {
+  if (running_ != 0) throw std::logic_error("step pool: start() before the last step's wait()");
+  job_ = std::move(job);
   count_ = count;
   errors_.assign(static_cast<size_t>(count), nullptr);
   done_.store(0, std::memory_order_relaxed);
-  uint64_t generation;
   {
     std::lock_guard<std::mutex> lock(mutex_);  // a worker about to block sees the change
-    generation = generation_.load() + 1;
-    ticket_.store((generation & 0xFFFFFFFFu) << 32, std::memory_order_release);
-    generation_.store(generation, std::memory_order_release);
+    running_ = generation_.load() + 1;
+    ticket_.store((running_ & 0xFFFFFFFFu) << 32, std::memory_order_release);
+    generation_.store(running_, std::memory_order_release);
   }
   if (!workers_.empty()) wake_.notify_all();
-  take_jobs(generation);
-  wait_for([&] { return done_.load(std::memory_order_acquire) == count; }, false);
+}
+
+void StepPool::wait() {
+  if (running_ == 0) return;
+  take_jobs(running_);
+  wait_for([&] { return done_.load(std::memory_order_acquire) == count_; }, false);
+  running_ = 0;
   for (const std::exception_ptr& e : errors_) {
     if (e) std::rethrow_exception(e);
   }
+}
+
+void StepPool::run(int count, std::function<void(int)> job) {
+  start(count, std::move(job));
+  wait();
 }
 
 void StepPool::worker_loop() {

@@ -32,7 +32,12 @@ class StepPool {
 
   // Runs job(0) .. job(count - 1) and returns when all are done; rethrows the first
   // exception a job threw (by job index).
-  void run(int count, const std::function<void(int)>& job);
+  void run(int count, std::function<void(int)> job);
+  // The same in two halves: start() hands the jobs to the workers and returns at once (the
+  // caller may do other work meanwhile), wait() runs what the workers have not taken yet
+  // and returns when all are done. With one thread, wait() runs them all.
+  void start(int count, std::function<void(int)> job);
+  void wait();
   unsigned threads() const { return static_cast<unsigned>(workers_.size()) + 1; }
 
  private:
@@ -46,7 +51,8 @@ class StepPool {
   std::atomic<bool> stopping_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
-  const std::function<void(int)>* job_ = nullptr;
+  std::function<void(int)> job_;
+  uint64_t running_ = 0;  // generation of the started, not yet waited for, step (0: none)
   int count_ = 0;
   std::vector<std::exception_ptr> errors_;
 };

@@ -52,6 +52,10 @@ size_t SocketPort::clients() const {
 }
 
 void SocketPort::accept_new() {
+  // Called every physics step: a readiness check is a cheap syscall, while accept4 on an
+  // empty queue allocates and frees a socket before it says EAGAIN (was ~5 % of a run).
+  pollfd ready{listen_fd_, POLLIN, 0};
+  if (::poll(&ready, 1, 0) <= 0 || !(ready.revents & POLLIN)) return;
   for (;;) {
     const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) return;
