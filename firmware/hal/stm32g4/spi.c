@@ -20,15 +20,27 @@
 /* BSY/FIFO polls after the last byte arrived (the last SCK edge is already past). */
 #define SPI_IDLE_POLLS 20000u
 
+/* Everything a transfer needs about its bus, worked out at compile time: the per-tick path
+ * then only loads constants (the channel registers CCR, CNDTR, CPAR, CMAR are consecutive). */
 typedef struct {
   uint32_t spi_base;
-  uint32_t rx_channel, tx_channel; /* DMA1 channel numbers 1..8 */
+  volatile uint32_t *rx, *tx; /* the RX and TX channels' CCR */
+  uint32_t rx_done;           /* ISR: RX TCIF */
+  uint32_t failed;            /* ISR: TEIF of either channel */
+  uint32_t flags;             /* IFCR: CGIF of both channels */
+  uint32_t irqs, other_irqs;  /* NVIC bits of this bus's channels and of the other bus's */
 } spi_bus;
 
+#define CHANNEL(ch) (&DMA_CCR(ch))
+#define BUS_IRQS(rx, tx) ((1u << IRQ_DMA1_CH(rx)) | (1u << IRQ_DMA1_CH(tx)))
+#define BUS(base, rx, tx, orx, otx)                                                             \
+  {(base), CHANNEL(rx), CHANNEL(tx), DMA_FLAG_TCIF(rx), DMA_FLAG_TEIF(rx) | DMA_FLAG_TEIF(tx), \
+   DMA_FLAG_GIF(rx) | DMA_FLAG_GIF(tx), BUS_IRQS(rx, tx), BUS_IRQS(orx, otx)}
 static const spi_bus buses[2] = {
-    {SPI1_BASE, 1u, 2u}, /* [0] SPI1: IMUs */
-    {SPI2_BASE, 3u, 4u}, /* [1] SPI2: ADC */
+    BUS(SPI1_BASE, 1u, 2u, 3u, 4u), /* [0] SPI1: IMUs, DMA1 channels 1 (RX) and 2 (TX) */
+    BUS(SPI2_BASE, 3u, 4u, 1u, 2u), /* [1] SPI2: ADC, channels 3 and 4 */
 };
+enum { CCR = 0, CNDTR = 1, CPAR = 2, CMAR = 3 }; /* word offsets from a channel's CCR */
 
 typedef struct {
   bool active;
@@ -47,9 +59,6 @@ static const uint8_t tx_filler = 0u;
 static uint8_t rx_sink;
 
 static unsigned bus_of(foot_spi_device dev) { return dev == FOOT_SPI_ADC ? 1u : 0u; }
-static uint32_t irq_bits(const spi_bus *b) {
-  return (1u << IRQ_DMA1_CH(b->rx_channel)) | (1u << IRQ_DMA1_CH(b->tx_channel));
-}
 
 static void cs_write(foot_spi_device dev, bool high) {
   uint32_t port = GPIOA_BASE, bit;
@@ -92,11 +101,11 @@ void foot_stm32g4_spi_init(void) {
   spi_configure(SPI2_BASE, SPI_CR1_CPHA, SPI_BR_DIV16);
   for (unsigned i = 0; i < 2u; ++i) {
     const spi_bus *b = &buses[i];
-    DMA_CCR(b->rx_channel) = 0;
-    DMA_CCR(b->tx_channel) = 0;
-    DMA_IFCR = DMA_FLAG_GIF(b->rx_channel) | DMA_FLAG_GIF(b->tx_channel);
-    DMA_CPAR(b->rx_channel) = b->spi_base + 0x0Cu; /* DR; kept while the channel is off */
-    DMA_CPAR(b->tx_channel) = b->spi_base + 0x0Cu;
+    b->rx[CCR] = 0;
+    b->tx[CCR] = 0;
+    DMA_IFCR = b->flags;
+    b->rx[CPAR] = b->spi_base + 0x0Cu; /* DR; kept while the channel is off */
+    b->tx[CPAR] = b->spi_base + 0x0Cu;
   }
   DMAMUX1_CCR(0u) = DMAMUX_REQ_SPI1_RX;
   DMAMUX1_CCR(1u) = DMAMUX_REQ_SPI1_TX;
@@ -104,7 +113,7 @@ void foot_stm32g4_spi_init(void) {
   DMAMUX1_CCR(3u) = DMAMUX_REQ_SPI2_TX;
   /* A wait enables its bus's channel interrupts in the NVIC so their pending state wakes
    * wfi; they are never taken (PRIMASK). */
-  NVIC_ICPR0 = irq_bits(&buses[0]) | irq_bits(&buses[1]);
+  NVIC_ICPR0 = buses[0].irqs | buses[1].irqs;
 }
 
 /* RM0440 disable procedure: wait until the TX FIFO is empty and BSY is low, clear SPE,
@@ -126,10 +135,10 @@ static uint32_t byte_cycles(unsigned bus) {
 }
 
 static void dma_stop(const spi_bus *b) {
-  DMA_CCR(b->rx_channel) = 0;
-  DMA_CCR(b->tx_channel) = 0;
-  DMA_IFCR = DMA_FLAG_GIF(b->rx_channel) | DMA_FLAG_GIF(b->tx_channel);
-  NVIC_ICPR0 = irq_bits(b); /* after the flags: a still-set flag would pend it again */
+  b->rx[CCR] = 0;
+  b->tx[CCR] = 0;
+  DMA_IFCR = b->flags;
+  NVIC_ICPR0 = b->irqs; /* after the flags: a still-set flag would pend it again */
 }
 
 static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
@@ -146,14 +155,14 @@ static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const ui
                         (uint32_t)len * 2u * byte_cycles(bus) + SPI_TIMEOUT_MARGIN_CYCLES};
   cs_write(dev, false);
   if (len == 0u) return FOOT_HAL_OK;
-  DMA_CMAR(b->rx_channel) = rx != NULL ? (uint32_t)(uintptr_t)rx : (uint32_t)(uintptr_t)&rx_sink;
-  DMA_CNDTR(b->rx_channel) = (uint32_t)len;
-  DMA_CCR(b->rx_channel) = DMA_CCR_PL_HIGH | (rx != NULL ? DMA_CCR_MINC : 0u) | DMA_CCR_TCIE |
-                           DMA_CCR_TEIE | DMA_CCR_EN;
-  DMA_CMAR(b->tx_channel) = tx != NULL ? (uint32_t)(uintptr_t)tx : (uint32_t)(uintptr_t)&tx_filler;
-  DMA_CNDTR(b->tx_channel) = (uint32_t)len;
-  DMA_CCR(b->tx_channel) = DMA_CCR_DIR_FROM_MEMORY | (tx != NULL ? DMA_CCR_MINC : 0u) |
-                           DMA_CCR_TEIE | DMA_CCR_EN; /* the first byte goes out now */
+  b->rx[CMAR] = rx != NULL ? (uint32_t)(uintptr_t)rx : (uint32_t)(uintptr_t)&rx_sink;
+  b->rx[CNDTR] = (uint32_t)len;
+  b->rx[CCR] = DMA_CCR_PL_HIGH | (rx != NULL ? DMA_CCR_MINC : 0u) | DMA_CCR_TCIE | DMA_CCR_TEIE |
+               DMA_CCR_EN;
+  b->tx[CMAR] = tx != NULL ? (uint32_t)(uintptr_t)tx : (uint32_t)(uintptr_t)&tx_filler;
+  b->tx[CNDTR] = (uint32_t)len;
+  b->tx[CCR] = DMA_CCR_DIR_FROM_MEMORY | (tx != NULL ? DMA_CCR_MINC : 0u) | DMA_CCR_TEIE |
+               DMA_CCR_EN; /* the first byte goes out now */
   return FOOT_HAL_OK;
 }
 
@@ -163,14 +172,12 @@ static foot_hal_status wait_received(const spi_bus *b, const spi_job *j) {
   /* Only this bus's channels may wake the core: a transfer on the other bus that is done
    * but not yet waited for keeps its interrupt pending, which would turn every wfi here
    * into a busy loop. Its pending state survives being disabled, so its own wait sees it. */
-  NVIC_ICER0 = irq_bits(&buses[b == &buses[0] ? 1 : 0]);
-  NVIC_ISER0 = irq_bits(b);
+  NVIC_ICER0 = b->other_irqs;
+  NVIC_ISER0 = b->irqs;
   for (;;) {
     uint32_t isr = DMA_ISR;
-    if ((isr & (DMA_FLAG_TEIF(b->rx_channel) | DMA_FLAG_TEIF(b->tx_channel))) != 0u) {
-      return FOOT_HAL_HW_ERROR;
-    }
-    if ((isr & DMA_FLAG_TCIF(b->rx_channel)) != 0u) return FOOT_HAL_OK;
+    if ((isr & b->failed) != 0u) return FOOT_HAL_HW_ERROR;
+    if ((isr & b->rx_done) != 0u) return FOOT_HAL_OK;
     uint32_t before = foot_hal_cycles();
     if (before - j->started_at > j->timeout_cycles) return FOOT_HAL_TIMEOUT;
     __asm volatile("wfi" ::: "memory");
