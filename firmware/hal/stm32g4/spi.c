@@ -46,13 +46,13 @@ typedef struct {
   bool active;
   foot_spi_device dev;
   size_t len;
-  uint32_t started_at;     /* CYCCNT */
-  uint32_t timeout_cycles;
+  uint32_t timeout_cycles; /* counted from the start of the wait */
 } spi_job;
 
 static spi_job jobs[2];
 static uint32_t spi1_br = SPI_BR_DIV256;
 static uint32_t slept_cycles;
+static uint32_t nvic_enabled; /* which bus's channel interrupts are enabled in the NVIC */
 /* MOSI filler when the caller sends no data, sink when it wants no answer: the channel
  * then runs with memory increment off on this one byte. */
 static const uint8_t tx_filler = 0u;
@@ -114,6 +114,8 @@ void foot_stm32g4_spi_init(void) {
   /* A wait enables its bus's channel interrupts in the NVIC so their pending state wakes
    * wfi; they are never taken (PRIMASK). */
   NVIC_ICPR0 = buses[0].irqs | buses[1].irqs;
+  NVIC_ICER0 = buses[0].irqs | buses[1].irqs;
+  nvic_enabled = 0;
 }
 
 /* RM0440 disable procedure: wait until the TX FIFO is empty and BSY is low, clear SPE,
@@ -151,8 +153,7 @@ static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const ui
     if (st != FOOT_HAL_OK) return st;
   }
   const spi_bus *b = &buses[bus];
-  jobs[bus] = (spi_job){true, dev, len, foot_hal_cycles(),
-                        (uint32_t)len * 2u * byte_cycles(bus) + SPI_TIMEOUT_MARGIN_CYCLES};
+  jobs[bus] = (spi_job){true, dev, len, (uint32_t)len * 2u * byte_cycles(bus) + SPI_TIMEOUT_MARGIN_CYCLES};
   cs_write(dev, false);
   if (len == 0u) return FOOT_HAL_OK;
   b->rx[CMAR] = rx != NULL ? (uint32_t)(uintptr_t)rx : (uint32_t)(uintptr_t)&rx_sink;
@@ -167,21 +168,30 @@ static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const ui
 }
 
 /* Sleeps until the RX channel has written the last byte (or a channel failed). A wake-up
- * for something else (the next SysTick when the loop overran) just checks again. */
+ * for something else (the next SysTick when the loop overran) just checks again; the
+ * timeout counts from the start of the wait, which is after the start of the transfer. */
 static foot_hal_status wait_received(const spi_bus *b, const spi_job *j) {
   /* Only this bus's channels may wake the core: a transfer on the other bus that is done
    * but not yet waited for keeps its interrupt pending, which would turn every wfi here
    * into a busy loop. Its pending state survives being disabled, so its own wait sees it. */
-  NVIC_ICER0 = b->other_irqs;
-  NVIC_ISER0 = b->irqs;
-  for (;;) {
-    uint32_t isr = DMA_ISR;
+  if (nvic_enabled != b->irqs) {
+    NVIC_ICER0 = b->other_irqs;
+    NVIC_ISER0 = b->irqs;
+    nvic_enabled = b->irqs;
+  }
+  uint32_t isr = DMA_ISR;
+  if ((isr & b->failed) != 0u) return FOOT_HAL_HW_ERROR;
+  if ((isr & b->rx_done) != 0u) return FOOT_HAL_OK;
+  const uint32_t start = foot_hal_cycles();
+  for (uint32_t now = start;;) {
+    __asm volatile("wfi" ::: "memory");
+    const uint32_t woke = foot_hal_cycles();
+    slept_cycles += woke - now;
+    now = woke;
+    isr = DMA_ISR;
     if ((isr & b->failed) != 0u) return FOOT_HAL_HW_ERROR;
     if ((isr & b->rx_done) != 0u) return FOOT_HAL_OK;
-    uint32_t before = foot_hal_cycles();
-    if (before - j->started_at > j->timeout_cycles) return FOOT_HAL_TIMEOUT;
-    __asm volatile("wfi" ::: "memory");
-    slept_cycles += foot_hal_cycles() - before;
+    if (now - start > j->timeout_cycles) return FOOT_HAL_TIMEOUT;
   }
 }
 
