@@ -64,6 +64,14 @@ CanFdFrame command(uint8_t code, uint64_t t_ns) {
   return f;
 }
 
+// Boots the probe for 20 ms, sends it one command and returns the frames with reply_id
+// of the next 5 ms.
+std::vector<CanFdFrame> command_reply(FootMcu& mcu, uint8_t code, uint32_t reply_id) {
+  run(mcu, 20 * kMs);
+  mcu.push_rx(command(code, 20 * kMs));
+  return with_id(run(mcu, 25 * kMs), reply_id);
+}
+
 FootMcu::Options quiet() {
   FootMcu::Options o;
   o.report_unmodelled = true;
@@ -164,9 +172,7 @@ TEST(ProbeFirmware, FlashProgrammingIsPersistedInTheImage) {
 
 TEST(ProbeFirmware, SpiDmaTransferWakesWfiAtTransferComplete) {
   FootMcu mcu(flash_probe("dma"), quiet());
-  run(mcu, 20 * kMs);
-  mcu.push_rx(command(0xD3, 20 * kMs));
-  const auto reply = with_id(run(mcu, 25 * kMs), 0x7A3);
+  const auto reply = command_reply(mcu, 0xD3, 0x7A3);
   ASSERT_EQ(reply.size(), 1u);
   const uint8_t* d = reply[0].data;
   auto u32 = [d](int at) { return static_cast<uint32_t>(d[at] | d[at + 1] << 8 | d[at + 2] << 16 | d[at + 3] << 24); };
@@ -194,9 +200,7 @@ TEST(ProbeFirmware, SpiDmaTransferWakesWfiAtTransferComplete) {
 // stores stay on Unicorn's fast path; code run from SRAM must still see its own rewrite.
 TEST(ProbeFirmware, CodeRunFromSramSeesItsRewrite) {
   FootMcu mcu(flash_probe("sram_code"), quiet());
-  run(mcu, 20 * kMs);
-  mcu.push_rx(command(0x5C, 20 * kMs));
-  const auto reply = with_id(run(mcu, 25 * kMs), 0x7A4);
+  const auto reply = command_reply(mcu, 0x5C, 0x7A4);
   ASSERT_EQ(reply.size(), 1u);
   EXPECT_EQ(reply[0].data[0], 0x11);
   EXPECT_EQ(reply[0].data[1], 0x22);
