@@ -57,6 +57,10 @@ Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint3
   // executable entry (code in SRAM still invalidates its translations when written). What
   // memory is mapped, and with which protection, is unchanged: that stays Unicorn's check.
   check(uc_ctl_tlb_mode(uc_, UC_TLB_VIRTUAL), "virtual TLB mode");
+  // Runs end by a hook's stop, wfi or a fault, never at an address: with exits enabled and
+  // none registered, Unicorn no longer invalidates the translation at `until` after every
+  // run (which cost a TLB fill of the unmapped page at 0xFFFFFC00 per wake-up).
+  check(uc_ctl_exits_enable(uc_), "exits mode");
   check(uc_hook_add(uc_, &h, UC_HOOK_TLB_FILL, reinterpret_cast<void*>(on_tlb_fill), this, 1, 0),
         "TLB fill hook");
   check(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(on_block), this, 1, 0),
