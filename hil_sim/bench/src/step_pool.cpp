@@ -52,11 +52,12 @@ StepPool::~StepPool() {
   for (std::thread& t : workers_) t.join();
 }
 
-void StepPool::take_jobs(uint64_t generation) {
+void StepPool::take_jobs(uint64_t generation, int count) {
   for (;;) {
     uint64_t t = ticket_.load(std::memory_order_acquire);
-    // A thread still holding an older step's generation takes nothing from this one.
-    if ((t >> 32) != (generation & 0xFFFFFFFFu) || static_cast<int>(t & 0xFFFFFFFFu) >= count_) return;
+    // A thread still holding an older step's generation takes nothing from this one (and
+    // compares with its own step's count: count_ may already be the next step's).
+    if ((t >> 32) != (generation & 0xFFFFFFFFu) || static_cast<int>(t & 0xFFFFFFFFu) >= count) return;
     if (!ticket_.compare_exchange_weak(t, t + 1, std::memory_order_acq_rel)) continue;
     const int i = static_cast<int>(t & 0xFFFFFFFFu);
     try {
@@ -71,7 +72,7 @@ void StepPool::take_jobs(uint64_t generation) {
 void StepPool::start(int count, std::function<void(int)> job) {
   if (running_ != 0) throw std::logic_error("step pool: start() before the last step's wait()");
   job_ = std::move(job);
-  count_ = count;
+  count_.store(count, std::memory_order_relaxed);
   errors_.assign(static_cast<size_t>(count), nullptr);
   done_.store(0, std::memory_order_relaxed);
   {
@@ -85,8 +86,9 @@ void StepPool::start(int count, std::function<void(int)> job) {
 
 void StepPool::wait() {
   if (running_ == 0) return;
-  take_jobs(running_);
-  wait_for([&] { return done_.load(std::memory_order_acquire) == count_; }, false);
+  const int count = count_.load(std::memory_order_relaxed);
+  take_jobs(running_, count);
+  wait_for([&] { return done_.load(std::memory_order_acquire) == count; }, false);
   running_ = 0;
   for (const std::exception_ptr& e : errors_) {
     if (e) std::rethrow_exception(e);
@@ -108,7 +110,7 @@ void StepPool::worker_loop() {
     }
     seen = generation_.load(std::memory_order_acquire);
     if (stopping_.load()) return;
-    take_jobs(seen);
+    take_jobs(seen, count_.load(std::memory_order_relaxed));  // written before the generation
   }
 }
 

@@ -42,7 +42,7 @@ class StepPool {
 
  private:
   void worker_loop();
-  void take_jobs(uint64_t generation);
+  void take_jobs(uint64_t generation, int count);
 
   std::vector<std::thread> workers_;
   std::atomic<uint64_t> generation_{0};
@@ -53,7 +53,7 @@ class StepPool {
   std::condition_variable wake_;
   std::function<void(int)> job_;
   uint64_t running_ = 0;  // generation of the started, not yet waited for, step (0: none)
-  int count_ = 0;
+  std::atomic<int> count_{0};  // read by workers that may still hold the previous step
   std::vector<std::exception_ptr> errors_;
 };
 
