@@ -57,11 +57,27 @@ void CrcUnit::feed(uint32_t data, unsigned bits) {
   const unsigned n = poly_bits();
   const uint32_t top = 1u << (n - 1), mask = mask_of(n), poly = pol_ & mask;
   uint32_t crc = crc_ & mask;
-  for (unsigned i = bits; i-- > 0;) {
-    const bool bit = ((data >> i) & 1u) != 0;
-    const bool msb = (crc & top) != 0;
-    crc = (crc << 1) & mask;
-    if (bit != msb) crc ^= poly;
+  if (n >= 8) {  // a byte at a time, most significant byte first
+    if (table_poly_ != poly || table_bits_ != n) {
+      for (uint32_t b = 0; b < 256; ++b) {
+        uint32_t r = b << (n - 8);
+        for (int i = 0; i < 8; ++i) r = ((r & top) ? (r << 1) ^ poly : r << 1) & mask;
+        table_[b] = r;
+      }
+      table_poly_ = poly;
+      table_bits_ = n;
+    }
+    for (int shift = static_cast<int>(bits) - 8; shift >= 0; shift -= 8) {
+      const uint32_t byte = (data >> shift) & 0xFFu;
+      crc = ((crc << 8) ^ table_[((crc >> (n - 8)) ^ byte) & 0xFFu]) & mask;
+    }
+  } else {
+    for (unsigned i = bits; i-- > 0;) {
+      const bool bit = ((data >> i) & 1u) != 0;
+      const bool msb = (crc & top) != 0;
+      crc = (crc << 1) & mask;
+      if (bit != msb) crc ^= poly;
+    }
   }
   crc_ = crc;
 }

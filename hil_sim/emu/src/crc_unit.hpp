@@ -6,6 +6,7 @@
 // clock moves on), as the AHB bus does on silicon.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "mmio.hpp"
@@ -31,6 +32,11 @@ class CrcUnit : public Peripheral {
   VirtualClock& clock_;
   uint32_t crc_ = 0xFFFFFFFFu, idr_ = 0, cr_ = 0, init_ = 0xFFFFFFFFu, pol_ = 0x04C11DB7u;
   uint64_t busy_until_ = 0;
+  // Byte table for the polynomial in use (8, 16 or 32 bits), rebuilt when it changes; a
+  // 7-bit polynomial is shifted in bit by bit.
+  std::array<uint32_t, 256> table_{};
+  uint32_t table_poly_ = 0;
+  unsigned table_bits_ = 0;
 };
 
 }  // namespace sf::emu

@@ -65,6 +65,14 @@ TEST(CrcUnit, Crc8AndSeededContinuation) {
   EXPECT_EQ(rd(crc, 0x00), 0x29B1u);
 }
 
+TEST(CrcUnit, Crc7IsShiftedInBitByBit) {
+  VirtualClock clock;
+  CrcUnit crc(clock);
+  start(crc, 3u << 3, 0x09, 0x00);  // POLYSIZE = 7: CRC-7/MMC
+  for (uint8_t b : kCheck) ASSERT_TRUE(crc.write(0x00, 1, b));
+  EXPECT_EQ(rd(crc, 0x00), 0x75u);
+}
+
 TEST(CrcUnit, BackToBackWritesStallTheCoreUntilTheComputationIsDone) {
   VirtualClock clock;
   CrcUnit crc(clock);
