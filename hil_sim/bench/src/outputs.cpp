@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <stdexcept>
 
@@ -32,23 +34,50 @@ TruthCsv::TruthCsv(const std::string& path) : file_(std::fopen(path.c_str(), "w"
 
 TruthCsv::~TruthCsv() { std::fclose(file_); }
 
+namespace {
+// One CSV row is ~90 numbers, 400 rows per simulated second: std::to_chars prints the same
+// correctly rounded digits as printf's %.Nf at a fraction of the cost.
+class Row {
+ public:
+  void num(double v, int decimals) {
+    if (n_ > 0) buf_[n_++] = ',';
+    n_ = static_cast<size_t>(std::to_chars(buf_ + n_, buf_ + sizeof buf_, v, std::chars_format::fixed, decimals).ptr - buf_);
+  }
+  void flag(bool v) {
+    if (n_ > 0) buf_[n_++] = ',';
+    buf_[n_++] = v ? '1' : '0';
+  }
+  void write(std::FILE* f) {
+    buf_[n_++] = '\n';
+    std::fwrite(buf_, 1, n_, f);
+  }
+
+ private:
+  char buf_[4096];  // ~90 numbers of at most ~20 characters
+  size_t n_ = 0;
+};
+}  // namespace
+
 void TruthCsv::row(const sf::world::World& w) {
+  Row r;
   const auto b = w.base();
-  std::fprintf(file_, "%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", w.time_ns() * 1e-9, b.pos_m[0],
-               b.pos_m[1], b.pos_m[2], b.quat[0], b.quat[1], b.quat[2], b.quat[3]);
+  r.num(w.time_ns() * 1e-9, 4);
+  for (int i = 0; i < 3; ++i) r.num(b.pos_m[i], 6);
+  for (int i = 0; i < 4; ++i) r.num(b.quat[i], 6);
   for (int l = 0; l < kLegs; ++l) {
     const auto f = w.foot(l);
-    const auto& c = f.contact_normal;
-    const auto& p = f.contact_point_m;
-    const auto& q = f.sole_quat;
-    const auto& x = f.wrench;
-    std::fprintf(file_, ",%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,"
-                 "%.3f,%.3f,%.3f,%.4f,%.4f,%.4f,%.4f,%.4f",
-                 f.in_contact ? 1 : 0, f.normal_force_n, c[0], c[1], c[2], p[0], p[1], p[2], q[0],
-                 q[1], q[2], q[3], x[0], x[1], x[2], x[3], x[4], x[5], f.ankle_pitch_rad * 57.29577951308232,
-                 f.ankle_roll_rad * 57.29577951308232);
+    r.flag(f.in_contact);
+    r.num(f.normal_force_n, 3);
+    for (int i = 0; i < 3; ++i) r.num(f.contact_normal[i], 6);
+    for (int i = 0; i < 3; ++i) r.num(f.contact_point_m[i], 6);
+    for (int i = 0; i < 4; ++i) r.num(f.sole_quat[i], 6);
+    for (int i = 0; i < 3; ++i) r.num(f.wrench[i], 3);
+    for (int i = 3; i < 6; ++i) r.num(f.wrench[i], 4);
+    r.num(f.ankle_pitch_rad * 57.29577951308232, 4);
+    r.num(f.ankle_roll_rad * 57.29577951308232, 4);
   }
-  std::fprintf(file_, ",%.4f\n", plank_a_slope_deg(w));
+  r.num(plank_a_slope_deg(w), 4);
+  r.write(file_);
 }
 
 namespace {
