@@ -140,6 +140,9 @@ uint32_t foot_hal_wait_tick(void) {
     __asm volatile("wfi" ::: "memory");
     SCB_ICSR = SCB_ICSR_PENDSTCLR;
   }
+  /* After an overrun the tick was already due and no wfi ran: clear its pending state too,
+   * or it would wake every SPI wait of the next pass at once (a busy loop). */
+  SCB_ICSR = SCB_ICSR_PENDSTCLR;
   uint32_t now = DWT_CYCCNT;
   uint32_t ticks = (now - last_tick_cycles + CYCLES_PER_TICK / 2u) / CYCLES_PER_TICK;
   last_tick_cycles = now;
