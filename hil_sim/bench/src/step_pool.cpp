@@ -54,7 +54,7 @@ StepPool::~StepPool() {
 
 void StepPool::take_jobs(uint64_t generation, int count) {
   for (;;) {
-    uint64_t t = ticket_.load(std::memory_order_acquire);
+    uint64_t t = ticket_.load(std::memory_order_seq_cst);
     // A thread still holding an older step's generation takes nothing from this one (and
     // compares with its own step's count: count_ may already be the next step's).
     if ((t >> 32) != (generation & 0xFFFFFFFFu) || static_cast<int>(t & 0xFFFFFFFFu) >= count) return;
@@ -71,14 +71,16 @@ void StepPool::take_jobs(uint64_t generation, int count) {
 
 void StepPool::start(int count, std::function<void(int)> job) {
   if (running_ != 0) throw std::logic_error("step pool: start() before the last step's wait()");
+  running_ = generation_.load() + 1;
+  // The new step's ticket goes out before its count: a worker still holding the previous
+  // step that reads the new count then sees the new ticket too, and takes nothing.
+  ticket_.store((running_ & 0xFFFFFFFFu) << 32, std::memory_order_seq_cst);
   job_ = std::move(job);
-  count_.store(count, std::memory_order_relaxed);
+  count_.store(count, std::memory_order_seq_cst);
   errors_.assign(static_cast<size_t>(count), nullptr);
   done_.store(0, std::memory_order_relaxed);
   {
     std::lock_guard<std::mutex> lock(mutex_);  // a worker about to block sees the change
-    running_ = generation_.load() + 1;
-    ticket_.store((running_ & 0xFFFFFFFFu) << 32, std::memory_order_release);
     generation_.store(running_, std::memory_order_release);
   }
   if (!workers_.empty()) wake_.notify_all();
@@ -86,7 +88,7 @@ void StepPool::start(int count, std::function<void(int)> job) {
 
 void StepPool::wait() {
   if (running_ == 0) return;
-  const int count = count_.load(std::memory_order_relaxed);
+  const int count = count_.load(std::memory_order_relaxed);  // this thread wrote it
   take_jobs(running_, count);
   wait_for([&] { return done_.load(std::memory_order_acquire) == count; }, false);
   running_ = 0;
@@ -110,7 +112,7 @@ void StepPool::worker_loop() {
     }
     seen = generation_.load(std::memory_order_acquire);
     if (stopping_.load()) return;
-    take_jobs(seen, count_.load(std::memory_order_relaxed));  // written before the generation
+    take_jobs(seen, count_.load(std::memory_order_seq_cst));  // see start()
   }
 }
 

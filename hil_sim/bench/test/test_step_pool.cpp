@@ -23,6 +23,16 @@ TEST(StepPool, EveryJobRunsOncePerStepOnAnyThreadCount) {
   }
 }
 
+TEST(StepPool, StepsWithDifferentJobCountsRunEachJobOnce) {
+  StepPool pool(4);
+  for (int step = 0; step < 3000; ++step) {
+    const int count = step % 2 == 0 ? 1 : 4;
+    std::array<std::atomic<int>, 4> runs{};
+    pool.run(count, [&](int job) { runs[static_cast<size_t>(job)].fetch_add(1); });
+    for (int job = 0; job < 4; ++job) ASSERT_EQ(runs[static_cast<size_t>(job)].load(), job < count ? 1 : 0);
+  }
+}
+
 TEST(StepPool, CallerWorksBetweenStartAndWait) {
   StepPool pool(2);
   std::array<int, 4> result{};
