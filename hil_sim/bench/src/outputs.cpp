@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace sf::bench {
 
@@ -39,22 +40,28 @@ namespace {
 // correctly rounded digits as printf's %.Nf at a fraction of the cost.
 class Row {
  public:
+  Row() { line_.reserve(2048); }
   void num(double v, int decimals) {
-    if (n_ > 0) buf_[n_++] = ',';
-    n_ = static_cast<size_t>(std::to_chars(buf_ + n_, buf_ + sizeof buf_, v, std::chars_format::fixed, decimals).ptr - buf_);
+    // Any double with <= 6 decimals fits (1e308 is 309 digits before the point).
+    char digits[400];
+    const auto r = std::to_chars(digits, digits + sizeof digits, v, std::chars_format::fixed, decimals);
+    separate();
+    line_.append(digits, r.ptr);
   }
   void flag(bool v) {
-    if (n_ > 0) buf_[n_++] = ',';
-    buf_[n_++] = v ? '1' : '0';
+    separate();
+    line_.push_back(v ? '1' : '0');
   }
   void write(std::FILE* f) {
-    buf_[n_++] = '\n';
-    std::fwrite(buf_, 1, n_, f);
+    line_.push_back('\n');
+    std::fwrite(line_.data(), 1, line_.size(), f);
   }
 
  private:
-  char buf_[4096];  // ~90 numbers of at most ~20 characters
-  size_t n_ = 0;
+  void separate() {
+    if (!line_.empty()) line_.push_back(',');
+  }
+  std::string line_;
 };
 }  // namespace
 
