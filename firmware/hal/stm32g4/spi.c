@@ -84,9 +84,11 @@ static void drain_rx_fifo(uint32_t base) {
 }
 
 /* Both DMA requests stay enabled: every transfer is a DMA transfer, and a request only
- * moves data while its channel is enabled. The RX channel is always enabled before the TX
- * channel, which is the order RM0440 asks for (no byte goes out before its answer has a
- * place to go). */
+ * moves data while its channel is enabled. RM0440 39.4.9 lists RXDMAEN, channels, TXDMAEN,
+ * then SPE, and clears the enables last when closing; keeping the enables (and SPE) set is
+ * a deliberate shortcut that keeps the part of that order which matters: the RX channel is
+ * always enabled before the TX channel, so no byte goes out before its answer has a place
+ * to go, and the first byte leaves when the TX channel is enabled. */
 static void spi_configure(uint32_t base, uint32_t mode_bits, uint32_t br) {
   SPI_CR1(base) = 0;
   SPI_CR2(base) = SPI_CR2_DS_8BIT | SPI_CR2_FRXTH | SPI_CR2_RXDMAEN | SPI_CR2_TXDMAEN;
@@ -140,7 +142,10 @@ static void dma_stop(const spi_bus *b) {
   b->rx[CCR] = 0;
   b->tx[CCR] = 0;
   DMA_IFCR = b->flags;
-  NVIC_ICPR0 = b->irqs; /* after the flags: a still-set flag would pend it again */
+  /* The IFCR write is buffered on AHB: read ISR back so the flags (and the level-sensitive
+   * interrupt line) are down before ICPR, or the line would pend the interrupt again. */
+  (void)DMA_ISR;
+  NVIC_ICPR0 = b->irqs;
 }
 
 static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
@@ -184,7 +189,7 @@ static foot_hal_status wait_received(const spi_bus *b, const spi_job *j) {
   if ((isr & b->rx_done) != 0u) return FOOT_HAL_OK;
   const uint32_t start = foot_hal_cycles();
   for (uint32_t now = start;;) {
-    __asm volatile("wfi" ::: "memory");
+    __asm volatile("dsb\n wfi" ::: "memory");
     const uint32_t woke = foot_hal_cycles();
     slept_cycles += woke - now;
     now = woke;
@@ -206,8 +211,12 @@ static foot_hal_status finish(unsigned bus) {
   dma_stop(b);
   cs_write(j->dev, true);
   j->active = false;
-  /* After a failure, drop what is left in the RX FIFO so the next transfer starts aligned. */
-  if (status != FOOT_HAL_OK) drain_rx_fifo(b->spi_base);
+  /* After a failure, let a byte still shifting arrive, then drop what is in the RX FIFO so
+   * the next transfer starts aligned. */
+  if (status != FOOT_HAL_OK) {
+    (void)wait_flag(b->spi_base, SPI_SR_BSY, 0u);
+    drain_rx_fifo(b->spi_base);
+  }
   return status;
 }
 
