@@ -271,9 +271,21 @@ void Core::on_interrupt(uc_engine* uc, uint32_t intno, void* user) {
   uc_emu_stop(uc);
 }
 
-bool Core::on_tlb_fill(uc_engine*, uint64_t vaddr, uc_mem_type type, uc_tlb_entry* entry, void*) {
+bool Core::on_tlb_fill(uc_engine*, uint64_t vaddr, uc_mem_type type, uc_tlb_entry* entry, void* user) {
   entry->paddr = vaddr;  // no MPU: physical = virtual
-  entry->perms = type == UC_MEM_FETCH ? UC_PROT_ALL : static_cast<uc_prot>(UC_PROT_READ | UC_PROT_WRITE);
+  entry->perms = static_cast<uc_prot>(UC_PROT_READ | UC_PROT_WRITE);
+  if (type != UC_MEM_FETCH) return true;
+  // ARMv7-M default memory map: the peripheral region and everything from 0xA000_0000 up
+  // (devices, the private peripheral bus, vendor system) are execute-never.
+  const auto a = static_cast<uint32_t>(vaddr);
+  if ((a >= 0x40000000u && a < 0x60000000u) || a >= 0xA0000000u) {
+    auto* self = static_cast<Core*>(user);
+    char why[96];
+    std::snprintf(why, sizeof why, "MemManage fault: instruction fetch at 0x%08X, an execute-never region", a);
+    self->lock_up(self->block_pc_, why);
+    return false;
+  }
+  entry->perms = UC_PROT_ALL;
   return true;
 }
 

@@ -11,6 +11,7 @@
  *            RX channel's interrupt is pending, and report what it saw (ID 0x7A3),
  *       0x5C run a function copied into SRAM, rewrite its immediate, run it again, and
  *            report both results (ID 0x7A4: 0x11 then 0x22 when the rewrite is seen),
+ *       0x58 jump into the peripheral region (execute-never: the core must fault),
  *       anything else: echoed back on ID 0x7A2. */
 #include <stdint.h>
 
@@ -238,6 +239,8 @@ static void serve_rx(void) {
       dma_test();
     } else if (d[0] == 0x5C) {
       sram_code_test();
+    } else if (d[0] == 0x58) {
+      ((void (*)(void))(SPI1 | 1u))(); /* SPI1's registers as code */
     } else if (d[0] == 0xF1) {
       uint32_t sr = flash_test(d);
       uint8_t out[8] = {(uint8_t)sr, (uint8_t)(sr >> 8), (uint8_t)(sr >> 16), (uint8_t)(sr >> 24)};

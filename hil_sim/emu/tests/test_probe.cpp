@@ -207,6 +207,14 @@ TEST(ProbeFirmware, CodeRunFromSramSeesItsRewrite) {
   EXPECT_FALSE(mcu.lockup().locked) << mcu.lockup().reason;
 }
 
+TEST(ProbeFirmware, FetchFromThePeripheralRegionIsAFault) {
+  FootMcu mcu(flash_probe("xn_fetch"), quiet());
+  EXPECT_TRUE(command_reply(mcu, 0x58, 0x7A2).empty());
+  ASSERT_TRUE(mcu.lockup().locked);
+  EXPECT_NE(mcu.lockup().reason.find("execute-never"), std::string::npos) << mcu.lockup().reason;
+  EXPECT_NE(mcu.lockup().reason.find("0x40013000"), std::string::npos) << mcu.lockup().reason;
+}
+
 TEST(ProbeFirmware, DmaTransfersAreTheSameWhateverTheQuantum) {
   const std::string image = flash_probe("dma_determinism");
   FootMcu a(image, quiet()), b(image, quiet());
