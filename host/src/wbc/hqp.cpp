@@ -58,6 +58,27 @@ struct HierarchicalQp::Level {
   Eigen::HouseholderQR<HqpMatrix> qr_b;         // least squares in the row space
 };
 
+namespace {
+// The inequality rows of levels 0..p for a QP over z with x = x0 + basis z, in eiquadprog's
+// form C z + cv >= 0 over C's first basis.cols() columns: D_j x <= held_j for the levels
+// above p, D_p x <= f_p for level p. Rows past a level's own count are padding that is
+// never active (0 z + 1 >= 0).
+template <typename Levels, typename Basis, typename Point>
+void fill_inequalities(const Levels& levels, int p, const Basis& basis, const Point& x0, QpSlot& s) {
+  for (int j = 0; j <= p; ++j) {
+    const auto& lj = *levels[static_cast<size_t>(j)];
+    const int rows = lj.task.ineq_rows();
+    auto c_blk = s.c.middleRows(lj.ineq_offset, lj.cap.ineq_rows);
+    auto cv_blk = s.cv.segment(lj.ineq_offset, lj.cap.ineq_rows);
+    c_blk.setZero();
+    cv_blk.setOnes();
+    if (rows == 0) continue;
+    c_blk.topLeftCorner(rows, basis.cols()).noalias() = -lj.task.d * basis;
+    cv_blk.head(rows) = (j < p ? lj.held.head(rows) : lj.task.f) - lj.task.d * x0;
+  }
+}
+}  // namespace
+
 HierarchicalQp::HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity>& levels,
                                QpSolverKind solver)
     : n_(n_vars), x_(Eigen::VectorXd::Zero(n_vars)), x_p_(Eigen::VectorXd::Zero(n_vars)) {
@@ -183,17 +204,7 @@ bool HierarchicalQp::solve_level(int p) {
     }
   } else {
     QpSlot& s = lv.exact[static_cast<size_t>(r_next)];
-    for (int j = 0; j <= p; ++j) {
-      const Level& lj = *levels_[static_cast<size_t>(j)];
-      const int rows = lj.task.ineq_rows();
-      auto c_blk = s.c.middleRows(lj.ineq_offset, lj.cap.ineq_rows);
-      auto cv_blk = s.cv.segment(lj.ineq_offset, lj.cap.ineq_rows);
-      c_blk.setZero();
-      cv_blk.setOnes();  // padding rows: 0 z + 1 >= 0, never active
-      if (rows == 0) continue;
-      c_blk.topRows(rows).noalias() = -lj.task.d * basis_next;
-      cv_blk.head(rows) = (j < p ? lj.held.head(rows) : lj.task.f) - lj.task.d * x_p_;
-    }
+    fill_inequalities(levels_, p, basis_next, x_p_, s);
     lv.report.qp_status = s.qp->solve(s.h, s.g, s.c, s.cv, s.y);
     exact_ok = lv.report.qp_status == QpStatus::kOptimal;
     lv.report.qp_iterations = s.qp->last_iterations();
@@ -216,17 +227,10 @@ bool HierarchicalQp::solve_level(int p) {
     s.h.bottomRightCorner(cap_in, cap_in).setIdentity();
     s.g.setZero();
     s.g.head(r).noalias() = -m.transpose() * rhs;
-    for (int j = 0; j <= p; ++j) {
-      const Level& lj = *levels_[static_cast<size_t>(j)];
-      const int rows = lj.task.ineq_rows();
-      auto c_blk = s.c.middleRows(lj.ineq_offset, lj.cap.ineq_rows);
-      auto cv_blk = s.cv.segment(lj.ineq_offset, lj.cap.ineq_rows);
-      c_blk.setZero();
-      cv_blk.setOnes();
-      if (rows == 0) continue;
-      c_blk.topLeftCorner(rows, r).noalias() = -lj.task.d * basis_;
-      cv_blk.head(rows) = (j < p ? lj.held.head(rows) : lj.task.f) - lj.task.d * x_;
-      if (j == p) c_blk.block(0, r, rows, rows).setIdentity();
+    fill_inequalities(levels_, p, basis_, x_, s);
+    // This level's rows get their slacks: D_p x - w <= f_p.
+    if (const int rows = t.ineq_rows(); rows > 0) {
+      s.c.block(lv.ineq_offset, r, rows, rows).setIdentity();
     }
     const QpStatus st = s.qp->solve(s.h, s.g, s.c, s.cv, s.y);
     lv.report.qp_status = st;
