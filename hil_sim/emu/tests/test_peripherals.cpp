@@ -126,14 +126,25 @@ TEST(Pwr, BoostModeBeforeTheSwitchWithVosfWhileSettling) {
   EXPECT_NE(why.find("after"), std::string::npos);
 }
 
-TEST(Spi, ByteTimeFromBaudRateAndFifoFlags) {
+// SPI1 as master in mode 3, 8-bit frames with FRXTH, baud-rate divider 2^(br+1), enabled,
+// with an echoing slave selected.
+struct SpiRig {
+  explicit SpiRig(unsigned br) {
+    wr(spi, 0x04, (7u << 8) | (1u << 12));
+    wr(spi, 0x00, 3u | (1u << 2) | (br << 3) | (1u << 8) | (1u << 9) | (1u << 6));
+  }
   VirtualClock c;
-  UnmodelledLog log(false);
+  UnmodelledLog log{false};
   uint32_t pc = 0;
   EchoSlave slave;
-  Spi spi("SPI1", kSpi1Base, c, [&slave] { return &slave; }, [] { return true; }, log, pc);
-  wr(spi, 0x04, (7u << 8) | (1u << 12));
-  wr(spi, 0x00, 3u | (1u << 2) | (3u << 3) | (1u << 8) | (1u << 9) | (1u << 6));  // mode 3, /16
+  Spi spi{"SPI1", kSpi1Base, c, [this] { return &slave; }, [] { return true; }, log, pc};
+};
+
+TEST(Spi, ByteTimeFromBaudRateAndFifoFlags) {
+  SpiRig rig(3);  // /16
+  VirtualClock& c = rig.c;
+  Spi& spi = rig.spi;
+  EchoSlave& slave = rig.slave;
   EXPECT_TRUE(spi.write(0x0C, 1, 0x5A));
   const uint32_t busy_sr = rd(spi, 0x08);  // (one read: a second one would wait for the byte)
   EXPECT_TRUE(busy_sr & (1u << 7));        // BSY
@@ -153,13 +164,9 @@ TEST(Spi, ByteTimeFromBaudRateAndFifoFlags) {
 }
 
 TEST(Spi, PollingAnUnchangedStatusStallsToTheNextChange) {
-  VirtualClock c;
-  UnmodelledLog log(false);
-  uint32_t pc = 0;
-  EchoSlave slave;
-  Spi spi("SPI1", kSpi1Base, c, [&slave] { return &slave; }, [] { return true; }, log, pc);
-  wr(spi, 0x04, (7u << 8) | (1u << 12));
-  wr(spi, 0x00, 3u | (1u << 2) | (7u << 3) | (1u << 8) | (1u << 9) | (1u << 6));  // /256
+  SpiRig rig(7);  // /256
+  VirtualClock& c = rig.c;
+  Spi& spi = rig.spi;
   EXPECT_TRUE(spi.write(0x0C, 1, 0x01));
   const uint64_t start = c.cycles;
   rd(spi, 0x08);
