@@ -342,7 +342,7 @@ messages:
     comment: "Measured joint state of the {foot} leg."
     signals:
       - {name: Tick, bits: 32}
-      - {name: "Position_{}", each: [HAA, HFE, KFE], bits: 32, signed: true, scale: 1e-6, min: -6.3, max: 6.3, unit: rad}
+      - {name: "Position_{}", each: [HAA, HFE, KFE], bits: 32, signed: true, scale: 1e-6, min: -3 * pi, max: 3 * pi, unit: rad, comment: "Joint angle {}; the range is the URDF's HFE/KFE limits (+-3 pi), so a fallen robot's angles still decode."}
       - {name: "Velocity_{}", each: [HAA, HFE, KFE], bits: 16, signed: true, scale: 0.001, min: -32, max: 32, unit: rad/s}
       - {name: "Torque_{}", each: [HAA, HFE, KFE], bits: 16, signed: true, scale: 0.01, min: -300, max: 300, unit: Nm}
 

@@ -38,6 +38,8 @@ ADDED_SIGNALS = {"LastCommand", "LastCommandStatus", "CommandsRefused", "ConfigP
                  "AllowDowngrade"}
 FIRST_MAXIMUM = {("ParamReply", "Status"): 4, ("FwUpdateStatus", "State"): 4, ("FwUpdateStatus", "Error"): 5,
                  ("FwUpdateControl", "Op"): 2}
+# Physical ranges widened later (|value| limit the first vectors drew within).
+FIRST_RANGE = {("JointState", f"Position_{j}"): 6.3 for j in ("HAA", "HFE", "KFE")}
 
 
 def random_values(msg, rng):
@@ -53,6 +55,10 @@ def random_values(msg, rng):
         else:
             lo, hi = raw_limits(sig)
             hi = min(hi, FIRST_MAXIMUM.get((family, sig.name), hi))
+            if (family, sig.name) in FIRST_RANGE:
+                r = FIRST_RANGE[(family, sig.name)]
+                lo = max(lo, math.ceil((-r - sig.offset) / sig.scale - 1e-9))
+                hi = min(hi, math.floor((r - sig.offset) / sig.scale + 1e-9))
             values[sig.name] = rng.randint(lo, hi) * sig.scale + sig.offset
     return values
 

@@ -39,8 +39,26 @@ uint64_t monotonic_us() {
 
 }  // namespace
 
+void FootdHealth::record_compute_us(double us) {
+  const int bin = std::clamp(static_cast<int>(us / 10.0), 0, kComputeBins - 1);
+  ++compute_hist[static_cast<size_t>(bin)];
+}
+
+double FootdHealth::compute_percentile_us(double p) const {
+  uint64_t total = 0;
+  for (uint32_t c : compute_hist) total += c;
+  if (total == 0) return 0.0;
+  const double want = p * static_cast<double>(total);
+  uint64_t seen = 0;
+  for (int b = 0; b < kComputeBins; ++b) {
+    seen += compute_hist[static_cast<size_t>(b)];
+    if (static_cast<double>(seen) >= want) return 10.0 * b + 5.0;
+  }
+  return 10.0 * kComputeBins;
+}
+
 void Logger::log(const char* level, const char* fmt, ...) {
-  char msg[512];
+  char msg[1024];
   va_list ap;
   va_start(ap, fmt);
   std::vsnprintf(msg, sizeof msg, fmt, ap);
@@ -60,8 +78,14 @@ Footd::Footd(const FootdConfig& config, Logger& log)
       model_(load_robot_params(config.robot_params_path, config.share_dir)),
       wbc_(model_, config.wbc),
       standing_(config.standing),
-      guard_(config.guard) {
+      guard_(config.guard),
+      shaper_(config.velocity_limits),
+      walking_(config.walking, config.wbc.lambda_min_n, model_.params().gravity_mps2) {
   if (!cfg_.command_log_file.empty()) command_log_ = std::make_unique<CommandLog>(cfg_.command_log_file);
+  if (cfg_.command_udp_port != 0) {
+    endpoint_ = std::make_unique<CommandEndpoint>(cfg_.command_udp_port);
+    log_.log("info", "command endpoint: udp 127.0.0.1:%d (vel / walk / stand / mode / status)", cfg_.command_udp_port);
+  }
   const AnkleLimits limits = ankle_limits(model_.params());
   for (DriftCorrector& d : drift_) d = DriftCorrector(limits);
   log_.log("info", "footd: foot bus %s, robot bus %s, %s clock, mode %s, gamma %.2f, solver %s",
@@ -102,11 +126,12 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
   if (!streaming_requested_) request_streaming(now_us);
   feet_.drain(now_us);
   supervisor_.update(now_us);
+  if (endpoint_) poll_commands();
   bool ok = false;
   if (state_ok) {
     VectorQ q;
     VectorV v;
-    model_.state_to_qv(robot_.state(), q, v);
+    model_.state_to_qv(robot_state(), q, v);
     wbc_.update_model(q, v);
     update_contacts();
     if (!wbc_active_ && settle(out_.torque_nm)) {
@@ -129,7 +154,7 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
         contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
         contacts_.sensed_q_wf[i] = dr.q_wf;
       }
-      ok = wbc_.solve(contacts_, standing_.reference(t_s_, model_, contacts_.in_contact), out_);
+      ok = wbc_.solve(contacts_, motion_reference(), out_);
       // Hand over from the joint hold to the WBC gradually, so the contact forces are not
       // redistributed in one step (which the feet answer with a slip).
       const double alpha = std::clamp((t_s_ - health_.wbc_start_s) / kHandover_s, 0.0, 1.0);
@@ -149,13 +174,12 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
   const GuardedCommand& cmd = guard_.filter(ok, out_.torque_nm);
   if (command_log_) command_log_->record(t_s_, tick, wbc_active_, ok, wbc_.mode(), contacts_, out_, model_, feet_);
   robot_.send_torques(tick, cmd.torque_nm, cmd.damping());
-  const std::array<ContactHintValue, kNumLegs> hints{ContactHintValue::kStance, ContactHintValue::kStance,
-                                                     ContactHintValue::kStance, ContactHintValue::kStance};
-  feet_.contact_hint(hints);
+  feet_.contact_hint(hints_);
   if (tick % 4 == 0) feet_.time_sync(now_us);  // 100 Hz
   ++health_.ticks;
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
   health_.compute_us_sum += us;
+  health_.record_compute_us(us);
   if (us > health_.compute_us_max) health_.compute_us_max = us;
   if (t_s_ >= next_health_s_) {
     log_health();
@@ -210,7 +234,8 @@ bool Footd::settle(std::array<double, kNumJoints>& torque_nm) {
 void Footd::log_health() {
   const GuardCounters& g = guard_.counters();
   const FootSupervisorCounters fs = supervisor_.totals();
-  char feet[96];
+  char feet[96], walk[256];
+  format_walk_health(walk, sizeof walk);
   int n = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const FootState& f = feet_.foot(leg);
@@ -224,8 +249,9 @@ void Footd::log_health() {
            "\"held_ticks\": %llu, \"damping_ticks\": %llu, \"incomplete_state\": %llu, "
            "\"bridged_state\": %llu, \"state_losses\": %llu, "
            "\"decode_errors\": %llu, \"compute_us_mean\": %.1f, \"compute_us_max\": %.1f, "
+           "\"compute_us_median\": %.0f, \"compute_us_p99\": %.0f, "
            "\"feet\": \"%s\", \"foot_events\": {\"stale\": %llu, \"faults\": %llu, \"reboots\": %llu, "
-           "\"recommands\": %llu, \"clear_faults\": %llu, \"counter_reports\": %llu}}",
+           "\"recommands\": %llu, \"clear_faults\": %llu, \"counter_reports\": %llu}%s}",
            static_cast<unsigned long long>(health_.ticks), controller_mode_name(wbc_.mode()),
            command_mode_name(guard_.mode()), static_cast<unsigned long long>(g.failed_solves),
            static_cast<unsigned long long>(g.held_ticks), static_cast<unsigned long long>(g.damping_ticks),
@@ -235,10 +261,10 @@ void Footd::log_health() {
            static_cast<unsigned long long>(feet_.decoder().counters().total_errors() +
                                            robot_.decoder().counters().total_errors()),
            health_.ticks ? health_.compute_us_sum / static_cast<double>(health_.ticks) : 0.0,
-           health_.compute_us_max, feet, static_cast<unsigned long long>(fs.stale),
+           health_.compute_us_max, health_.compute_percentile_us(0.5), health_.compute_percentile_us(0.99), feet, static_cast<unsigned long long>(fs.stale),
            static_cast<unsigned long long>(fs.faults), static_cast<unsigned long long>(fs.reboots),
            static_cast<unsigned long long>(fs.recommands), static_cast<unsigned long long>(fs.clear_faults),
-           static_cast<unsigned long long>(fs.counter_reports));
+           static_cast<unsigned long long>(fs.counter_reports), walk);
 }
 
 bool Footd::robot_state_usable(uint32_t tick) {

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "sf/host/can_link.h"
+#include "sf/host/command_endpoint.h"
 #include "sf/host/command_log.h"
 #include "sf/host/command_guard.h"
 #include "sf/host/drift_correction.h"
@@ -18,6 +19,8 @@
 #include "sf/host/footd_config.h"
 #include "sf/host/robot_bus.h"
 #include "sf/host/standing.h"
+#include "sf/host/velocity_command.h"
+#include "sf/host/walking.h"
 #include "sf/host/wbc.h"
 
 namespace sf::host {
@@ -44,6 +47,11 @@ struct FootdHealth {
   double compute_us_max = 0.0;
   double compute_us_sum = 0.0;
   std::array<uint64_t, kNumLegs> drift_corrections{};
+  // Tick compute times in 10 us bins (the last: 20 ms and more), for the median and p99.
+  static constexpr int kComputeBins = 2001;
+  std::array<uint32_t, kComputeBins> compute_hist{};
+  void record_compute_us(double us);
+  double compute_percentile_us(double p) const;  // bin centre; 0 before any tick
 };
 
 // Requests from signal handlers, read once per tick.
@@ -79,6 +87,18 @@ class Footd : private FootEventSink {
   void apply_requests(FootdControl& control);
   void log_health();
   bool robot_state_usable(uint32_t tick);
+  // The robot state the controller runs on: the one switch point of its source. Today the
+  // robot bus's JointState + BaseStatePose/Twist (the bench's stand-in for the torso IMU and
+  // a state estimator); the base state estimator (issue 11) takes its place here.
+  const RobotState& robot_state() const { return robot_.state(); }
+  // Locomotion (footd_locomotion.cpp): the motion reference of this tick, standing or
+  // walking; while walking it also sets the contact set, load bounds and contact hints.
+  WbcReference motion_reference();
+  VelocityCommand wanted_command() const;
+  std::array<bool, kNumLegs> sensed_contacts() const;
+  int format_walk_health(char* buf, size_t size) const;
+  void poll_commands();  // the live command endpoint, every tick
+  void reply_status();
 
   FootdConfig cfg_;
   Logger& log_;
@@ -90,6 +110,14 @@ class Footd : private FootEventSink {
   WholeBodyController wbc_;
   StandingController standing_;
   CommandGuard guard_;
+  CommandShaper shaper_;
+  WalkingController walking_;
+  std::unique_ptr<CommandEndpoint> endpoint_;  // command.udp_port; null when off
+  LiveCommand live_;
+  uint64_t commands_refused_ = 0, watchdog_stops_ = 0;
+  bool watchdog_tripped_ = false;
+  std::array<ContactHintValue, kNumLegs> hints_{ContactHintValue::kStance, ContactHintValue::kStance,
+                                                ContactHintValue::kStance, ContactHintValue::kStance};
   std::array<DriftCorrector, kNumLegs> drift_;
   ContactInput contacts_;
   std::array<bool, kNumLegs> touched_down_{};  // latched stance since standing started

@@ -861,9 +861,9 @@ struct JointState {
   static constexpr int kBytes = 32;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 12;  // with the two E2E signals
-  static constexpr double kPositionHaaScale = 1e-06, kPositionHaaMin = -6.3, kPositionHaaMax = 6.3;
-  static constexpr double kPositionHfeScale = 1e-06, kPositionHfeMin = -6.3, kPositionHfeMax = 6.3;
-  static constexpr double kPositionKfeScale = 1e-06, kPositionKfeMin = -6.3, kPositionKfeMax = 6.3;
+  static constexpr double kPositionHaaScale = 1e-06, kPositionHaaMin = -9.42477796076938, kPositionHaaMax = 9.42477796076938;
+  static constexpr double kPositionHfeScale = 1e-06, kPositionHfeMin = -9.42477796076938, kPositionHfeMax = 9.42477796076938;
+  static constexpr double kPositionKfeScale = 1e-06, kPositionKfeMin = -9.42477796076938, kPositionKfeMax = 9.42477796076938;
   static constexpr double kVelocityHaaScale = 0.001, kVelocityHaaMin = -32.0, kVelocityHaaMax = 32.0;
   static constexpr double kVelocityHfeScale = 0.001, kVelocityHfeMin = -32.0, kVelocityHfeMax = 32.0;
   static constexpr double kVelocityKfeScale = 0.001, kVelocityKfeMin = -32.0, kVelocityKfeMax = 32.0;
