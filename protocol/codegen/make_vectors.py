@@ -35,6 +35,9 @@ def raw_limits(sig):
 # existing vector stays byte for byte; the additions get cases of their own (added_cases).
 ADDED_SIGNALS = {"LastCommand", "LastCommandStatus", "CommandsRefused", "ConfigPageB"}
 FIRST_MAXIMUM = {("ParamReply", "Status"): 4, ("FwUpdateStatus", "State"): 4}
+# Messages added after the first vectors were cut: left out of the first random pass (which
+# would shift every later draw) and given their cases at the end of added_cases.
+ADDED_MESSAGES = {"TorsoImu"}
 
 
 def random_values(msg, rng):
@@ -79,6 +82,15 @@ def added_cases(codec, rng):
         frame(codec, hb.frame_id, e2e_protect(hb.frame_id, raw, 8), "range")]})
     cases.append({"name": "ParamReply_RF/busy", "frames": [ok_frame(
         codec, "ParamReply_RF", {"Op": 2, "ParamId": 0, "Value": 0.0, "Status": 6}, rng.randint(0, 255))]})
+    for name in sorted(ADDED_MESSAGES):
+        msg = codec.message(name)
+        cases.append({"name": f"{name}/random", "frames": [
+            ok_frame(codec, name, random_values(msg, rng), rng.randint(0, 255))]})
+    imu = {"Tick": 4000, "AngRate_X": 0.0123, "AngRate_Y": -7.8539, "AngRate_Z": 1e-6,
+           "SpecForce_X": -0.51234, "SpecForce_Y": 0.0, "SpecForce_Z": 9.80665,
+           "Saturated_Gyro": 1, "Saturated_Accel": 0, "DeviceError": 0}
+    cases.append({"name": "TorsoImu/standing_gyro_saturated",
+                  "frames": [ok_frame(codec, "TorsoImu", imu, rng.randint(0, 255))]})
     return cases
 
 
@@ -101,6 +113,8 @@ def main():
     rng = random.Random(20200501)
     cases = []
     for msg in sorted(codec.db.messages, key=lambda m: m.frame_id):
+        if msg.name in ADDED_MESSAGES:
+            continue
         counter = rng.randint(0, 255)
         cases.append({"name": f"{msg.name}/random", "frames": [
             ok_frame(codec, msg.name, random_values(msg, rng), counter)]})
