@@ -34,13 +34,16 @@ sf_host_gtest(host_test_link tests/test_link.cpp)
 target_link_libraries(host_test_link PRIVATE sf_host_link)
 
 # --- estimation: drift correction (eq. 3-6), surface frames, plane fit --------------------
-add_library(sf_host_estimation STATIC src/estimation/drift_correction.cpp src/estimation/plane_fit.cpp)
+add_library(sf_host_estimation STATIC src/estimation/drift_correction.cpp src/estimation/plane_fit.cpp
+            src/estimation/contact_estimator.cpp src/estimation/base_estimator.cpp)
 target_include_directories(sf_host_estimation PUBLIC include)
 target_link_libraries(sf_host_estimation PUBLIC Eigen3::Eigen)
 sf_host_target(sf_host_estimation)
 
 sf_host_gtest(host_test_estimation tests/test_estimation.cpp)
 target_link_libraries(host_test_estimation PRIVATE sf_host_estimation)
+sf_host_gtest(host_test_base_estimator tests/test_base_estimator.cpp tests/test_contact_estimator.cpp)
+target_link_libraries(host_test_base_estimator PRIVATE sf_host_estimation)
 
 # --- settings: robot parameters file, controller and solver names (no Pinocchio) ----------
 # Apart from the controller so footd's configuration parser (and its fuzz target) links
@@ -96,6 +99,11 @@ set_source_files_properties(perf/bench_wbc_tsid.cpp PROPERTIES COMPILE_DEFINITIO
 sf_host_target(bench_wbc)
 sf_add_bench(bench_wbc)
 
+add_executable(bench_estimation perf/bench_estimation.cpp)
+target_link_libraries(bench_estimation PRIVATE sf_host_wbc sf_host_driver)
+sf_host_target(bench_estimation)
+sf_add_bench(bench_estimation)
+
 # --- foot driver and robot bus on the generated protocol codecs ---------------------------
 add_library(sf_host_driver STATIC src/driver/message_codec.cpp src/driver/foot_driver.cpp
   src/driver/foot_supervisor.cpp src/driver/robot_bus.cpp)
@@ -118,7 +126,8 @@ target_include_directories(sf_footd_config PUBLIC include)
 target_link_libraries(sf_footd_config PUBLIC sf_host_settings sf_protocol PRIVATE yaml-cpp)
 sf_host_target(sf_footd_config)
 
-add_library(sf_footd STATIC src/footd/footd.cpp src/footd/command_log.cpp)
+add_library(sf_footd STATIC src/footd/footd.cpp src/footd/command_log.cpp src/footd/csv_writer.cpp
+            src/footd/state_estimation.cpp src/footd/estimate_log.cpp)
 target_include_directories(sf_footd PUBLIC include)
 target_link_libraries(sf_footd PUBLIC sf_footd_config sf_host_wbc sf_host_driver)
 sf_host_target(sf_footd)

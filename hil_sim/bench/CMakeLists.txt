@@ -6,7 +6,7 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_library(sf_bench STATIC src/scenario.cpp src/codec.cpp src/robot_node.cpp src/outputs.cpp
-            src/feet.cpp src/foot_health.cpp src/step_pool.cpp src/slip.cpp src/bench.cpp)
+            src/feet.cpp src/foot_health.cpp src/step_pool.cpp src/slip.cpp src/proprioception.cpp src/bench.cpp)
 target_include_directories(sf_bench PUBLIC src)
 target_link_libraries(sf_bench PUBLIC sf_world sf_bus sf_emu sf_protocol yaml-cpp nlohmann_json::nlohmann_json
                       Threads::Threads)

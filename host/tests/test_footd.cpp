@@ -287,6 +287,8 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
     pose.set("Tick", tick).set("Position_X", q(0)).set("Position_Y", q(1)).set("Position_Z", q(2));
     pose.set("Quat_W", q(6)).set("Quat_X", q(3)).set("Quat_Y", q(4)).set("Quat_Z", q(5)).send(robot_bus, c);
     Packer(0x231).set("Tick", tick).send(robot_bus, c);
+    // The torso IMU of a robot standing level: gravity's reaction along imu_link's z.
+    Packer(0x232).set("Tick", tick).set("SpecForce_Z", 9.80665).send(robot_bus, c);
     Packer(0x200).set("Tick", tick).set("SimTime_us", tick * 2500).send(robot_bus, c);
     if (tick == 250) control.mode_request.store(1);  // SIGUSR1: standard controller
 
@@ -323,6 +325,18 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   EXPECT_EQ(footd.guard().counters().failed_solves, 0u);
   EXPECT_EQ(footd.mode(), ControllerMode::kStandard);
   EXPECT_EQ(footd.health().mode_switches, 1u);
+  // The state estimator initialised from the still IMU and ran on: every foot in stance in
+  // both contact variants, the estimate against the bench's base state within millimetres.
+  const StateEstimation& est = footd.estimation();
+  EXPECT_TRUE(est.filter().initialised());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_EQ(est.contact(ContactVariant::kFootSensor, leg).state, LegContactState::kStance) << leg;
+    EXPECT_TRUE(est.filter().contact_active(leg)) << leg;
+  }
+  ASSERT_TRUE(est.error().known);
+  EXPECT_LT(est.error().position_m, 0.005);
+  EXPECT_LT(est.error().tilt_rad, 0.01);
+  EXPECT_EQ(est.filter().counters().gated, 0u);
   // Settling starts with the first tick (t = 2.5 ms) and lasts 0.5 s.
   EXPECT_NEAR(footd.health().wbc_start_s, 0.5025, 0.0026) << "WBC took over after the settle phase";
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(footd.feet().foot(leg).valid);

@@ -10,6 +10,8 @@
 #include "sf/host/command_guard.h"
 #include "sf/host/foot_driver.h"
 #include "sf/host/robot_bus.h"
+#include "sf/host/base_estimator.h"
+#include "sf/host/contact_estimator.h"
 #include "sf/host/wbc.h"
 
 namespace sf::host {
@@ -128,6 +130,60 @@ TEST(NoAlloc, BusTrafficOfATickAllocatesNothing) {
   EXPECT_EQ(feet.foot(3).frames, 200u);
   EXPECT_TRUE(feet.foot(0).valid);
   EXPECT_EQ(robot_link->stats().tx_frames, 200u * 5u);
+}
+
+TEST(NoAlloc, StateEstimationTickAllocatesNothing) {
+  // Leg kinematics, both contact HMMs and the InEKF (propagation, corrections, a contact
+  // leaving and rejoining, a gated slide, bad IMU samples): zero allocations.
+  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+  RobotState state;
+  const VectorQ q0 = model.standing_configuration(0.6, -1.2);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (int j = 0; j < kJointsPerLeg; ++j)
+      state.joint_pos_rad[static_cast<size_t>(leg * 3 + j)] = q0(model.joint_v_index(leg, j) + 1);
+  BaseEstimator filter;
+  std::array<LegContactEstimator, kNumLegs> sensed, kinematic;
+  std::array<LegMeasurement, kNumLegs> legs;
+  BodyLegKinematics body;
+  ImuSample imu;
+  imu.accel_mps2 = Eigen::Vector3d(0, 0, 9.80665);
+  model.body_kinematics(state, body);  // warm-up outside the scope
+  double t = 0.0;
+  const std::size_t before = alloc_count();
+  {
+    AllocScope scope;
+    for (int tick = 0; tick < 400; ++tick) {
+      t += 0.0025;
+      model.body_kinematics(state, body);
+      for (int leg = 0; leg < kNumLegs; ++leg) {
+        ContactEvidence e;
+        e.force_valid = e.foot_valid = true;
+        const bool lifted = leg == 1 && tick > 200 && tick < 250;  // RF lifts off and sets down
+        e.force_normal_n = lifted ? 0.0 : 120.0;
+        e.foot_pos_w.z() = lifted ? 0.002 * (tick - 200) : 0.0;
+        e.foot_vel_w.z() = lifted ? 0.8 : 0.0;
+        const LegContact& c = sensed[static_cast<size_t>(leg)].update(e);
+        kinematic[static_cast<size_t>(leg)].update(e);
+        LegMeasurement& m = legs[static_cast<size_t>(leg)];
+        // LH's kinematics jump 5 cm at tick 300 (a slide its contact estimate missed): gated
+        m.ankle_pos_b = body.ankle_pos_b[static_cast<size_t>(leg)] +
+                        Eigen::Vector3d(leg == 2 && tick > 300 ? 0.05 : 0.0, 0.0, 0.0);
+        m.valid = true;
+        m.contact = c.state != LegContactState::kSwing;
+        m.slipping = c.state == LegContactState::kSlip;
+      }
+      ImuSample s = imu;
+      if (tick == 100) s.gyro_radps.x() = std::nan("");
+      if (tick == 101) s.saturated = true;
+      filter.propagate(s, t, legs);
+      filter.correct(legs);
+      (void)filter.estimate();
+    }
+  }
+  EXPECT_EQ(alloc_count() - before, 0u);
+  EXPECT_TRUE(filter.initialised());
+  EXPECT_GT(filter.counters().contacts_removed, 0u);
+  EXPECT_GT(filter.counters().gated, 0u);
 }
 
 }  // namespace

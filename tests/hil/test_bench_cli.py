@@ -11,7 +11,7 @@ SHORT_FLAT = """name: short_flat
 seed: 5
 duration_s: 1.0
 terrain: {type: flat}
-robot_bus: {base_noise: {position_m: 0.001, orientation_rad: 0.002}}
+robot_bus: {base_state: truth, base_noise: {position_m: 0.001, orientation_rad: 0.002}}
 faults:
   - {bus: robot, kind: corrupt, id: 0x230, probability: 0.05}
 """
@@ -40,23 +40,31 @@ def test_robot_bus_rates_load_and_decodable_frames(run_bench):
     assert proc.returncode == 0, proc.stderr
     summary = json.loads((out / "summary.json").read_text())
     robot = summary["buses"]["robot"]
-    # 400 Hz each: LockstepSync, JointState x4, BaseStatePose, BaseStateTwist (protocol/README.md)
-    for frame_id in ("0x200", "0x221", "0x222", "0x223", "0x224", "0x230", "0x231"):
+    # 400 Hz each: LockstepSync, JointState x4, TorsoImu and (robot_bus.base_state: truth)
+    # BaseStatePose, BaseStateTwist (protocol/README.md)
+    for frame_id in ("0x200", "0x221", "0x222", "0x223", "0x224", "0x230", "0x231", "0x232"):
         assert robot["per_id"][frame_id]["rate_hz"] == pytest.approx(400.0, abs=0.5)
     # Per tick: JointState 4 x 32 B (~90 us each without stuffing), BaseStatePose 32 B (~90 us),
-    # BaseStateTwist 24 B (~77 us), LockstepSync 16 B (~63 us): ~590 us of 2500 us, + stuffing
-    assert 0.23 < robot["load"] < 0.27
+    # TorsoImu 32 B (~90 us), BaseStateTwist 24 B (~77 us), LockstepSync 16 B (~63 us):
+    # ~680 us of 2500 us, + stuffing
+    assert 0.27 < robot["load"] < 0.31
     codec = Codec()
     frames = list(can.LogReader(str(out / "robot_bus.log")))
-    assert len(frames) == 7 * 400 + 1  # + LockstepEnd after the last tick
+    assert len(frames) == 8 * 400 + 1  # + LockstepEnd after the last tick
     assert frames[-1].arbitration_id == 0x202
     end = codec.decode(0x202, bytes(frames[-1].data))[1]
     assert (end["Tick"], end["Reason"]) == (399, 0)
-    for msg in frames[:70]:
+    for msg in frames[:80]:
         name, values = codec.decode(msg.arbitration_id, bytes(msg.data))
         assert msg.is_fd and msg.bitrate_switch
         if name == "BaseStatePose":
             assert values["Quat_W"] == pytest.approx(1.0, abs=0.01)
+    # The torso IMU: in free fall as the robot drops at the start, then, standing level at the
+    # end, gravity's reaction along imu_link's z.
+    imu = [codec.decode(0x232, bytes(m.data), check_counter=False)[1] for m in frames
+           if m.arbitration_id == 0x232]
+    assert abs(imu[0]["SpecForce_Z"]) < 0.5
+    assert imu[-1]["SpecForce_Z"] == pytest.approx(9.81, abs=0.3)
 
 
 def test_robot_bus_corruption_is_caught_by_the_e2e_crc(run_bench):

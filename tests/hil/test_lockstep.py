@@ -89,8 +89,8 @@ def test_can_logger_records_a_running_bench_and_ends_with_it(hil_sim, feet_image
     for bus, (rc, stderr) in ends.items():
         assert rc == 0 and "Traceback" not in stderr, f"{bus} bus logger: exit {rc}\n{stderr[-2000:]}"
     robot = list(can.LogReader(str(tmp_path / "robot.log")))
-    assert len(robot) > 7 * 400, ends["robot"][1][-2000:]
-    assert {m.arbitration_id for m in robot} >= {0x200, 0x221, 0x230, 0x231}
+    assert len(robot) > 6 * 400, ends["robot"][1][-2000:]
+    assert {m.arbitration_id for m in robot} >= {0x200, 0x221, 0x232}  # sync, joints, torso IMU
     assert robot[-1].arbitration_id == 0x202  # LockstepEnd: the last frame of the run
     foot = list(can.LogReader(str(tmp_path / "foot.log")))
     assert {m.arbitration_id for m in foot} >= {0x021, 0x022, 0x023, 0x024}

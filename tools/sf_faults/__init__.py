@@ -24,7 +24,7 @@ FALLBACK_S = 0.010    # a foot whose data stops is dropped from the sensed norma
 # One frame of every message type on either bus during standing (ID, what it is).
 MESSAGE_TYPES = [(0x01F, "TimeSync"), (0x021, "FootState_LF"), (0x03F, "ContactHint"),
                  (0x061, "Heartbeat_LF"), (0x211, "JointTorqueCmd_LF"), (0x221, "JointState_LF"),
-                 (0x230, "BaseStatePose"), (0x231, "BaseStateTwist")]
+                 (0x232, "TorsoImu")]
 
 
 @dataclasses.dataclass
@@ -75,10 +75,10 @@ ROWS = [
     Row("joint_state_loss_20pct", "20 % of the JointState frames lost",
         [{"bus": "robot", "kind": "drop", "id": 0x220, "id_mask": 0x7F8, "probability": 0.2, "start_s": T}],
         controllers=("terrain_aware", "standard")),
-    Row("torso_imu_dropout_50ms", "base state (the bench's torso IMU + estimator stand-in) lost for 50 ms",
-        [{"bus": "robot", "kind": "drop", "id": 0x230, "id_mask": 0x7FE, "start_s": T, "end_s": T + 0.05}]),
-    Row("torso_imu_loss_300ms", "base state lost for 300 ms (beyond the 60 ms footd bridges): safe mode",
-        [{"bus": "robot", "kind": "drop", "id": 0x230, "id_mask": 0x7FE, "start_s": T, "end_s": T + 0.3}],
+    Row("torso_imu_dropout_50ms", "torso IMU (TorsoImu) lost for 50 ms: the estimate runs on the legs",
+        [{"bus": "robot", "kind": "drop", "id": 0x232, "start_s": T, "end_s": T + 0.05}]),
+    Row("torso_imu_loss_300ms", "torso IMU lost for 300 ms (beyond the 60 ms footd bridges): safe mode",
+        [{"bus": "robot", "kind": "drop", "id": 0x232, "start_s": T, "end_s": T + 0.3}],
         safe_mode=True),
     Row("foot_bus_off_100ms", "foot bus bus-off for 100 ms",
         [{"bus": "foot", "kind": "bus_off", "start_s": T, "end_s": T + 0.1}],

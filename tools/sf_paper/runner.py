@@ -9,6 +9,9 @@ import time
 
 import yaml
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+from sf_analysis.estimation import add_to_summary  # noqa: E402
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 NATIVE = pathlib.Path(os.environ.get("SF_NATIVE", ROOT / "build" / "native"))
 HIL_SIM = NATIVE / "hil_sim" / "bench" / "hil_sim"
@@ -79,9 +82,11 @@ def run_passive(scenario, out, feet, timeout_s=600):
     return BenchRun(out, json.loads((out / "summary.json").read_text()), proc.returncode)
 
 
-def run_closed_loop(scenario, out, feet, mode, gamma=None, timeout_s=900):
+def run_closed_loop(scenario, out, feet, mode, gamma=None, timeout_s=900, footd_config=None):
     """The bench with footd in lockstep. `scenario` is a file or YAML text whose controller
-    mode is `host`; `mode` is footd's controller (standard or terrain_aware)."""
+    mode is `host`; `mode` is footd's controller (standard or terrain_aware); `footd_config`
+    adds top-level sections to footd's configuration (e.g. {"estimation": {...}}). The
+    summary gains the state estimator's errors against truth ("estimator")."""
     out = pathlib.Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     bench = subprocess.Popen([str(HIL_SIM), "--scenario", str(_write_scenario(out, scenario)),
@@ -99,7 +104,9 @@ def run_closed_loop(scenario, out, feet, mode, gamma=None, timeout_s=900):
     if gamma is not None:
         controller["gamma"] = float(gamma)
     config = out / "footd.yaml"
-    config.write_text(yaml.safe_dump({"links": {"bench_dir": str(out)}, "controller": controller}))
+    doc = {"links": {"bench_dir": str(out)}, "controller": controller}
+    doc.update(footd_config or {})
+    config.write_text(yaml.safe_dump(doc))
     try:
         footd = subprocess.run([str(FOOTD), "--config", str(config)], capture_output=True,
                                text=True, timeout=timeout_s, cwd=ROOT)
@@ -110,5 +117,6 @@ def run_closed_loop(scenario, out, feet, mode, gamma=None, timeout_s=900):
     (out / "footd.log").write_text(footd.stderr)
     if bench.returncode == 2:
         raise RuntimeError(f"hil_sim failed: {bench_err.strip()}\nfootd: {footd.stderr[-2000:]}")
+    add_to_summary(out)
     return BenchRun(out, json.loads((out / "summary.json").read_text()), bench.returncode,
                     footd.returncode, footd.stderr)

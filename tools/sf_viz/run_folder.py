@@ -19,6 +19,7 @@ import pathlib
 import numpy as np
 
 from sf_protocol import Codec, FrameError
+from sf_analysis.estimation import base_source, frame_alignment
 
 LEGS = ("LF", "RF", "LH", "RH")
 JOINTS = ("HAA", "HFE", "KFE")
@@ -97,6 +98,7 @@ class RunFolder:
         self.commands = self._csv("host_commands.csv", "footd command log (overlays)",
                                   text=("phase", "mode", "plane_status"))
         self.joints = self._joint_states()
+        self.to_world = self._estimate_frame()
         self.scenario = self._scenario(scenario)
         if self.summary and self.summary.get("fell"):
             self.problems.append("the robot fell in this run (summary.json: fell = true)")
@@ -128,6 +130,18 @@ class RunFolder:
             self.problems.append(f"empty: {name} has no complete row")
             return None
         return cols
+
+    def _estimate_frame(self):
+        """(R, t) from footd's world frame W to the simulator's: footd runs on its own state
+        estimate, whose W starts at the base with yaw zero (identity for older runs and for
+        footd on the bench's base state; host_estimate.csv is optional)."""
+        p = self.path / "host_estimate.csv"
+        if self.truth is None or not p.is_file():
+            return np.eye(3), np.zeros(3)
+        est = read_csv_columns(p, self.problems)
+        if not est:
+            return np.eye(3), np.zeros(3)
+        return frame_alignment(est, self.truth, base_source(self.path))
 
     def _joint_states(self):
         """Joint angles from the robot bus's JointState frames: {"t": (n,), "LF_HAA": (n,), ...}."""

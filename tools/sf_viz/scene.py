@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from .run_folder import JOINTS, LEGS, finite, vec
+from .run_folder import JOINTS, LEGS, finite, vec as vec_w
 
 FORCE_SCALE_M_PER_N = 0.004  # 150 N draws as a 0.6 m arrow
 NORMAL_LENGTH_M = 0.45
@@ -87,9 +87,13 @@ def fig6(run, t):
     if run.truth is not None:
         out.ft_ratio = true_force_ratio(run, t)
     heading = heading_w(run, t)
+    rot, shift = run.to_world  # footd's W (its state estimate's frame) -> the simulator's
+    def vec(cols, prefix, row, names=("x", "y", "z"), point=False):  # noqa: E306
+        v = rot @ vec_w(cols, prefix, row, names)
+        return v + shift if point else v
     contacts = []
     for leg in LEGS:
-        p = vec(c, f"{leg}_p", i, ("x_m", "y_m", "z_m"))
+        p = vec(c, f"{leg}_p", i, ("x_m", "y_m", "z_m"), point=True)
         in_contact = c[f"{leg}_contact"][i] == 1
         if in_contact and finite(p):
             contacts.append(p)
@@ -105,7 +109,7 @@ def fig6(run, t):
             a = p - SIDE_BY_SIDE_M * heading
             out.arrows.append(Arrow("measured_force", leg, a, a + FORCE_SCALE_M_PER_N * f_meas))
     normal = vec(c, "plane_n", i)
-    centre = vec(c, "plane_c", i, ("x_m", "y_m", "z_m"))
+    centre = vec(c, "plane_c", i, ("x_m", "y_m", "z_m"), point=True)
     if finite(normal) and finite(centre) and len(contacts) >= 3:
         x, y = plane_axes(normal)
         rel = np.array(contacts) - centre

@@ -57,7 +57,9 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     foot_bus.set_tap([&](const sf::bus::Frame& f) { foot_log->write(f); });
     robot_bus.set_tap([&](const sf::bus::Frame& f) { robot_log->write(f); });
   }
-  RobotNode robot(robot_bus, sc.base_noise, sc.seed);
+  RobotNode robot(robot_bus, sc.base_noise, sc.base_state, sc.seed);
+  TorsoImu torso_imu(world, sc.seed);
+  JointEncoders encoders(world, sc.seed);
   std::unique_ptr<Feet> feet;
   const std::string feet_dir = !opt.feet_dir.empty() ? opt.feet_dir : sc.feet_dir;
   if (!feet_dir.empty()) {
@@ -94,7 +96,8 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     const uint64_t t = world.time_ns();
     const uint32_t tick = static_cast<uint32_t>(k);
     // Robot bus: state of this tick, then the sync frame once the state is on the wire.
-    robot.publish_state(tick, t, world.joints(), world.base());
+    robot.publish_state(tick, t, encoders.read(world.joints()), torso_imu.output(world, kTickNs * 1e-9),
+                        world.base());
     const uint64_t state_done = drain(robot_bus, t);
     robot.publish_sync(tick, state_done);
     const uint64_t sync_done = drain(robot_bus, state_done);
@@ -133,6 +136,8 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
       }
       world.set_joint_torques(torque);
       world.step();
+      torso_imu.sample(world);
+      encoders.sample(world);
       return now;
     };
     // Within a tick the physics uses nothing from the foot bus (torques change at tick

@@ -30,7 +30,10 @@ TruthCsv::TruthCsv(const std::string& path) : file_(std::fopen(path.c_str(), "w"
                  "%s_sole_qw,%s_sole_qx,%s_sole_qy,%s_sole_qz,%s_fx_n,%s_fy_n,%s_fz_n,"
                  "%s_mx_nm,%s_my_nm,%s_mz_nm,%s_ankle_pitch_deg,%s_ankle_roll_deg",
                  l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l);
-  std::fprintf(file_, ",plank_a_slope_deg\n");
+  std::fprintf(file_, ",plank_a_slope_deg,base_vx_mps,base_vy_mps,base_vz_mps");
+  // The sole bodies' origins: the estimator's slip truth (tools/sf_analysis/estimation.py).
+  for (const char* l : kLegNames) std::fprintf(file_, ",%s_sole_x_m,%s_sole_y_m,%s_sole_z_m", l, l, l);
+  std::fprintf(file_, "\n");
 }
 
 TruthCsv::~TruthCsv() { std::fclose(file_); }
@@ -84,6 +87,9 @@ void TruthCsv::row(const sf::world::World& w) {
     r.num(f.ankle_roll_rad * 57.29577951308232, 4);
   }
   r.num(plank_a_slope_deg(w), 4);
+  for (int i = 0; i < 3; ++i) r.num(b.linvel_world_mps[i], 6);
+  for (int l = 0; l < kLegs; ++l)
+    for (int i = 0; i < 3; ++i) r.num(w.foot(l).sole_pos_m[i], 6);
   r.write(file_);
 }
 

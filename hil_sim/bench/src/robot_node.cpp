@@ -6,24 +6,11 @@
 
 namespace sf::bench {
 
-RobotNode::RobotNode(sf::bus::SimBus& bus, const BaseNoise& noise, uint64_t seed)
-    : bus_(bus), port_(bus.attach("bench")), noise_(noise), rng_(seed * 0xD1342543DE82EF95ull + 1) {}
-
-double RobotNode::gaussian() {
-  // Box-Muller over splitmix64: the same sequence on every platform for a seed
-  auto uniform = [this]() {
-    uint64_t z = (rng_ += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (static_cast<double>(z >> 11) + 0.5) * 0x1.0p-53;
-  };
-  const double u1 = uniform(), u2 = uniform();
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * 3.14159265358979323846 * u2);
-}
+RobotNode::RobotNode(sf::bus::SimBus& bus, const BaseNoise& noise, BaseStateFrames base_state, uint64_t seed)
+    : bus_(bus), port_(bus.attach("bench")), noise_(noise), base_state_(base_state), gaussian_(seed) {}
 
 void RobotNode::publish_state(uint32_t tick, uint64_t t_ns, const sf::world::JointTruth& j,
-                              const sf::world::BaseTruth& b) {
+                              const TorsoImuSample& imu, const sf::world::BaseTruth& b) {
   tick_ = tick;
   static const char* kJ[3] = {"HAA", "HFE", "KFE"};
   for (int l = 0; l < sf::world::kLegs; ++l) {
@@ -35,11 +22,24 @@ void RobotNode::publish_state(uint32_t tick, uint64_t t_ns, const sf::world::Joi
     }
     bus_.submit(port_, codec_.encode(kJointStateId + 1 + l, v, t_ns));
   }
-  // Base estimator: truth + noise (orientation noise as a small rotation vector).
+  const char* axes = "XYZ";
+  std::map<std::string, double> iv{{"Tick", tick}, {"Saturated_Gyro", imu.saturated_gyro ? 1.0 : 0.0},
+                                   {"Saturated_Accel", imu.saturated_accel ? 1.0 : 0.0}, {"DeviceError", 0.0}};
+  for (int i = 0; i < 3; ++i) {
+    iv[std::string("AngRate_") + axes[i]] = std::clamp(imu.angular_rate_radps[i], -20.0, 20.0);
+    iv[std::string("SpecForce_") + axes[i]] = std::clamp(imu.specific_force_mps2[i], -400.0, 400.0);
+  }
+  bus_.submit(port_, codec_.encode(kTorsoImuId, iv, t_ns));
+  if (base_state_ == BaseStateFrames::truth) publish_base_state(tick, t_ns, b);
+}
+
+void RobotNode::publish_base_state(uint32_t tick, uint64_t t_ns, const sf::world::BaseTruth& b) {
+  // The bench's stand-in for a base estimator: truth + noise (orientation noise as a small
+  // rotation vector). Diagnosis only: a real robot's bus has no such frames.: truth + noise (orientation noise as a small rotation vector).
   std::array<double, 4> q = b.quat;
   if (noise_.orientation_rad > 0.0) {
-    const double rx = gaussian() * noise_.orientation_rad, ry = gaussian() * noise_.orientation_rad,
-                 rz = gaussian() * noise_.orientation_rad;
+    const double rx = gaussian_() * noise_.orientation_rad, ry = gaussian_() * noise_.orientation_rad,
+                 rz = gaussian_() * noise_.orientation_rad;
     const std::array<double, 4> d{1.0, rx / 2, ry / 2, rz / 2};
     q = {q[0] * d[0] - q[1] * d[1] - q[2] * d[2] - q[3] * d[3],
          q[0] * d[1] + q[1] * d[0] + q[2] * d[3] - q[3] * d[2],
@@ -48,7 +48,7 @@ void RobotNode::publish_state(uint32_t tick, uint64_t t_ns, const sf::world::Joi
     const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     for (double& c : q) c /= n;
   }
-  auto noisy = [this](double v, double sd) { return sd > 0.0 ? v + gaussian() * sd : v; };
+  auto noisy = [this](double v, double sd) { return sd > 0.0 ? v + gaussian_() * sd : v; };
   bus_.submit(port_, codec_.encode(kBasePoseId, {
       {"Tick", tick}, {"Position_X", noisy(b.pos_m[0], noise_.position_m)},
       {"Position_Y", noisy(b.pos_m[1], noise_.position_m)},

@@ -1,6 +1,8 @@
 // The bench's node on the robot bus: it stands in for ANYmal's 12 joint drives (JointState
-// out, JointTorqueCmd in) and its base state estimator (BaseStatePose/Twist = MuJoCo truth
-// plus seeded white noise), and runs the lockstep frames (LockstepSync out, LockstepDone in).
+// out: the encoder model of proprioception.hpp; JointTorqueCmd in) and its torso IMU
+// (TorsoImu), optionally sends the base state for diagnosis (BaseStatePose/Twist = MuJoCo
+// truth plus seeded white noise; scenario robot_bus.base_state: truth), and runs the lockstep
+// frames (LockstepSync out, LockstepDone in).
 #pragma once
 
 #include <cstdint>
@@ -8,6 +10,8 @@
 #include <vector>
 
 #include "codec.hpp"
+#include "gaussian.hpp"
+#include "proprioception.hpp"
 #include "scenario.hpp"
 #include "sf/bus/sim_bus.hpp"
 #include "sf/world/world.hpp"
@@ -16,7 +20,7 @@ namespace sf::bench {
 
 constexpr uint32_t kLockstepSyncId = 0x200, kLockstepDoneId = 0x201, kLockstepEndId = 0x202;
 constexpr uint32_t kJointTorqueCmdId = 0x210, kJointStateId = 0x220;  // + leg node 1..4
-constexpr uint32_t kBasePoseId = 0x230, kBaseTwistId = 0x231;
+constexpr uint32_t kBasePoseId = 0x230, kBaseTwistId = 0x231, kTorsoImuId = 0x232;
 
 struct TorqueCommand {
   uint64_t apply_at_ns = 0;  // delivery time on the robot bus
@@ -27,11 +31,12 @@ struct TorqueCommand {
 
 class RobotNode {
  public:
-  RobotNode(sf::bus::SimBus& bus, const BaseNoise& noise, uint64_t seed);
+  RobotNode(sf::bus::SimBus& bus, const BaseNoise& noise, BaseStateFrames base_state, uint64_t seed);
 
-  // JointState x4, BaseStatePose, BaseStateTwist for this tick, all ready at t_ns.
+  // JointState x4 (as the encoders read `joints`), TorsoImu and, when configured,
+  // BaseStatePose and BaseStateTwist for this tick, all ready at t_ns.
   void publish_state(uint32_t tick, uint64_t t_ns, const sf::world::JointTruth& joints,
-                     const sf::world::BaseTruth& base);
+                     const TorsoImuSample& imu, const sf::world::BaseTruth& base);
   void publish_sync(uint32_t tick, uint64_t t_ns);
   // The run is over (Reason 0 complete, 1 aborted): the host ends cleanly when it sees this.
   void publish_end(uint32_t last_tick, bool complete, uint64_t t_ns);
@@ -49,13 +54,14 @@ class RobotNode {
   uint64_t stale_commands() const { return stale_commands_; }
 
  private:
-  double gaussian();
+  void publish_base_state(uint32_t tick, uint64_t t_ns, const sf::world::BaseTruth& b);
 
   sf::bus::SimBus& bus_;
   int port_;
   Codec codec_;
   BaseNoise noise_;
-  uint64_t rng_;
+  BaseStateFrames base_state_;
+  SeededGaussian gaussian_;
   std::vector<TorqueCommand> queue_;
   std::array<bool, 4> damping_{};
   int64_t last_done_ = -1;

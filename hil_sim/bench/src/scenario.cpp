@@ -305,7 +305,10 @@ Scenario parse_document(const std::string& text, const std::string& origin) {
   }
   if (root.has("robot_bus")) {
     const Node r = root.child("robot_bus");
-    r.only({"base_noise"});
+    r.only({"base_noise", "base_state"});
+    if (r.has("base_state"))
+      sc.base_state = r.child("base_state").choice({"none", "truth"}) == "truth" ? BaseStateFrames::truth
+                                                                                   : BaseStateFrames::none;
     if (r.has("base_noise")) {
       const Node n = r.child("base_noise");
       n.only({"position_m", "orientation_rad", "linear_velocity_mps", "angular_velocity_radps"});

@@ -42,6 +42,11 @@ struct BaseNoise {  // standard deviations of the base state estimator's white n
   double angular_velocity_radps = 0.0;
 };
 
+// What the bench sends as the base state on the robot bus: nothing (a real robot's bus has no
+// such frames: the host estimates it from TorsoImu, JointState and the feet), or truth plus
+// base_noise as BaseStatePose/BaseStateTwist, for diagnosis (robot_bus.base_state: truth).
+enum class BaseStateFrames { none, truth };
+
 struct Scenario {
   std::string name;
   std::string path;
@@ -54,6 +59,7 @@ struct Scenario {
   sf::world::PdGains gains;
   double host_timeout_s = 10.0;
   BaseNoise base_noise;
+  BaseStateFrames base_state = BaseStateFrames::none;
   std::vector<BusFault> faults;
   std::vector<FootFault> foot_faults;
   std::string feet_dir;  // feet.images: folder with LF.img .. RH.img; empty = no feet

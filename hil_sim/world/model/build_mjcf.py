@@ -126,6 +126,9 @@ class Converter:
                              f"{joint.get('type')} not supported")
         self.add_inertial(body, link)
         self.add_collisions(body, link)
+        if link_name == self.params["torso_imu"]["link"]:
+            # Fusing keeps the site's world pose: the IMU sits where the URDF link is.
+            ET.SubElement(body, "site", name="torso_imu", pos="0 0 0", size="0.01")
         if link_name in self.foot_links:
             self.add_sensorized_foot(body, self.foot_links[link_name])
         for child in self.children.get(link_name, []):
@@ -270,6 +273,25 @@ def fuse_static_bodies(body):
                                                    tensor[0, 1], tensor[0, 2], tensor[1, 2]])))
 
 
+def add_proprioception_numerics(mj, params):
+    """The torso IMU and joint encoder parameters as MJCF <numeric> fields, so the bench reads
+    them from the one model file (names: torso_imu_gyro_<key>, joint_encoders_<key>)."""
+    custom = ET.SubElement(mj, "custom")
+    imu = params["torso_imu"]
+    for part in ("gyro", "accel"):
+        for key, value in imu[part].items():
+            ET.SubElement(custom, "numeric", name=f"torso_imu_{part}_{key}",
+                          data=f"{float(value):.9g}")
+    enc = params["joint_encoders"]
+    sources = {"truth": 0.0, "differentiated": 1.0}
+    if enc["velocity_source"] not in sources:
+        raise SystemExit(f"build_mjcf: joint_encoders.velocity_source must be one of "
+                         f"{sorted(sources)}, got {enc['velocity_source']!r}")
+    for key, value in enc.items():
+        v = sources[value] if key == "velocity_source" else float(value)
+        ET.SubElement(custom, "numeric", name=f"joint_encoders_{key}", data=f"{v:.9g}")
+
+
 def build(urdf_path, params):
     urdf = ET.parse(urdf_path).getroot()
     conv = Converter(urdf, params)
@@ -320,12 +342,18 @@ def build(urdf_path, params):
             ET.SubElement(act, "motor", name=name, joint=name, gear="1", ctrllimited="true",
                           ctrlrange=fmt([-limit, limit]))
     sensors = ET.SubElement(mj, "sensor")
+    if conv.links.get(params["torso_imu"]["link"]) is None:
+        raise SystemExit(f"build_mjcf: torso_imu.link {params['torso_imu']['link']} is not a "
+                         "URDF link")
+    ET.SubElement(sensors, "accelerometer", name="torso_imu_acc", site="torso_imu")
+    ET.SubElement(sensors, "gyro", name="torso_imu_gyro", site="torso_imu")
     for leg in legs:
         for imu in ("sole_imu", "shank_imu"):
             ET.SubElement(sensors, "accelerometer", name=f"{leg}_{imu}_acc", site=f"{leg}_{imu}")
             ET.SubElement(sensors, "gyro", name=f"{leg}_{imu}_gyro", site=f"{leg}_{imu}")
         ET.SubElement(sensors, "force", name=f"{leg}_ankle_force", site=f"{leg}_ft")
         ET.SubElement(sensors, "torque", name=f"{leg}_ankle_torque", site=f"{leg}_ft")
+    add_proprioception_numerics(mj, params)
     ET.indent(mj)
     return ET.tostring(mj, encoding="unicode")
 

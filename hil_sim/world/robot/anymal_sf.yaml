@@ -47,3 +47,40 @@ simulation:
   gravity_mps2: 9.80665
   friction_cone: pyramidal         # MuJoCo contact friction model (see build_mjcf.py)
   impratio: 10                     # friction-to-normal impedance ratio: no creep under static load
+
+# The robot's own proprioception on the robot bus (what a real ANYmal's computer reads; the
+# controller's base state is estimated from these, host/src/estimation/).
+# Torso IMU at the URDF link below, in that link's axes (robot bus frame TorsoImu, 400 Hz: the
+# mean of the physics-rate samples over each 2.5 ms tick). Defaults: an industrial MEMS IMU of
+# the kind ANYmal carries, the Xsens MTi 100-series (MTi-100 datasheet and MTi User Manual
+# MT0605P, 5th generation, sensor specifications): gyro +-450 deg/s full scale, noise density
+# 0.01 deg/s/sqrt(Hz), in-run bias stability 10 deg/h; accelerometer +-20 g (200 m/s^2),
+# noise density 60 ug/sqrt(Hz), in-run bias stability 15 ug. The turn-on bias (drawn per seed)
+# and the bias random walk (its rate chosen so that the bias wanders by about the in-run
+# stability over 100 s) are this model's reading of those figures; quantisation is a 16-bit
+# converter over the full scale.
+torso_imu:
+  link: imu_link
+  gyro:
+    noise_density_radps_per_sqrthz: 1.745e-4   # 0.01 deg/s/sqrt(Hz)
+    turn_on_bias_sd_radps: 3.5e-3              # 0.2 deg/s
+    bias_random_walk_radps_per_sqrts: 4.8e-6   # 10 deg/h (4.8e-5 rad/s) over 100 s
+    full_scale_radps: 7.854                    # 450 deg/s
+    lsb_radps: 2.4e-4                          # 2 * 450 deg/s / 2^16
+  accel:
+    noise_density_mps2_per_sqrthz: 5.9e-4      # 60 ug/sqrt(Hz)
+    turn_on_bias_sd_mps2: 0.02                 # 2 mg
+    bias_random_walk_mps2_per_sqrts: 1.5e-5    # 15 ug (1.5e-4 m/s^2) over 100 s
+    full_scale_mps2: 196.13                    # 20 g
+    lsb_mps2: 6.0e-3                           # 2 * 20 g / 2^16
+
+# Joint encoders of the drives (robot bus JointState): the absolute encoder on the joint
+# output quantises the position (18 bit per turn) and adds a little noise; the velocity is
+# what the drive computes, the finite difference of successive encoder readings at the
+# physics rate through a first-order low-pass (velocity_source: truth sends MuJoCo's velocity
+# instead, for comparisons).
+joint_encoders:
+  position_lsb_rad: 2.397e-5                   # 2 pi / 2^18
+  position_noise_sd_rad: 5.0e-6
+  velocity_source: differentiated              # or truth
+  velocity_filter_hz: 150.0

@@ -127,6 +127,8 @@ void World::load(const std::string& xml) {
     // The soles take the scenario's friction too (MuJoCo uses the larger of the two geoms').
     model_->geom_friction[3 * g.sole_geom] = terrain_.friction;
   }
+  ids_->torso_acc = m->sensor_adr[require_id(m, mjOBJ_SENSOR, "torso_imu_acc")];
+  ids_->torso_gyro = m->sensor_adr[require_id(m, mjOBJ_SENSOR, "torso_imu_gyro")];
   const int base_joint = require_id(m, mjOBJ_JOINT, "base");
   ids_->base_qpos = m->jnt_qposadr[base_joint];
   ids_->base_dof = m->jnt_dofadr[base_joint];
@@ -239,6 +241,22 @@ JointTruth World::joints() const {
     j.torque_nm[k] = data_->actuator_force[ids_->actuator[k]];
   }
   return j;
+}
+
+ImuTruth World::torso_imu() const {
+  ImuTruth t;
+  for (int i = 0; i < 3; ++i) {
+    t.specific_force_mps2[i] = data_->sensordata[ids_->torso_acc + i];
+    t.angular_rate_radps[i] = data_->sensordata[ids_->torso_gyro + i];
+  }
+  return t;
+}
+
+double World::model_numeric(const std::string& name) const {
+  const int id = mj_name2id(model_, mjOBJ_NUMERIC, name.c_str());
+  if (id < 0 || model_->numeric_size[id] < 1)
+    throw WorldError("world: the model has no numeric '" + name + "' (rebuild it: build_mjcf.py)");
+  return model_->numeric_data[model_->numeric_adr[id]];
 }
 
 BaseTruth World::base() const {

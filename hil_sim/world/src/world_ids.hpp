@@ -18,6 +18,7 @@ struct World::Ids {
   };
   std::array<Leg, kLegs> legs{};
   int variable_plank_mocap = -1;
+  int torso_acc = 0, torso_gyro = 0;
 };
 
 }  // namespace sf::world

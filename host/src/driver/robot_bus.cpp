@@ -7,9 +7,10 @@ namespace sf::host {
 namespace {
 
 constexpr uint32_t kIdSync = 0x200, kIdDone = 0x201, kIdEnd = 0x202, kIdTorqueBase = 0x210, kIdJointBase = 0x220,
-                   kIdPose = 0x230, kIdTwist = 0x231;
+                   kIdPose = 0x230, kIdTwist = 0x231, kIdImu = 0x232;
 
-enum JointSig { kJTick, kPosHaa, kPosHfe, kPosKfe, kVelHaa, kVelHfe, kVelKfe };
+enum JointSig { kJTick, kPosHaa, kPosHfe, kPosKfe, kVelHaa, kVelHfe, kVelKfe, kTorHaa };
+enum ImuSig { kITick, kGx, kGy, kGz, kAx, kAy, kAz, kSatG, kSatA, kDevErr };
 enum TorqueSig { kTTick, kTauHaa, kTauHfe, kTauKfe, kTMode };
 enum PoseSig { kPTick, kPx, kPy, kPz, kQw, kQx, kQy, kQz };
 enum TwistSig { kWTick, kVx, kVy, kVz, kWx, kWy, kWz };
@@ -30,13 +31,16 @@ RobotBus::RobotBus(CanLink& link)
       done_(kIdDone, {"Tick"}),
       end_(kIdEnd, {"Tick", "Reason"}),
       joint_state_(kIdJointBase + 1, {"Tick", "Position_HAA", "Position_HFE", "Position_KFE",
-                                      "Velocity_HAA", "Velocity_HFE", "Velocity_KFE"}),
+                                      "Velocity_HAA", "Velocity_HFE", "Velocity_KFE", "Torque_HAA",
+                                      "Torque_HFE", "Torque_KFE"}),
       torque_cmd_(kIdTorqueBase + 1, {"Tick", "Torque_HAA", "Torque_HFE", "Torque_KFE", "Mode"}),
       pose_(kIdPose, {"Tick", "Position_X", "Position_Y", "Position_Z", "Quat_W", "Quat_X", "Quat_Y", "Quat_Z"}),
-      twist_(kIdTwist, {"Tick", "LinVel_X", "LinVel_Y", "LinVel_Z", "AngVel_X", "AngVel_Y", "AngVel_Z"}) {}
+      twist_(kIdTwist, {"Tick", "LinVel_X", "LinVel_Y", "LinVel_Z", "AngVel_X", "AngVel_Y", "AngVel_Z"}),
+      imu_codec_(kIdImu, {"Tick", "AngRate_X", "AngRate_Y", "AngRate_Z", "SpecForce_X", "SpecForce_Y",
+                          "SpecForce_Z", "Saturated_Gyro", "Saturated_Accel", "DeviceError"}) {}
 
 void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
-  const bool known = f.id == kIdSync || f.id == kIdEnd || f.id == kIdPose || f.id == kIdTwist ||
+  const bool known = f.id == kIdSync || f.id == kIdEnd || f.id == kIdPose || f.id == kIdTwist || f.id == kIdImu ||
                      (f.id > kIdJointBase && f.id <= kIdJointBase + kNumLegs);
   if (!known) return;  // e.g. another host's commands echoed on the bus
   double v[SF_MSG_MAX_SIGNALS];
@@ -55,6 +59,16 @@ void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
                                              pose_.get(v, kQz)).normalized();
     tick_of_[4] = static_cast<uint32_t>(pose_.get(v, kPTick));
     seen_mask_ |= 1u << 4;
+  } else if (f.id == kIdImu) {
+    const auto& c = imu_codec_;
+    imu_.gyro_radps = Eigen::Vector3d(c.get(v, kGx), c.get(v, kGy), c.get(v, kGz));
+    imu_.accel_mps2 = Eigen::Vector3d(c.get(v, kAx), c.get(v, kAy), c.get(v, kAz));
+    imu_.saturated_gyro = c.get(v, kSatG) != 0.0;
+    imu_.saturated_accel = c.get(v, kSatA) != 0.0;
+    imu_.device_error = c.get(v, kDevErr) != 0.0;
+    tick_of_[kImuBit] = static_cast<uint32_t>(c.get(v, kITick));
+    seen_mask_ |= 1u << kImuBit;
+    ++imu_new_;
   } else if (f.id == kIdTwist) {
     state_.base_linvel_w = Eigen::Vector3d(twist_.get(v, kVx), twist_.get(v, kVy), twist_.get(v, kVz));
     state_.base_angvel_b = Eigen::Vector3d(twist_.get(v, kWx), twist_.get(v, kWy), twist_.get(v, kWz));
@@ -65,6 +79,7 @@ void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
     for (int j = 0; j < kJointsPerLeg; ++j) {
       state_.joint_pos_rad[leg * kJointsPerLeg + static_cast<size_t>(j)] = joint_state_.get(v, kPosHaa + j);
       state_.joint_vel_radps[leg * kJointsPerLeg + static_cast<size_t>(j)] = joint_state_.get(v, kVelHaa + j);
+      state_.joint_torque_nm[leg * kJointsPerLeg + static_cast<size_t>(j)] = joint_state_.get(v, kTorHaa + j);
     }
     tick_of_[leg] = static_cast<uint32_t>(joint_state_.get(v, kJTick));
     seen_mask_ |= 1u << leg;
@@ -101,13 +116,17 @@ int RobotBus::drain() {
 }
 
 bool RobotBus::state_complete(uint32_t tick) const {
-  if (seen_mask_ != 0x3Fu) return false;
-  return std::all_of(tick_of_.begin(), tick_of_.end(), [tick](uint32_t t) { return t == tick; });
+  const uint32_t need = 0x0Fu | (1u << kImuBit) | (base_state_seen() ? kBaseMask : 0u);
+  if ((seen_mask_ & need) != need) return false;
+  for (size_t k = 0; k < tick_of_.size(); ++k)
+    if ((need & (1u << k)) && tick_of_[k] != tick) return false;
+  return true;
 }
 
 namespace {
-constexpr std::array<const char*, 6> kStateFrameNames{"JointState_LF", "JointState_RF", "JointState_LH",
-                                                      "JointState_RH", "BaseStatePose", "BaseStateTwist"};
+constexpr std::array<const char*, 7> kStateFrameNames{"JointState_LF", "JointState_RF", "JointState_LH",
+                                                      "JointState_RH", "BaseStatePose", "BaseStateTwist",
+                                                      "TorsoImu"};
 }  // namespace
 
 uint32_t RobotBus::age_ticks(uint32_t tick, size_t first, size_t last, const char** oldest) const {
@@ -128,8 +147,9 @@ uint32_t RobotBus::joint_state_age_ticks(uint32_t tick, const char** oldest) con
   return age_ticks(tick, 0, kNumLegs, oldest);
 }
 uint32_t RobotBus::base_state_age_ticks(uint32_t tick, const char** oldest) const {
-  return age_ticks(tick, kNumLegs, tick_of_.size(), oldest);
+  return age_ticks(tick, kNumLegs, kImuBit, oldest);
 }
+uint32_t RobotBus::torso_imu_age_ticks(uint32_t tick) const { return age_ticks(tick, kImuBit, kImuBit + 1, nullptr); }
 
 bool RobotBus::send_torques(uint32_t tick, const std::array<double, kNumJoints>& torque_nm, bool damping) {
   bool ok = true;

@@ -40,7 +40,7 @@ uint64_t monotonic_us() {
 }  // namespace
 
 void Logger::log(const char* level, const char* fmt, ...) {
-  char msg[512];
+  char msg[1536];
   va_list ap;
   va_start(ap, fmt);
   std::vsnprintf(msg, sizeof msg, fmt, ap);
@@ -58,10 +58,12 @@ Footd::Footd(const FootdConfig& config, Logger& log)
       supervisor_(feet_, supervisor_settings(config), this),
       robot_(*robot_link_),
       model_(load_robot_params(config.robot_params_path, config.share_dir)),
+      estimation_(config.estimation, model_, log),
       wbc_(model_, config.wbc),
       standing_(config.standing),
       guard_(config.guard) {
   if (!cfg_.command_log_file.empty()) command_log_ = std::make_unique<CommandLog>(cfg_.command_log_file);
+  if (!cfg_.estimate_log_file.empty()) estimate_log_ = std::make_unique<EstimateLog>(cfg_.estimate_log_file);
   const AnkleLimits limits = ankle_limits(model_.params());
   for (DriftCorrector& d : drift_) d = DriftCorrector(limits);
   log_.log("info", "footd: foot bus %s, robot bus %s, %s clock, mode %s, gamma %.2f, solver %s",
@@ -104,12 +106,17 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
   supervisor_.update(now_us);
   bool ok = false;
   if (state_ok) {
+    // The base state: the estimate from the robot's own sensors (or, for diagnosis, the
+    // bench's base-state frames: estimation.base_source), the one source everything below uses.
+    const std::array<bool, kNumLegs> expected{true, true, true, true};  // standing: all feet down
+    estimation_.update(tick, t_s_, robot_, feet_, expected);
+    if (estimate_log_) estimate_log_->record(t_s_, tick, estimation_);
     VectorQ q;
     VectorV v;
-    model_.state_to_qv(robot_.state(), q, v);
+    model_.state_to_qv(estimation_.control_state(), q, v);
     wbc_.update_model(q, v);
     update_contacts();
-    if (!wbc_active_ && settle(out_.torque_nm)) {
+    if (!wbc_active_ && settle(out_.torque_nm) && estimation_.base_ready()) {
       wbc_active_ = true;
       health_.wbc_start_s = t_s_;
       standing_.start(model_, t_s_);
@@ -219,13 +226,15 @@ void Footd::log_health() {
     n += std::snprintf(feet + n, sizeof feet - static_cast<size_t>(n), "%s%s:%s", leg ? " " : "",
                        kLegNames[static_cast<size_t>(leg)], state);
   }
+  char est[640];
+  format_estimation_health(est, sizeof est);
   log_.log("info",
            "health {\"ticks\": %llu, \"mode\": \"%s\", \"command\": \"%s\", \"failed_solves\": %llu, "
            "\"held_ticks\": %llu, \"damping_ticks\": %llu, \"incomplete_state\": %llu, "
            "\"bridged_state\": %llu, \"state_losses\": %llu, "
            "\"decode_errors\": %llu, \"compute_us_mean\": %.1f, \"compute_us_max\": %.1f, "
            "\"feet\": \"%s\", \"foot_events\": {\"stale\": %llu, \"faults\": %llu, \"reboots\": %llu, "
-           "\"recommands\": %llu, \"clear_faults\": %llu, \"counter_reports\": %llu}}",
+           "\"recommands\": %llu, \"clear_faults\": %llu, \"counter_reports\": %llu}, \"estimator\": %s}",
            static_cast<unsigned long long>(health_.ticks), controller_mode_name(wbc_.mode()),
            command_mode_name(guard_.mode()), static_cast<unsigned long long>(g.failed_solves),
            static_cast<unsigned long long>(g.held_ticks), static_cast<unsigned long long>(g.damping_ticks),
@@ -238,16 +247,61 @@ void Footd::log_health() {
            health_.compute_us_max, feet, static_cast<unsigned long long>(fs.stale),
            static_cast<unsigned long long>(fs.faults), static_cast<unsigned long long>(fs.reboots),
            static_cast<unsigned long long>(fs.recommands), static_cast<unsigned long long>(fs.clear_faults),
-           static_cast<unsigned long long>(fs.counter_reports));
+           static_cast<unsigned long long>(fs.counter_reports), est);
+}
+
+int Footd::format_estimation_health(char* buf, size_t size) const {
+  const StateEstimation& e = estimation_;
+  const BaseEstimator& f = e.filter();
+  const BaseEstimatorCounters& c = f.counters();
+  uint64_t rejected = 0;
+  for (uint64_t r : c.imu_rejected) rejected += r;
+  char legs[160];
+  int n = 0;
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    n += std::snprintf(legs + n, sizeof legs - static_cast<size_t>(n), "%s%s:%s/%s", leg ? " " : "",
+                       kLegNames[static_cast<size_t>(leg)],
+                       leg_contact_state_name(e.contact(ContactVariant::kFootSensor, leg).state),
+                       leg_contact_state_name(e.contact(ContactVariant::kKinematicsOnly, leg).state));
+  }
+  const EstimateError& err = e.error();
+  char vs_bus[200] = "null";
+  if (err.known) {
+    std::snprintf(vs_bus, sizeof vs_bus,
+                  "{\"position_m\": %.4f, \"yaw_deg\": %.3f, \"tilt_deg\": %.3f, \"velocity_mps\": %.4f}",
+                  err.position_m, err.yaw_rad * 180.0 / M_PI, err.tilt_rad * 180.0 / M_PI, err.velocity_mps);
+  }
+  return std::snprintf(
+      buf, size,
+      "{\"source\": \"%s\", \"initialised\": %s, \"imu_lost\": %s, \"contacts_fs_ko\": \"%s\", "
+      "\"updates\": %llu, \"gated\": %llu, \"reanchored\": %llu, \"imu_rejected\": %llu, "
+      "\"imu_missing\": %llu, \"imu_losses\": %llu, \"encoder_jumps\": %llu, \"yaw_sd_deg\": %.3f, "
+      "\"position_sd_m\": %.4f, \"vs_bus_base_state\": %s}",
+      base_source_name(e.settings().source), f.initialised() ? "true" : "false", e.imu_lost() ? "true" : "false",
+      legs, static_cast<unsigned long long>(c.updates), static_cast<unsigned long long>(c.gated),
+      static_cast<unsigned long long>(c.reanchored), static_cast<unsigned long long>(rejected),
+      static_cast<unsigned long long>(e.counters().imu_missing_ticks),
+      static_cast<unsigned long long>(e.counters().imu_losses),
+      static_cast<unsigned long long>(e.counters().encoder_jumps), f.yaw_sd_rad() * 180.0 / M_PI,
+      f.position_sd_m(), vs_bus);
 }
 
 bool Footd::robot_state_usable(uint32_t tick) {
   const char *joint_oldest = nullptr, *base_oldest = nullptr;
   const uint32_t joint_age = robot_.joint_state_age_ticks(tick, &joint_oldest);
-  const uint32_t base_age = robot_.base_state_age_ticks(tick, &base_oldest);
+  // The base comes from the torso IMU (estimate) or from the bench's base-state frames (bus).
+  const bool from_bus = cfg_.estimation.source == BaseSource::kBus;
+  uint32_t base_age = 0;
+  if (from_bus) {
+    base_age = robot_.base_state_age_ticks(tick, &base_oldest);
+  } else {
+    base_age = robot_.torso_imu_age_ticks(tick);
+    base_oldest = "TorsoImu";
+  }
+  const uint32_t base_limit = from_bus ? cfg_.base_state_max_age_ticks : cfg_.estimation.imu_max_age_ticks;
   if (joint_age > 0 || base_age > 0) ++health_.incomplete_state_ticks;
   const bool joints_ok = joint_age <= cfg_.joint_state_max_age_ticks;
-  const bool usable = joints_ok && base_age <= cfg_.base_state_max_age_ticks;
+  const bool usable = joints_ok && base_age <= base_limit;
   if ((joint_age > 0 || base_age > 0) && usable) ++health_.bridged_state_ticks;
   // Before the first usable state there is nothing to lose; after it, losing it is an event.
   if (!usable && had_state_ && !state_lost_) {
@@ -261,7 +315,7 @@ bool Footd::robot_state_usable(uint32_t tick) {
     }
     log_.log("warn", "robot state lost: %s %s (limit %u ticks): safe mode (hold, then damping)",
              joints_ok ? base_oldest : joint_oldest, how,
-             joints_ok ? cfg_.base_state_max_age_ticks : cfg_.joint_state_max_age_ticks);
+             joints_ok ? base_limit : cfg_.joint_state_max_age_ticks);
   } else if (usable && state_lost_) {
     log_.log("info", "robot state back");
   }

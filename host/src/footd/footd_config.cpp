@@ -249,13 +249,41 @@ FootdConfig parse_footd_config(const std::string& yaml_text, const std::string& 
         std::lround(fs.num("joint_state_max_age_ms", 20.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
     c.base_state_max_age_ticks = static_cast<uint32_t>(
         std::lround(fs.num("base_state_max_age_ms", 60.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
+    c.estimation.imu_max_age_ticks = static_cast<uint32_t>(
+        std::lround(fs.num("torso_imu_max_age_ms", 60.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
     fs.reject_unknown();
+
+    Section est = top.section("estimation");
+    const std::string source = est.str("base_source", "estimate");
+    if (source == "estimate") {
+      c.estimation.source = BaseSource::kEstimate;
+    } else if (source == "bus") {
+      c.estimation.source = BaseSource::kBus;
+    } else {
+      est.fail("estimation.base_source", "must be 'estimate' (the robot's own sensors) or 'bus' "
+               "(the bench's diagnostic BaseStatePose/Twist), got '" + source + "'");
+    }
+    const std::string variant = est.str("contact_variant", "foot_sensor");
+    if (variant == "foot_sensor") {
+      c.estimation.variant = ContactVariant::kFootSensor;
+    } else if (variant == "kinematics_only") {
+      c.estimation.variant = ContactVariant::kKinematicsOnly;
+    } else {
+      est.fail("estimation.contact_variant", "must be 'foot_sensor' or 'kinematics_only', got '" + variant + "'");
+    }
+    c.estimation.imu_frame = est.str("imu_frame", c.estimation.imu_frame);
+    c.estimation.encoder_jump_rad = est.num("encoder_jump_rad", c.estimation.encoder_jump_rad, 0.001, 10.0);
+    c.estimation.filter.kinematics_noise_m = est.num("kinematics_noise_m", c.estimation.filter.kinematics_noise_m, 1e-5, 0.1);
+    c.estimation.filter.chi2_gate = est.num("chi2_gate", c.estimation.filter.chi2_gate, 1.0, 1e6);
+    est.reject_unknown();
 
     Section log = top.section("log");
     c.log_file = resolve(base_dir, log.str("file", ""));
     // On the bench the command log goes into the run folder unless set (or set to "").
     const std::string command_log = log.str("command_file", bench_dir.empty() ? "" : bench_dir + "/host_commands.csv");
     c.command_log_file = command_log.empty() ? "" : resolve(base_dir, command_log);
+    const std::string estimate_log = log.str("estimate_file", bench_dir.empty() ? "" : bench_dir + "/host_estimate.csv");
+    c.estimate_log_file = estimate_log.empty() ? "" : resolve(base_dir, estimate_log);
     c.health_period_s = log.num("health_period_s", 1.0, 0.01, 3600.0);
     log.reject_unknown();
     top.reject_unknown();

@@ -17,7 +17,9 @@ namespace sf::host {
 
 struct RobotModel::Impl {
   pinocchio::Model model;
-  std::unique_ptr<pinocchio::Data> data;
+  std::unique_ptr<pinocchio::Data> data, body_data;
+  VectorQ body_q;
+  VectorV body_v;
   std::array<pinocchio::FrameIndex, kNumLegs> ankle_frame{}, shank_frame{};
   pinocchio::Data::Matrix6x frame_jac;
   VectorV zero_v = VectorV::Zero();
@@ -70,6 +72,9 @@ RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>
     impl_->ankle_frame[static_cast<size_t>(leg)] = m.getFrameId(ankle_frame_name(leg));
   }
   impl_->data = std::make_unique<pinocchio::Data>(m);
+  impl_->body_data = std::make_unique<pinocchio::Data>(m);
+  impl_->body_q = pinocchio::neutral(m);
+  impl_->body_v.setZero();
   impl_->frame_jac = pinocchio::Data::Matrix6x::Zero(6, kNv);
   total_mass_kg_ = pinocchio::computeTotalMass(m);
   update(standing_configuration(0.6, -1.2), VectorV::Zero());
@@ -90,6 +95,36 @@ void RobotModel::state_to_qv(const RobotState& s, VectorQ& q, VectorV& v) const 
       v(iv) = s.joint_vel_radps[static_cast<size_t>(leg * kJointsPerLeg + j)];
     }
   }
+}
+
+void RobotModel::body_kinematics(const RobotState& s, BodyLegKinematics& out) {
+  RobotState joints_only = s;
+  joints_only.base_pos_w.setZero();
+  joints_only.base_quat_wb.setIdentity();
+  joints_only.base_linvel_w.setZero();
+  joints_only.base_angvel_b.setZero();
+  state_to_qv(joints_only, impl_->body_q, impl_->body_v);
+  const pinocchio::Model& m = impl_->model;
+  pinocchio::Data& d = *impl_->body_data;
+  pinocchio::forwardKinematics(m, d, impl_->body_q, impl_->body_v);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const size_t i = static_cast<size_t>(leg);
+    const pinocchio::FrameIndex fid = impl_->ankle_frame[i];
+    out.ankle_pos_b[i] = pinocchio::updateFramePlacement(m, d, fid).translation();
+    out.ankle_vel_b[i] = pinocchio::getFrameVelocity(m, d, fid, pinocchio::LOCAL_WORLD_ALIGNED).linear();
+  }
+}
+
+Eigen::Isometry3d RobotModel::frame_in_base(const std::string& name) const {
+  const pinocchio::Model& m = impl_->model;
+  if (!m.existFrame(name)) throw ConfigError("robot model: URDF lacks frame " + name);
+  pinocchio::Data d(m);
+  pinocchio::framesForwardKinematics(m, d, pinocchio::neutral(m));
+  const pinocchio::SE3& x = d.oMf[m.getFrameId(name)];
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = x.rotation();
+  t.translation() = x.translation();
+  return t;
 }
 
 void RobotModel::update(const VectorQ& q, const VectorV& v) {

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <string>
 
+#include "sf/host/csv_writer.h"
 #include "sf/host/foot_driver.h"
 #include "sf/host/robot_model.h"
 #include "sf/host/wbc.h"
@@ -23,7 +24,6 @@ class CommandLog {
   // Creates (truncates) the file and writes the header; throws std::runtime_error naming the
   // file when it cannot be written.
   explicit CommandLog(const std::string& path);
-  ~CommandLog();  // writes what is buffered
   CommandLog(const CommandLog&) = delete;
   CommandLog& operator=(const CommandLog&) = delete;
 
@@ -32,20 +32,11 @@ class CommandLog {
   void record(double t_s, uint32_t tick, bool wbc_active, bool solve_ok, ControllerMode mode,
               const ContactInput& contacts, const WbcOutput& out, const RobotModel& model,
               const FootDriver& feet);
-  void flush();
-  const std::string& path() const { return path_; }
+  void flush() { csv_.flush(); }
+  const std::string& path() const { return csv_.path(); }
 
  private:
-  void num(double v, int decimals);
-  void text(const char* s);
-  void end_row();
-
-  static constexpr size_t kBlock = 64 * 1024;
-  static constexpr size_t kMaxRow = 4096;
-  std::string path_;
-  std::FILE* file_ = nullptr;
-  std::array<char, kBlock + kMaxRow> buf_{};
-  size_t used_ = 0;
+  CsvBlockWriter csv_;
 };
 
 }  // namespace sf::host

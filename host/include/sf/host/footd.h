@@ -13,11 +13,13 @@
 #include "sf/host/command_log.h"
 #include "sf/host/command_guard.h"
 #include "sf/host/drift_correction.h"
+#include "sf/host/estimate_log.h"
 #include "sf/host/foot_driver.h"
 #include "sf/host/foot_supervisor.h"
 #include "sf/host/footd_config.h"
 #include "sf/host/robot_bus.h"
 #include "sf/host/standing.h"
+#include "sf/host/state_estimation.h"
 #include "sf/host/wbc.h"
 
 namespace sf::host {
@@ -65,6 +67,7 @@ class Footd : private FootEventSink {
   const CommandGuard& guard() const { return guard_; }
   const FootDriver& feet() const { return feet_; }
   const FootSupervisor& supervisor() const { return supervisor_; }
+  const StateEstimation& estimation() const { return estimation_; }
   ControllerMode mode() const { return wbc_.mode(); }
 
  private:
@@ -78,6 +81,7 @@ class Footd : private FootEventSink {
   void settle_torques(std::array<double, kNumJoints>& torque_nm) const;
   void apply_requests(FootdControl& control);
   void log_health();
+  int format_estimation_health(char* buf, size_t size) const;
   bool robot_state_usable(uint32_t tick);
 
   FootdConfig cfg_;
@@ -87,6 +91,7 @@ class Footd : private FootEventSink {
   FootSupervisor supervisor_;
   RobotBus robot_;
   RobotModel model_;
+  StateEstimation estimation_;  // after model_: it reads the IMU's mount from it
   WholeBodyController wbc_;
   StandingController standing_;
   CommandGuard guard_;
@@ -101,6 +106,7 @@ class Footd : private FootEventSink {
   std::array<double, kNumJoints> hold_q_{};
   WbcOutput out_;
   std::unique_ptr<CommandLog> command_log_;  // log.command_file; null when off
+  std::unique_ptr<EstimateLog> estimate_log_;  // log.estimate_file; null when off
   FootdHealth health_;
   double next_health_s_ = 0.0;
   bool had_state_ = false, state_lost_ = false;

@@ -9,6 +9,7 @@
 #include "sf/host/command_guard.h"
 #include "sf/host/foot_driver.h"
 #include "sf/host/standing.h"
+#include "sf/host/state_estimation.h"
 #include "sf/host/wbc.h"
 
 namespace sf::host {
@@ -46,9 +47,13 @@ struct FootdConfig {
   // output) may be older than the joints: a standing base moves < 1 mm in 60 ms, a joint
   // drives the leg it belongs to.
   uint32_t joint_state_max_age_ticks = 8;  // 20 ms at 400 Hz
-  uint32_t base_state_max_age_ticks = 24;  // 60 ms
+  uint32_t base_state_max_age_ticks = 24;  // 60 ms (base_source bus only)
+  // The base state (estimation.*): its source, the contact variant feeding the filter, and
+  // how long a silent torso IMU is bridged (failsafe.torso_imu_max_age_ms).
+  EstimationSettings estimation;
   std::string log_file;             // empty = stderr
   std::string command_log_file;     // per-tick command log (CSV); empty = none
+  std::string estimate_log_file;    // per-tick estimate log (CSV); empty = none
   double health_period_s = 1.0;
 };
 

@@ -1,6 +1,7 @@
-// Robot bus (bench stand-in for ANYmal's drives and state estimator, protocol/README.md):
-// JointState x4 + BaseStatePose/Twist in, JointTorqueCmd x4 out, and the lockstep handshake
-// (LockstepSync in, LockstepDone out) that makes a bench run independent of machine speed.
+// Robot bus (protocol/README.md): JointState x4 and TorsoImu in (the robot's own sensors),
+// BaseStatePose/Twist in when the bench sends them for diagnosis, JointTorqueCmd x4 out, and
+// the lockstep handshake (LockstepSync in, LockstepDone out) that makes a bench run
+// independent of machine speed.
 #pragma once
 
 #include <array>
@@ -17,6 +18,13 @@ struct LockstepTick {
   uint64_t sim_time_us = 0;
 };
 
+// The torso IMU's last sample (TorsoImu), in the axes of the URDF imu_link.
+struct TorsoImuReading {
+  Eigen::Vector3d gyro_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accel_mps2 = Eigen::Vector3d::Zero();
+  bool saturated_gyro = false, saturated_accel = false, device_error = false;
+};
+
 // kEnded: the bench sent LockstepEnd (the run is over); kClosed: the bus closed without it.
 enum class BusWait { kSync, kTimeout, kEnded, kClosed };
 
@@ -30,13 +38,26 @@ class RobotBus {
   // Receives whatever is waiting (hardware: no lockstep); returns the frames handled.
   int drain();
 
+  // Joints (and, when the bench sends it, the diagnostic base state).
   const RobotState& state() const { return state_; }
-  // True when every state frame (4 joints, pose, twist) of `tick` has arrived.
+  const TorsoImuReading& torso_imu() const { return imu_; }
+  // True when every state frame (4 joints, torso IMU, and pose + twist once any was seen)
+  // of `tick` has arrived.
   bool state_complete(uint32_t tick) const;
   // Ticks since the oldest JointState (joints) or base-state frame (base) was new at `tick`
   // (0: all of this tick; UINT32_MAX: one never arrived); `oldest` names that frame.
   uint32_t joint_state_age_ticks(uint32_t tick, const char** oldest = nullptr) const;
   uint32_t base_state_age_ticks(uint32_t tick, const char** oldest = nullptr) const;
+  uint32_t torso_imu_age_ticks(uint32_t tick) const;
+  // The diagnostic BaseStatePose/Twist frames have been seen at least once.
+  bool base_state_seen() const { return (seen_mask_ & kBaseMask) != 0; }
+  // New TorsoImu samples since the last call (0: none arrived; more than 1: some were
+  // received late and only the newest is kept).
+  uint32_t take_imu_count() {
+    const uint32_t n = imu_new_;
+    imu_new_ = 0;
+    return n;
+  }
   bool any_state_received() const { return seen_mask_ != 0; }
   // After kEnded: the run's last tick and whether the bench called it complete.
   uint32_t end_tick() const { return end_tick_; }
@@ -55,11 +76,14 @@ class RobotBus {
   FrameDecoder decoder_;
   FrameEncoder encoder_;
   RobotState state_;
-  std::array<uint32_t, 6> tick_of_{};  // last tick per state frame: 4 joints, pose, twist
+  static constexpr uint32_t kBaseMask = 0x30u, kImuBit = 6;
+  std::array<uint32_t, 7> tick_of_{};  // last tick per state frame: 4 joints, pose, twist, IMU
   uint32_t seen_mask_ = 0;
+  TorsoImuReading imu_;
+  uint32_t imu_new_ = 0;
   bool ended_ = false, end_complete_ = false;
   uint32_t end_tick_ = 0;
-  MessageCodec sync_, done_, end_, joint_state_, torque_cmd_, pose_, twist_;
+  MessageCodec sync_, done_, end_, joint_state_, torque_cmd_, pose_, twist_, imu_codec_;
 };
 
 }  // namespace sf::host

@@ -34,6 +34,7 @@ struct RobotState {
   Eigen::Vector3d base_angvel_b = Eigen::Vector3d::Zero();
   std::array<double, kNumJoints> joint_pos_rad{};  // [leg * 3 + joint], canonical order
   std::array<double, kNumJoints> joint_vel_radps{};
+  std::array<double, kNumJoints> joint_torque_nm{};  // measured by the drives
 };
 
 struct LegKinematics {
@@ -42,6 +43,13 @@ struct LegKinematics {
   Jacobian3 jac_w;              // d(ankle_vel_w)/dv
   Eigen::Vector3d drift_w;      // ankle acceleration at qdd = 0 (J̇ v, classical)
   Eigen::Matrix3d r_ws;         // shank orientation (URDF <LEG>_FOOT axes) S -> W
+};
+
+// Leg kinematics in the base frame B from the joints alone (base at the origin, at rest):
+// what the state and contact estimators use, independent of any base state.
+struct BodyLegKinematics {
+  std::array<Eigen::Vector3d, kNumLegs> ankle_pos_b{};  // contact point (ankle centre) in B
+  std::array<Eigen::Vector3d, kNumLegs> ankle_vel_b{};  // its velocity in B from the joint rates
 };
 
 class RobotModel {
@@ -57,6 +65,11 @@ class RobotModel {
   int joint_v_index(int leg, int joint) const { return joint_v_index_[leg][joint]; }
 
   void state_to_qv(const RobotState& s, VectorQ& q, VectorV& v) const;
+
+  // Forward kinematics of the legs in B (own Pinocchio data: the terms below stay). No heap.
+  void body_kinematics(const RobotState& s, BodyLegKinematics& out);
+  // Placement of a URDF frame (e.g. imu_link) in B; throws ConfigError when there is none.
+  Eigen::Isometry3d frame_in_base(const std::string& name) const;
 
   // Computes every term below for (q, v). No heap allocation.
   void update(const VectorQ& q, const VectorV& v);

@@ -68,6 +68,11 @@ struct BaseTruth {
   Vec3 angvel_body_radps{};  // base axes
 };
 
+// Ideal torso IMU at the model's site torso_imu (the URDF imu_link), in its axes.
+struct ImuTruth {
+  Vec3 specific_force_mps2{}, angular_rate_radps{};
+};
+
 struct JointTruth {
   JointArray position_rad{}, velocity_radps{}, torque_nm{};
 };
@@ -91,6 +96,10 @@ class World {
   JointTruth joints() const;
   BaseTruth base() const;
   FootTruth foot(int leg) const;
+  ImuTruth torso_imu() const;
+  // A <numeric> field of the model (sensor parameters, build_mjcf.py); throws WorldError
+  // naming it when the model has none.
+  double model_numeric(const std::string& name) const;
   // Terrain height under (x, y): a ray cast down onto the terrain geoms; NaN if none.
   double terrain_height(double x_m, double y_m) const;
   double total_mass_kg() const;
