@@ -349,6 +349,75 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   EXPECT_EQ(std::count(foot_ids.begin(), foot_ids.end(), 0x01Fu), ticks / 4);
 }
 
+TEST(FootdLoop, BadTorsoImuAndEncoderDataAreEventsAndALongImuLossIsTheSafeMode) {
+  FootdRig rig("links: {bench_dir: .}\n");
+  BenchServer& foot_bus = rig.foot_bus;
+  BenchServer& robot_bus = rig.robot_bus;
+  int rc = -1;
+  std::thread loop([&] { rc = rig.footd.run(rig.control); });
+  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+  const VectorQ q = model.standing_configuration(0.6, -1.2);
+  const int ticks = 400;
+  int damping_ticks = 0;
+  for (int tick = 1; tick <= ticks; ++tick) {
+    const uint8_t c = static_cast<uint8_t>(tick);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      Packer fs(0x021 + static_cast<uint32_t>(leg));
+      fs.set("SampleTime_us", tick * 2500).set("SoleQuat_W", 1).set("ShankQuat_W", 1);
+      fs.set("Force_Z", 130).set("Contact", 1).set("OrientationValid", 1).set("ShankValid", 1);
+      fs.set("WrenchValid", 1).send(foot_bus, c);
+      Packer js(0x221 + static_cast<uint32_t>(leg));
+      js.set("Tick", tick);
+      const char* pos[3] = {"Position_HAA", "Position_HFE", "Position_KFE"};
+      for (int j = 0; j < 3; ++j) {
+        const double glitch = (tick == 260 && leg == 0 && j == 0) ? 0.5 : 0.0;  // one bad reading
+        js.set(pos[j], q(model.joint_v_index(leg, j) + 1) + glitch);
+      }
+      js.send(robot_bus, c);
+    }
+    // The torso IMU: a device error at 250, a saturated sample at 251, silent 300..339
+    // (100 ms, beyond the 60 ms footd bridges), then back.
+    if (tick < 300 || tick >= 340) {
+      Packer imu(0x232);
+      imu.set("Tick", tick).set("SpecForce_Z", 9.80665);
+      if (tick == 250) imu.set("DeviceError", 1);
+      if (tick == 251) imu.set("Saturated_Gyro", 1);
+      imu.send(robot_bus, c);
+    }
+    Packer(0x200).set("Tick", tick).set("SimTime_us", tick * 2500).send(robot_bus, c);
+    canfd_frame k{};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      ASSERT_TRUE(robot_bus.recv_frame(k, 5000)) << "tick " << tick;
+      if (leg == 0 && decoded(k, "Mode") == 1.0) ++damping_ticks;
+    }
+    ASSERT_TRUE(robot_bus.recv_frame(k, 5000));
+    canfd_frame ff{};
+    while (::recv(foot_bus.conn(), &ff, sizeof ff, MSG_DONTWAIT) == static_cast<ssize_t>(sizeof ff)) {
+    }
+  }
+  Packer(0x202).set("Tick", ticks).set("Reason", 0).send(robot_bus, 0);
+  loop.join();
+  robot_bus.close_client();
+  EXPECT_EQ(rc, 0);
+  const StateEstimation& est = rig.footd.estimation();
+  const auto& rejected = est.filter().counters().imu_rejected;
+  EXPECT_EQ(rejected[static_cast<size_t>(ImuReject::kDeviceError)], 1u);
+  EXPECT_EQ(rejected[static_cast<size_t>(ImuReject::kSaturated)], 1u);
+  EXPECT_TRUE(rig.logged("torso IMU: sample rejected (device_error)"));
+  EXPECT_TRUE(rig.logged("torso IMU: sample rejected (saturated)"));
+  EXPECT_EQ(est.counters().encoder_jumps, 2u);  // into the glitch and back out of it
+  EXPECT_TRUE(rig.logged("joint LF_HAA: encoder jump"));
+  EXPECT_EQ(est.counters().imu_losses, 1u);
+  EXPECT_TRUE(rig.logged("torso IMU lost: no TorsoImu for 25 ticks (limit 24)"));
+  EXPECT_TRUE(rig.logged("robot state lost: TorsoImu"));
+  EXPECT_TRUE(rig.logged("torso IMU back"));
+  EXPECT_EQ(rig.footd.health().state_loss_events, 1u);
+  EXPECT_GT(damping_ticks, 0) << "the safe mode damps";
+  EXPECT_FALSE(est.imu_lost());
+  EXPECT_TRUE(est.base_usable());
+  EXPECT_EQ(rig.footd.guard().mode(), CommandMode::kTorque) << "recovered after the IMU came back";
+}
+
 TEST(FootdLoop, ABenchThatClosesWithoutLockstepEndIsReportedAsDead) {
   FootdRig rig("links: {bench_dir: .}\n");
   int rc = -1;

@@ -21,7 +21,8 @@ def test_two_concurrent_closed_loop_runs_give_identical_logs(feet_images, tmp_pa
                                                           "terrain_aware"), ("a", "b")))
     for run in runs:
         assert run.footd_rc == 0 and not run.summary["fell"], run.footd_log[-2000:]
-    for log in ("foot_bus.log", "robot_bus.log", "truth.csv", "host_commands.csv"):
+    for log in ("foot_bus.log", "robot_bus.log", "truth.csv", "host_commands.csv", "host_estimate.csv"):
         assert digest(runs[0].out / log) == digest(runs[1].out / log), log
+    assert runs[0].summary["estimator"] == runs[1].summary["estimator"]
     # the host's own frames are part of what must repeat: contact hints and time sync
     assert " 03F##" in (runs[0].out / "foot_bus.log").read_text()

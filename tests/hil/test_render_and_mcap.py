@@ -104,8 +104,9 @@ def test_rendered_clip_shows_the_overlays_at_the_feet_and_is_reproducible(run_di
     base = [run.truth[f"base_{k}_m"][run.truth_row(2.9)] for k in "xyz"]
     lookat = (base[0], base[1], base[2] - 0.15)
     masks = colour_masks(a)
+    rot, shift = run.to_world  # footd's W (its estimate's frame) -> the simulator's world
     for leg in LEGS:
-        p = [run.commands[f"{leg}_p{k}_m"][i] for k in "xyz"]
+        p = rot @ np.array([run.commands[f"{leg}_p{k}_m"][i] for k in "xyz"]) + shift
         u, v = project(p, SIZE, CAMERA, lookat)
         # The arrows start at the ankle and go up to 0.5 m: look in a box above the foot.
         box = (slice(max(0, int(v) - 45), int(v) + 6), slice(max(0, int(u) - 25), int(u) + 25))

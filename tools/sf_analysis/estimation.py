@@ -141,6 +141,13 @@ def estimator_metrics(run_dir, slip_speed_mps=0.03):
         "contact": {}, "slip": {},
     }
     sole = {l: np.stack([tru[f"{l}_sole_{c}_m"] for c in "xyz"], -1) for l in LEGS}
+    # The soles' common creep over the window (each foot slid less than the bench's 2 cm slip
+    # threshold, all alike): no proprioceptive estimator can see it, as the kinematics are
+    # relative to the feet. The drift against the feet takes it out.
+    creep = np.mean([sole[l][-1] - sole[l][0] for l in LEGS], axis=0)
+    out["feet_creep_m"] = float(np.linalg.norm(creep))
+    out["position_drift_vs_feet_m"] = float(np.linalg.norm(
+        (p_al[-1] - p_al[0]) - ((p_tru[-1] - p_tru[0]) - creep)))
     for variant, tag in VARIANTS.items():
         per_leg = {}
         tp = fp = fn = truth_ticks = flagged = 0

@@ -105,12 +105,15 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
   feet_.drain(now_us);
   supervisor_.update(now_us);
   bool ok = false;
-  if (state_ok) {
-    // The base state: the estimate from the robot's own sensors (or, for diagnosis, the
-    // bench's base-state frames: estimation.base_source), the one source everything below uses.
+  // The base state: the estimate from the robot's own sensors (or, for diagnosis, the bench's
+  // base-state frames: estimation.base_source), the one source everything below uses. It runs
+  // on every tick with robot data, so it sees (and logs) its own inputs' faults and losses.
+  if (robot_.any_state_received()) {
     const std::array<bool, kNumLegs> expected{true, true, true, true};  // standing: all feet down
     estimation_.update(tick, t_s_, robot_, feet_, expected);
     if (estimate_log_) estimate_log_->record(t_s_, tick, estimation_);
+  }
+  if (state_ok) {
     VectorQ q;
     VectorV v;
     model_.state_to_qv(estimation_.control_state(), q, v);
