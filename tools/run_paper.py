@@ -127,6 +127,7 @@ def main(argv=()):
             "wbc_compute_us_mean": health.get("compute_us_mean"),
             "wbc_compute_us_max": health.get("compute_us_max"),
             "failed_solves": health.get("failed_solves"),
+            "estimator": run.summary.get("estimator"),
         }
 
     print(f"[{steps - 1}/{steps}] results (after {args.settle_s:.0f} s settling; "
@@ -142,6 +143,19 @@ def main(argv=()):
             print(f"{mode:<14}{leg:<6}{f['ft_ratio_mean']:>13.3f}{f['normal_error_deg']:>10.2f} d"
                   f"{f['plane_normal_error_deg']:>9.2f} d{100 * r['foot_bus_load']:>8.1f} %"
                   f"{r['wbc_compute_us_mean'] or float('nan'):>9.1f}")
+    print("state estimate vs truth (footd runs on its own estimate: torso IMU + encoders + feet)")
+    for mode in CONTROLLERS:
+        e = results[mode]["estimator"] or {}
+        if not e.get("initialised"):
+            print(f"{mode:<14}not initialised")
+            continue
+        acc = e["contact"]
+        print(f"{mode:<14}drift {100 * e['position_drift_m']:.2f} cm (vs feet "
+              f"{100 * e['position_drift_vs_feet_m']:.2f} cm), yaw {e['yaw_drift_deg']:.2f} d, "
+              f"tilt {e['tilt_error_max_deg'] or float('nan'):.2f} d, v RMSE "
+              f"{1000 * e['velocity_rmse_mps']:.1f} mm/s, contact right "
+              f"{100 * acc['foot_sensor']['min_accuracy']:.1f} % (foot sensor) / "
+              f"{100 * acc['kinematics_only']['min_accuracy']:.1f} % (kinematics only)")
     summary = {"scenario": str(scenario.relative_to(ROOT) if scenario.is_relative_to(ROOT)
                                else scenario),
                "settle_s": args.settle_s, **results}

@@ -357,7 +357,7 @@ TEST(FootdLoop, BadTorsoImuAndEncoderDataAreEventsAndALongImuLossIsTheSafeMode) 
   std::thread loop([&] { rc = rig.footd.run(rig.control); });
   RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
   const VectorQ q = model.standing_configuration(0.6, -1.2);
-  const int ticks = 400;
+  const int ticks = 900;  // after the IMU is back, the attitude reconverges, then 40 good solves
   int damping_ticks = 0;
   for (int tick = 1; tick <= ticks; ++tick) {
     const uint8_t c = static_cast<uint8_t>(tick);
@@ -416,6 +416,7 @@ TEST(FootdLoop, BadTorsoImuAndEncoderDataAreEventsAndALongImuLossIsTheSafeMode) 
   EXPECT_FALSE(est.imu_lost());
   EXPECT_TRUE(est.base_usable());
   EXPECT_EQ(rig.footd.guard().mode(), CommandMode::kTorque) << "recovered after the IMU came back";
+  EXPECT_EQ(est.filter().counters().long_gaps, 1u);  // the 100 ms gap was not integrated
 }
 
 TEST(FootdLoop, ABenchThatClosesWithoutLockstepEndIsReportedAsDead) {

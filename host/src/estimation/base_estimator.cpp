@@ -133,7 +133,15 @@ bool BaseEstimator::propagate(const ImuSample& imu, double t_s, const std::array
   const double dt = t_s - last_t_s_;
   last_t_s_ = t_s;
   if (!(dt > 0.0) || dt > s_.max_dt_s) {
-    ++counters_.long_gaps;  // not integrated: the next sample starts from here
+    // Not integrated: the next sample starts from here. What the gyro and accelerometer did
+    // meanwhile is unknown: the attitude and velocity are as uncertain as at initialisation
+    // again (the legs and gravity bring them back).
+    ++counters_.long_gaps;
+    const double gap = std::isfinite(dt) ? std::fabs(dt) : 1e9;
+    const double tilt = std::min(s_.init_tilt_sd_rad, gap * s_.gap_rate_sd_radps);
+    const double vel = std::min(s_.init_velocity_sd_mps, gap * s_.gap_accel_sd_mps2);
+    P_.block<3, 3>(kR, kR).diagonal().array() += tilt * tilt;
+    P_.block<3, 3>(kV, kV).diagonal().array() += vel * vel;
     return false;
   }
   const Eigen::Vector3d w = imu.gyro_radps - bg_, a = imu.accel_mps2 - ba_;

@@ -68,19 +68,24 @@ const LegContact& LegContactEstimator::update(const ContactEvidence& e) {
     lik[kSl] *= p;
   }
   if (e.foot_valid) {
+    // The kinematic evidence rests on the base estimate, which can be wrong for a while (an
+    // IMU gap, a slide of the whole stance): each likelihood has a floor (an outlier model),
+    // so it can outvote a weak prior but never the force the foot measures.
+    const double floor_ratio = s_.kinematic_outlier_ratio;
     if (stance_height_known_) {
       const double dh = e.foot_pos_w.z() - stance_height_m_;
-      const double l_st = gauss(dh, s_.height_sd_m);
       const double l_sw = 1.0 / s_.height_swing_range_m;
+      const double l_st = gauss(dh, s_.height_sd_m) + floor_ratio * l_sw;
       lik[kSw] *= l_sw;
       lik[kSt] *= l_st;
       lik[kSl] *= l_st;
     }
     const double speed = e.foot_vel_w.norm();
     // stance: speed near zero; slip: a ramp up to slip_speed, flat beyond; swing: broad.
-    lik[kSt] *= gauss(speed, s_.stance_speed_sd_mps);
-    lik[kSl] *= std::min(speed / s_.slip_speed_mps, 1.0) / s_.slip_speed_mps;
-    lik[kSw] *= gauss(speed, s_.swing_speed_sd_mps);
+    const double l_sw = gauss(speed, s_.swing_speed_sd_mps);
+    lik[kSt] *= gauss(speed, s_.stance_speed_sd_mps) + floor_ratio * l_sw;
+    lik[kSl] *= std::min(speed / s_.slip_speed_mps, 1.0) / s_.slip_speed_mps + floor_ratio * l_sw;
+    lik[kSw] *= l_sw;
   }
   double sum = 0.0;
   for (int k = 0; k < 3; ++k) sum += belief_[static_cast<size_t>(k)] = prior[static_cast<size_t>(k)] * lik[static_cast<size_t>(k)];

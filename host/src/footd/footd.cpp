@@ -304,11 +304,20 @@ bool Footd::robot_state_usable(uint32_t tick) {
   const uint32_t base_limit = from_bus ? cfg_.base_state_max_age_ticks : cfg_.estimation.imu_max_age_ticks;
   if (joint_age > 0 || base_age > 0) ++health_.incomplete_state_ticks;
   const bool joints_ok = joint_age <= cfg_.joint_state_max_age_ticks;
-  const bool usable = joints_ok && base_age <= base_limit;
+  const bool base_fresh = base_age <= base_limit;
+  // The estimate itself may be unusable though its inputs are fresh: its attitude after a
+  // torso IMU gap, until the legs and gravity have brought it back.
+  const bool estimate_ok = from_bus || !estimation_.base_degraded();
+  const bool usable = joints_ok && base_fresh && estimate_ok;
   if ((joint_age > 0 || base_age > 0) && usable) ++health_.bridged_state_ticks;
   // Before the first usable state there is nothing to lose; after it, losing it is an event.
   if (!usable && had_state_ && !state_lost_) {
     ++health_.state_loss_events;
+    if (joints_ok && base_fresh) {
+      log_.log("warn", "robot state lost: base estimate not converged (tilt sd %.2f deg, limit %.2f deg): "
+               "safe mode (hold, then damping)", estimation_.filter().tilt_sd_rad() * 180.0 / M_PI,
+               cfg_.estimation.degraded_tilt_sd_rad * 180.0 / M_PI);
+    }
     const uint32_t age = joints_ok ? base_age : joint_age;
     char how[32];
     if (age == UINT32_MAX) {
@@ -316,9 +325,9 @@ bool Footd::robot_state_usable(uint32_t tick) {
     } else {
       std::snprintf(how, sizeof how, "%u ticks old", age);
     }
-    log_.log("warn", "robot state lost: %s %s (limit %u ticks): safe mode (hold, then damping)",
-             joints_ok ? base_oldest : joint_oldest, how,
-             joints_ok ? base_limit : cfg_.joint_state_max_age_ticks);
+    if (!joints_ok || !base_fresh)
+      log_.log("warn", "robot state lost: %s %s (limit %u ticks): safe mode (hold, then damping)",
+               joints_ok ? base_oldest : joint_oldest, how, joints_ok ? base_limit : cfg_.joint_state_max_age_ticks);
   } else if (usable && state_lost_) {
     log_.log("info", "robot state back");
   }

@@ -49,6 +49,11 @@ bool StateEstimation::base_ready() const {
   return base_usable() && filter_.tilt_sd_rad() < s_.ready_tilt_sd_rad;
 }
 
+bool StateEstimation::base_degraded() const {
+  if (s_.source == BaseSource::kBus || !ready_once_) return false;
+  return !base_usable() || filter_.tilt_sd_rad() > s_.degraded_tilt_sd_rad;
+}
+
 void StateEstimation::check_encoders(const RobotState& joints, std::array<bool, kNumLegs>& leg_ok) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     bool ok = true;
@@ -227,6 +232,7 @@ void StateEstimation::update(uint32_t tick, double t_s, RobotBus& bus, const Foo
     control_.base_angvel_b = e.angvel_b;
   }
   if (bus.base_state_seen() && filter_.initialised()) compare_with_bus(bus);
+  ready_once_ = ready_once_ || base_ready();
 }
 
 }  // namespace sf::host

@@ -76,7 +76,10 @@ struct BaseEstimatorSettings {
   double init_tilt_sd_rad = 0.03, init_yaw_sd_rad = 1e-4, init_velocity_sd_mps = 0.05,
          init_position_sd_m = 1e-4, init_gyro_bias_sd_radps = 5e-3, init_accel_bias_sd_mps2 = 0.02;
   double gravity_mps2 = 9.80665;
-  double max_dt_s = 0.02;  // a longer gap between samples is not integrated (counted)
+  double max_dt_s = 0.02;  // a longer gap between samples is not integrated (counted); the
+  // attitude and velocity then grow as uncertain as a standing robot may move in the gap
+  // (these rates), at most as at initialisation.
+  double gap_rate_sd_radps = 0.03, gap_accel_sd_mps2 = 0.5;
   Eigen::Matrix3d r_bi = Eigen::Matrix3d::Identity();  // IMU axes in the base frame
   Eigen::Vector3d p_bi = Eigen::Vector3d::Zero();      // IMU position in the base frame
 };

@@ -45,6 +45,7 @@ struct ContactEstimatorSettings {
   double stance_speed_sd_mps = 0.02;  // foot speed in W while standing still
   double slip_speed_mps = 0.06;       // typical speed of a slipping foot
   double swing_speed_sd_mps = 0.5;
+  double kinematic_outlier_ratio = 0.02;  // floor of a kinematic likelihood, x the swing one
   double min_probability = 1e-6;      // floor: no state is ever ruled out for good
 };
 

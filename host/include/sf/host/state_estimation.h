@@ -43,6 +43,9 @@ struct EstimationSettings {
   // robot still enough to initialise may still be settling, and the standing controller
   // keeps the roll and pitch it starts from.
   double ready_tilt_sd_rad = 0.005;
+  // Once it was ready, the estimate is degraded (footd's safe mode) only above this (a
+  // hysteresis: a short IMU gap of a standing robot does not stop the controller).
+  double degraded_tilt_sd_rad = 0.01;
   BaseEstimatorSettings filter;        // r_bi, p_bi are set from the model's imu_frame
   ContactEstimatorSettings contact;
 };
@@ -73,6 +76,9 @@ class StateEstimation {
   bool base_usable() const;
   // Usable and converged (tilt sd below ready_tilt_sd_rad): the controller may take over.
   bool base_ready() const;
+  // It was ready once and is not now (e.g. the attitude after a torso IMU gap): footd treats
+  // this as a lost robot state (safe mode) until the estimate has converged again.
+  bool base_degraded() const;
   bool imu_lost() const { return imu_lost_; }
   const RobotState& control_state() const { return control_; }
   const BaseEstimator& filter() const { return filter_; }
@@ -99,7 +105,7 @@ class StateEstimation {
   RobotState control_;
   std::array<double, kNumJoints> last_q_{};
   bool have_q_ = false;
-  bool imu_lost_ = false, had_imu_ = false;
+  bool imu_lost_ = false, had_imu_ = false, ready_once_ = false;
   std::array<double, static_cast<size_t>(ImuReject::kCount)> last_reject_log_s_{};
   EstimationCounters counters_;
   // Alignment of the estimate's W to the bus's world (diagnosis).
