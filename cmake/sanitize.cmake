@@ -16,7 +16,7 @@ set(SF_SANITIZE_TESTS
   firmware_test_mpu9250 firmware_test_ads131m06 firmware_test_quat firmware_test_comp_filter
   firmware_test_config firmware_test_ft_sensor firmware_test_contact firmware_test_frames
   firmware_test_app
-  host_test_link host_test_estimation host_test_driver host_test_foot_supervisor
+  host_test_link host_test_estimation host_test_base_estimator host_test_driver host_test_foot_supervisor
   host_test_supervision host_test_command_log host_test_wbc host_test_footd
   test_bus test_world test_emu test_bench)
 

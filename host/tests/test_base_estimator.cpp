@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "sf/host/base_estimator.h"
@@ -156,7 +157,7 @@ TEST(BaseEstimator, BadSamplesAreRejectedAndCountedAndTheFilterRunsOn) {
   ImuSample nan = still_sample();
   nan.gyro_radps.x() = std::nan("");
   ImuSample inf = still_sample();
-  inf.accel_mps2.z() = INFINITY;
+  inf.accel_mps2.z() = std::numeric_limits<double>::infinity();
   ImuSample sat = still_sample();
   sat.saturated = true;
   ImuSample err = still_sample();
