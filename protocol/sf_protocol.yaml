@@ -371,3 +371,19 @@ messages:
       - {name: Tick, bits: 32}
       - {name: "LinVel_{}", each: [X, Y, Z], bits: 16, signed: true, scale: 0.001, min: -32, max: 32, unit: m/s}
       - {name: "AngVel_{}", each: [X, Y, Z], bits: 16, signed: true, scale: 0.001, min: -32, max: 32, unit: rad/s}
+
+  - name: TorsoImu
+    bus: robot
+    id: 0x232
+    sender: BENCH
+    receivers: [HOST]
+    length: 32
+    rate_hz: 400
+    comment: "Torso IMU at the URDF imu_link: angular rate and specific force, one sample per 400 Hz tick."
+    signals:
+      - {name: Tick, bits: 32}
+      - {name: "AngRate_{}", each: [X, Y, Z], bits: 32, signed: true, scale: 1e-6, min: -20, max: 20, unit: rad/s, comment: "Angular rate of imu_link about its {} axis, mean over the tick."}
+      - {name: "SpecForce_{}", each: [X, Y, Z], bits: 32, signed: true, scale: 1e-5, min: -400, max: 400, unit: m/s^2, comment: "Specific force (acceleration minus gravity) at imu_link along its {} axis, mean over the tick."}
+      - {name: Saturated_Gyro, bits: 1, comment: "A gyro axis hit its full-scale range during the tick."}
+      - {name: Saturated_Accel, bits: 1, comment: "An accelerometer axis hit its full-scale range during the tick."}
+      - {name: DeviceError, bits: 1, comment: "The IMU reports an internal error; the sample is not to be used."}

@@ -327,6 +327,8 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
     pose.set("Tick", tick).set("Position_X", q(0)).set("Position_Y", q(1)).set("Position_Z", q(2));
     pose.set("Quat_W", q(6)).set("Quat_X", q(3)).set("Quat_Y", q(4)).set("Quat_Z", q(5)).send(robot_bus, c);
     Packer(0x231).set("Tick", tick).send(robot_bus, c);
+    // The torso IMU of a robot standing level: gravity's reaction along imu_link's z.
+    Packer(0x232).set("Tick", tick).set("SpecForce_Z", 9.80665).send(robot_bus, c);
     Packer(0x200).set("Tick", tick).set("SimTime_us", tick * 2500).send(robot_bus, c);
     if (tick == 250) control.mode_request.store(1);  // SIGUSR1: standard controller
 
@@ -363,6 +365,18 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   EXPECT_EQ(footd.guard().counters().failed_solves, 0u);
   EXPECT_EQ(footd.mode(), ControllerMode::kStandard);
   EXPECT_EQ(footd.health().mode_switches, 1u);
+  // The state estimator initialised from the still IMU and ran on: every foot in stance in
+  // both contact variants, the estimate against the bench's base state within millimetres.
+  const StateEstimation& est = footd.estimation();
+  EXPECT_TRUE(est.filter().initialised());
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    EXPECT_EQ(est.contact(ContactVariant::kFootSensor, leg).state, LegContactState::kStance) << leg;
+    EXPECT_TRUE(est.filter().contact_active(leg)) << leg;
+  }
+  ASSERT_TRUE(est.error().known);
+  EXPECT_LT(est.error().position_m, 0.005);
+  EXPECT_LT(est.error().tilt_rad, 0.01);
+  EXPECT_EQ(est.filter().counters().gated, 0u);
   // Settling starts with the first tick (t = 2.5 ms) and lasts 0.5 s.
   EXPECT_NEAR(footd.health().wbc_start_s, 0.5025, 0.0026) << "WBC took over after the settle phase";
   for (int leg = 0; leg < kNumLegs; ++leg) EXPECT_TRUE(footd.feet().foot(leg).valid);
@@ -373,6 +387,76 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   EXPECT_EQ(stream_command, 1.0);
   EXPECT_EQ(std::count(foot_ids.begin(), foot_ids.end(), 0x03Fu), ticks);
   EXPECT_EQ(std::count(foot_ids.begin(), foot_ids.end(), 0x01Fu), ticks / 4);
+}
+
+TEST(FootdLoop, BadTorsoImuAndEncoderDataAreEventsAndALongImuLossIsTheSafeMode) {
+  FootdRig rig("links: {bench_dir: .}\n");
+  BenchServer& foot_bus = rig.foot_bus;
+  BenchServer& robot_bus = rig.robot_bus;
+  int rc = -1;
+  std::thread loop([&] { rc = rig.footd.run(rig.control); });
+  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+  const VectorQ q = model.standing_configuration(0.6, -1.2);
+  const int ticks = 900;  // after the IMU is back, the attitude reconverges, then 40 good solves
+  int damping_ticks = 0;
+  for (int tick = 1; tick <= ticks; ++tick) {
+    const uint8_t c = static_cast<uint8_t>(tick);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      Packer fs(0x021 + static_cast<uint32_t>(leg));
+      fs.set("SampleTime_us", tick * 2500).set("SoleQuat_W", 1).set("ShankQuat_W", 1);
+      fs.set("Force_Z", 130).set("Contact", 1).set("OrientationValid", 1).set("ShankValid", 1);
+      fs.set("WrenchValid", 1).send(foot_bus, c);
+      Packer js(0x221 + static_cast<uint32_t>(leg));
+      js.set("Tick", tick);
+      const char* pos[3] = {"Position_HAA", "Position_HFE", "Position_KFE"};
+      for (int j = 0; j < 3; ++j) {
+        const double glitch = (tick == 260 && leg == 0 && j == 0) ? 0.5 : 0.0;  // one bad reading
+        js.set(pos[j], q(model.joint_v_index(leg, j) + 1) + glitch);
+      }
+      js.send(robot_bus, c);
+    }
+    // The torso IMU: a device error at 250, a saturated sample at 251, silent 300..339
+    // (100 ms, beyond the 60 ms footd bridges), then back.
+    if (tick < 300 || tick >= 340) {
+      Packer imu(0x232);
+      imu.set("Tick", tick).set("SpecForce_Z", 9.80665);
+      if (tick == 250) imu.set("DeviceError", 1);
+      if (tick == 251) imu.set("Saturated_Gyro", 1);
+      imu.send(robot_bus, c);
+    }
+    Packer(0x200).set("Tick", tick).set("SimTime_us", tick * 2500).send(robot_bus, c);
+    canfd_frame k{};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      ASSERT_TRUE(robot_bus.recv_frame(k, 5000)) << "tick " << tick;
+      if (leg == 0 && decoded(k, "Mode") == 1.0) ++damping_ticks;
+    }
+    ASSERT_TRUE(robot_bus.recv_frame(k, 5000));
+    canfd_frame ff{};
+    while (::recv(foot_bus.conn(), &ff, sizeof ff, MSG_DONTWAIT) == static_cast<ssize_t>(sizeof ff)) {
+    }
+  }
+  Packer(0x202).set("Tick", ticks).set("Reason", 0).send(robot_bus, 0);
+  loop.join();
+  robot_bus.close_client();
+  EXPECT_EQ(rc, 0);
+  const StateEstimation& est = rig.footd.estimation();
+  const auto& rejected = est.filter().counters().imu_rejected;
+  EXPECT_EQ(rejected[static_cast<size_t>(ImuReject::kDeviceError)], 1u);
+  EXPECT_EQ(rejected[static_cast<size_t>(ImuReject::kSaturated)], 1u);
+  EXPECT_TRUE(rig.logged("torso IMU: sample rejected (device_error)"));
+  EXPECT_TRUE(rig.logged("torso IMU: sample rejected (saturated)"));
+  EXPECT_EQ(est.counters().encoder_jumps, 2u);  // into the glitch and back out of it
+  EXPECT_TRUE(rig.logged("joint LF_HAA: encoder jump"));
+  EXPECT_EQ(est.counters().imu_losses, 1u);
+  EXPECT_TRUE(rig.logged("torso IMU lost: no TorsoImu for 25 ticks (limit 24)"));
+  EXPECT_TRUE(rig.logged("robot state lost: TorsoImu"));
+  EXPECT_TRUE(rig.logged("torso IMU back"));
+  EXPECT_EQ(rig.footd.health().state_loss_events, 1u);
+  EXPECT_GT(damping_ticks, 0) << "the safe mode damps";
+  EXPECT_FALSE(est.imu_lost());
+  EXPECT_TRUE(est.base_usable());
+  EXPECT_EQ(rig.footd.guard().mode(), CommandMode::kTorque) << "recovered after the IMU came back";
+  EXPECT_EQ(est.filter().counters().long_gaps, 1u);  // the 100 ms gap was not integrated
 }
 
 TEST(FootdLoop, ABenchThatClosesWithoutLockstepEndIsReportedAsDead) {

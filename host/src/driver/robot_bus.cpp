@@ -18,7 +18,8 @@ RobotBus::RobotBus(CanLink& link) : link_(link) {}
 
 void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
   const bool known = f.id == proto::LockstepSync::kId || f.id == proto::LockstepEnd::kId ||
-                     f.id == proto::BaseStatePose::kId || f.id == proto::BaseStateTwist::kId || joint_state_id(f.id);
+                     f.id == proto::BaseStatePose::kId || f.id == proto::BaseStateTwist::kId ||
+                     f.id == proto::TorsoImu::kId || joint_state_id(f.id);
   if (!known) return;  // e.g. another host's commands echoed on the bus
   double v[SF_MSG_MAX_SIGNALS];
   if (decoder_.decode(f, v) != SF_FRAME_OK) return;
@@ -38,6 +39,16 @@ void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
     state_.base_quat_wb = Eigen::Quaterniond(m.quat_w, m.quat_x, m.quat_y, m.quat_z).normalized();
     tick_of_[4] = m.tick;
     seen_mask_ |= 1u << 4;
+  } else if (f.id == proto::TorsoImu::kId) {
+    const auto m = proto::TorsoImu::from_values(v);
+    imu_.gyro_radps = Eigen::Vector3d(m.ang_rate_x, m.ang_rate_y, m.ang_rate_z);
+    imu_.accel_mps2 = Eigen::Vector3d(m.spec_force_x, m.spec_force_y, m.spec_force_z);
+    imu_.saturated_gyro = m.saturated_gyro;
+    imu_.saturated_accel = m.saturated_accel;
+    imu_.device_error = m.device_error;
+    tick_of_[kImuBit] = m.tick;
+    seen_mask_ |= 1u << kImuBit;
+    ++imu_new_;
   } else if (f.id == proto::BaseStateTwist::kId) {
     const auto m = proto::BaseStateTwist::from_values(v);
     state_.base_linvel_w = Eigen::Vector3d(m.lin_vel_x, m.lin_vel_y, m.lin_vel_z);
@@ -49,9 +60,11 @@ void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
     const size_t leg = static_cast<size_t>(proto::foot_leg(proto::id_node(f.id)));
     const double pos[kJointsPerLeg] = {m.position_haa, m.position_hfe, m.position_kfe};
     const double vel[kJointsPerLeg] = {m.velocity_haa, m.velocity_hfe, m.velocity_kfe};
+    const double tau[kJointsPerLeg] = {m.torque_haa, m.torque_hfe, m.torque_kfe};
     for (size_t j = 0; j < static_cast<size_t>(kJointsPerLeg); ++j) {
       state_.joint_pos_rad[leg * kJointsPerLeg + j] = pos[j];
       state_.joint_vel_radps[leg * kJointsPerLeg + j] = vel[j];
+      state_.joint_torque_nm[leg * kJointsPerLeg + j] = tau[j];
     }
     tick_of_[leg] = m.tick;
     seen_mask_ |= 1u << leg;
@@ -88,13 +101,17 @@ int RobotBus::drain() {
 }
 
 bool RobotBus::state_complete(uint32_t tick) const {
-  if (seen_mask_ != 0x3Fu) return false;
-  return std::all_of(tick_of_.begin(), tick_of_.end(), [tick](uint32_t t) { return t == tick; });
+  const uint32_t need = 0x0Fu | (1u << kImuBit) | (base_state_seen() ? kBaseMask : 0u);
+  if ((seen_mask_ & need) != need) return false;
+  for (size_t k = 0; k < tick_of_.size(); ++k)
+    if ((need & (1u << k)) && tick_of_[k] != tick) return false;
+  return true;
 }
 
 namespace {
-constexpr std::array<const char*, 6> kStateFrameNames{"JointState_LF", "JointState_RF", "JointState_LH",
-                                                      "JointState_RH", "BaseStatePose", "BaseStateTwist"};
+constexpr std::array<const char*, 7> kStateFrameNames{"JointState_LF", "JointState_RF", "JointState_LH",
+                                                      "JointState_RH", "BaseStatePose", "BaseStateTwist",
+                                                      "TorsoImu"};
 }  // namespace
 
 uint32_t RobotBus::age_ticks(uint32_t tick, size_t first, size_t last, const char** oldest) const {
@@ -115,8 +132,9 @@ uint32_t RobotBus::joint_state_age_ticks(uint32_t tick, const char** oldest) con
   return age_ticks(tick, 0, kNumLegs, oldest);
 }
 uint32_t RobotBus::base_state_age_ticks(uint32_t tick, const char** oldest) const {
-  return age_ticks(tick, kNumLegs, tick_of_.size(), oldest);
+  return age_ticks(tick, kNumLegs, kImuBit, oldest);
 }
+uint32_t RobotBus::torso_imu_age_ticks(uint32_t tick) const { return age_ticks(tick, kImuBit, kImuBit + 1, nullptr); }
 
 bool RobotBus::send_torques(uint32_t tick, const std::array<double, kNumJoints>& torque_nm, bool damping) {
   using Cmd = proto::JointTorqueCmd;

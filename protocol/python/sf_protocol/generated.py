@@ -214,6 +214,12 @@ SCALES = {
     ('BaseStateTwist', 'AngVel_X'): (0.001, 0.0, -32.0, 32.0),
     ('BaseStateTwist', 'AngVel_Y'): (0.001, 0.0, -32.0, 32.0),
     ('BaseStateTwist', 'AngVel_Z'): (0.001, 0.0, -32.0, 32.0),
+    ('TorsoImu', 'AngRate_X'): (1e-06, 0.0, -20.0, 20.0),
+    ('TorsoImu', 'AngRate_Y'): (1e-06, 0.0, -20.0, 20.0),
+    ('TorsoImu', 'AngRate_Z'): (1e-06, 0.0, -20.0, 20.0),
+    ('TorsoImu', 'SpecForce_X'): (1e-05, 0.0, -400.0, 400.0),
+    ('TorsoImu', 'SpecForce_Y'): (1e-05, 0.0, -400.0, 400.0),
+    ('TorsoImu', 'SpecForce_Z'): (1e-05, 0.0, -400.0, 400.0),
 }
 
 
@@ -620,7 +626,27 @@ class BaseStateTwist(Message):
     _TYPES = (int, float, float, float, float, float, float,)
 
 
-MESSAGES = (TimeSync, FootState, ContactHint, RawImu, RawAdc, Heartbeat, FootCommand, ParamRequest, ParamReply, FwUpdateControl, FwUpdateData, FwUpdateStatus, LockstepSync, LockstepDone, LockstepEnd, JointTorqueCmd, JointState, BaseStatePose, BaseStateTwist,)
+@dataclasses.dataclass
+class TorsoImu(Message):
+    """Torso IMU at the URDF imu_link: angular rate and specific force, one sample per 400 Hz tick."""
+    tick: int = 0
+    ang_rate_x: float = 0.0
+    ang_rate_y: float = 0.0
+    ang_rate_z: float = 0.0
+    spec_force_x: float = 0.0
+    spec_force_y: float = 0.0
+    spec_force_z: float = 0.0
+    saturated_gyro: bool = False
+    saturated_accel: bool = False
+    device_error: bool = False
+    ID = 0x232
+    BYTES = 32
+    BUS = 'robot'
+    SIGNALS = ('Tick', 'AngRate_X', 'AngRate_Y', 'AngRate_Z', 'SpecForce_X', 'SpecForce_Y', 'SpecForce_Z', 'Saturated_Gyro', 'Saturated_Accel', 'DeviceError',)
+    _TYPES = (int, float, float, float, float, float, float, bool, bool, bool,)
+
+
+MESSAGES = (TimeSync, FootState, ContactHint, RawImu, RawAdc, Heartbeat, FootCommand, ParamRequest, ParamReply, FwUpdateControl, FwUpdateData, FwUpdateStatus, LockstepSync, LockstepDone, LockstepEnd, JointTorqueCmd, JointState, BaseStatePose, BaseStateTwist, TorsoImu,)
 
 # CAN ID -> (DBC message name, message type, node) of every message of the protocol.
 BY_ID = {
@@ -680,4 +706,5 @@ BY_ID = {
     0x224: ('JointState_RH', JointState, 4),
     0x230: ('BaseStatePose', BaseStatePose, 0),
     0x231: ('BaseStateTwist', BaseStateTwist, 0),
+    0x232: ('TorsoImu', TorsoImu, 0),
 }

@@ -14,6 +14,7 @@
 #include "sf/host/command_log.h"
 #include "sf/host/command_guard.h"
 #include "sf/host/drift_correction.h"
+#include "sf/host/estimate_log.h"
 #include "sf/host/foot_driver.h"
 #include "sf/host/foot_supervisor.h"
 #include "sf/host/footd_config.h"
@@ -21,6 +22,7 @@
 #include "sf/host/standing.h"
 #include "sf/host/velocity_command.h"
 #include "sf/host/walking.h"
+#include "sf/host/state_estimation.h"
 #include "sf/host/wbc.h"
 
 namespace sf::host {
@@ -73,6 +75,7 @@ class Footd : private FootEventSink {
   const CommandGuard& guard() const { return guard_; }
   const FootDriver& feet() const { return feet_; }
   const FootSupervisor& supervisor() const { return supervisor_; }
+  const StateEstimation& estimation() const { return estimation_; }
   ControllerMode mode() const { return wbc_.mode(); }
 
  private:
@@ -86,11 +89,13 @@ class Footd : private FootEventSink {
   void settle_torques(std::array<double, kNumJoints>& torque_nm) const;
   void apply_requests(FootdControl& control);
   void log_health();
+  int format_estimation_health(char* buf, size_t size) const;
   bool robot_state_usable(uint32_t tick);
   // The robot state the controller runs on: the one switch point of its source. Today the
   // robot bus's JointState + BaseStatePose/Twist (the bench's stand-in for the torso IMU and
   // a state estimator); the base state estimator (issue 11) takes its place here.
-  const RobotState& robot_state() const { return robot_.state(); }
+  // The one source of the controller's robot state: the estimate (estimation.base_source).
+  const RobotState& robot_state() const { return estimation_.control_state(); }
   // Locomotion (footd_locomotion.cpp): the motion reference of this tick, standing or
   // walking; while walking it also sets the contact set, load bounds and contact hints.
   WbcReference motion_reference();
@@ -107,6 +112,7 @@ class Footd : private FootEventSink {
   FootSupervisor supervisor_;
   RobotBus robot_;
   RobotModel model_;
+  StateEstimation estimation_;  // after model_: it reads the IMU's mount from it
   WholeBodyController wbc_;
   StandingController standing_;
   CommandGuard guard_;
@@ -129,6 +135,7 @@ class Footd : private FootEventSink {
   std::array<double, kNumJoints> hold_q_{};
   WbcOutput out_;
   std::unique_ptr<CommandLog> command_log_;  // log.command_file; null when off
+  std::unique_ptr<EstimateLog> estimate_log_;  // log.estimate_file; null when off
   FootdHealth health_;
   double next_health_s_ = 0.0;
   bool had_state_ = false, state_lost_ = false;
