@@ -92,12 +92,12 @@ int main() {
       fs_msg.to_values(fv);
       enc.encode(proto::FootState::id(node), fv, frames[static_cast<size_t>(5 + leg)]);
     }
-    proto::TorsoImu imu;
-    imu.tick = static_cast<uint32_t>(k);
-    imu.ang_rate_x = 0.003 * g(rng);
-    imu.spec_force_z = f_still.z();
+    proto::TorsoImu imu_msg;
+    imu_msg.tick = static_cast<uint32_t>(k);
+    imu_msg.ang_rate_x = 0.003 * g(rng);
+    imu_msg.spec_force_z = f_still.z();
     double iv[SF_MSG_MAX_SIGNALS] = {};
-    imu.to_values(iv);
+    imu_msg.to_values(iv);
     enc.encode(proto::TorsoImu::kId, iv, frames[4]);
     t_s += 0.0025;
 
