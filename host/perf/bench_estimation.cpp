@@ -12,6 +12,7 @@
 #include <random>
 #include <vector>
 
+#include "perf_report.h"
 #include "sf/host/base_estimator.h"
 #include "sf/host/contact_estimator.h"
 #include "sf/host/message_codec.h"
@@ -23,17 +24,10 @@ namespace {
 using namespace sf::host;
 using namespace sf::host::bench;
 using Clock = std::chrono::steady_clock;
+using perf::emit;
+using perf::percentile;
 
 double us_since(Clock::time_point t0) { return std::chrono::duration<double, std::micro>(Clock::now() - t0).count(); }
-
-double percentile(std::vector<double> t, double p) {
-  std::sort(t.begin(), t.end());
-  return t[static_cast<size_t>(p * static_cast<double>(t.size() - 1))];
-}
-
-void emit(const char* name, double value, const char* unit) {
-  std::printf("{\"name\": \"%s\", \"value\": %.3f, \"unit\": \"%s\"}\n", name, value, unit);
-}
 
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "perf_report.h"
 #include "sf/host/walking.h"
 #include "sf/host/wbc.h"
 #include "wbc_bench_scenario.h"
@@ -18,15 +19,8 @@ namespace {
 
 using namespace sf::host;
 using Clock = std::chrono::steady_clock;
-
-double percentile(std::vector<double> t, double p) {
-  std::sort(t.begin(), t.end());
-  return t[static_cast<size_t>(p * static_cast<double>(t.size() - 1))];
-}
-
-void emit(const char* name, double value, const char* unit) {
-  std::printf("{\"name\": \"%s\", \"value\": %.3f, \"unit\": \"%s\"}\n", name, value, unit);
-}
+using perf::emit;
+using perf::percentile;
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "perf_report.h"
 #include "bench_wbc_tsid.h"
 #include "sf/host/wbc.h"
 #include "wbc_bench_scenario.h"
@@ -20,6 +21,8 @@ namespace {
 using namespace sf::host;
 using namespace sf::host::bench;
 using Clock = std::chrono::steady_clock;
+using perf::emit;
+using perf::percentile;
 
 struct Stats {
   double median_us, p99_us;
@@ -28,10 +31,6 @@ struct Stats {
 Stats stats(std::vector<double> t) {
   std::sort(t.begin(), t.end());
   return {t[t.size() / 2], t[static_cast<size_t>(0.99 * static_cast<double>(t.size()))]};
-}
-
-void emit(const char* name, double value, const char* unit) {
-  std::printf("{\"name\": \"%s\", \"value\": %.3f, \"unit\": \"%s\"}\n", name, value, unit);
 }
 
 // Our controller stepped through StateSequence(sc.q0): kWarmupTicks untimed at

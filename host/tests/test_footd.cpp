@@ -264,6 +264,25 @@ double decoded(const canfd_frame& k, const char* name) {
   return std::nan("");
 }
 
+// One tick of a robot standing still: FootState of four loaded feet and JointState at the
+// standing configuration q, plus joint_offset_rad(leg, joint) where a test wants a bad reading.
+template <class Offset>
+void send_standing_feet_and_joints(BenchServer& foot_bus, BenchServer& robot_bus, const RobotModel& model,
+                                   const VectorQ& q, int tick, Offset joint_offset_rad) {
+  const uint8_t c = static_cast<uint8_t>(tick);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    Packer fs(0x021 + static_cast<uint32_t>(leg));
+    fs.set("SampleTime_us", tick * 2500).set("SoleQuat_W", 1).set("ShankQuat_W", 1);
+    fs.set("Force_Z", 130).set("Contact", 1).set("OrientationValid", 1).set("ShankValid", 1);
+    fs.set("WrenchValid", 1).send(foot_bus, c);
+    Packer js(0x221 + static_cast<uint32_t>(leg));
+    js.set("Tick", tick);
+    const char* pos[3] = {"Position_HAA", "Position_HFE", "Position_KFE"};
+    for (int j = 0; j < 3; ++j) js.set(pos[j], q(model.joint_v_index(leg, j) + 1) + joint_offset_rad(leg, j));
+    js.send(robot_bus, c);
+  }
+}
+
 // footd against two stand-in bench sockets in a fresh folder, with its log in a temporary file.
 struct FootdRig {
   explicit FootdRig(const std::string& yaml)
@@ -312,17 +331,7 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   double stream_command = 0.0;
   for (int tick = 1; tick <= ticks; ++tick) {
     const uint8_t c = static_cast<uint8_t>(tick);
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      Packer fs(0x021 + static_cast<uint32_t>(leg));
-      fs.set("SampleTime_us", tick * 2500).set("SoleQuat_W", 1).set("ShankQuat_W", 1);
-      fs.set("Force_Z", 130).set("Contact", 1).set("OrientationValid", 1).set("ShankValid", 1);
-      fs.set("WrenchValid", 1).send(foot_bus, c);
-      Packer js(0x221 + static_cast<uint32_t>(leg));
-      js.set("Tick", tick);
-      const char* pos[3] = {"Position_HAA", "Position_HFE", "Position_KFE"};
-      for (int j = 0; j < 3; ++j) js.set(pos[j], q(model.joint_v_index(leg, j) + 1));
-      js.send(robot_bus, c);
-    }
+    send_standing_feet_and_joints(foot_bus, robot_bus, model, q, tick, [](int, int) { return 0.0; });
     Packer pose(0x230);
     pose.set("Tick", tick).set("Position_X", q(0)).set("Position_Y", q(1)).set("Position_Z", q(2));
     pose.set("Quat_W", q(6)).set("Quat_X", q(3)).set("Quat_Y", q(4)).set("Quat_Z", q(5)).send(robot_bus, c);
@@ -401,20 +410,9 @@ TEST(FootdLoop, BadTorsoImuAndEncoderDataAreEventsAndALongImuLossIsTheSafeMode) 
   int damping_ticks = 0;
   for (int tick = 1; tick <= ticks; ++tick) {
     const uint8_t c = static_cast<uint8_t>(tick);
-    for (int leg = 0; leg < kNumLegs; ++leg) {
-      Packer fs(0x021 + static_cast<uint32_t>(leg));
-      fs.set("SampleTime_us", tick * 2500).set("SoleQuat_W", 1).set("ShankQuat_W", 1);
-      fs.set("Force_Z", 130).set("Contact", 1).set("OrientationValid", 1).set("ShankValid", 1);
-      fs.set("WrenchValid", 1).send(foot_bus, c);
-      Packer js(0x221 + static_cast<uint32_t>(leg));
-      js.set("Tick", tick);
-      const char* pos[3] = {"Position_HAA", "Position_HFE", "Position_KFE"};
-      for (int j = 0; j < 3; ++j) {
-        const double glitch = (tick == 260 && leg == 0 && j == 0) ? 0.5 : 0.0;  // one bad reading
-        js.set(pos[j], q(model.joint_v_index(leg, j) + 1) + glitch);
-      }
-      js.send(robot_bus, c);
-    }
+    send_standing_feet_and_joints(foot_bus, robot_bus, model, q, tick, [tick](int leg, int j) {
+      return (tick == 260 && leg == 0 && j == 0) ? 0.5 : 0.0;  // one bad reading
+    });
     // The torso IMU: a device error at 250, a saturated sample at 251, silent 300..339
     // (100 ms, beyond the 60 ms footd bridges), then back.
     if (tick < 300 || tick >= 340) {
