@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from sf_protocol import Codec, NODE_IDS
+from sf_protocol import BY_ID, Codec, NODE_IDS
 
 DB = Codec().db
 FD_LENGTHS = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64}
@@ -70,7 +70,7 @@ def test_cantools_dump_lists_every_message():
                          capture_output=True, text=True, check=True).stdout
     for msg in DB.messages:
         assert f"Name:           {msg.name}\n" in out
-    assert len(DB.messages) == 56
+    assert len(DB.messages) == len(BY_ID)  # every frame ID of the description, no other
 
 
 def test_joint_state_ranges_cover_the_urdf_joint_limits(root):
