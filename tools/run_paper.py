@@ -94,8 +94,10 @@ def main(argv=()):
     parser.add_argument("--scenario", default=str(SCENARIOS / "v_planks_host.yaml"),
                         help="closed-loop scenario (controller mode host)")
     parser.add_argument("--out", default=str(ROOT / "out" / "run"), help="output folder")
-    parser.add_argument("--settle-s", type=float, default=5.0,
-                        help="metrics use the samples after this much simulated time")
+    parser.add_argument("--settle-s", type=float, default=1.5,
+                        help="metrics use the samples from this long after footd's WBC has "
+                             "stood the robot up (it takes over once the feet are down and "
+                             "its state estimate has converged)")
     args = parser.parse_args(list(argv))
     scenario = pathlib.Path(args.scenario)
     if not scenario.is_file():
@@ -115,7 +117,8 @@ def main(argv=()):
         if run.summary["fell"] or run.footd_rc != 0 or run.bench_rc != 0:
             failures.append(f"{mode}: fell={run.summary['fell']} footd={run.footd_rc} "
                             f"bench={run.bench_rc} (logs in {out / mode})")
-        metrics = foot_metrics(out / mode, args.settle_s)
+        settle_s = (run.stood_up_s or 0.0) + args.settle_s
+        metrics = foot_metrics(out / mode, settle_s)
         decode_errors = metrics.pop("_decode_errors")
         health = run.health
         results[mode] = {
@@ -128,9 +131,11 @@ def main(argv=()):
             "wbc_compute_us_max": health.get("compute_us_max"),
             "failed_solves": health.get("failed_solves"),
             "estimator": run.summary.get("estimator"),
+            "settle_s": settle_s,
         }
 
-    print(f"[{steps - 1}/{steps}] results (after {args.settle_s:.0f} s settling; "
+    print(f"[{steps - 1}/{steps}] results (from {args.settle_s:.1f} s after the stand-up, "
+          f"t >= {max(r['settle_s'] for r in results.values()):.1f} s; "
           f"normals vs MuJoCo truth)")
     header = (f"{'controller':<14}{'foot':<6}{'F_par/F_perp':>13}{'normal err':>12}"
               f"{'plane err':>11}{'bus load':>10}{'WBC us':>9}")
@@ -158,7 +163,7 @@ def main(argv=()):
               f"{100 * acc['kinematics_only']['min_accuracy']:.1f} % (kinematics only)")
     summary = {"scenario": str(scenario.relative_to(ROOT) if scenario.is_relative_to(ROOT)
                                else scenario),
-               "settle_s": args.settle_s, **results}
+               "settle_after_stand_up_s": args.settle_s, **results}
     tmp = out / "summary.json.tmp"
     tmp.write_text(json.dumps(summary, indent=2) + "\n")
     tmp.replace(out / "summary.json")

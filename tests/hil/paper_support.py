@@ -45,6 +45,24 @@ def over_feet(metrics, key):
     return {"mean": sum(values) / len(values), "min": min(values), "max": max(values)}
 
 
+# Stance metrics start this long after footd's WBC has stood the robot up (BenchRun.stood_up_s):
+# its CoM settles within ~1 s of the stand-up's end. When the WBC takes over depends on the
+# feet and on the base estimate converging (~0.5 s on the bench's base state, ~1.2-1.9 s on
+# footd's own estimate), so a fixed time would cut into the stand-up on one and not the other.
+SETTLE_AFTER_STAND_UP_S = 1.5
+# Runs last long enough for a 3 s stance window after the latest hand-over seen (1.9 s).
+STANCE_DURATION_S = 8.5
+
+
+def stance_settle_s(run):
+    """Where the stance metrics of a closed-loop run start (simulated seconds)."""
+    assert run.stood_up_s is not None, ("the WBC never took over", run.footd_log[-2000:])
+    settle_s = run.stood_up_s + SETTLE_AFTER_STAND_UP_S
+    duration_s = run.summary["sim_time_s"]
+    assert duration_s - settle_s >= 2.5, (settle_s, duration_s)
+    return settle_s
+
+
 def feet_only(metrics):
     """The per-foot part of foot_metrics() (drops bookkeeping entries like _decode_errors)."""
     return {leg: metrics[leg] for leg in LEGS}

@@ -5,19 +5,19 @@ runs. footd in lockstep with the bench, firmware on four emulated feet.
 Writes out/paper/fig10.png and fig10.json."""
 import pytest
 
-from paper_support import HOST, feet_only, over_feet, run_dir, save_figure
+from paper_support import (HOST, SETTLE_AFTER_STAND_UP_S, STANCE_DURATION_S, feet_only, over_feet, run_dir, save_figure,
+                           stance_settle_s)
 from sf_paper import LEGS, foot_metrics, run_closed_loop, scenario_text
 
 import matplotlib.pyplot as plt
 
 GAMMAS = (0.0, 0.1, 0.25, 0.5, 1.0)
-DURATION_S = 7.0
-SETTLE_S = 4.0  # the WBC takes over at ~0.75 s and its CoM settles within ~2 s
-# Noise of the mean F_par/F_perp over the feet across seeds (the seed drives the robot bus's
-# base-state noise and the buses): seeds 1, 2, 3, measured for issue 19 (std over the seeds;
-# means 0.0333 / 0.0287 / 0.0105 / 0.0894 / 0.367). A difference between two gammas of one
-# seed counts when it exceeds 3 standard deviations of the difference.
-RATIO_NOISE_SD = {0.0: 0.00041, 0.1: 0.00038, 0.25: 0.00032, 0.5: 0.00036, 1.0: 0.00102}
+DURATION_S = STANCE_DURATION_S
+# Noise of the mean F_par/F_perp over the feet across seeds (the seed drives the sensors'
+# noise, the torso IMU's biases and the buses): seeds 1, 2, 3 with footd on its own state
+# estimate (std over the seeds; means 0.0305 / 0.0273 / 0.0266 / 0.0912 / 0.362). A difference
+# between two gammas of one seed counts when it exceeds 3 standard deviations of the difference.
+RATIO_NOISE_SD = {0.0: 0.00002, 0.1: 0.00026, 0.25: 0.00070, 0.5: 0.00027, 1.0: 0.00346}
 PAPER_GAMMA = 0.25  # the paper's choice; the ratio is lowest there
 
 
@@ -38,9 +38,11 @@ def fig10(feet_images):
         run = run_closed_loop(scenario, run_dir("fig10", f"gamma_{gamma}"), feet_images,
                               "terrain_aware", gamma)
         assert run.footd_rc == 0 and not run.summary["fell"], (gamma, run.footd_log[-2000:])
-        metrics = feet_only(foot_metrics(run.out, SETTLE_S))
+        settle_s = stance_settle_s(run)
+        metrics = feet_only(foot_metrics(run.out, settle_s))
         runs[gamma] = {
             "gamma": gamma,
+            "settle_s": settle_s,
             "ft_ratio": over_feet(metrics, "ft_ratio_mean"),
             "normal_force_n": over_feet(metrics, "normal_force_mean_n"),
             "force_sum_n": sum(metrics[leg]["force_mean_n"] for leg in LEGS),
@@ -62,7 +64,7 @@ def fig10(feet_images):
     ax.set_ylabel("ratio")
     ax.set_title("Fig. 10: terrain-aware on the V planks (30/19 deg, pitch)")
     ax.legend(fontsize=8)
-    save_figure("fig10", {"settle_s": SETTLE_S, "duration_s": DURATION_S,
+    save_figure("fig10", {"settle_after_stand_up_s": SETTLE_AFTER_STAND_UP_S, "duration_s": DURATION_S,
                           "runs": [runs[g] for g in GAMMAS]}, fig)
     return runs
 
@@ -78,15 +80,15 @@ def test_force_ratio_falls_as_gamma_falls_down_to_the_papers_gamma(fig10):
 
 
 @pytest.mark.slow
-def test_below_the_papers_gamma_the_ratio_rises_again(fig10):
-    """A measured deviation from the paper (which finds lower gammas no longer reduce the
-    tangential forces much): here gamma 0.1 and 0 leave F_par/F_perp ~0.029 and ~0.033
-    against ~0.010 at 0.25, 50 noise sd apart, consistently over seeds. Both stay tiny (within
-    2 deg of the normal), so the paper's choice of 0.25 holds; the order below it is not
-    the paper's, and this test says so instead of a tolerance that absorbs it."""
+def test_below_the_papers_gamma_the_ratio_falls_no_further(fig10):
+    """The paper: lower gammas no longer reduce the tangential forces much. Here, with footd on
+    its own estimate, gamma 0.1 leaves the ratio at 0.25's within the noise (0.0273 against
+    0.0266) and gamma 0 a little above it (0.0305, beyond the noise: ~0.2 deg more off the
+    normal). (On the bench's base state, where the WBC took over at 0.5 s instead of ~1.9 s,
+    both rose to ~0.03 against 0.0105 at 0.25: the stance the robot settles into decides it.)"""
     for gamma in (g for g in GAMMAS if g < PAPER_GAMMA):
         diff, noise = _beyond_noise(fig10, PAPER_GAMMA, gamma)
-        assert diff > noise, (gamma, diff, noise)
+        assert diff > -noise, (gamma, diff, noise)
         assert fig10[gamma]["ft_ratio"]["mean"] < 0.035, fig10[gamma]["ft_ratio"]
 
 

@@ -2,6 +2,7 @@
 and summary.json holds the promised numbers for every controller and foot."""
 import json
 import math
+import re
 
 import pytest
 
@@ -33,4 +34,8 @@ def test_make_run_writes_the_table_numbers_for_both_controllers(tmp_path, capsys
         assert (tmp_path / mode / "run.mcap").stat().st_size > 100_000
         assert (tmp_path / mode / "host_commands.csv").stat().st_size > 100_000
     table = capsys.readouterr().out
-    assert table.count("terrain_aware ") == 4 and table.count("standard ") == 4
+    rows = re.findall(r"^(standard|terrain_aware) +(LF|RF|LH|RH) ", table, re.MULTILINE)
+    assert sorted(rows) == sorted((m, leg) for m in ("standard", "terrain_aware")
+                                  for leg in ("LF", "RF", "LH", "RH")), table
+    for mode in ("standard", "terrain_aware"):  # the estimator line of each controller
+        assert re.search(rf"^{mode} +drift [0-9.]+ cm \(vs feet", table, re.MULTILINE), table

@@ -3,6 +3,7 @@ import dataclasses
 import json
 import os
 import pathlib
+import re
 import subprocess
 import sys
 import time
@@ -21,6 +22,9 @@ SCENARIOS = ROOT / "hil_sim" / "scenarios"
 NODES = ("LF", "RF", "LH", "RH")
 
 
+_STAND_UP = re.compile(r"\[\s*([0-9.]+)\]\s+info\s+feet down: WBC standing up to [0-9.]+ m over ([0-9.]+) s")
+
+
 @dataclasses.dataclass
 class BenchRun:
     """Where one run's outputs are and how it ended."""
@@ -29,6 +33,19 @@ class BenchRun:
     bench_rc: int
     footd_rc: int = 0
     footd_log: str = ""
+
+    @property
+    def stood_up_s(self):
+        """Simulated time at which footd's WBC finished standing the robot up (its log line
+        "feet down: WBC standing up to H m over D s" at time T gives T + D), or None if the
+        WBC never took over. The WBC takes over once the feet are down and the base estimate
+        has converged, which varies with the terrain and the estimator: metrics of the stance
+        are taken from a time relative to this, not from a fixed time."""
+        for line in self.footd_log.splitlines():
+            m = _STAND_UP.search(line)
+            if m:
+                return float(m.group(1)) + float(m.group(2))
+        return None
 
     @property
     def health(self):
