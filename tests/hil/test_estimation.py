@@ -2,9 +2,10 @@
 InEKF on the torso IMU, the joint encoders and the feet; no truth base state reaches it.
 Standing 30 s on flat ground and on the V planks (terrain-aware controller), the estimate
 against the simulator's truth (summary.json "estimator", tools/sf_analysis/estimation.py):
-position drift < 1 cm (against the feet: the soles' common creep on the planks is invisible
-to leg kinematics and is added to the bound against the world), tilt error < 0.5 deg once converged, velocity RMSE < 0.01 m/s, the
-contact state right on >= 99 % of the ticks in both contact variants."""
+position drift < 1 cm against the world and against the feet, tilt error < 0.5 deg once
+converged, velocity RMSE < 0.01 m/s, the contact state right on >= 99 % of the ticks in both
+contact variants. Measured (seed 1): drift 0.35 / 0.42 mm (flat / V planks), tilt 0.18 /
+0.22 deg, velocity RMSE 1.5 / 3.0 mm/s."""
 import json
 import re
 
@@ -43,11 +44,10 @@ def test_stands_on_its_own_estimate_within_the_error_bounds(standing):
     est = run.summary["estimator"]
     assert est["controller_base_source"] == "estimate"
     assert est["window_s"][1] - est["window_s"][0] > DURATION_S - 3.0, est["window_s"]
-    # Against the feet (the estimator's reference: the soles creep together on the V planks,
-    # ~1 cm in 30 s, which leg kinematics cannot see) within 1 cm; against the world, within
-    # 1 cm plus that creep.
+    # Against the world and against the feet (the estimator's reference: a common creep of
+    # the soles would be invisible to leg kinematics; on the V planks it is 0.2 mm in 30 s).
     assert est["position_drift_vs_feet_m"] < 0.01, est
-    assert est["position_drift_m"] < 0.01 + est["feet_creep_m"], est
+    assert est["position_drift_m"] < 0.01, est
     assert est["tilt_error_max_deg"] < 0.5, est
     assert est["velocity_rmse_mps"] < 0.01, est
     assert est["yaw_drift_deg"] < 0.5, est
@@ -66,7 +66,7 @@ def test_health_line_reports_the_estimator(standing):
     assert re.fullmatch(r"(\w\w:stance/stance ?){4}", e["contacts_fs_ko"]), e
     if name == "v_planks":  # the bench's diagnostic base state: the error against it
         vs = e["vs_bus_base_state"]
-        assert vs["position_m"] < 0.01 + run.summary["estimator"]["feet_creep_m"], vs
+        assert vs["position_m"] < 0.01, vs
         assert vs["tilt_deg"] < 0.5, vs
     else:
         assert e["vs_bus_base_state"] is None
