@@ -90,13 +90,16 @@ def test_can_logger_records_a_running_bench_and_ends_with_it(hil_sim, feet_image
         assert rc == 0 and "Traceback" not in stderr, f"{bus} bus logger: exit {rc}\n{stderr[-2000:]}"
     robot = list(can.LogReader(str(tmp_path / "robot.log")))
     # From the moment it connected (late on a loaded machine: this is a wall-clock run) the
-    # logger has every frame: each ID's E2E counter (byte 0) steps by one, no gap, no repeat.
+    # logger has every frame the bench did not count as lost to it: a wall-clock client that
+    # falls behind loses frames (the bench does not wait for it) and the bench counts each one
+    # (summary sockets.robot.overflow). Each ID's E2E counter (byte 0) steps by one except
+    # where such frames went missing; a repeat reads as 255 lost.
     counters = {}
     for m in robot:
         counters.setdefault(m.arbitration_id, []).append(m.data[0])
-    for can_id, seq in counters.items():
-        gaps = [(a, b) for a, b in zip(seq, seq[1:]) if b != (a + 1) % 256]
-        assert not gaps, f"0x{can_id:03x}: counter jumps {gaps[:5]}"
+    lost = {can_id: sum((b - a - 1) % 256 for a, b in zip(seq, seq[1:])) for can_id, seq in counters.items()}
+    overflow = json.loads((out / "summary.json").read_text())["sockets"]["robot"]["overflow"]
+    assert sum(lost.values()) <= overflow, ({f"0x{k:03x}": v for k, v in lost.items() if v}, overflow)
     assert len(counters.get(0x200, [])) >= 100, ends["robot"][1][-2000:]  # >= 0.25 s of ticks
     assert {m.arbitration_id for m in robot} >= {0x200, 0x221, 0x232}  # sync, joints, torso IMU
     assert robot[-1].arbitration_id == 0x202  # LockstepEnd: the last frame of the run
