@@ -15,6 +15,7 @@ set(FOOT_SOURCES
   src/frames_rx.c
   src/params.c
   src/fw_update.c
+  src/fw_service.c
   src/app_rx.c
   src/app_tx.c
   src/reset_count.c
@@ -72,11 +73,14 @@ if(CMAKE_CROSSCOMPILING)
 
   # The bootloader: its own ELF in the first 32 KiB of flash (firmware/boot/README.md).
   set(BOOT_LD ${CMAKE_CURRENT_SOURCE_DIR}/boot/boot.ld)
-  add_executable(boot boot/main.c boot/boot_flow.c boot/crc32_fast.c src/boot_journal.c src/image.c
-    hal/stm32g4/startup.c hal/stm32g4/system.c hal/stm32g4/flash.c)
+  # On the bus it shares the application's CAN FD driver, frames and update transfer.
+  add_executable(boot boot/main.c boot/boot_flow.c boot/service.c boot/crc32_fast.c src/boot_journal.c
+    src/image.c src/config.c src/frames.c src/frames_rx.c src/fw_update.c src/fw_service.c
+    hal/stm32g4/startup.c hal/stm32g4/system.c hal/stm32g4/flash.c hal/stm32g4/fdcan.c
+    hal/stm32g4/crc.c hal/stm32g4/spi.c)
   target_include_directories(boot PRIVATE hal/stm32g4 boot)
   target_compile_definitions(boot PRIVATE FOOT_FLASH_WRITABLE_START=0x08008000u)
-  target_link_libraries(boot PRIVATE foot_headers)
+  target_link_libraries(boot PRIVATE foot_headers sf_protocol)
   sf_project_warnings(boot)
   target_link_options(boot PRIVATE -T${BOOT_LD} -Wl,-Map=${CMAKE_BINARY_DIR}/boot.map
     -Wl,--print-memory-usage)

@@ -55,7 +55,7 @@ choices:
   fw_op: {0: begin, 1: commit, 2: abort, 3: install, 4: confirm}
   fw_state: {0: idle, 1: receiving, 2: verified, 3: error, 4: aborted, 5: erasing, 6: installing}
   fw_error: {0: none, 1: bad_offset, 2: too_large, 3: flash, 4: crc_mismatch, 5: not_started, 6: repeated, 7: wrong_board, 8: truncated, 9: not_application, 10: downgrade, 11: image_crc, 12: unconfirmed}
-  image_phase: {0: idle, 1: installing, 2: trial, 3: confirmed, 4: reverting, 5: reverted}
+  image_phase: {0: idle, 1: installing, 2: trial, 3: confirmed, 4: reverting, 5: reverted, 6: bootloader}
   end_reason: {0: complete, 1: aborted}
   joint_mode: {0: torque, 1: damping}
 
@@ -186,8 +186,8 @@ messages:
       - {name: ImuShankOk, bits: 1, comment: "Shank IMU identified and healthy."}
       - {name: AdcOk, bits: 1, comment: "ADC identified and healthy."}
       - {name: StateRate_hz, bits: 16, unit: Hz, comment: "Current foot state rate."}
-      - {name: BuildId, bits: 32, start: 264, comment: "Build ID of the running image (its descriptor: first 4 bytes of the image SHA-256)."}
-      - {name: ImagePhase, bits: 3, choices: image_phase, comment: "Install journal phase of the running image: trial = new image not confirmed yet."}
+      - {name: BuildId, bits: 32, start: 264, comment: "Build ID of the running image (its descriptor: first 4 bytes of the image SHA-256); in the bootloader (ImagePhase bootloader) the CRC-32 of the bootloader's own flash image (boot.bin)."}
+      - {name: ImagePhase, bits: 3, choices: image_phase, comment: "Install journal phase of the running image: trial = new image not confirmed yet; bootloader = no application runs, the bootloader answers (FwUpdate* into the staging slot)."}
       - {name: LastCommand, bits: 4, start: 352, choices: command, comment: "The last FootCommand acted on or refused (0: none since reset)."}
       - {name: LastCommandStatus, bits: 4, choices: command_status, comment: "Outcome of LastCommand: ok, refused_loaded (tare with the foot loaded: in stance or hinted stance), bad_argument."}
       - {name: CommandsRefused, bits: 8, comment: "FootCommands refused since reset (saturating)."}

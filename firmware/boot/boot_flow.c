@@ -78,7 +78,9 @@ void foot_boot_run(foot_boot_result *r, void (*kick_cb)(void)) {
           r->flash = run_swap(&j, 1, r); /* give the previous image back */
           break;
         }
-        if (!slot_ok) return; /* nothing valid to run: stay in the bootloader */
+        /* Nothing valid to run, or a new image that keeps failing with no way back: stay in
+         * the bootloader, which answers on the bus and takes another image (main.c). */
+        if (!slot_ok || j.trials >= FOOT_BOOT_MAX_TRIALS) return;
         r->flash = foot_journal_append(&j, FOOT_JREC_TRIAL, 0, 0);
         r->jump = r->flash == FOOT_HAL_OK;
         return;

@@ -25,5 +25,7 @@ uint32_t foot_crc32_update(uint32_t state, const uint8_t *data, size_t len) {
                ((uint32_t)data[3] << 24);
   }
   for (; len > 0u; --len) CRC_DR8 = *data++;
-  return CRC_DR32;
+  uint32_t crc = CRC_DR32;
+  CRC_POL = 0x1021u; /* the frames' CRC-16 (hal/stm32g4/crc.c) sets it only at start-up */
+  return crc;
 }

@@ -2,6 +2,7 @@
 
 #include <string.h>
 
+#include "foot/fw_service.h"
 #include "foot/hal.h"
 #include "foot/params.h"
 #include "foot/reset_count.h"
@@ -199,15 +200,12 @@ void foot_app_tick(foot_app *app, uint32_t elapsed_ticks) {
   foot_app_save_tick(app);
   if (app->fw.status_due) {
     app->fw.status_due = false;
-    foot_fw_status_msg m = {(uint8_t)app->fw.state, app->fw.next_offset, (uint8_t)app->fw.error};
+    foot_fw_status_msg m = foot_fw_service_status(&app->fw);
     uint8_t counter = app->tx_counter[FOOT_TX_FW_STATUS];
     foot_app_send(app, FOOT_TX_FW_STATUS, &m);
-    bool sent = app->tx_counter[FOOT_TX_FW_STATUS] != counter;
-    /* Into the bootloader on the next tick, once the host has been told (a full TX FIFO:
-     * the status goes again next tick). */
-    if (app->fw.reboot_due) {
-      app->fw.status_due = !sent;
-      app->reboot_pending = sent;
+    /* Into the bootloader on the next tick, once the host has been told. */
+    if (foot_fw_service_status_done(&app->fw, app->tx_counter[FOOT_TX_FW_STATUS] != counter)) {
+      app->reboot_pending = true;
     }
   }
   foot_app_confirm_when_healthy(app, now);

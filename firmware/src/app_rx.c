@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "app_private.h"
+#include "foot/fw_service.h"
 #include "foot/hal.h"
 #include "foot/params.h"
 #include "sf/protocol.h" /* the command, parameter and update op codes (SF_COMMAND_*, ...) */
@@ -73,29 +74,8 @@ static void param_request(foot_app *app, uint8_t op, uint16_t id, float value, u
 }
 
 static void fw_reply(foot_app *app) {
-  foot_fw_status_msg m = {(uint8_t)app->fw.state, app->fw.next_offset, (uint8_t)app->fw.error};
+  foot_fw_status_msg m = foot_fw_service_status(&app->fw);
   foot_app_send(app, FOOT_TX_FW_STATUS, &m);
-}
-
-static void fw_control(foot_app *app, const struct foot_rx_fw_control *c) {
-  switch (c->op) {
-    case SF_FW_OP_BEGIN:
-      foot_fw_begin(&app->fw, c->image_size, c->image_crc32, c->allow_downgrade);
-      break;
-    case SF_FW_OP_COMMIT:
-      foot_fw_commit(&app->fw);
-      if (app->fw.verifying) return; /* the status goes out when verification ends */
-      break;
-    case SF_FW_OP_INSTALL:
-      foot_fw_install(&app->fw);
-      if (app->fw.state == FOOT_FW_INSTALLING) return; /* answered when the request is written */
-      break;
-    case SF_FW_OP_CONFIRM:
-      app->fw.error = foot_fw_confirm(&app->fw) == FOOT_HAL_OK ? FOOT_FW_ERR_NONE : FOOT_FW_ERR_FLASH;
-      break;
-    default: foot_fw_abort(&app->fw); break;
-  }
-  fw_reply(app);
 }
 
 static void handle(foot_app *app, const foot_rx_msg *m, uint64_t now_us) {
@@ -118,14 +98,10 @@ static void handle(foot_app *app, const foot_rx_msg *m, uint64_t now_us) {
       param_request(app, m->u.param.op, m->u.param.param_id, m->u.param.value, now_us);
       return;
     case FOOT_RX_FW_CONTROL:
-      fw_control(app, &m->u.fw_control);
-      return;
     case FOOT_RX_FW_DATA:
-      foot_fw_data(&app->fw, m->u.fw_data.offset, m->u.fw_data.data, m->u.fw_data.length);
-      /* One acknowledgement per tick, after the tick's FootState (app.c): the chunks of a
-       * tick share it (it carries the latest NextOffset and error), and a burst of chunks
-       * cannot fill the TX FIFO ahead of the control frame. */
-      app->fw.status_due = true;
+      /* Shared with the bootloader (foot/fw_service.h); a data chunk's acknowledgement goes
+       * out once per tick, after the tick's FootState (app.c). */
+      if (foot_fw_service_handle(&app->fw, m)) fw_reply(app);
       return;
     case FOOT_RX_KIND_COUNT: return;
   }

@@ -42,6 +42,15 @@ void foot_fw_init(foot_fw_update *u) {
   clear(u);
 }
 
+void foot_fw_init_bootloader(foot_fw_update *u) {
+  foot_fw_init(u);
+  /* The bootloader serves only when neither the slot nor the staging slot holds an image it
+   * may run (boot_flow.c): nothing to keep for a way back, nothing running to downgrade. */
+  u->phase = FOOT_PHASE_IDLE;
+  u->running_version = 0u;
+  u->running_build_id = 0u;
+}
+
 /* Resets the transfer but remembers an erase still running in the flash controller: it is
  * polled to its end before the next one starts. */
 static void restart(foot_fw_update *u) {
@@ -73,11 +82,12 @@ void foot_fw_begin(foot_fw_update *u, uint32_t image_size, uint32_t image_crc32,
   u->state = FOOT_FW_ERASING; /* foot_fw_tick erases the pages, one at a time */
 }
 
-/* Pages swapped by the install: the larger of this image and the new one. */
+/* Pages swapped by the install: the larger of the slot's image and the new one (a slot
+ * without a descriptor, as the bootloader may find it, holds nothing worth keeping). */
 static uint16_t install_pages(const foot_fw_update *u) {
   foot_image_desc own = own_descriptor();
-  uint32_t own_bytes = own.magic == FOOT_IMAGE_MAGIC && own.image_size <= FOOT_APP_SLOT_BYTES
-                           ? own.image_size : FOOT_APP_SLOT_BYTES;
+  bool described = own.magic == FOOT_IMAGE_MAGIC;
+  uint32_t own_bytes = !described ? 0u : own.image_size <= FOOT_APP_SLOT_BYTES ? own.image_size : FOOT_APP_SLOT_BYTES;
   return foot_journal_pages_for(own_bytes, u->image_size);
 }
 

@@ -189,6 +189,30 @@ static void test_invalid_new_image_is_reverted_at_once(void **state) {
   assert_int_equal(r.desc.version, 0x100u);
 }
 
+/* Installed from the bootloader over an erased slot: the staging slot then holds no way
+ * back. A new image that keeps failing its trial boots is not started forever: after
+ * FOOT_BOOT_MAX_TRIALS the bootloader stays (and serves on the bus, service.c). */
+static void test_failing_image_without_way_back_stays_in_the_bootloader(void **state) {
+  (void)state;
+  test_image_put(FOOT_STAGING_ADDR, NEW_BYTES, 0x000200u, 22);
+  foot_journal j;
+  foot_journal_scan(&j);
+  assert_int_equal(foot_journal_append(&j, FOOT_JREC_REQUEST, 0, foot_journal_pages_for(0, NEW_BYTES)),
+                   FOOT_HAL_OK);
+  foot_boot_result r;
+  for (unsigned boot = 0; boot < FOOT_BOOT_MAX_TRIALS; ++boot) {
+    foot_boot_run(&r, NULL);
+    assert_true(r.jump);
+    assert_int_equal(r.phase, FOOT_PHASE_TRIAL);
+    assert_int_equal(r.desc.version, 0x200u);
+  }
+  foot_boot_run(&r, NULL);
+  assert_false(r.jump);
+  assert_int_equal(r.flash, FOOT_HAL_OK); /* no error: the service runs */
+  assert_int_equal(r.phase, FOOT_PHASE_TRIAL);
+  assert_int_equal(r.slot, FOOT_IMAGE_OK);
+}
+
 /* One scenario: cut the power at the nth flash operation from the install request on, then
  * boot (the cut boot and those after it) as the board would: `boots` resets in all, the new
  * image confirming itself at boot `confirm_at` (0: never). Every boot after the cut must
@@ -263,6 +287,7 @@ int main(void) {
       cmocka_unit_test_setup(test_install_then_confirm, setup),
       cmocka_unit_test_setup(test_unconfirmed_image_is_reverted_after_max_trials, setup),
       cmocka_unit_test_setup(test_invalid_new_image_is_reverted_at_once, setup),
+      cmocka_unit_test_setup(test_failing_image_without_way_back_stays_in_the_bootloader, setup),
       cmocka_unit_test_setup(test_power_cut_at_every_flash_operation, setup),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

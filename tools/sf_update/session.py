@@ -21,7 +21,7 @@ CHUNK = 48
 WINDOW = 2
 ST_RECEIVING, ST_VERIFIED, ST_ERROR, ST_ERASING, ST_INSTALLING = 1, 2, 3, 5, 6
 OP_BEGIN, OP_COMMIT, OP_ABORT, OP_INSTALL, OP_CONFIRM = 0, 1, 2, 3, 4
-PHASES = ("idle", "installing", "trial", "confirmed", "reverting", "reverted")
+PHASES = ("idle", "installing", "trial", "confirmed", "reverting", "reverted", "bootloader")
 
 
 def version_text(major, minor, patch):

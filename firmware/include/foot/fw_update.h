@@ -68,6 +68,9 @@ typedef struct {
 
 /* Reads the journal: the running image's phase (a trial image must confirm itself). */
 void foot_fw_init(foot_fw_update *u);
+/* The bootloader's transfer (it serves only when no image in either slot may run): begin is
+ * never refused as unconfirmed, any version is accepted (nothing runs to downgrade from). */
+void foot_fw_init_bootloader(foot_fw_update *u);
 void foot_fw_begin(foot_fw_update *u, uint32_t image_size, uint32_t image_crc32, bool allow_downgrade);
 /* Verified image: erase the journal, write the install request, then reboot_due. */
 void foot_fw_install(foot_fw_update *u);

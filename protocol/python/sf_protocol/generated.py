@@ -147,6 +147,7 @@ class ImagePhase(enum.IntEnum):
     CONFIRMED = 3
     REVERTING = 4
     REVERTED = 5
+    BOOTLOADER = 6
 
 
 class EndReason(enum.IntEnum):

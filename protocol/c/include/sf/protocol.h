@@ -209,8 +209,9 @@ typedef enum {
     SF_IMAGE_PHASE_CONFIRMED = 3,
     SF_IMAGE_PHASE_REVERTING = 4,
     SF_IMAGE_PHASE_REVERTED = 5,
+    SF_IMAGE_PHASE_BOOTLOADER = 6,
 } sf_image_phase_t;
-#define SF_IMAGE_PHASE_MAX 5u
+#define SF_IMAGE_PHASE_MAX 6u
 typedef enum {
     SF_END_REASON_COMPLETE = 0,
     SF_END_REASON_ABORTED = 1,

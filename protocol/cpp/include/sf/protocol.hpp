@@ -163,8 +163,9 @@ enum class ImagePhase : uint8_t {
   kConfirmed = 3,
   kReverting = 4,
   kReverted = 5,
+  kBootloader = 6,
 };
-inline constexpr int kImagePhaseMax = 5;
+inline constexpr int kImagePhaseMax = 6;
 enum class EndReason : uint8_t {
   kComplete = 0,
   kAborted = 1,
