@@ -34,6 +34,25 @@ def release(firmware_build, folder, version):
     return elf
 
 
+def mutated(elf, folder, what):
+    """A copy of a release that a check refuses: `board` (its descriptor names another board,
+    stamped again: only the board check fails) or `crc` (a code byte changed after the stamp:
+    the image's own CRC-32 fails)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    data = bytearray(elf.read_bytes())
+    at = data.find(struct.pack("<I", 0x4D494653))  # the descriptor's magic "SFIM"
+    if what == "board":
+        struct.pack_into("<I", data, at + 0x08, 0x47340002)
+    else:
+        data[at + 0x100] ^= 0x01
+    out = folder / "foot.elf"
+    out.write_bytes(data)
+    shutil.copy(elf.parent / "boot.elf", folder / "boot.elf")
+    if what == "board":
+        subprocess.run([sys.executable, str(STAMP), str(out)], check=True)
+    return out
+
+
 def sf_update(*args, timeout=240):
     return subprocess.run([sys.executable, str(UPDATE), *map(str, args)], capture_output=True, text=True,
                           timeout=timeout, cwd=ROOT)
