@@ -26,7 +26,7 @@ import pytest
 
 from emu_support import decode, read_log
 from sf_flash.firmware import load
-from update_support import APP_ADDR, ROOT, UPDATE, longest_gap_s, mutated, release, sf_update
+from update_support import ROOT, UPDATE, erase_application, longest_gap_s, mutated, release, sf_update
 
 SCENARIO = """name: update
 seed: 3
@@ -36,7 +36,6 @@ controller: {{mode: passive}}
 feet: {{images: {feet}}}
 """
 NEW_VERSION = 0x000101  # 0.1.1
-SLOT_BYTES = 224 * 1024
 FEET = ("LF", "RF", "LH", "RH")
 
 
@@ -45,10 +44,7 @@ def feet_with_erased_slot(feet_images, folder, node):
     folder.mkdir()
     for n in FEET:
         shutil.copy(feet_images / f"{n}.img", folder / f"{n}.img")
-    data = bytearray((folder / f"{node}.img").read_bytes())
-    at = APP_ADDR - 0x0800_0000
-    data[at:at + SLOT_BYTES] = b"\xff" * SLOT_BYTES
-    (folder / f"{node}.img").write_bytes(data)
+    erase_application(folder / f"{node}.img")
     return folder
 
 

@@ -11,6 +11,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 STAMP = ROOT / "firmware" / "boot" / "stamp_image.py"
 UPDATE = ROOT / "tools" / "sf_update"
 APP_ADDR, DESC_OFFSET = 0x0800_8000, 0x40
+FLASH_ADDR, SLOT_BYTES = 0x0800_0000, 224 * 1024
 
 
 def release(firmware_build, folder, version):
@@ -32,6 +33,16 @@ def release(firmware_build, folder, version):
     elf.write_bytes(data)
     subprocess.run([sys.executable, str(STAMP), str(elf)], check=True)
     return elf
+
+
+def erase_application(image, out=None):
+    """A target image (tools/flash) with its application slot erased, bootloader and config
+    kept: a foot whose flash lost its image. Written to out (default: in place)."""
+    data = bytearray(pathlib.Path(image).read_bytes())
+    at = APP_ADDR - FLASH_ADDR
+    data[at:at + SLOT_BYTES] = b"\xff" * SLOT_BYTES
+    pathlib.Path(out or image).write_bytes(data)
+    return pathlib.Path(out or image)
 
 
 def mutated(elf, folder, what):

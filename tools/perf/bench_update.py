@@ -4,9 +4,12 @@ bootloader's size.
 
 update.seconds_per_foot: virtual time of one foot's uncut update (begin to the new image
 confirmed: erase, 48-byte chunks two in flight at the bus's rates, verification, install by
-the bootloader's journalled swap, boot, confirm). update.cut_sweep_cuts / _bricked /
-_not_updatable: the sweep's cuts (target >= 1000) over transfer, install, first boot and revert,
-and the feet that afterwards booted no valid image (target 0) or took no update again (0).
+the bootloader's journalled swap, boot, confirm; _from_bootloader: the same for a foot stuck
+in its bootloader). update.cut_sweep_cuts / _bricked /
+_not_updatable: the sweep's cuts (target >= 1000) over transfer, install, first boot, revert
+and the update of a foot stuck in its bootloader (erased application slot), and the feet
+that afterwards answered neither from a valid image nor from the bootloader (target 0) or
+took no update again (0).
 update.boot_flash_bytes / update.boot_ram_bytes: boot.elf text + data and data + bss + stack.
 `make soak` runs the same (--cuts, default 1000; SF_UPDATE_SWEEP_CUTS for make bench).
 Reads $SF_NATIVE / $SF_CROSS (default build/native, build/firmware).
@@ -21,7 +24,7 @@ import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "hil"))
-from update_support import release  # noqa: E402
+from update_support import erase_application, release  # noqa: E402
 
 
 def emit(name, value, unit, **extra):
@@ -55,12 +58,16 @@ def main():
                        capture_output=True)
         subprocess.run([*flash, str(release(cross, tmp / "release", 0x000101)), "--image", str(new), "--node", "LF"],
                        check=True, capture_output=True)
+        stuck = erase_application(old, tmp / "stuck.img")
         proc = subprocess.run([str(native / "hil_sim" / "emu" / "sf_update_sweep"), "--old", str(old), "--new",
-                               str(new), "--cuts", str(args.cuts), "--json", str(tmp / "sweep.json")],
+                               str(new), "--stuck", str(stuck), "--cuts", str(args.cuts), "--json",
+                               str(tmp / "sweep.json")],
                               capture_output=True, text=True)
         sys.stderr.write(proc.stdout + proc.stderr)
         result = json.loads((tmp / "sweep.json").read_text())
     emit("update.seconds_per_foot", round(result["update_s"], 3), "s (virtual)")
+    emit("update.seconds_per_foot_from_bootloader", round(result["boot_update_s"], 3), "s (virtual)",
+         note="a foot stuck in its bootloader (erased slot): the swap moves the new image's pages only")
     emit("update.cut_sweep_cuts", result["cuts"], "cuts", target=">= 1000", phases=result["phases"])
     emit("update.cut_sweep_bricked", result["bricked"], "feet", target="0")
     emit("update.cut_sweep_not_updatable", result["not_updatable"], "feet", target="0")

@@ -1,16 +1,20 @@
 // sf_update_sweep: power cuts at many points of a firmware update of one emulated foot, and a
 // check after each that the foot boots a valid image (old or new) and can be updated again.
 //
-//   sf_update_sweep --old lf.img --new lf_new.img --cuts 1000 [--json out.json]
+//   sf_update_sweep --old lf.img --new lf_new.img --stuck lf_erased.img --cuts 1000 [--json out.json]
 //
 // --old: the factory image the foot starts from (tools/flash); --new: a factory image of the
-// new release (its application slot is what the host sends). Phases, each its share of the
-// cuts at evenly spread points: transfer (cut at the Nth flash operation of the staging
-// writes), install (journal erase, request, the bootloader's swap), first boot (a cut at a
-// virtual time from the new image's start to its confirmation), revert (a new image that never
-// confirms and keeps being reset: the cut at the Nth operation of the trials and the swap
-// back). The power comes back 20 ms after the cut. Bricked: no heartbeat of any valid image
-// within 20 s after the flow. Prints a summary line per phase and JSON.
+// new release (its application slot is what the host sends); --stuck: the old image with its
+// application slot erased (the foot starts in its bootloader, which serves on the bus).
+// Phases, each its share of the cuts at evenly spread points: transfer (cut at the Nth flash
+// operation of the staging writes), install (journal erase, request, the bootloader's swap),
+// first boot (a cut at a virtual time from the new image's start to its confirmation), revert
+// (a new image that never confirms and keeps being reset: the cut at the Nth operation of the
+// trials and the swap back), bootloader (the update of the stuck foot by its bootloader: the
+// Nth operation of its transfer, install, first boot and confirmation). The power comes back
+// 20 ms after the cut. Bricked: no heartbeat within 20 s after the flow, neither of a valid
+// image nor of the bootloader (which still takes an update). Then the foot must take a full
+// update again. Prints a summary line per phase and JSON.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -63,13 +67,15 @@ FootMcu::Options options(uint64_t seed) {
 // Marks along a reference run (no cut): flash operation counts and virtual times.
 struct Marks {
   uint64_t ops_begin = 0, ops_verified = 0, ops_install = 0, ops_new_up = 0, ops_trials = 0, ops_reverted = 0;
+  uint64_t ops_boot_begin = 0, ops_boot_confirmed = 0;  // the update of the stuck foot
   double t_new_up = 0, t_confirmed = 0;
-  double update_s = 0;  // virtual time of the uncut update, begin to confirmed
+  double update_s = 0;       // virtual time of the uncut update, begin to confirmed
+  double boot_update_s = 0;  // ... of the stuck foot, by its bootloader
 };
 
-enum class Phase { transfer, install, first_boot, revert };
+enum class Phase { transfer, install, first_boot, revert, bootloader };
 const char* phase_name(Phase p) {
-  static const char* names[] = {"transfer", "install", "first_boot", "revert"};
+  static const char* names[] = {"transfer", "install", "first_boot", "revert", "bootloader"};
   return names[static_cast<int>(p)];
 }
 
@@ -80,7 +86,7 @@ struct Cut {
 };
 
 struct Outcome {
-  bool cut_happened = false, bricked = false, updatable = false, ran_new = false;
+  bool cut_happened = false, bricked = false, updatable = false, ran_new = false, in_bootloader = false;
   Result again = Result::ok;
   uint32_t again_error = 0;
   int phase_after = -1;
@@ -104,7 +110,9 @@ bool run_revert(UpdateHost& host, FootMcu& mcu, const Release& next, Marks* mark
   return false;
 }
 
-Marks reference(const std::string& old_path, const Release& next) {
+constexpr int kInBootloader = static_cast<int>(sf::proto::ImagePhase::kBootloader);
+
+Marks reference(const std::string& old_path, const std::string& stuck_path, const Release& next) {
   Marks m;
   {
     FootMcu mcu(old_path, options(1));
@@ -126,11 +134,23 @@ Marks reference(const std::string& old_path, const Release& next) {
     host.step_ms(300);
     if (!run_revert(host, mcu, next, &m)) throw std::runtime_error("reference revert failed");
   }
+  {
+    FootMcu mcu(stuck_path, options(1));
+    UpdateHost host(mcu);
+    host.step_ms(300);
+    if (host.heartbeat().phase != kInBootloader) throw std::runtime_error(stuck_path + ": the foot is not in its bootloader");
+    m.ops_boot_begin = mcu.flash_operations();
+    const double begin_s = host.now_s();
+    if (host.update(next.app, next.build_id) != Result::ok) throw std::runtime_error("reference update from the bootloader failed");
+    m.ops_boot_confirmed = mcu.flash_operations();
+    m.boot_update_s = host.now_s() - begin_s;
+  }
   return m;
 }
 
-Outcome run_cut(const std::string& old_path, const Release& next, const Cut& cut, uint64_t seed) {
-  FootMcu mcu(old_path, options(seed));
+Outcome run_cut(const std::string& old_path, const std::string& stuck_path, const Release& next, const Cut& cut,
+                uint64_t seed) {
+  FootMcu mcu(cut.phase == Phase::bootloader ? stuck_path : old_path, options(seed));
   UpdateHost host(mcu);
   Outcome out;
   double off_since = -1;
@@ -158,7 +178,8 @@ Outcome run_cut(const std::string& old_path, const Release& next, const Cut& cut
     out.bricked = true;
     return out;
   }
-  out.ran_new = host.heartbeat().build_id == next.build_id;
+  out.ran_new = host.heartbeat().build_id == next.build_id && host.heartbeat().phase != kInBootloader;
+  out.in_bootloader = host.heartbeat().phase == kInBootloader;
   out.phase_after = host.heartbeat().phase;
   if (cut.phase == Phase::revert) mcu.inject_reset();  // the sensor fault gone: a clean start
   out.again = host.update(next.app, next.build_id);
@@ -170,7 +191,7 @@ Outcome run_cut(const std::string& old_path, const Release& next, const Cut& cut
 
 std::vector<Cut> plan(const Marks& m, unsigned total) {
   std::vector<Cut> cuts;
-  const unsigned per = std::max(1u, total / 4);
+  const unsigned per = std::max(1u, total / 5);
   auto spread = [&](Phase p, uint64_t lo, uint64_t hi, unsigned n) {
     for (unsigned i = 0; i < n; ++i) cuts.push_back({p, lo + (hi - lo) * (2 * i + 1) / (2 * n), 0});
   };
@@ -180,20 +201,22 @@ std::vector<Cut> plan(const Marks& m, unsigned total) {
     const double t = m.t_new_up - 2.5 + (m.t_confirmed - m.t_new_up + 2.5) * (i + 0.5) / per;
     cuts.push_back({Phase::first_boot, 0, t});
   }
-  spread(Phase::revert, m.ops_trials, m.ops_reverted, total - 3 * per);
+  spread(Phase::revert, m.ops_trials, m.ops_reverted, total - 4 * per);
+  spread(Phase::bootloader, m.ops_boot_begin + 1, m.ops_boot_confirmed, per);
   return cuts;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string old_path, new_path, json_path;
+  std::string old_path, new_path, stuck_path, json_path;
   unsigned total = 1000;
   bool verbose = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
     if (a == "--old") old_path = v;
     else if (a == "--new") new_path = v;
+    else if (a == "--stuck") stuck_path = v;
     else if (a == "--cuts") total = static_cast<unsigned>(std::stoul(v));
     else if (a == "--json") json_path = v;
     else if (a == "--verbose") verbose = v == "1";
@@ -202,13 +225,13 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (old_path.empty() || new_path.empty() || total < 4) {
-    std::fprintf(stderr, "usage: sf_update_sweep --old OLD.img --new NEW.img [--cuts N>=4] [--json FILE]\n");
+  if (old_path.empty() || new_path.empty() || stuck_path.empty() || total < 5) {
+    std::fprintf(stderr, "usage: sf_update_sweep --old OLD.img --new NEW.img --stuck ERASED.img [--cuts N>=5] [--json FILE]\n");
     return 2;
   }
   try {
     const Release next = release_of(new_path);
-    const Marks marks = reference(old_path, next);
+    const Marks marks = reference(old_path, stuck_path, next);
     std::map<Phase, std::map<std::string, unsigned>> table;
     unsigned bricked = 0, cuts_made = 0, not_updatable = 0;
     uint64_t seed = 100;
@@ -216,18 +239,20 @@ int main(int argc, char** argv) {
     unsigned index = 0;
     for (const Cut& cut : plan(marks, total)) {
       if (only && std::stoul(only) != index++) continue;
-      const Outcome o = run_cut(old_path, next, cut, ++seed);
+      const Outcome o = run_cut(old_path, stuck_path, next, cut, ++seed);
       if (verbose || (o.cut_happened && (o.bricked || !o.updatable))) {
         std::printf("cut %-10s op %llu t %.3f s: %s, then %s (phase %d), update again: %s (error %u, at %s)\n",
                     phase_name(cut.phase), static_cast<unsigned long long>(cut.op), cut.t_s,
-                    o.cut_happened ? "cut" : "no cut", o.bricked ? "bricked" : o.ran_new ? "new" : "old",
+                    o.cut_happened ? "cut" : "no cut",
+                    o.bricked ? "bricked" : o.ran_new ? "new" : o.in_bootloader ? "bootloader" : "old",
                     o.phase_after, sf::emu::update::result_name(o.again), o.again_error, o.stage);
       }
       auto& row = table[cut.phase];
       row["cuts"] += o.cut_happened;
       row["bricked"] += o.bricked;
       row["ran_new"] += !o.bricked && o.ran_new;
-      row["ran_old"] += !o.bricked && !o.ran_new;
+      row["ran_old"] += !o.bricked && !o.ran_new && !o.in_bootloader;
+      row["in_bootloader"] += !o.bricked && o.in_bootloader;
       row["updatable"] += o.updatable;
       cuts_made += o.cut_happened;
       bricked += o.bricked;
@@ -235,12 +260,13 @@ int main(int argc, char** argv) {
     }
     std::string json = "{\"cuts\": " + std::to_string(cuts_made) + ", \"bricked\": " + std::to_string(bricked) +
                        ", \"not_updatable\": " + std::to_string(not_updatable) +
-                       ", \"update_s\": " + std::to_string(marks.update_s) + ", \"phases\": {";
+                       ", \"update_s\": " + std::to_string(marks.update_s) +
+                       ", \"boot_update_s\": " + std::to_string(marks.boot_update_s) + ", \"phases\": {";
     bool first = true;
     for (const auto& [phase, row] : table) {
-      std::printf("sf_update_sweep: %-10s cuts %4u  ran old %4u  ran new %4u  updatable again %4u  bricked %u\n",
-                  phase_name(phase), row.at("cuts"), row.at("ran_old"), row.at("ran_new"), row.at("updatable"),
-                  row.at("bricked"));
+      std::printf("sf_update_sweep: %-10s cuts %4u  ran old %4u  ran new %4u  in bootloader %4u  "
+                  "updatable again %4u  bricked %u\n", phase_name(phase), row.at("cuts"), row.at("ran_old"),
+                  row.at("ran_new"), row.at("in_bootloader"), row.at("updatable"), row.at("bricked"));
       json += std::string(first ? "" : ", ") + "\"" + phase_name(phase) + "\": {";
       bool f2 = true;
       for (const auto& [k, v] : row) json += std::string(f2 ? "" : ", ") + "\"" + k + "\": " + std::to_string(v), f2 = false;
