@@ -33,4 +33,6 @@ add_custom_command(OUTPUT ${FOOT_VEC_H}
 foot_test(test_frames ${FOOT_VEC_H})
 foot_test(test_app bench_rig.c model_mpu9250.c model_ads131m06.c)
 foot_test(test_services bench_rig.c model_mpu9250.c model_ads131m06.c)
-foot_test(test_update bench_rig.c model_mpu9250.c model_ads131m06.c)
+foot_test(test_update bench_rig.c model_mpu9250.c model_ads131m06.c ${CMAKE_CURRENT_SOURCE_DIR}/../boot/service.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/../boot/boot_flow.c)
+target_include_directories(firmware_test_update PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../boot)

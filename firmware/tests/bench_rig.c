@@ -64,7 +64,11 @@ static void drain_tx(void) {
 void rig_run(uint32_t ticks) {
   for (uint32_t i = 0; i < ticks; ++i) {
     uint32_t elapsed = foot_hal_wait_tick();
-    foot_app_tick(&R.app, elapsed);
+    if (R.tick != NULL) {
+      R.tick(elapsed);
+    } else {
+      foot_app_tick(&R.app, elapsed);
+    }
     drain_tx();
   }
 }

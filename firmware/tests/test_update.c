@@ -1,6 +1,8 @@
 /* The application side of a firmware update on the native port, through its frames: the
  * transfer, each refusal with its own code (the running image untouched), install (journal
- * request, reboot), confirm by command and by health, and begin refused on a trial image. */
+ * request, reboot), confirm by command and by health, and begin refused on a trial image.
+ * And the bootloader's service on the bus (boot/service.c) over an erased slot: its
+ * heartbeat, its refusals, an install that the bootloader then swaps in and starts. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -8,7 +10,9 @@
 #include <cmocka.h>
 
 #include "bench_rig.h"
+#include "boot_flow.h"
 #include "boot_images.h"
+#include "service.h"
 #include "foot/boot_journal.h"
 #include "foot/crc32.h"
 #include "foot_native.h"
@@ -185,6 +189,67 @@ static void test_trial_image_confirms_itself_when_healthy(void **state) {
   assert_int_equal(foot_journal_phase(&j), FOOT_PHASE_CONFIRMED);
 }
 
+static foot_boot_service boot_service;
+static void boot_tick(uint32_t elapsed) { foot_boot_service_tick(&boot_service, elapsed); }
+
+/* The same board in its bootloader: the slot erased, the service on the bus. */
+static int setup_bootloader(void **state) {
+  (void)state;
+  rig_boot(3);
+  assert_int_equal(foot_boot_service_init(&boot_service, 0xB0070001u), FOOT_HAL_OK);
+  R.tick = boot_tick;
+  memset(running, 0xFF, IMAGE_BYTES); /* what the refusals must leave in the slot */
+  rig_run(110);
+  return 0;
+}
+
+static void test_bootloader_answers_and_refuses_bad_images(void **state) {
+  (void)state;
+  assert_near(rig_value(HEARTBEAT, "ImagePhase"), 6, 0); /* bootloader */
+  assert_near(rig_value(HEARTBEAT, "BuildId"), 0xB0070001u, 0);
+  assert_near(rig_value(HEARTBEAT, "FwVersionMinor"), FOOT_FW_VERSION_MINOR, 0);
+  assert_near(rig_value(HEARTBEAT, "NodeId"), 3, 0);
+  assert_near(rig_value(HEARTBEAT, "ConfigValid"), 1, 0);
+  test_image_make(image, IMAGE_BYTES, NEWER, 5);
+  image[FOOT_IMAGE_DESC_OFFSET + 8u] ^= 0x01u; /* another board */
+  test_image_stamp(image, IMAGE_BYTES, 5);
+  transfer(image, IMAGE_BYTES, foot_crc32(image, IMAGE_BYTES), false);
+  assert_refused(7);
+  test_image_make(image, IMAGE_BYTES, NEWER, 5);
+  image[1000] ^= 0x01u; /* after the stamp: the image's own CRC fails */
+  transfer(image, IMAGE_BYTES, foot_crc32(image, IMAGE_BYTES), false);
+  assert_refused(11);
+  test_image_make(image, IMAGE_BYTES, NEWER, 5);
+  transfer(image, IMAGE_BYTES - 100u, foot_crc32(image, IMAGE_BYTES - 100u), false);
+  assert_refused(8);
+  /* Nothing runs to downgrade from: an older version verifies without AllowDowngrade. */
+  test_image_make(image, IMAGE_BYTES, RUNNING_VERSION - 1u, 5);
+  transfer(image, IMAGE_BYTES, foot_crc32(image, IMAGE_BYTES), false);
+  assert_near(status("State"), ST_VERIFIED, 0);
+}
+
+static void test_bootloader_installs_and_the_new_image_starts(void **state) {
+  (void)state;
+  test_image_make(image, IMAGE_BYTES, NEWER, 5);
+  transfer(image, IMAGE_BYTES, foot_crc32(image, IMAGE_BYTES), false);
+  assert_near(status("State"), ST_VERIFIED, 0);
+  uint32_t reboots = foot_native_reboots();
+  control(3, 0, 0, 0);
+  rig_run(4 * 23 + 4);
+  assert_near(status("State"), ST_INSTALLING, 0);
+  assert_true(foot_native_reboots() > reboots);
+  foot_journal j;
+  foot_journal_scan(&j);
+  assert_int_equal(j.pages, 2); /* the erased slot holds nothing to keep: the new image's pages */
+  foot_native_flash_writable_from(FOOT_APP_ADDR); /* the reboot: the bootloader's swap */
+  foot_boot_result r;
+  foot_boot_run(&r, NULL);
+  assert_true(r.jump);
+  assert_int_equal(r.phase, FOOT_PHASE_TRIAL);
+  assert_int_equal(r.desc.version, NEWER);
+  assert_memory_equal(foot_native_flash(FOOT_APP_ADDR), image, IMAGE_BYTES);
+}
+
 int main(void) {
   const struct CMUnitTest tests[] = {
       cmocka_unit_test_setup(test_valid_image_verifies, setup),
@@ -193,6 +258,8 @@ int main(void) {
       cmocka_unit_test_setup(test_install_writes_the_request_and_reboots, setup),
       cmocka_unit_test_setup(test_trial_image_refuses_begin_and_confirms_on_command, setup),
       cmocka_unit_test_setup(test_trial_image_confirms_itself_when_healthy, setup),
+      cmocka_unit_test_setup(test_bootloader_answers_and_refuses_bad_images, setup_bootloader),
+      cmocka_unit_test_setup(test_bootloader_installs_and_the_new_image_starts, setup_bootloader),
   };
   return cmocka_run_group_tests_name("firmware_update", tests, NULL, NULL);
 }
