@@ -74,7 +74,7 @@ def test_updates_on_a_standing_bench(hil_sim, feet_images, firmware_build, tmp_p
     size = len(load(new).image)
     boot_id = zlib.crc32(load(firmware_build / "boot.elf", check_descriptor=False).image)
     scenario = tmp_path / "update.yaml"
-    scenario.write_text(SCENARIO.format(duration=46.0, feet=feet))
+    scenario.write_text(SCENARIO.format(duration=50.0, feet=feet))
     out = tmp_path / "out"
     bench = subprocess.Popen([str(hil_sim), "--scenario", str(scenario), "--out", str(out), "--realtime"],
                              stderr=subprocess.PIPE, text=True)
