@@ -8,8 +8,10 @@ build ID), begin (the foot erases its staging area in the background), send the 
 48-byte chunks (resumable: --resume continues from the foot's NextOffset), commit (the foot
 verifies CRC-32 and the image descriptor), install (the foot reboots into its bootloader,
 which swaps the image in with a journal), then wait for the new image's heartbeat, check its
-build ID and confirm it. The image is checked here first, as the foot and its bootloader
-will check it; a refusal, here or by the foot, has its own message and exit status:
+build ID and confirm it. A foot with no image it may start answers from its bootloader
+(heartbeat `image bootloader`) and is updated the same way. The image is checked here
+first, as the foot and its bootloader will check it; a refusal, here or by the foot, has
+its own message and exit status:
 
   0 updated   1 installed, new version not up (reverted)   2 usage / unreadable file
   3 no answer 4 bus error
