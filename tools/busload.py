@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""CAN FD bus-load budget of the protocol at the paper's rates.
+"""CAN FD bus-load budget of the protocol at its nominal rates (sf_protocol.yaml rate_hz).
 
 Frame time model (11-bit ID, FD frame, bit-rate switch), worst-case stuffing:
   nominal phase: SOF + ID(11) + RRS + IDE + FDF + res + BRS = 17 bits (+ up to 4 stuff bits),
@@ -12,7 +12,8 @@ import argparse
 import math
 import sys
 
-from sf_protocol import Codec
+from sf_protocol import FEET
+from sf_protocol.generated import ContactHint, FootState, Heartbeat, RawAdc, RawImu, TimeSync
 
 
 def frame_time_s(length_bytes, nominal_bps=1e6, data_bps=5e6):
@@ -27,16 +28,11 @@ def frame_time_s(length_bytes, nominal_bps=1e6, data_bps=5e6):
 
 def budget(raw="none", nominal_bps=1e6, data_bps=5e6):
     """Rows (message, count, rate_hz, length, load fraction) for the foot bus."""
-    db = Codec().db
-    length = lambda name: db.get_message_by_name(name).length
-    rows = [("FootState", 4, 400.0, length("FootState_LF")),
-            ("Heartbeat", 4, 10.0, length("Heartbeat_LF")),
-            ("TimeSync", 1, 100.0, length("TimeSync")),
-            ("ContactHint", 1, 400.0, length("ContactHint"))]
-    feet = {"none": 0, "one": 1, "all": 4}[raw]
+    messages = [(FootState, len(FEET)), (Heartbeat, len(FEET)), (TimeSync, 1), (ContactHint, 1)]
+    feet = {"none": 0, "one": 1, "all": len(FEET)}[raw]
     if feet:
-        rows += [("RawImu", feet, 1000.0, length("RawImu_LF")),
-                 ("RawAdc", feet, 400.0, length("RawAdc_LF"))]
+        messages += [(RawImu, feet), (RawAdc, feet)]
+    rows = [(m.__name__, count, float(m.RATE_HZ), m.BYTES) for m, count in messages]
     return [(n, c, r, l, c * r * frame_time_s(l, nominal_bps, data_bps)) for n, c, r, l in rows]
 
 

@@ -5,11 +5,17 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The emulated feet in lockstep on a foot bus (no world: sf_emu_run steps them too).
+add_library(sf_bench_feet STATIC src/feet.cpp src/foot_health.cpp src/step_pool.cpp)
+target_include_directories(sf_bench_feet PUBLIC src)
+target_link_libraries(sf_bench_feet PUBLIC sf_bus sf_emu sf_protocol Threads::Threads)
+sf_project_warnings(sf_bench_feet)
+
 add_library(sf_bench STATIC src/scenario.cpp src/codec.cpp src/robot_node.cpp src/outputs.cpp
-            src/feet.cpp src/foot_health.cpp src/step_pool.cpp src/slip.cpp src/proprioception.cpp src/bench.cpp)
+            src/slip.cpp src/proprioception.cpp src/bench.cpp)
 target_include_directories(sf_bench PUBLIC src)
-target_link_libraries(sf_bench PUBLIC sf_world sf_bus sf_emu sf_protocol yaml-cpp nlohmann_json::nlohmann_json
-                      Threads::Threads)
+target_link_libraries(sf_bench PUBLIC sf_bench_feet sf_world sf_bus sf_emu sf_protocol yaml-cpp
+                      nlohmann_json::nlohmann_json Threads::Threads)
 sf_project_warnings(sf_bench)
 
 add_executable(hil_sim src/main.cpp)

@@ -1,6 +1,6 @@
 # Emulated foot MCU: Cortex-M4F on Unicorn with register-level peripheral and sensor models.
 #   sf_emu          library (public API: include/sf/emu/foot_mcu.hpp)
-#   sf_emu_run      standalone runner: scripted motion, candump log
+#   sf_emu_run      standalone runner: scripted motion, the bench's lockstep (sf_bench_feet), candump log
 #   test_emu        gtest unit tests (peripherals, sensors, a small test ELF)
 #   bench_emu       real-time factors and the firmware's tick cycles (make bench)
 if(NOT UNICORN_DIR OR NOT EXISTS ${UNICORN_DIR}/lib/libunicorn.so.2)
@@ -20,10 +20,9 @@ target_include_directories(sf_emu PUBLIC include PRIVATE src)
 target_link_libraries(sf_emu PUBLIC sf_unicorn sf_can_frame)
 sf_project_warnings(sf_emu)
 
-add_library(sf_emu_runner STATIC runner/scenario.cpp runner/lockstep.cpp
-  runner/faults.cpp)
+add_library(sf_emu_runner STATIC runner/scenario.cpp runner/faults.cpp)
 target_include_directories(sf_emu_runner PUBLIC runner)
-target_link_libraries(sf_emu_runner PUBLIC sf_emu sf_bus)
+target_link_libraries(sf_emu_runner PUBLIC sf_emu sf_bus sf_bench_feet)
 sf_project_warnings(sf_emu_runner)
 
 add_executable(sf_emu_run runner/main.cpp)
@@ -53,7 +52,7 @@ add_executable(test_emu tests/test_models.cpp tests/test_peripherals.cpp tests/t
 target_include_directories(test_emu PRIVATE src)
 target_compile_definitions(test_emu PRIVATE SF_EMU_PROBE_ELF="${SF_EMU_PROBE_ELF}"
                                             SF_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SF_PYTHON="${SF_PYTHON}")
-target_link_libraries(test_emu PRIVATE sf_emu_runner GTest::gtest_main)
+target_link_libraries(test_emu PRIVATE sf_emu GTest::gtest_main)
 add_dependencies(test_emu sf_emu_probe)
 sf_project_warnings(test_emu)
 sf_add_test(test_emu LABEL unit KIND gtest)

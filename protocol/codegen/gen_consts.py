@@ -136,7 +136,7 @@ def cpp_header(p):
          "// The protocol for C++ (host, bench): constants, enums, and one typed message per type.",
          "// A message converts to and from the DBC-order value array of sf_frame_decode() and",
          "// sf_frame_encode() (sf/frame.h), which do the E2E, range and rounding work.",
-         "#pragma once", "", "#include <cstddef>", "#include <cstdint>", "#include <limits>", "",
+         "#pragma once", "", "#include <array>", "#include <cstddef>", "#include <cstdint>", "#include <limits>", "",
          "#include \"sf/can_frame.hpp\"", "",
          "namespace sf::proto {", "",
          f"inline constexpr uint32_t kNodeBits = {p.node_bits};",
@@ -158,6 +158,9 @@ def cpp_header(p):
     for name, value in p.nodes.items():
         o.append(f"inline constexpr uint32_t kNode{camel(name)} = {value};")
     o.append(f"inline constexpr int kNumFeet = {len(p.feet)};")
+    o.append("// The feet's names in leg order.")
+    o.append("inline constexpr std::array<const char*, kNumFeet> kFeetNames = {"
+             + ", ".join(f'"{f}"' for f in p.feet) + "};")
     o.append("// A foot's node from its leg index (leg order " + ", ".join(p.feet) + ") and back.")
     o.append(f"constexpr uint32_t foot_node(int leg) {{ return static_cast<uint32_t>(leg) + {p.nodes[p.feet[0]]}; }}")
     o.append(f"constexpr int foot_leg(uint32_t node) {{ return static_cast<int>(node) - {p.nodes[p.feet[0]]}; }}")
@@ -304,6 +307,7 @@ def py_module(p):
         else:
             o.append(f"    ID = 0x{m.instances[0].frame_id:03X}")
         o.append(f"    BYTES = {m.length}")
+        o.append(f"    RATE_HZ = {rate(m)}  # nominal; 0 = on event")
         o.append(f"    BUS = {m.bus!r}")
         o.append("    SIGNALS = (" + " ".join(f"{s.name!r}," for s in fields) + ")")
         o.append("    _TYPES = (" + " ".join(f"{t}," for t in types) + ")")

@@ -6,18 +6,17 @@ import pathlib
 import subprocess
 import sys
 
+from sf_protocol import FEET
+from sf_protocol.codec import Codec
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "protocol" / "python"))
-
-from sf_protocol.codec import Codec  # noqa: E402
-
 NATIVE = pathlib.Path(os.environ.get("SF_NATIVE", ROOT / "build" / "native"))
 CROSS = pathlib.Path(os.environ.get("SF_CROSS", ROOT / "build" / "firmware"))
 RUNNER = NATIVE / "hil_sim" / "emu" / "sf_emu_run"
 FOOT_ELF = CROSS / "foot.elf"
 PROBE_ELF = NATIVE / "hil_sim" / "emu" / "emu_probe.elf"
 FLASH = ROOT / "tools" / "flash"
-NODES = ("LF", "RF", "LH", "RH")
+NODES = FEET  # leg order of the protocol
 
 
 def flash(elf, image, node="LF", calibration=None, check=True):

@@ -24,7 +24,7 @@ import sys
 import tempfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "protocol" / "python"))
+from sf_protocol import FEET  # noqa: E402
 TICK_TARGET = 8500
 RTF_4FEET_TARGET = 20.0
 
@@ -39,13 +39,14 @@ def run(runner, images, duration_s, log, *args):
 
 def last_heartbeat(log):
     from sf_protocol.codec import Codec
-    codec = Codec()
+    from sf_protocol.generated import Heartbeat, Node
+    codec, heartbeat_id = Codec(), Heartbeat.id(Node.LF)
     beat = None
     for line in pathlib.Path(log).read_text().splitlines():
         _, _, frame = line.split()
         ident, data = frame.split("#", 1)
-        if int(ident, 16) == 0x061:
-            beat = codec.decode(0x061, bytes.fromhex(data[2:]), check_counter=False)[1]
+        if int(ident, 16) == heartbeat_id:
+            beat = codec.decode(heartbeat_id, bytes.fromhex(data[2:]), check_counter=False)[1]
     return beat
 
 
@@ -59,7 +60,7 @@ def main():
             return 1
     with tempfile.TemporaryDirectory() as tmp:
         images = []
-        for node in ("LF", "RF", "LH", "RH"):
+        for node in FEET:
             images.append(pathlib.Path(tmp) / f"{node}.img")
             subprocess.run([sys.executable, str(ROOT / "tools" / "flash"), str(elf), "--image", str(images[-1]),
                             "--node", node], check=True, capture_output=True, cwd=ROOT)

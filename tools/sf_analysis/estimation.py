@@ -18,7 +18,7 @@ import sys
 
 import numpy as np
 
-LEGS = ("LF", "RF", "LH", "RH")
+from sf_protocol import FEET as LEGS  # leg order of the protocol
 VARIANTS = {"foot_sensor": "fs", "kinematics_only": "ko"}
 SWING, STANCE, SLIP = 0, 1, 2
 CONVERGE_S = 2.0

@@ -13,6 +13,8 @@ import pathlib
 import re
 
 from sf_paper.runner import run_closed_loop, scenario_text
+from sf_protocol.generated import (BY_ID, NODE_MASK, ContactHint, FootState, Heartbeat, JointState,
+                                   JointTorqueCmd, Node, TimeSync, TorsoImu)
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 OUT = ROOT / "out" / "faults"
@@ -27,10 +29,14 @@ HEIGHT_TOL_M = 0.02   # base height within 2 cm of the fault-free run, at every 
 # phase before the bootloader moved the application's start; measured 10.5-10.6 ms since.)
 FALLBACK_S = 0.008 + 0.0025 + 0.0005
 
-# One frame of every message type on either bus during standing (ID, what it is).
-MESSAGE_TYPES = [(0x01F, "TimeSync"), (0x021, "FootState_LF"), (0x03F, "ContactHint"),
-                 (0x061, "Heartbeat_LF"), (0x211, "JointTorqueCmd_LF"), (0x221, "JointState_LF"),
-                 (0x232, "TorsoImu")]
+# One frame of every message type on either bus during standing (ID, DBC name, bus); a per-foot
+# type by its LF instance.
+MESSAGE_TYPES = [(i, BY_ID[i][0], BY_ID[i][1].BUS) for i in (
+    TimeSync.ID, FootState.id(Node.LF), ContactHint.ID, Heartbeat.id(Node.LF),
+    JointTorqueCmd.id(Node.LF), JointState.id(Node.LF), TorsoImu.ID)]
+# Every ID of one node / of one per-foot type (a scenario fault's id_mask: the bits that must match).
+NODE_ONLY_MASK = NODE_MASK
+TYPE_ONLY_MASK = 0x7FF & ~NODE_MASK
 
 
 @dataclasses.dataclass
@@ -60,10 +66,10 @@ ROWS = [
         [{"bus": "foot", "kind": "corrupt", "probability": 0.05, "start_s": T}],
         controllers=("terrain_aware", "standard")),
     Row("one_corrupt_frame_each_type", "one corrupt frame of each message type, both buses",
-        [{"bus": "robot" if i >= 0x200 else "foot", "kind": "corrupt", "id": i, "count": 1,
-          "start_s": T + 0.1 * k} for k, (i, _) in enumerate(MESSAGE_TYPES)]),
+        [{"bus": bus, "kind": "corrupt", "id": i, "count": 1,
+          "start_s": T + 0.1 * k} for k, (i, _, bus) in enumerate(MESSAGE_TYPES)]),
     Row("foot_dropout_50ms", "50 ms dropout of LF (every frame to and from it)",
-        [{"bus": "foot", "kind": "drop", "id": 0x001, "id_mask": 0x00F, "start_s": T, "end_s": T + 0.05}],
+        [{"bus": "foot", "kind": "drop", "id": int(Node.LF), "id_mask": NODE_ONLY_MASK, "start_s": T, "end_s": T + 0.05}],
         fallback_leg="LF", fallback_bound_s=FALLBACK_S),
     Row("foot_reboot", "LF MCU reboots mid-stance",
         [{"foot": "LF", "kind": "reset", "start_s": T}],
@@ -79,12 +85,12 @@ ROWS = [
     Row("ft_saturation", "LF strain-gauge ADC saturated for 0.5 s",
         [{"foot": "LF", "kind": "adc_saturated", "start_s": T, "end_s": T + 0.5}]),
     Row("joint_state_loss_20pct", "20 % of the JointState frames lost",
-        [{"bus": "robot", "kind": "drop", "id": 0x220, "id_mask": 0x7F8, "probability": 0.2, "start_s": T}],
+        [{"bus": "robot", "kind": "drop", "id": JointState.id(0), "id_mask": TYPE_ONLY_MASK, "probability": 0.2, "start_s": T}],
         controllers=("terrain_aware", "standard")),
     Row("torso_imu_dropout_50ms", "torso IMU (TorsoImu) lost for 50 ms: the estimate runs on the legs",
-        [{"bus": "robot", "kind": "drop", "id": 0x232, "start_s": T, "end_s": T + 0.05}]),
+        [{"bus": "robot", "kind": "drop", "id": TorsoImu.ID, "start_s": T, "end_s": T + 0.05}]),
     Row("torso_imu_loss_300ms", "torso IMU lost for 300 ms (beyond the 60 ms footd bridges): safe mode",
-        [{"bus": "robot", "kind": "drop", "id": 0x232, "start_s": T, "end_s": T + 0.3}],
+        [{"bus": "robot", "kind": "drop", "id": TorsoImu.ID, "start_s": T, "end_s": T + 0.3}],
         safe_mode=True),
     Row("foot_bus_off_100ms", "foot bus bus-off for 100 ms",
         [{"bus": "foot", "kind": "bus_off", "start_s": T, "end_s": T + 0.1}],

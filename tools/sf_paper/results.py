@@ -6,8 +6,8 @@ import numpy as np
 
 from sf_analysis import angle_deg, force_ratio, foot_states, normal_from_quaternion, \
     plane_fit_normal, quat_to_matrix
+from sf_protocol import FEET as LEGS  # leg order of the protocol
 
-LEGS = ("LF", "RF", "LH", "RH")
 TICK_S = 0.0025
 
 

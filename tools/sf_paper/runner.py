@@ -10,8 +10,8 @@ import time
 
 import yaml
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
-from sf_analysis.estimation import add_to_summary  # noqa: E402
+from sf_analysis.estimation import add_to_summary
+from sf_protocol import FEET
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 NATIVE = pathlib.Path(os.environ.get("SF_NATIVE", ROOT / "build" / "native"))
@@ -19,7 +19,7 @@ HIL_SIM = NATIVE / "hil_sim" / "bench" / "hil_sim"
 FOOTD = NATIVE / "host" / "footd"
 ELF = pathlib.Path(os.environ.get("SF_CROSS", ROOT / "build" / "firmware")) / "foot.elf"
 SCENARIOS = ROOT / "hil_sim" / "scenarios"
-NODES = ("LF", "RF", "LH", "RH")
+NODES = FEET  # leg order of the protocol
 
 
 _STAND_UP = re.compile(r"\[\s*([0-9.]+)\]\s+info\s+feet down: WBC standing up to [0-9.]+ m over ([0-9.]+) s")

@@ -18,10 +18,11 @@ import pathlib
 
 import numpy as np
 
-from sf_protocol import Codec, FrameError
+from sf_protocol import FEET, Codec, FrameError, split_id
+from sf_protocol.generated import JointState
 from sf_analysis.estimation import base_source, frame_alignment
 
-LEGS = ("LF", "RF", "LH", "RH")
+LEGS = FEET  # leg order of the protocol
 JOINTS = ("HAA", "HFE", "KFE")
 
 
@@ -151,7 +152,7 @@ class RunFolder:
         codec = Codec()
         series = {leg: ([], []) for leg in LEGS}
         for t, can_id, data in read_candump(p, self.problems):
-            if 0x221 <= can_id <= 0x224:
+            if split_id(can_id)[0] == JointState.TYPE:
                 try:
                     name, v = codec.decode(can_id, data, check_counter=False)
                 except FrameError:

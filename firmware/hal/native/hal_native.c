@@ -3,6 +3,7 @@
 
 #include "foot_native.h"
 #include "sf/e2e.h" /* sf_crc16_ccitt: the software CRC stands in for the CRC unit */
+#include "sf/protocol.h"
 
 typedef struct {
   foot_native_spi_model model;
@@ -106,7 +107,6 @@ void foot_hal_gpio_write(foot_pin pin, bool level_high) {
 }
 
 uint64_t foot_hal_time_us(void) { return board.time_us; }
-void foot_hal_delay_us(uint32_t us) { board.time_us += us; }
 
 uint32_t foot_hal_wait_tick(void) {
   board.time_us = (board.time_us / 1000u + 1u) * 1000u;
@@ -127,8 +127,8 @@ uint16_t foot_hal_crc16_ccitt(uint16_t crc, const uint8_t *data, size_t len) {
 uint32_t foot_hal_sleep_cycles(void) { return 0u; }
 
 static bool filter_accepts(uint32_t id) {
-  uint32_t node = id & 0xFu;
-  return board.node >= 0 && id <= 0x7FFu && (node == (uint32_t)board.node || node == 0xFu);
+  uint32_t node = SF_ID_NODE(id);
+  return board.node >= 0 && id <= 0x7FFu && (node == (uint32_t)board.node || node == SF_NODE_ALL);
 }
 
 foot_hal_status foot_hal_can_init(uint8_t node_id) {

@@ -4,10 +4,9 @@
 
 #include "foot/hal.h"
 #include "regs.h"
+#include "sf/protocol.h"
 
 #define INIT_POLLS 100000u
-#define NODE_MASK 0x00Fu
-#define BROADCAST_NODE 0x00Fu
 
 static foot_can_counters counters;
 
@@ -47,8 +46,8 @@ foot_hal_status foot_hal_can_init(uint8_t node_id) {
   FDCAN_TDCR = (28u << 8) | 0u;
   /* Message RAM is not cleared by reset; stale elements would match as filters. */
   for (uint32_t off = 0; off < FDCAN_RAM_BYTES; off += 4u) REG32(FDCAN1_RAM + off) = 0u;
-  REG32(FDCAN_RAM_STD_FILTER + 0u) = std_filter(node_id, NODE_MASK);
-  REG32(FDCAN_RAM_STD_FILTER + 4u) = std_filter(BROADCAST_NODE, NODE_MASK);
+  REG32(FDCAN_RAM_STD_FILTER + 0u) = std_filter(node_id, SF_NODE_MASK);
+  REG32(FDCAN_RAM_STD_FILTER + 4u) = std_filter(SF_NODE_ALL, SF_NODE_MASK);
   FDCAN_RXGFC = (2u << FDCAN_RXGFC_LSS_SHIFT) | FDCAN_RXGFC_ANFS_REJECT |
                 FDCAN_RXGFC_ANFE_REJECT | FDCAN_RXGFC_RRFS | FDCAN_RXGFC_RRFE;
   FDCAN_TXBC = 0u; /* TFQM = 0: FIFO, frames leave in the order they were queued */

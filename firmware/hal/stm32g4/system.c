@@ -128,13 +128,6 @@ uint64_t foot_hal_time_us(void) {
 
 uint32_t foot_hal_cycles(void) { return DWT_CYCCNT; }
 
-void foot_hal_delay_us(uint32_t us) {
-  uint32_t start = DWT_CYCCNT;
-  uint32_t span = us * CYCLES_PER_US;
-  while ((uint32_t)(DWT_CYCCNT - start) < span) {
-  }
-}
-
 uint32_t foot_hal_wait_tick(void) {
   while ((SYST_CSR & SYST_CSR_COUNTFLAG) == 0u) {
     __asm volatile("wfi" ::: "memory");

@@ -76,8 +76,6 @@ void foot_hal_gpio_write(foot_pin pin, bool level_high);
 
 /* Monotonic time since boot in microseconds (64-bit, never wraps in practice). */
 uint64_t foot_hal_time_us(void);
-/* Busy-waits at least us microseconds (only for short datasheet delays). */
-void foot_hal_delay_us(uint32_t us);
 /* Sleeps until the next 1 ms scheduler tick. Returns the number of ticks that elapsed
  * since the previous call (1 normally; more means the loop overran). */
 uint32_t foot_hal_wait_tick(void);

@@ -23,6 +23,17 @@ double tilt_deg(const sf::world::Quat& q) {
   return std::acos(std::max(-1.0, std::min(1.0, zz))) * 57.29577951308232;
 }
 
+// What a foot's sensors experience, from MuJoCo's truth of that foot.
+sf::emu::SensorTruth to_sensor_truth(const sf::world::FootTruth& t) {
+  sf::emu::SensorTruth s;
+  s.sole.specific_force_mps2 = t.sole_specific_force_mps2;
+  s.sole.angular_rate_radps = t.sole_angular_rate_radps;
+  s.shank.specific_force_mps2 = t.shank_specific_force_mps2;
+  s.shank.angular_rate_radps = t.shank_angular_rate_radps;
+  s.wrench = t.wrench;  // same convention: at the ankle centre, in F, Fz > 0 when loaded
+  return s;
+}
+
 // Runs the bus until everything queued has been delivered; returns the bus time then.
 uint64_t drain(sf::bus::SimBus& bus, uint64_t from_ns) {
   uint64_t t = from_ns;
@@ -69,7 +80,10 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     throw BenchError("the scenario has foot faults but no feet (give feet.images or --feet)");
   }
   if (!opt.gdb.empty() && !feet) throw BenchError("--gdb: this scenario has no emulated feet (feet.images or --feet)");
-  for (const sf::emu::GdbEndpoint& e : opt.gdb) feet->serve_gdb(e);
+  for (const sf::emu::GdbEndpoint& e : opt.gdb) {
+    if (e.node == 0) throw BenchError("--gdb: name the foot, e.g. LF=3333");
+    feet->serve_gdb(e);
+  }
   sf::bus::SocketPort foot_socket(foot_bus, (fs::path(opt.out_dir) / "foot_bus.sock").string());
   sf::bus::SocketPort robot_socket(robot_bus, (fs::path(opt.out_dir) / "robot_bus.sock").string());
   std::optional<TruthCsv> truth;
@@ -149,7 +163,7 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     for (uint64_t s = 0; s < steps_per_tick; ++s) {
       const uint64_t step_end = world.time_ns();
       if (!host_mode) foot_socket.poll(step_start);  // tools talking to a passive bench
-      if (feet) feet->begin(step_end, world);
+      if (feet) feet->begin(step_end, [&world](int leg) { return to_sensor_truth(world.foot(leg)); });
       if (s + 1 < steps_per_tick) step_start = step_physics();
       if (feet) feet->finish();
       foot_bus.advance_to(step_end);

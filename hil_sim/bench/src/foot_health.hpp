@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "sf/emu/foot_mcu.hpp"
-#include "sf/world/world.hpp"
+#include "sf/protocol.hpp"
 
 namespace sf::bench {
 
@@ -31,7 +31,7 @@ class FootHealth {
   static constexpr uint64_t kMaxGapNs = 10'000'000;
 
  private:
-  std::array<FootStreamStats, sf::world::kLegs> legs_{};
+  std::array<FootStreamStats, sf::proto::kNumFeet> legs_{};
 };
 
 }  // namespace sf::bench

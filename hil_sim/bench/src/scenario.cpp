@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "sf/protocol.hpp"
+
 namespace sf::bench {
 namespace {
 
@@ -228,9 +230,8 @@ void parse_foot_fault(const Node& f, Scenario& sc, uint64_t start_ns, uint64_t e
   f.only({"foot", "kind", "value", "start_s", "end_s"});
   FootFault ff;
   const std::string foot = f.require("foot").choice({"LF", "RF", "LH", "RH", "all"});
-  const char* legs[] = {"LF", "RF", "LH", "RH"};
-  for (int l = 0; l < 4; ++l)
-    if (foot == legs[l]) ff.leg = l;
+  for (int l = 0; l < sf::proto::kNumFeet; ++l)
+    if (foot == sf::proto::kFeetNames[static_cast<size_t>(l)]) ff.leg = l;
   const Node k = f.require("kind");
   if (!k.raw().IsScalar()) k.fail("expected a fault name");
   const std::optional<sf::emu::McuFault> kind = sf::emu::mcu_fault_from_name(k.raw().Scalar());

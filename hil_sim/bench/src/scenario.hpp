@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "sf/bus/sim_bus.hpp"
-#include "sf/emu/mcu_fault.hpp"
+#include "feet.hpp"  // FootFault
 #include "sf/world/pd_hold.hpp"
 #include "sf/world/terrain.hpp"
 
@@ -24,15 +24,6 @@ enum class ControllerMode { passive, host };
 struct BusFault {
   std::string bus;  // "foot" or "robot"
   sf::bus::Fault fault;
-};
-
-// A fault of one emulated foot (or of all four, leg -1) from start_ns to end_ns (an instant
-// fault, reset, has no end).
-struct FootFault {
-  int leg = -1;
-  sf::emu::McuFault kind = sf::emu::McuFault::reset;
-  double value = 0.0;
-  uint64_t start_ns = 0, end_ns = UINT64_MAX;
 };
 
 struct BaseNoise {  // standard deviations of the base state estimator's white noise

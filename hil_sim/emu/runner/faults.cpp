@@ -5,27 +5,29 @@
 
 namespace sf::emu::runner {
 
-Fault parse_fault(const std::string& text) {
-  Fault f;
+sf::bench::FootFault parse_fault(const std::string& text) {
+  sf::bench::FootFault f;
   std::string s = text;
   const size_t at = s.find('@');
   if (at != std::string::npos) {
     char* end = nullptr;
-    f.t_s = std::strtod(s.substr(0, at).c_str(), &end);
-    if (*end != '\0' || f.t_s < 0) throw std::invalid_argument("fault '" + text + "': time before '@' must be seconds >= 0");
+    const double t_s = std::strtod(s.substr(0, at).c_str(), &end);
+    if (*end != '\0' || !(t_s >= 0)) throw std::invalid_argument("fault '" + text + "': time before '@' must be seconds >= 0");
+    f.start_ns = static_cast<uint64_t>(t_s * 1e9 + 0.5);
     s = s.substr(at + 1);
   }
   const size_t colon = s.find(':');
   if (colon != std::string::npos) {
-    f.node = node_from_name(s.substr(0, colon));
-    if (f.node == 0) throw std::invalid_argument("fault '" + text + "': node must be LF, RF, LH or RH");
+    const int node = node_from_name(s.substr(0, colon));
+    if (node == 0) throw std::invalid_argument("fault '" + text + "': node must be LF, RF, LH or RH");
+    f.leg = node - 1;
     s = s.substr(colon + 1);
   }
   const size_t eq = s.find('=');
-  f.name = s.substr(0, eq);
-  const std::optional<McuFault> kind = mcu_fault_from_name(f.name);
+  const std::string name = s.substr(0, eq);
+  const std::optional<McuFault> kind = mcu_fault_from_name(name);
   if (!kind) {
-    throw std::invalid_argument("fault '" + text + "': unknown fault '" + f.name + "' (one of " +
+    throw std::invalid_argument("fault '" + text + "': unknown fault '" + name + "' (one of " +
                                 mcu_fault_names() + ")");
   }
   f.kind = *kind;
@@ -39,11 +41,9 @@ Fault parse_fault(const std::string& text) {
       throw std::invalid_argument("fault '" + text + "': value must be in [" + std::to_string(lo) + ", " +
                                   std::to_string(hi) + "]");
   } else if (eq != std::string::npos) {
-    throw std::invalid_argument("fault '" + text + "': '" + f.name + "' takes no value");
+    throw std::invalid_argument("fault '" + text + "': '" + name + "' takes no value");
   }
   return f;
 }
-
-void apply_fault(FootMcu& foot, const Fault& f) { apply_mcu_fault(foot, f.kind, f.value, true); }
 
 }  // namespace sf::emu::runner

@@ -1,31 +1,38 @@
 // sf_emu_run: one or four emulated feet running their flashed firmware under scripted motion,
-// the CAN frames written as a candump log. Example:
+// the CAN frames written as a candump log. The feet run in the bench's lockstep (feet.hpp) on
+// a simulated foot bus (sf::bus::SimBus: arbitration, bit timing), with the bench's foot
+// faults; what differs from the bench is the truth: scripted motion (scenario.hpp) instead of
+// MuJoCo, and no host but the frames given with --send. Example:
 //   sf_emu_run --image lf.img --scenario static --roll-deg 20 --pitch-deg 10 --duration-s 3 --log lf.log
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
+#include "faults.hpp"
+#include "feet.hpp"
+#include "scenario.hpp"
 #include "sf/bus/candump.hpp"
-#include "lockstep.hpp"
+#include "sf/bus/sim_bus.hpp"
 
 using namespace sf::emu;
 using namespace sf::emu::runner;
 
 namespace {
-void print_summary(Lockstep& feet, double virtual_s, double wall_s, size_t frames) {
+void print_summary(const sf::bench::Feet& feet, double virtual_s, double wall_s, size_t frames) {
   std::printf("{\"virtual_s\": %.6f, \"wall_s\": %.3f, \"rtf\": %.2f, \"frames\": %zu, \"feet\": [", virtual_s,
               wall_s, wall_s > 0 ? virtual_s / wall_s : 0.0, frames);
   for (size_t i = 0; i < feet.size(); ++i) {
-    const Counters& c = feet.foot(i).counters();
-    const LockupInfo& l = feet.foot(i).lockup();
+    const Counters& c = feet.mcu(i).counters();
+    const LockupInfo& l = feet.mcu(i).lockup();
     std::printf("%s{\"node\": %u, \"cycles\": %llu, \"resets\": %llu, \"watchdog_resets\": %llu, "
                 "\"lockups\": %llu, \"unmodelled\": %llu, \"tx\": %llu, \"rx\": %llu, \"rx_lost\": %llu, "
                 "\"awake_mean\": %.1f, \"awake_max\": %llu, \"spi_protocol_errors\": %llu, \"flash_erases\": %llu, "
                 "\"flash_programs\": %llu, \"locked\": %s}",
-                i ? ", " : "", feet.foot(i).node_id(), (unsigned long long)c.cycles, (unsigned long long)c.resets,
+                i ? ", " : "", feet.mcu(i).node_id(), (unsigned long long)c.cycles, (unsigned long long)c.resets,
                 (unsigned long long)c.watchdog_resets, (unsigned long long)c.lockups,
                 (unsigned long long)c.unmodelled_accesses, (unsigned long long)c.can_tx_frames,
                 (unsigned long long)c.can_rx_frames, (unsigned long long)c.can_rx_lost, c.awake_cycles_mean,
@@ -48,16 +55,8 @@ bool write_profile(const std::string& path, const FootMcu& foot, double virtual_
   }
   return static_cast<bool>(out);
 }
-void serve_gdb(Lockstep& feet, const GdbEndpoint& e) {
-  static const char* const kNodes[] = {"", "LF", "RF", "LH", "RH"};
-  for (size_t i = 0; i < feet.size(); ++i) {
-    const int node = feet.foot(i).node_id();
-    if (e.node != 0 && e.node != node) continue;
-    feet.foot(i).serve_gdb(e.port, std::string("foot ") + kNodes[node]);
-    return;
-  }
-  throw std::invalid_argument(std::string("--gdb: no foot flashed as node ") + kNodes[e.node]);
-}
+// The runner's trot: LF/RH in phase, RF/LH half a cycle later (fraction of the cycle per leg).
+double gait_phase(int leg) { return leg == 1 || leg == 2 ? 0.5 : 0.0; }
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -110,11 +109,19 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    Scenario scenario(sp);
-    Lockstep feet(images, scenario, seed, quantum_us * 1000, cycle_model != "1cpi", !profile_path.empty(),
-                   cycle_model == "silicon");
-    for (const std::string& text : faults) feet.schedule(parse_fault(text));
-    for (const std::string& text : gdb_specs) serve_gdb(feet, parse_gdb_endpoint(text));
+    const Scenario scenario(sp);
+    sf::bus::SimBus bus("foot_bus", sf::bus::BitRates{}, seed * 2 + 1);
+    FootMcu::Options options;
+    options.m4_cycle_model = cycle_model != "1cpi";
+    options.silicon_timing = cycle_model == "silicon";
+    options.profile = !profile_path.empty();
+    sf::bench::Feet feet(bus, images, seed, options);
+    std::vector<sf::bench::FootFault> foot_faults;
+    for (const std::string& text : faults) foot_faults.push_back(parse_fault(text));
+    feet.schedule(foot_faults);
+    for (const std::string& text : gdb_specs) feet.serve_gdb(parse_gdb_endpoint(text));
+    const int host_port = bus.attach("host");
+    std::vector<CanFdFrame> host_frames;
     std::vector<std::string> lines = sends;
     if (!send_file.empty()) {
       std::ifstream in(send_file);
@@ -140,8 +147,10 @@ int main(int argc, char** argv) {
         return 2;
       }
       if (t_ns) frame->t_ns = t_ns;
-      feet.schedule(*frame);
+      host_frames.push_back(*frame);
     }
+    std::stable_sort(host_frames.begin(), host_frames.end(),
+                     [](const CanFdFrame& a, const CanFdFrame& b) { return a.t_ns < b.t_ns; });
     std::ofstream file;
     std::ostream* log = nullptr;
     if (log_path == "-") {
@@ -154,20 +163,29 @@ int main(int argc, char** argv) {
       }
       log = &file;
     }
+    size_t frames = 0;  // every frame the bus carried, the host's included
+    bus.set_tap([&](const sf::bus::Frame& f) {
+      ++frames;
+      if (log) *log << sf::bus::candump_line(f, "can0", (f.flags & kCanFdFlagFdf) != 0);
+    });
     const auto wall0 = std::chrono::steady_clock::now();  // reporting only, never pacing
     const auto end_ns = static_cast<uint64_t>(duration_s * 1e9 + 0.5);
-    size_t frames = 0;
-    // Chunks of 10 ms keep the in-memory frame list short on long runs.
-    for (uint64_t t = 0; t < end_ns;) {
-      t = std::min(end_ns, t + 10'000'000);
-      for (const CanFdFrame& f : feet.run_until(t)) {
-        ++frames;
-        if (log) *log << sf::bus::candump_line(f, "can0", (f.flags & kCanFdFlagFdf) != 0);
-      }
+    const uint64_t quantum_ns = quantum_us * 1000;
+    size_t next_host_frame = 0;
+    for (uint64_t now = 0; now < end_ns;) {
+      const uint64_t next = std::min(end_ns, now + quantum_ns);
+      // Host frames due in this quantum go on the bus (at their time: the bus holds them).
+      for (; next_host_frame < host_frames.size() && host_frames[next_host_frame].t_ns < next; ++next_host_frame)
+        bus.submit(host_port, host_frames[next_host_frame]);
+      const double t_s = static_cast<double>(now) * 1e-9;
+      feet.run_until(next, [&](int leg) { return scenario.truth(t_s, gait_phase(leg) * scenario.gait_period_s()); });
+      bus.advance_to(next);
+      feet.deliver();
+      now = next;
     }
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     if (summary) print_summary(feet, duration_s, wall_s, frames);
-    if (!profile_path.empty() && !write_profile(profile_path, feet.foot(0), duration_s)) {
+    if (!profile_path.empty() && !write_profile(profile_path, feet.mcu(0), duration_s)) {
       std::cerr << "sf_emu_run: cannot write " << profile_path << "\n";
       return 2;
     }

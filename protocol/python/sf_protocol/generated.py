@@ -248,6 +248,7 @@ class TimeSync(Message):
     host_time_us: int = 0
     ID = 0x01F
     BYTES = 16
+    RATE_HZ = 100  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('HostTime_us',)
     _TYPES = (int,)
@@ -288,6 +289,7 @@ class FootState(Message):
     adc_samples: int = 0
     TYPE = MsgType.FootState
     BYTES = 48
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('SampleTime_us', 'SoleQuat_W', 'SoleQuat_X', 'SoleQuat_Y', 'SoleQuat_Z', 'ShankQuat_W', 'ShankQuat_X', 'ShankQuat_Y', 'ShankQuat_Z', 'Force_X', 'Force_Y', 'Force_Z', 'Torque_X', 'Torque_Y', 'Torque_Z', 'Contact', 'ContactHint', 'OrientationValid', 'ShankValid', 'WrenchValid', 'AccelAccepted', 'Saturated_Fxy', 'Saturated_Fz', 'Saturated_Torque', 'Fault_ImuSole', 'Fault_ImuShank', 'Fault_Adc', 'Fault_Config', 'Fault_Can', 'AdcSamples',)
     _TYPES = (int, float, float, float, float, float, float, float, float, float, float, float, float, float, float, Contact, Hint, bool, bool, bool, bool, bool, bool, bool, bool, bool, bool, bool, bool, int,)
@@ -306,6 +308,7 @@ class ContactHint(Message):
     hint_rh: Hint = Hint.NONE
     ID = 0x03F
     BYTES = 8
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('Hint_LF', 'Hint_RF', 'Hint_LH', 'Hint_RH',)
     _TYPES = (Hint, Hint, Hint, Hint,)
@@ -331,6 +334,7 @@ class RawImu(Message):
     shank_temp: float = 0.0
     TYPE = MsgType.RawImu
     BYTES = 48
+    RATE_HZ = 1000  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('SampleTime_us', 'SoleAccel_X', 'SoleAccel_Y', 'SoleAccel_Z', 'ShankAccel_X', 'ShankAccel_Y', 'ShankAccel_Z', 'SoleGyro_X', 'SoleGyro_Y', 'SoleGyro_Z', 'ShankGyro_X', 'ShankGyro_Y', 'ShankGyro_Z', 'SoleTemp', 'ShankTemp',)
     _TYPES = (int, float, float, float, float, float, float, float, float, float, float, float, float, float, float,)
@@ -353,6 +357,7 @@ class RawAdc(Message):
     adc_status: int = 0
     TYPE = MsgType.RawAdc
     BYTES = 32
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('SampleTime_us', 'Bridge0', 'Bridge1', 'Bridge2', 'Bridge3', 'Bridge4', 'Bridge5', 'AdcStatus',)
     _TYPES = (int, int, int, int, int, int, int, int,)
@@ -394,6 +399,7 @@ class Heartbeat(Message):
     config_page_b: bool = False
     TYPE = MsgType.Heartbeat
     BYTES = 48
+    RATE_HZ = 10  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('FwVersionMajor', 'FwVersionMinor', 'FwVersionPatch', 'NodeId', 'Mode', 'Uptime_ms', 'TickCyclesMean', 'TickCyclesMax', 'ImuSoleFaults', 'ImuShankFaults', 'AdcCrcErrors', 'AdcStatusErrors', 'CanRxLost', 'CanTxDropped', 'Reinits', 'Reboots', 'ConfigValid', 'ImuSoleOk', 'ImuShankOk', 'AdcOk', 'StateRate_hz', 'BuildId', 'ImagePhase', 'LastCommand', 'LastCommandStatus', 'CommandsRefused', 'ConfigPageB',)
     _TYPES = (int, int, int, NodeId, FootMode, int, int, int, int, int, int, int, int, int, int, int, bool, bool, bool, bool, int, int, ImagePhase, Command, CommandStatus, int, bool,)
@@ -412,6 +418,7 @@ class FootCommand(Message):
     raw_rate_hz: int = 0
     TYPE = MsgType.FootCommand
     BYTES = 16
+    RATE_HZ = 0  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('Command', 'Mode', 'StateRate_hz', 'RawRate_hz',)
     _TYPES = (Command, FootMode, int, int,)
@@ -429,6 +436,7 @@ class ParamRequest(Message):
     value: float = 0.0
     TYPE = MsgType.ParamRequest
     BYTES = 16
+    RATE_HZ = 0  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('Op', 'ParamId', 'Value',)
     _TYPES = (ParamOp, int, float,)
@@ -447,6 +455,7 @@ class ParamReply(Message):
     status: ParamStatus = ParamStatus.OK
     TYPE = MsgType.ParamReply
     BYTES = 16
+    RATE_HZ = 0  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('Op', 'ParamId', 'Value', 'Status',)
     _TYPES = (ParamOp, int, float, ParamStatus,)
@@ -465,6 +474,7 @@ class FwUpdateControl(Message):
     allow_downgrade: bool = False
     TYPE = MsgType.FwUpdateControl
     BYTES = 16
+    RATE_HZ = 0  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('Op', 'ImageSize', 'ImageCrc32', 'AllowDowngrade',)
     _TYPES = (FwOp, int, int, bool,)
@@ -487,6 +497,7 @@ class FwUpdateData(Message):
     data5: int = 0
     TYPE = MsgType.FwUpdateData
     BYTES = 64
+    RATE_HZ = 0  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('Offset', 'Length', 'Data0', 'Data1', 'Data2', 'Data3', 'Data4', 'Data5',)
     _TYPES = (int, int, int, int, int, int, int, int,)
@@ -504,6 +515,7 @@ class FwUpdateStatus(Message):
     error: FwError = FwError.NONE
     TYPE = MsgType.FwUpdateStatus
     BYTES = 16
+    RATE_HZ = 0  # nominal; 0 = on event
     BUS = 'foot'
     SIGNALS = ('State', 'NextOffset', 'Error',)
     _TYPES = (FwState, int, FwError,)
@@ -520,6 +532,7 @@ class LockstepSync(Message):
     sim_time_us: int = 0
     ID = 0x200
     BYTES = 16
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'robot'
     SIGNALS = ('Tick', 'SimTime_us',)
     _TYPES = (int, int,)
@@ -531,6 +544,7 @@ class LockstepDone(Message):
     tick: int = 0
     ID = 0x201
     BYTES = 8
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'robot'
     SIGNALS = ('Tick',)
     _TYPES = (int,)
@@ -543,6 +557,7 @@ class LockstepEnd(Message):
     reason: EndReason = EndReason.COMPLETE
     ID = 0x202
     BYTES = 8
+    RATE_HZ = 0  # nominal; 0 = on event
     BUS = 'robot'
     SIGNALS = ('Tick', 'Reason',)
     _TYPES = (int, EndReason,)
@@ -558,6 +573,7 @@ class JointTorqueCmd(Message):
     mode: JointMode = JointMode.TORQUE
     TYPE = MsgType.JointTorqueCmd
     BYTES = 16
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'robot'
     SIGNALS = ('Tick', 'Torque_HAA', 'Torque_HFE', 'Torque_KFE', 'Mode',)
     _TYPES = (int, float, float, float, JointMode,)
@@ -582,6 +598,7 @@ class JointState(Message):
     torque_kfe: float = 0.0
     TYPE = MsgType.JointState
     BYTES = 32
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'robot'
     SIGNALS = ('Tick', 'Position_HAA', 'Position_HFE', 'Position_KFE', 'Velocity_HAA', 'Velocity_HFE', 'Velocity_KFE', 'Torque_HAA', 'Torque_HFE', 'Torque_KFE',)
     _TYPES = (int, float, float, float, float, float, float, float, float, float,)
@@ -604,6 +621,7 @@ class BaseStatePose(Message):
     quat_z: float = 0.0
     ID = 0x230
     BYTES = 32
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'robot'
     SIGNALS = ('Tick', 'Position_X', 'Position_Y', 'Position_Z', 'Quat_W', 'Quat_X', 'Quat_Y', 'Quat_Z',)
     _TYPES = (int, float, float, float, float, float, float, float,)
@@ -621,6 +639,7 @@ class BaseStateTwist(Message):
     ang_vel_z: float = 0.0
     ID = 0x231
     BYTES = 24
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'robot'
     SIGNALS = ('Tick', 'LinVel_X', 'LinVel_Y', 'LinVel_Z', 'AngVel_X', 'AngVel_Y', 'AngVel_Z',)
     _TYPES = (int, float, float, float, float, float, float,)
@@ -641,6 +660,7 @@ class TorsoImu(Message):
     device_error: bool = False
     ID = 0x232
     BYTES = 32
+    RATE_HZ = 400  # nominal; 0 = on event
     BUS = 'robot'
     SIGNALS = ('Tick', 'AngRate_X', 'AngRate_Y', 'AngRate_Z', 'SpecForce_X', 'SpecForce_Y', 'SpecForce_Z', 'Saturated_Gyro', 'Saturated_Accel', 'DeviceError',)
     _TYPES = (int, float, float, float, float, float, float, bool, bool, bool,)

@@ -4,6 +4,7 @@
 // sf_frame_encode() (sf/frame.h), which do the E2E, range and rounding work.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -37,6 +38,8 @@ inline constexpr uint32_t kNodeLh = 3;
 inline constexpr uint32_t kNodeRh = 4;
 inline constexpr uint32_t kNodeAll = 15;
 inline constexpr int kNumFeet = 4;
+// The feet's names in leg order.
+inline constexpr std::array<const char*, kNumFeet> kFeetNames = {"LF", "RF", "LH", "RH"};
 // A foot's node from its leg index (leg order LF, RF, LH, RH) and back.
 constexpr uint32_t foot_node(int leg) { return static_cast<uint32_t>(leg) + 1; }
 constexpr int foot_leg(uint32_t node) { return static_cast<int>(node) - 1; }
