@@ -20,7 +20,6 @@ import time
 import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tools"))
 from sf_paper.runner import ELF, FOOTD, HIL_SIM, NODES, SCENARIOS, flash_feet  # noqa: E402
 
 WAITING = re.compile(r"waiting for GDB on 127\.0\.0\.1:(\d+)")

@@ -64,19 +64,22 @@ CMEEL_PREFIX="$VENV/lib/python3.11/site-packages/cmeel.prefix"
 [ -f "$CMEEL_PREFIX/share/example-robot-data/robots/anymal_c_simple_description/urdf/anymal.urdf" ] \
   || fail "ANYmal C URDF not found in example-robot-data"
 
-step "project python path"
-# The project's own Python packages (protocol/python, tools) are importable from the venv.
-pth="$VENV/lib/python3.11/site-packages/sensorized_feet.pth"
-want=$(printf '%s\n%s\n' "$ROOT/protocol/python" "$ROOT/tools")
-[ "$(cat "$pth" 2>/dev/null)" = "$want" ] || printf '%s\n' "$want" > "$pth"
-
-step "sf_can (python-can interface of the bench buses)"
-# Registers the `sfbench` entry point of group can.interface (editable install of tools/sf_can);
-# the check is one import-metadata lookup, so a present install costs ~0.1 s.
-if ! "$VENV/bin/python" -c 'import importlib.metadata as m, sys; sys.exit(0 if any(e.name == "sfbench" for e in m.entry_points(group="can.interface")) else 1)' 2>/dev/null; then
-  echo "deps: installing tools/sf_can into $VENV"
-  "$VENV/bin/pip" install -q --disable-pip-version-check -e "$ROOT/tools/sf_can" >/dev/null \
-    || fail "pip install -e tools/sf_can"
+step "project python packages"
+# The project's own packages (sf_protocol, sf_flash, sf_can with its `sfbench` python-can
+# interface, ...), editable from the one pyproject.toml: reinstalled only when pyproject.toml
+# changed or this venv does not point at this checkout (a hash compare and one metadata
+# lookup, ~0.1 s when present). Replaces the former .pth file and the separate sf_can install.
+proj_hash=$( (sha256sum "$ROOT/pyproject.toml"; echo "$ROOT") | sha256sum | cut -d' ' -f1)
+if [ "$(cat "$VENV/.project.sha256" 2>/dev/null)" != "$proj_hash" ] \
+   || ! "$VENV/bin/python" -c 'import importlib.metadata as m; m.distribution("sensorized-feet")' 2>/dev/null; then
+  echo "deps: installing the project's Python packages (pyproject.toml, editable) into $VENV"
+  rm -f "$VENV/lib/python3.11/site-packages/sensorized_feet.pth"
+  if "$VENV/bin/python" -c 'import importlib.metadata as m; m.distribution("sf-can")' 2>/dev/null; then
+    "$VENV/bin/pip" uninstall -q -y sf-can >/dev/null || fail "pip uninstall sf-can (the former separate install)"
+  fi
+  out=$("$VENV/bin/pip" install -q --disable-pip-version-check --no-deps -e "$ROOT" 2>&1) \
+    || { printf '%s\n' "$out" >&2; fail "pip install -e . (pyproject.toml)"; }
+  echo "$proj_hash" > "$VENV/.project.sha256"
 fi
 
 step "unicorn"

@@ -13,9 +13,7 @@ import math
 import pathlib
 import random
 import struct
-import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "python"))
 from sf_protocol import Codec  # noqa: E402
 from sf_protocol.e2e import e2e_protect  # noqa: E402
 

@@ -16,10 +16,8 @@ import pathlib
 import re
 import shutil
 import struct
-import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "protocol" / "python"))
 from sf_protocol import Codec  # noqa: E402
 from sf_protocol.generated import BY_ID, MsgType, Node  # noqa: E402
 

@@ -1,14 +1,12 @@
 """Fixtures of the HIL bench tests: the hil_sim binary and a runner for it."""
 import pathlib
 import subprocess
-import sys
 
 import pytest
 
 from sf_paper import flash_feet
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "protocol" / "python"))
 
 
 @pytest.fixture(scope="session")

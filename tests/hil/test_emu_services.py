@@ -4,17 +4,14 @@ longest gap is measured and printed); a tare and a calibration save under load a
 with their status codes; a foot whose config page A is bad boots from page B as the right
 node and says so; a save is written back into the image file through its symlink, into the
 other page of the A/B pair, with no temporary file left behind."""
-import pathlib
 import struct
-import sys
 
 import pytest
 
 import emu_support as emu
 
-sys.path.insert(0, str(emu.ROOT / "tools"))
-from sf_flash import board  # noqa: E402
-from sf_flash.config_page import newest_config, parse_page_with_sequence  # noqa: E402
+from sf_flash import board
+from sf_flash.config_page import newest_config, parse_page_with_sequence
 
 STAGING_BYTES = 224 * 1024  # the staging area is as large as the application slot
 

@@ -17,7 +17,6 @@ import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tests" / "hil"))
-sys.path.insert(0, str(ROOT / "tools"))
 import walk_support as ws  # noqa: E402
 from sf_paper import flash_feet  # noqa: E402
 

@@ -9,8 +9,9 @@ and ends when the bench ends the run (exit status 0 for a complete run, see
     python -m can.logger -i sfbench -c out/hil/flat/foot_bus.sock --fd -f foot.log
     python -m can.viewer -i sfbench -c out/hil/flat/robot_bus.sock
 
-This folder is the package itself (as the other packages in tools/); its pyproject.toml only
-registers the ``sfbench`` entry point of the ``can.interface`` group.
+This folder is the package itself (as the other packages in tools/); the project's one
+pyproject.toml (installed editable by tools/deps.sh) registers the ``sfbench`` entry point of
+the ``can.interface`` group.
 """
 from sf_can.bus import BenchEnded, SfBenchBus, pack_canfd_frame, unpack_canfd_frame
 

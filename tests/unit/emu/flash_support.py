@@ -7,7 +7,6 @@ import sys
 
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 FLASH = ROOT / "tools" / "flash"
-sys.path.insert(0, str(ROOT / "tools"))
 
 
 def flash(*args):

@@ -89,7 +89,6 @@ def test_a_wrong_description_is_refused_naming_the_fault(tmp_path, edit, message
 
 
 def test_python_typed_messages_round_trip_through_the_dbc_codec():
-    sys.path.insert(0, str(ROOT / "protocol" / "python"))
     from sf_protocol import Codec
     from sf_protocol import generated as g
     codec = Codec()

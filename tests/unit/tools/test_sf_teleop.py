@@ -1,13 +1,10 @@
 """tools/teleop's pieces without a terminal: keys -> commands, status replies, the UDP client."""
 import socket
-import sys
 import time
 
 import pytest
 
-from conftest import ROOT
 
-sys.path.insert(0, str(ROOT / "tools"))
 from sf_teleop.client import Client, Teleop, parse_status  # noqa: E402
 
 STATUS = ("status t=12.345 mode=terrain_aware gait=trot walk=1 cmd=0.300,0.000,0.100 "
