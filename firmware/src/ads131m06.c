@@ -44,13 +44,16 @@ void foot_ads131m06_build_frame(uint16_t cmd, const uint16_t *data, uint32_t dat
 }
 
 void foot_ads131m06_begin(foot_ads131m06 *adc) {
-  if (adc->state != ADS131M06_RUNNING || adc->pending || foot_hal_gpio_read(FOOT_PIN_ADC_DRDY)) return;
-  adc->pending = foot_hal_spi_start(FOOT_SPI_ADC, FOOT_SPI_FAST, adc->tx, adc->rx,
+  if (adc->state != ADS131M06_RUNNING || adc->pending || foot_hal_gpio_read(adc->drdy)) return;
+  adc->pending = foot_hal_spi_start(adc->dev, FOOT_SPI_FAST, adc->tx, adc->rx,
                                     ADS131M06_FRAME_BYTES) == FOOT_HAL_OK;
 }
 
-void foot_ads131m06_init(foot_ads131m06 *adc) {
+void foot_ads131m06_init(foot_ads131m06 *adc, foot_spi_device dev, foot_pin drdy, foot_pin sync_reset) {
   memset(adc, 0, sizeof *adc);
+  adc->dev = dev;
+  adc->drdy = drdy;
+  adc->sync_reset = sync_reset;
   adc->state = ADS131M06_PULSE_RESET;
   /* The streaming frame never changes: built once, not every tick. */
   foot_ads131m06_build_frame(ADS131M06_CMD_NULL, NULL, 0u, adc->tx);
@@ -90,11 +93,11 @@ static xfer_result check_frame(foot_hal_status spi, const uint8_t rx[ADS131M06_F
 }
 
 /* One full frame, blocking. */
-static xfer_result transfer(uint16_t cmd, const uint16_t *data, uint32_t words,
-                            uint8_t rx[ADS131M06_FRAME_BYTES], uint16_t *response) {
+static xfer_result transfer(const foot_ads131m06 *adc, uint16_t cmd, const uint16_t *data,
+                            uint32_t words, uint8_t rx[ADS131M06_FRAME_BYTES], uint16_t *response) {
   uint8_t tx[ADS131M06_FRAME_BYTES];
   foot_ads131m06_build_frame(cmd, data, words, tx);
-  foot_hal_status st = foot_hal_spi_transfer(FOOT_SPI_ADC, FOOT_SPI_FAST, tx, rx, ADS131M06_FRAME_BYTES);
+  foot_hal_status st = foot_hal_spi_transfer(adc->dev, FOOT_SPI_FAST, tx, rx, ADS131M06_FRAME_BYTES);
   return check_frame(st, rx, response);
 }
 
@@ -116,11 +119,11 @@ static void configure_step(foot_ads131m06 *adc) {
   const config_step *s = &steps[adc->step];
   uint8_t rx[ADS131M06_FRAME_BYTES];
   uint16_t response = 0;
-  xfer_result r = s->write ? transfer(ADS131M06_CMD_WREG(s->reg), &s->value, 1u, rx, &response)
-                           : transfer(ADS131M06_CMD_RREG(s->reg), NULL, 0u, rx, &response);
+  xfer_result r = s->write ? transfer(adc, ADS131M06_CMD_WREG(s->reg), &s->value, 1u, rx, &response)
+                           : transfer(adc, ADS131M06_CMD_RREG(s->reg), NULL, 0u, rx, &response);
   if (!check_xfer(adc, r)) return;
   /* The answer to a command arrives in the next frame: clock a NULL to get it. */
-  if (!check_xfer(adc, transfer(ADS131M06_CMD_NULL, NULL, 0u, rx, &response))) return;
+  if (!check_xfer(adc, transfer(adc, ADS131M06_CMD_NULL, NULL, 0u, rx, &response))) return;
   if (s->write) {
     if (response != ADS131M06_WREG_ACK(s->reg)) return fault(adc, ADS131M06_FAULT_READBACK);
   } else if ((response & s->mask) != s->value) {
@@ -176,23 +179,23 @@ static bool process_conversion(foot_ads131m06 *adc, xfer_result r, const uint8_t
   return true;
 }
 
-bool foot_ads131m06_tick(foot_ads131m06 *adc, foot_adc_sample *out) {
+bool foot_ads131m06_end(foot_ads131m06 *adc, foot_adc_sample *out) {
   uint8_t rx[ADS131M06_FRAME_BYTES];
   uint16_t response = 0;
   switch (adc->state) {
     case ADS131M06_PULSE_RESET:
       /* SYNC/RESET low for a whole tick: >> 2048 CLKIN periods (250 us) resets the chip. */
-      foot_hal_gpio_write(FOOT_PIN_ADC_SYNC_RESET, false);
+      foot_hal_gpio_write(adc->sync_reset, false);
       adc->step = 0;
       adc->tries = 0;
       adc->state = ADS131M06_RELEASE_RESET;
       return false;
     case ADS131M06_RELEASE_RESET:
-      foot_hal_gpio_write(FOOT_PIN_ADC_SYNC_RESET, true);
+      foot_hal_gpio_write(adc->sync_reset, true);
       adc->state = ADS131M06_CHECK_RESET;
       return false;
     case ADS131M06_CHECK_RESET: {
-      xfer_result r = transfer(ADS131M06_CMD_NULL, NULL, 0u, rx, &response);
+      xfer_result r = transfer(adc, ADS131M06_CMD_NULL, NULL, 0u, rx, &response);
       if (r == XFER_OK && response == ADS131M06_RESET_ACK) {
         adc->state = ADS131M06_CONFIGURE;
       } else if (r == XFER_SPI) {
@@ -209,15 +212,15 @@ bool foot_ads131m06_tick(foot_ads131m06 *adc, foot_adc_sample *out) {
       if (adc->pending) { /* started by foot_ads131m06_begin() */
         adc->pending = false;
         adc->drdy_idle_ticks = 0;
-        xfer_result r = check_frame(foot_hal_spi_wait(FOOT_SPI_ADC), adc->rx, &response);
+        xfer_result r = check_frame(foot_hal_spi_wait(adc->dev), adc->rx, &response);
         return process_conversion(adc, r, adc->rx, response, out);
       }
-      if (foot_hal_gpio_read(FOOT_PIN_ADC_DRDY)) { /* high: no new conversion */
+      if (foot_hal_gpio_read(adc->drdy)) { /* high: no new conversion */
         if (++adc->drdy_idle_ticks >= ADS131M06_DRDY_TIMEOUT_TICKS) fault(adc, ADS131M06_FAULT_DRDY);
         return false;
       }
       adc->drdy_idle_ticks = 0;
-      xfer_result r = transfer(ADS131M06_CMD_NULL, NULL, 0u, rx, &response);
+      xfer_result r = transfer(adc, ADS131M06_CMD_NULL, NULL, 0u, rx, &response);
       return process_conversion(adc, r, rx, response, out);
     }
   }

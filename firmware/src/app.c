@@ -14,7 +14,7 @@ void foot_app_init(foot_app *app) {
   app->node = app->cfg.node_id;
   foot_mpu9250_init(&app->imu_sole, FOOT_SPI_IMU_SOLE);
   foot_mpu9250_init(&app->imu_shank, FOOT_SPI_IMU_SHANK);
-  foot_ads131m06_init(&app->adc);
+  foot_ads131m06_init(&app->adc, FOOT_SPI_ADC, FOOT_PIN_ADC_DRDY, FOOT_PIN_ADC_SYNC_RESET);
   foot_cf_params_default(&app->cf_params);
   foot_cf_reset(&app->cf_sole);
   foot_cf_reset(&app->cf_shank);
@@ -88,7 +88,7 @@ static void filter_step(foot_cf *cf, const foot_cf_params *p, bool stance, const
 
 static void read_adc(foot_app *app) {
   const foot_adc_sample *s = &app->adc_last; /* written only when the driver returns true */
-  if (!foot_ads131m06_tick(&app->adc, &app->adc_last)) return;
+  if (!foot_ads131m06_end(&app->adc, &app->adc_last)) return;
   for (uint32_t ch = 0; ch < ADS131M06_CHANNELS; ++ch) app->adc_sum[ch] += s->norm[ch];
   if (app->adc_count < 255u) app->adc_count++;
 }
@@ -100,7 +100,7 @@ static void read_adc(foot_app *app) {
 static void read_sensors(foot_app *app, uint64_t now_us, bool slow_allowed) {
   bool stance = app->contact.state == FOOT_CONTACT_STANCE;
   /* The drivers write the sample only when they return true: decoded in place, no copy. */
-  bool sole_fresh = foot_mpu9250_tick_slow_ok(&app->imu_sole, &app->sole, slow_allowed);
+  bool sole_fresh = foot_mpu9250_begin(&app->imu_sole, slow_allowed) && foot_mpu9250_end(&app->imu_sole, &app->sole);
   /* At most one slow-clock register read per tick. */
   slow_allowed = slow_allowed && !app->imu_sole.used_slow;
   bool shank_started = foot_mpu9250_begin(&app->imu_shank, slow_allowed);

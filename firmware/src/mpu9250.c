@@ -183,11 +183,3 @@ bool foot_mpu9250_begin(foot_mpu9250 *imu, bool slow_allowed) {
   }
   return false;
 }
-
-bool foot_mpu9250_tick_slow_ok(foot_mpu9250 *imu, foot_imu_sample *out, bool slow_allowed) {
-  return foot_mpu9250_begin(imu, slow_allowed) && foot_mpu9250_end(imu, out);
-}
-
-bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out) {
-  return foot_mpu9250_tick_slow_ok(imu, out, true);
-}

@@ -23,7 +23,7 @@ static int setup(void **state) {
   foot_native_reset();
   ads_model_init(&m, 7u);
   ads_model_attach(&m);
-  foot_ads131m06_init(&adc);
+  foot_ads131m06_init(&adc, FOOT_SPI_ADC, FOOT_PIN_ADC_DRDY, FOOT_PIN_ADC_SYNC_RESET);
   fresh = 0;
   const int32_t codes[6] = {4194304, -4194304, 1000, -1000, 8388000, -8388000};
   for (int i = 0; i < 6; ++i) m.base_code[i] = codes[i];
@@ -33,7 +33,7 @@ static int setup(void **state) {
 static void run_ticks(uint32_t n) {
   for (uint32_t i = 0; i < n; ++i) {
     ads_model_tick(&m);
-    if (foot_ads131m06_tick(&adc, &sample)) fresh++;
+    if (foot_ads131m06_end(&adc, &sample)) fresh++;
   }
 }
 
@@ -87,14 +87,14 @@ static void test_background_read_path(void **state) {
     ads_model_tick(&m);
     foot_ads131m06_begin(&adc);
     assert_true(adc.pending);
-    if (foot_ads131m06_tick(&adc, &sample)) fresh++;
+    if (foot_ads131m06_end(&adc, &sample)) fresh++;
     assert_false(adc.pending);
   }
   assert_int_equal(fresh - before, 50);
   assert_true(labs((long)(sample.code[2] - m.base_code[2])) <= 20);
   m.no_drdy = true; /* no conversion: nothing is started */
   ads_model_tick(&m);
-  (void)foot_ads131m06_tick(&adc, &sample); /* consumes the last DRDY */
+  (void)foot_ads131m06_end(&adc, &sample); /* consumes the last DRDY */
   foot_ads131m06_begin(&adc);
   assert_false(adc.pending);
 }
@@ -201,8 +201,8 @@ static void test_drdy_loss_then_recovery(void **state) {
 static void test_absent_device(void **state) {
   (void)state;
   foot_native_reset(); /* MISO floats high: all 0xFF, CRC never matches */
-  foot_ads131m06_init(&adc);
-  for (int i = 0; i < 100; ++i) (void)foot_ads131m06_tick(&adc, &sample);
+  foot_ads131m06_init(&adc, FOOT_SPI_ADC, FOOT_PIN_ADC_DRDY, FOOT_PIN_ADC_SYNC_RESET);
+  for (int i = 0; i < 100; ++i) (void)foot_ads131m06_end(&adc, &sample);
   assert_false(foot_ads131m06_ok(&adc));
   assert_true(adc.counters.faults >= 1u);
 }

@@ -30,10 +30,15 @@ static int setup(void **state) {
   return 0;
 }
 
+/* One 1 ms step of the driver, as the application runs it (begin, then end). */
+static bool step(bool slow_allowed) {
+  return foot_mpu9250_begin(&r.imu, slow_allowed) && foot_mpu9250_end(&r.imu, &r.sample);
+}
+
 static void run_ticks(uint32_t n) {
   for (uint32_t i = 0; i < n; ++i) {
     mpu_model_sample(&r.model);
-    if (foot_mpu9250_tick(&r.imu, &r.sample)) r.fresh++;
+    if (step(true)) r.fresh++;
   }
 }
 
@@ -145,12 +150,12 @@ static void test_health_check_waits_for_a_slow_slot(void **state) {
   mpu_model_reset_regs(&r.model);
   for (int i = 0; i < 1000; ++i) {
     mpu_model_sample(&r.model);
-    (void)foot_mpu9250_tick_slow_ok(&r.imu, &r.sample, false);
+    (void)step(false);
     assert_false(r.imu.used_slow);
   }
   assert_int_equal(r.imu.counters.health_errors, 0); /* held back, not lost */
   mpu_model_sample(&r.model);
-  (void)foot_mpu9250_tick_slow_ok(&r.imu, &r.sample, true);
+  (void)step(true);
   assert_true(r.imu.used_slow); /* the overdue check runs on the first allowed tick */
   run_ticks(10u * MPU9250_HEALTH_PERIOD_TICKS);
   assert_true(r.imu.counters.health_errors >= 1u);
@@ -172,7 +177,7 @@ static void test_absent_device_never_comes_up(void **state) {
   (void)state;
   foot_native_reset(); /* nothing on the chip select: MISO floats high */
   foot_mpu9250_init(&r.imu, FOOT_SPI_IMU_SHANK);
-  for (int i = 0; i < 500; ++i) (void)foot_mpu9250_tick(&r.imu, &r.sample);
+  for (int i = 0; i < 500; ++i) (void)step(true);
   assert_false(foot_mpu9250_ok(&r.imu));
   assert_true(r.imu.counters.id_errors >= 1u);
 }

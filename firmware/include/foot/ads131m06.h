@@ -81,6 +81,9 @@ typedef struct {
 } foot_ads131m06_counters;
 
 typedef struct {
+  foot_spi_device dev; /* the SPI device the ADC is on */
+  foot_pin drdy;       /* its DRDY output (input to the MCU, active low) */
+  foot_pin sync_reset; /* its SYNC/RESET input (output of the MCU, active low) */
   foot_ads131m06_state state;
   foot_ads131m06_fault last_fault;
   uint8_t step;
@@ -94,14 +97,14 @@ typedef struct {
   foot_ads131m06_counters counters;
 } foot_ads131m06;
 
-void foot_ads131m06_init(foot_ads131m06 *adc);
-/* Optional first half of a streaming step: when running and DRDY is low, starts the frame
- * read in the background (foot_hal_spi_start) so it shifts on SPI2 while the caller reads
- * the IMUs on SPI1; foot_ads131m06_tick() then completes it. */
+void foot_ads131m06_init(foot_ads131m06 *adc, foot_spi_device dev, foot_pin drdy, foot_pin sync_reset);
+/* One 1 ms step in two halves. begin(): when running and DRDY is low, starts the frame read
+ * in the background (foot_hal_spi_start) so it shifts on its SPI while the caller reads the
+ * IMUs on the other. end(): completes it, or steps the bring-up (reset pulse, reset
+ * acknowledge, configuration), or reads a conversion whose DRDY came after begin(). True
+ * when *out is fresh; *out is written only then (callers decode in place). */
 void foot_ads131m06_begin(foot_ads131m06 *adc);
-/* One 1 ms step; reads a conversion when DRDY is low. True when *out is fresh; *out is
- * written only then (callers decode in place). */
-bool foot_ads131m06_tick(foot_ads131m06 *adc, foot_adc_sample *out);
+bool foot_ads131m06_end(foot_ads131m06 *adc, foot_adc_sample *out);
 bool foot_ads131m06_ok(const foot_ads131m06 *adc);
 
 /* Frame helpers (also used by the test model). */

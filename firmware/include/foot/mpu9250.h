@@ -92,15 +92,12 @@ typedef struct {
 } foot_mpu9250;
 
 void foot_mpu9250_init(foot_mpu9250 *imu, foot_spi_device dev);
-/* One 1 ms step. Returns true when *out holds a fresh sample; *out is written only then. */
-bool foot_mpu9250_tick(foot_mpu9250 *imu, foot_imu_sample *out);
-/* The same, but a due health check (a 664 kHz read, ~24 us) is held back while
- * slow_allowed is false, so the caller can keep it off its busiest ticks. */
-bool foot_mpu9250_tick_slow_ok(foot_mpu9250 *imu, foot_imu_sample *out, bool slow_allowed);
-/* foot_mpu9250_tick_slow_ok() in two halves, so the sample burst can shift while the CPU
- * does other work: begin() runs the step and, when streaming, only starts the burst
+/* One 1 ms step in two halves, so the sample burst can shift while the CPU does other work:
+ * begin() runs the step (bring-up, health check) and, when streaming, only starts the burst
  * (foot_hal_spi_start) and returns true; end() then completes it (true: *out is a fresh
- * sample, written only then). begin() false: the step is done, no sample this tick. */
+ * sample, written only then). begin() false: the step is done, no sample this tick. A due
+ * health check (a 664 kHz read, ~24 us) is held back while slow_allowed is false, so the
+ * caller can keep it off its busiest ticks. */
 bool foot_mpu9250_begin(foot_mpu9250 *imu, bool slow_allowed);
 bool foot_mpu9250_end(foot_mpu9250 *imu, foot_imu_sample *out);
 /* Streaming and healthy. */
