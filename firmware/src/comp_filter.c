@@ -53,9 +53,3 @@ void foot_cf_correct(foot_cf *f, const foot_cf_params *p, bool stance, const flo
   f->q = foot_quat_normalize(foot_quat_mul(dq_corr, f->q));
 }
 
-void foot_cf_update(foot_cf *f, const foot_cf_params *p, bool stance, const float gyro_radps[3],
-                    const float accel_g[3], float dt_s) {
-  if (foot_cf_propagate(f, p, stance, gyro_radps, accel_g, dt_s)) foot_cf_correct(f, p, stance, accel_g);
-}
-
-void foot_cf_normal(const foot_cf *f, float n[3]) { foot_quat_rotate(f->q, world_up, n); }

@@ -71,10 +71,6 @@ foot_config_status foot_config_parse(const uint8_t *page, size_t len, foot_confi
   return FOOT_CONFIG_OK;
 }
 
-void foot_config_serialize(const foot_config *cfg, uint8_t page[FOOT_CONFIG_PAGE_BYTES]) {
-  foot_config_serialize_seq(cfg, 0u, page);
-}
-
 void foot_config_serialize_seq(const foot_config *cfg, uint16_t sequence, uint8_t page[FOOT_CONFIG_PAGE_BYTES]) {
   memset(page, 0, FOOT_CONFIG_PAGE_BYTES);
   foot_put_le32(page + OFF_MAGIC, FOOT_CONFIG_MAGIC);
@@ -126,8 +122,6 @@ foot_config_status foot_config_load_pair(foot_config *cfg, foot_config_page *pag
   if (page != NULL) *page = use;
   return use == FOOT_CONFIG_PAGE_NONE ? st[0] : FOOT_CONFIG_OK;
 }
-
-foot_config_status foot_config_load(foot_config *cfg) { return foot_config_load_pair(cfg, NULL); }
 
 /* The page a save writes (the one not in use) and its image with the next sequence. */
 static uint32_t prepare(const foot_config *cfg, uint8_t page[FOOT_CONFIG_PAGE_BYTES], foot_config_page *target) {
@@ -189,19 +183,4 @@ foot_hal_status foot_config_save_step(foot_config_save_job *job, foot_config_pag
   }
   if (hs != FOOT_HAL_OK) job->active = false;
   return hs == FOOT_HAL_OK ? FOOT_HAL_BUSY : hs;
-}
-
-foot_hal_status foot_config_save(const foot_config *cfg) { return foot_config_save_pair(cfg, NULL); }
-
-const char *foot_config_status_name(foot_config_status status) {
-  switch (status) {
-    case FOOT_CONFIG_OK: return "ok";
-    case FOOT_CONFIG_ERASED: return "erased";
-    case FOOT_CONFIG_BAD_MAGIC: return "bad magic";
-    case FOOT_CONFIG_BAD_VERSION: return "bad version";
-    case FOOT_CONFIG_BAD_LENGTH: return "bad length";
-    case FOOT_CONFIG_BAD_CRC: return "bad CRC";
-    case FOOT_CONFIG_BAD_VALUE: return "bad value";
-  }
-  return "?";
 }

@@ -37,12 +37,6 @@ static void wrench_from(const foot_ft *ft, const float bridge[6], const float w[
   }
 }
 
-void foot_ft_compute(const foot_ft *ft, const float bridge[6], foot_wrench *out) {
-  float w[6];
-  calibrated(ft, bridge, w);
-  wrench_from(ft, bridge, w, out);
-}
-
 void foot_ft_start_tare(foot_ft *ft) {
   ft->tare_left = FOOT_FT_TARE_SAMPLES;
   ft->tare_count = 0;
@@ -79,12 +73,6 @@ static void track_zero(foot_ft *ft, const float w[6], bool in_swing) {
     return;
   }
   for (int i = 0; i < 6; ++i) ft->zero[i] += FOOT_FT_REZERO_GAIN * r[i];
-}
-
-void foot_ft_track_zero(foot_ft *ft, const float bridge[6], bool in_swing) {
-  float w[6];
-  calibrated(ft, bridge, w);
-  track_zero(ft, w, in_swing);
 }
 
 void foot_ft_update(foot_ft *ft, const float bridge[6], bool in_swing, foot_wrench *out) {

@@ -18,8 +18,6 @@ foot_quat foot_quat_normalize(foot_quat q) {
   return (foot_quat){q.w * s, q.x * s, q.y * s, q.z * s};
 }
 
-foot_quat foot_quat_conj(foot_quat q) { return (foot_quat){q.w, -q.x, -q.y, -q.z}; }
-
 void foot_quat_rotate(foot_quat q, const float v[3], float out[3]) {
   /* v + 2 r x (r x v + w v), r = vector part: 15 multiplies instead of two products. */
   float tx = 2.0f * (q.y * v[2] - q.z * v[1]);
@@ -91,9 +89,4 @@ foot_quat foot_quat_slerp_identity(foot_quat q, float t) {
   }
   float k = sin_ht / s;
   return (foot_quat){cos_ht, q.x * k, q.y * k, q.z * k};
-}
-
-float foot_quat_angle(foot_quat q) {
-  float s = sqrtf(q.x * q.x + q.y * q.y + q.z * q.z);
-  return 2.0f * atan2f(s, fabsf(q.w));
 }

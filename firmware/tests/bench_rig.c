@@ -37,7 +37,7 @@ void rig_boot(uint8_t node) {
     foot_config cfg;
     foot_config_defaults(&cfg);
     cfg.node_id = node;
-    assert_int_equal(foot_config_save(&cfg), FOOT_HAL_OK);
+    assert_int_equal(foot_config_save_pair(&cfg, NULL), FOOT_HAL_OK);
   }
   foot_app_init(&R.app);
 }

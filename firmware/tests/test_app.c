@@ -191,7 +191,7 @@ static void test_parameters(void **state) {
   param(2, 0, 0, &st);
   assert_near(st, 0, 0);
   foot_config saved;
-  assert_int_equal(foot_config_load(&saved), FOOT_CONFIG_OK);
+  assert_int_equal(foot_config_load_pair(&saved, NULL), FOOT_CONFIG_OK);
   assert_near(saved.contact_on_n, 60, 0);
   assert_int_equal(saved.node_id, 3);
   foot_native_flash_fail_next();

@@ -44,7 +44,7 @@ static void test_layout_matches_board_md(void **state) {
   (void)state;
   foot_config c = sample_config();
   uint8_t page[FOOT_CONFIG_PAGE_BYTES];
-  foot_config_serialize(&c, page);
+  foot_config_serialize_seq(&c, 0u, page);
   assert_memory_equal(page, "FSCF", 4);
   assert_int_equal(foot_le16(page + 4), 1);
   assert_int_equal(foot_le16(page + 6), 180);
@@ -59,20 +59,20 @@ static void test_layout_matches_board_md(void **state) {
 static void test_round_trip_through_flash(void **state) {
   (void)state;
   foot_config c = sample_config(), back;
-  assert_int_equal(foot_config_save(&c), FOOT_HAL_OK);
-  assert_int_equal(foot_config_load(&back), FOOT_CONFIG_OK);
+  assert_int_equal(foot_config_save_pair(&c, NULL), FOOT_HAL_OK);
+  assert_int_equal(foot_config_load_pair(&back, NULL), FOOT_CONFIG_OK);
   assert_memory_equal(&c, &back, sizeof c);
   /* A second save over a programmed page works (the page is erased first). */
   c.node_id = 4;
-  assert_int_equal(foot_config_save(&c), FOOT_HAL_OK);
-  assert_int_equal(foot_config_load(&back), FOOT_CONFIG_OK);
+  assert_int_equal(foot_config_save_pair(&c, NULL), FOOT_HAL_OK);
+  assert_int_equal(foot_config_load_pair(&back, NULL), FOOT_CONFIG_OK);
   assert_int_equal(back.node_id, 4);
 }
 
 static void expect_fallback(foot_config_status expected) {
   foot_config got, defaults;
   foot_config_defaults(&defaults);
-  assert_int_equal(foot_config_load(&got), expected);
+  assert_int_equal(foot_config_load_pair(&got, NULL), expected);
   assert_memory_equal(&got, &defaults, sizeof got);
   assert_int_equal(got.node_id, 1);
 }
@@ -80,7 +80,7 @@ static void expect_fallback(foot_config_status expected) {
 static void corrupt(size_t offset, uint8_t value, bool fix_crc) {
   foot_config c = sample_config();
   uint8_t page[FOOT_CONFIG_PAGE_BYTES];
-  foot_config_serialize(&c, page);
+  foot_config_serialize_seq(&c, 0u, page);
   page[offset] = value;
   if (fix_crc) foot_put_le32(page + 188, foot_crc32(page, 188));
   memcpy(foot_native_flash(FOOT_CONFIG_ADDR), page, sizeof page);
@@ -114,18 +114,17 @@ static void test_implausible_values_fall_back(void **state) {
   foot_config c = sample_config();
   c.contact_off_n = 80.0f; /* off above on: no hysteresis */
   uint8_t page[FOOT_CONFIG_PAGE_BYTES];
-  foot_config_serialize(&c, page);
+  foot_config_serialize_seq(&c, 0u, page);
   memcpy(foot_native_flash(FOOT_CONFIG_ADDR), page, sizeof page);
   expect_fallback(FOOT_CONFIG_BAD_VALUE);
-  assert_int_equal(foot_config_save(&c), FOOT_HAL_BAD_ARG); /* never written */
+  assert_int_equal(foot_config_save_pair(&c, NULL), FOOT_HAL_BAD_ARG); /* never written */
 }
 
 static void test_flash_error_reported(void **state) {
   (void)state;
   foot_config c = sample_config();
   foot_native_flash_fail_next();
-  assert_int_equal(foot_config_save(&c), FOOT_HAL_HW_ERROR);
-  assert_string_equal(foot_config_status_name(FOOT_CONFIG_BAD_CRC), "bad CRC");
+  assert_int_equal(foot_config_save_pair(&c, NULL), FOOT_HAL_HW_ERROR);
 }
 
 static void write_page(uint32_t addr, const foot_config *c, uint16_t sequence) {

@@ -22,7 +22,7 @@ static void test_nominal_calibration(void **state) {
   (void)state;
   const float x[6] = {0.25f, -0.125f, 0.1f, 0.05f, 0, -0.5f};
   foot_wrench w;
-  foot_ft_compute(&ft, x, &w);
+  foot_ft_update(&ft, x, false, &w);
   assert_near(w.force_n[0], 200.0, 1e-3);
   assert_near(w.force_n[1], -100.0, 1e-3);
   assert_near(w.force_n[2], 200.0, 1e-3);
@@ -40,7 +40,7 @@ static void test_full_matrix_and_offsets(void **state) {
   foot_ft_init(&ft, &cfg);
   const float x[6] = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f};
   foot_wrench w;
-  foot_ft_compute(&ft, x, &w);
+  foot_ft_update(&ft, x, false, &w);
   for (int r = 0; r < 6; ++r) {
     double s = 0;
     for (int c = 0; c < 6; ++c) s += (double)cfg.cal[r * 6 + c] * ((double)x[c] - 0.01 * c);
@@ -53,65 +53,65 @@ static void test_saturation_flags_at_sensor_range(void **state) {
   (void)state;
   foot_wrench w;
   const float fx[6] = {0.5f, 0, 0, 0, 0, 0}; /* 400 N */
-  foot_ft_compute(&ft, fx, &w);
+  foot_ft_update(&ft, fx, false, &w);
   assert_true(w.saturated_fxy);
   assert_false(w.saturated_fz);
   const float fz_below[6] = {0, 0, 0.49f, 0, 0, 0}; /* 980 N */
-  foot_ft_compute(&ft, fz_below, &w);
+  foot_ft_update(&ft, fz_below, false, &w);
   assert_false(w.saturated_fz);
   const float fz[6] = {0, 0, 0.5f, 0, 0, 0};
-  foot_ft_compute(&ft, fz, &w);
+  foot_ft_update(&ft, fz, false, &w);
   assert_true(w.saturated_fz);
   const float clipped[6] = {0, 0, 0, 0, 0.995f, 0}; /* a bridge at the ADC rail */
-  foot_ft_compute(&ft, clipped, &w);
+  foot_ft_update(&ft, clipped, false, &w);
   assert_true(w.saturated_fxy && w.saturated_fz && w.saturated_torque);
 }
 
 static void test_tare_zeroes_the_mean(void **state) {
   (void)state;
+  foot_wrench w;
   const float unloaded[6] = {0.01f, -0.02f, 0.03f, 0.001f, 0.002f, -0.003f};
   foot_ft_start_tare(&ft);
   assert_true(foot_ft_tare_running(&ft));
-  for (unsigned i = 0; i < FOOT_FT_TARE_SAMPLES; ++i) foot_ft_track_zero(&ft, unloaded, false);
+  for (unsigned i = 0; i < FOOT_FT_TARE_SAMPLES; ++i) foot_ft_update(&ft, unloaded, false, &w);
   assert_false(foot_ft_tare_running(&ft));
-  foot_wrench w;
-  foot_ft_compute(&ft, unloaded, &w);
+  foot_ft_update(&ft, unloaded, false, &w);
   for (int i = 0; i < 3; ++i) {
     assert_near(w.force_n[i], 0.0, 1e-3);
     assert_near(w.torque_nm[i], 0.0, 1e-5);
   }
   const float loaded[6] = {0.01f, -0.02f, 0.13f, 0.001f, 0.002f, -0.003f};
-  foot_ft_compute(&ft, loaded, &w);
+  foot_ft_update(&ft, loaded, false, &w);
   assert_near(w.force_n[2], 200.0, 1e-2); /* 0.1 units * 2000 N */
 }
 
 static void test_swing_rezero_tracks_small_drift(void **state) {
   (void)state;
-  const float drifted[6] = {0, 0, 0.005f, 0, 0, 0}; /* 10 N of drift, inside the 20 N limit */
-  for (int i = 0; i < 2000; ++i) foot_ft_track_zero(&ft, drifted, true);
   foot_wrench w;
-  foot_ft_compute(&ft, drifted, &w);
+  const float drifted[6] = {0, 0, 0.005f, 0, 0, 0}; /* 10 N of drift, inside the 20 N limit */
+  for (int i = 0; i < 2000; ++i) foot_ft_update(&ft, drifted, true, &w);
+  foot_ft_update(&ft, drifted, false, &w);
   assert_near(w.force_n[2], 0.0, 0.01);
   assert_int_equal(ft.rezero_rejects, 0);
 }
 
 static void test_swing_rezero_ignores_contact_beyond_limit(void **state) {
   (void)state;
-  const float touching[6] = {0, 0, 0.05f, 0, 0, 0}; /* 100 N: a swing foot hitting a step */
-  for (int i = 0; i < 500; ++i) foot_ft_track_zero(&ft, touching, true);
   foot_wrench w;
-  foot_ft_compute(&ft, touching, &w);
+  const float touching[6] = {0, 0, 0.05f, 0, 0, 0}; /* 100 N: a swing foot hitting a step */
+  for (int i = 0; i < 500; ++i) foot_ft_update(&ft, touching, true, &w);
+  foot_ft_update(&ft, touching, false, &w);
   assert_near(w.force_n[2], 100.0, 1e-3);
   assert_true(ft.rezero_rejects > 0u);
 }
 
 static void test_no_rezero_in_stance_or_before_settling(void **state) {
   (void)state;
-  const float drifted[6] = {0, 0, 0.005f, 0, 0, 0};
-  for (int i = 0; i < 500; ++i) foot_ft_track_zero(&ft, drifted, false);
-  for (unsigned i = 0; i < FOOT_FT_REZERO_SETTLE_SAMPLES; ++i) foot_ft_track_zero(&ft, drifted, true);
   foot_wrench w;
-  foot_ft_compute(&ft, drifted, &w);
+  const float drifted[6] = {0, 0, 0.005f, 0, 0, 0};
+  for (int i = 0; i < 500; ++i) foot_ft_update(&ft, drifted, false, &w);
+  for (unsigned i = 0; i < FOOT_FT_REZERO_SETTLE_SAMPLES; ++i) foot_ft_update(&ft, drifted, true, &w);
+  foot_ft_update(&ft, drifted, false, &w);
   assert_near(w.force_n[2], 10.0, 1e-3);
 }
 

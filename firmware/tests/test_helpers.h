@@ -21,9 +21,16 @@ static inline foot_quat quat_axis_angle(double ax, double ay, double az, double 
   return (foot_quat){(float)cos(angle / 2.0), (float)(ax * s), (float)(ay * s), (float)(az * s)};
 }
 
-/* Angle (rad) between two attitudes, sign-insensitive. */
-static inline double quat_distance(foot_quat a, foot_quat b) {
-  return (double)foot_quat_angle(foot_quat_mul(foot_quat_conj(a), b));
+static inline foot_quat quat_conj(foot_quat q) { return (foot_quat){q.w, -q.x, -q.y, -q.z}; }
+
+/* Rotation angle (rad) of q, in [0, pi]. */
+static inline double quat_angle(foot_quat q) {
+  double x = (double)q.x, y = (double)q.y, z = (double)q.z;
+  double s = sqrt(x * x + y * y + z * z);
+  return 2.0 * atan2(s, fabs((double)q.w));
 }
+
+/* Angle (rad) between two attitudes, sign-insensitive. */
+static inline double quat_distance(foot_quat a, foot_quat b) { return quat_angle(foot_quat_mul(quat_conj(a), b)); }
 
 #endif

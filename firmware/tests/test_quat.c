@@ -23,9 +23,9 @@ static void test_rotate_matches_axis_angle(void **state) {
 static void test_from_rotvec_small_and_large(void **state) {
   (void)state;
   const float small[3] = {1e-5f, 0, 0}, big[3] = {0, 0, 3.0f};
-  assert_near(foot_quat_angle(foot_quat_from_rotvec(small)), 1e-5, 1e-9);
+  assert_near(quat_angle(foot_quat_from_rotvec(small)), 1e-5, 1e-9);
   foot_quat q = foot_quat_from_rotvec(big);
-  assert_near(foot_quat_angle(q), 3.0, 1e-5);
+  assert_near(quat_angle(q), 3.0, 1e-5);
   assert_near(q.z, sin(1.5), 1e-6);
 }
 
@@ -50,10 +50,10 @@ static void test_slerp_identity_scales_angle(void **state) {
   (void)state;
   foot_quat q = quat_axis_angle(0.6, 0.8, 0, 40.0 * DEG);
   foot_quat h = foot_quat_slerp_identity(q, 0.25f);
-  assert_near(foot_quat_angle(h), 10.0 * DEG, 1e-6);
+  assert_near(quat_angle(h), 10.0 * DEG, 1e-6);
   assert_near(h.x / h.y, 0.75, 1e-5); /* same axis */
   foot_quat neg = {-q.w, -q.x, -q.y, -q.z}; /* same rotation, other hemisphere */
-  assert_near(foot_quat_angle(foot_quat_slerp_identity(neg, 0.25f)), 10.0 * DEG, 1e-6);
+  assert_near(quat_angle(foot_quat_slerp_identity(neg, 0.25f)), 10.0 * DEG, 1e-6);
   assert_near(foot_quat_slerp_identity(q, 0.0f).w, 1.0, 1e-7);
   assert_near(quat_distance(foot_quat_slerp_identity(q, 1.0f), q), 0.0, 1e-4);
 }

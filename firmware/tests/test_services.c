@@ -232,7 +232,7 @@ static void test_update_begin_erases_in_the_background(void **state) {
   for (uint32_t i = 0; i < FOOT_FW_STAGING_BYTES; ++i) {
     if (foot_native_flash(FOOT_FW_STAGING_ADDR)[i] != 0xFFu) fail_msg("staging byte %u not erased", i);
   }
-  assert_int_equal(foot_config_load(&(foot_config){0}), FOOT_CONFIG_OK); /* config pages kept */
+  assert_int_equal(foot_config_load_pair(&(foot_config){0}, NULL), FOOT_CONFIG_OK); /* config pages kept */
 }
 
 static void test_abort_during_erase_then_begin_again(void **state) {

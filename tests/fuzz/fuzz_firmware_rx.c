@@ -46,7 +46,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     foot_config cfg;
     foot_config_defaults(&cfg);
     cfg.node_id = 1u;
-    SF_FUZZ_REQUIRE(foot_config_save(&cfg) == FOOT_HAL_OK, "config page write");
+    SF_FUZZ_REQUIRE(foot_config_save_pair(&cfg, NULL) == FOOT_HAL_OK, "config page write");
     memset(&app, 0, sizeof app);
     foot_app_init(&app);
     memset(&host_rx, 0, sizeof host_rx);

@@ -42,18 +42,13 @@ typedef struct {
 } foot_cf;
 
 void foot_cf_reset(foot_cf *f);
-/* One IMU sample. Until FOOT_CF_INIT_SAMPLES accelerometer samples are averaged the
- * filter only accumulates them; then q starts at the attitude of the mean gravity. */
-void foot_cf_update(foot_cf *f, const foot_cf_params *p, bool stance, const float gyro_radps[3],
-                    const float accel_g[3], float dt_s);
-/* foot_cf_update() in its two steps (same arithmetic), so a caller can service SPI between
- * them: propagate = bias and gyro integration (true once initialised; false: the sample
- * went into the initial gravity mean and correct() must not follow), correct = the
- * accelerometer correction with its gate. */
+/* One IMU sample in two steps, so a caller can service SPI between them: propagate = bias
+ * and gyro integration (true once initialised; false: the sample went into the initial
+ * gravity mean and correct() must not follow), correct = the accelerometer correction with
+ * its gate. Until FOOT_CF_INIT_SAMPLES accelerometer samples are averaged the filter only
+ * accumulates them; then q starts at the attitude of the mean gravity. */
 bool foot_cf_propagate(foot_cf *f, const foot_cf_params *p, bool stance, const float gyro_radps[3],
                        const float accel_g[3], float dt_s);
 void foot_cf_correct(foot_cf *f, const foot_cf_params *p, bool stance, const float accel_g[3]);
-/* Surface normal in W' for a foot in stance: the sole's z axis, n = q e_z q*. */
-void foot_cf_normal(const foot_cf *f, float n[3]);
 
 #endif

@@ -52,9 +52,7 @@ bool foot_config_valid(const foot_config *cfg);
 /* Parses a page image (len bytes available). On any error *cfg holds the defaults. */
 foot_config_status foot_config_parse(const uint8_t *page, size_t len, foot_config *cfg);
 
-/* Writes the page image (FOOT_CONFIG_PAGE_BYTES) with magic, version, length and CRC;
- * foot_config_serialize writes sequence 0. */
-void foot_config_serialize(const foot_config *cfg, uint8_t page[FOOT_CONFIG_PAGE_BYTES]);
+/* Writes the page image (FOOT_CONFIG_PAGE_BYTES) with magic, version, length, sequence and CRC. */
 void foot_config_serialize_seq(const foot_config *cfg, uint16_t sequence, uint8_t page[FOOT_CONFIG_PAGE_BYTES]);
 
 /* Sequence number of a page image (meaningful for a page that parses OK). */
@@ -63,7 +61,6 @@ uint16_t foot_config_sequence(const uint8_t page[FOOT_CONFIG_PAGE_BYTES]);
 /* Reads both pages and loads the newer valid one; *page (may be NULL) says which, NONE when
  * the defaults are in use. Returns OK when a page was valid, else the reason of page A. */
 foot_config_status foot_config_load_pair(foot_config *cfg, foot_config_page *page);
-foot_config_status foot_config_load(foot_config *cfg);
 
 /* Writes cfg into the page of the pair that is not in use (sequence + 1): erase, program,
  * read back. The page in use is never touched, so on any failure the previous config still
@@ -71,7 +68,6 @@ foot_config_status foot_config_load(foot_config *cfg);
  * one page erase (~22 ms on silicon) plus 24 double-word programs: for tools and tests; the
  * running foot saves with foot_config_save_start/step. */
 foot_hal_status foot_config_save_pair(const foot_config *cfg, foot_config_page *written);
-foot_hal_status foot_config_save(const foot_config *cfg);
 
 /* The same save in the background, for the running foot: start erases the target page
  * (returns at once), then one step per loop tick polls the erase and programs the page
@@ -86,7 +82,5 @@ typedef struct {
 } foot_config_save_job;
 foot_hal_status foot_config_save_start(foot_config_save_job *job, const foot_config *cfg);
 foot_hal_status foot_config_save_step(foot_config_save_job *job, foot_config_page *written);
-
-const char *foot_config_status_name(foot_config_status status);
 
 #endif

@@ -43,14 +43,10 @@ typedef struct {
 } foot_ft;
 
 void foot_ft_init(foot_ft *ft, const foot_config *cfg);
-/* Wrench from normalised bridge values (mean of the conversions of one frame). */
-void foot_ft_compute(const foot_ft *ft, const float bridge[6], foot_wrench *out);
 void foot_ft_start_tare(foot_ft *ft);
 bool foot_ft_tare_running(const foot_ft *ft);
-/* Feeds one computed wrench sample to the running tare and to the swing re-zero. */
-void foot_ft_track_zero(foot_ft *ft, const float bridge[6], bool in_swing);
-/* foot_ft_track_zero() then foot_ft_compute() on the same bridge values (one calibration
- * product instead of two). */
+/* One sample of normalised bridge values (mean of the conversions of one frame): fed to the
+ * running tare and to the swing re-zero, then the wrench against the (updated) zero. */
 void foot_ft_update(foot_ft *ft, const float bridge[6], bool in_swing, foot_wrench *out);
 
 #endif

@@ -10,7 +10,6 @@ typedef struct {
 static inline foot_quat foot_quat_identity(void) { return (foot_quat){1.0f, 0.0f, 0.0f, 0.0f}; }
 foot_quat foot_quat_mul(foot_quat a, foot_quat b);
 foot_quat foot_quat_normalize(foot_quat q);
-foot_quat foot_quat_conj(foot_quat q);
 /* v_W = q (x) v (x) q* */
 void foot_quat_rotate(foot_quat q, const float v[3], float out[3]);
 /* Rotation by the rotation vector theta (axis * angle, rad): exp(theta / 2). */
@@ -19,7 +18,5 @@ foot_quat foot_quat_from_rotvec(const float theta[3]);
 foot_quat foot_quat_from_two_vectors(const float u[3], const float v[3]);
 /* SLERP from the identity to q with coefficient t in [0, 1]: q^t on the short path. */
 foot_quat foot_quat_slerp_identity(foot_quat q, float t);
-/* Rotation angle in rad, in [0, pi]. */
-float foot_quat_angle(foot_quat q);
 
 #endif
