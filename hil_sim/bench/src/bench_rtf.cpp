@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bench.hpp"
+#include "sf/protocol.hpp"
 #include "sf/world/pd_hold.hpp"
 
 namespace {
@@ -31,7 +32,7 @@ std::string flash_feet(const std::filesystem::path& dir) {
   const std::filesystem::path elf = std::filesystem::path(cross ? cross : "build/firmware") / "foot.elf";
   if (!std::filesystem::exists(elf)) throw std::runtime_error(elf.string() + " not built");
   std::filesystem::create_directories(dir);
-  for (const char* node : {"LF", "RF", "LH", "RH"}) {
+  for (const char* node : sf::proto::kFeetNames) {
     const std::string cmd = "tools/flash " + elf.string() + " --image " +
                             (dir / (std::string(node) + ".img")).string() + " --node " + node +
                             " > /dev/null";

@@ -10,6 +10,7 @@
 #include "core.hpp"
 #include "gdb_target.hpp"
 #include "image_file.hpp"
+#include "sf/protocol.hpp"
 
 namespace sf::emu {
 
@@ -256,9 +257,8 @@ void FootMcu::serve_gdb(uint16_t port, const std::string& name, bool wait_for_cl
 uint16_t FootMcu::gdb_port() const { return impl_->gdb_ ? impl_->gdb_->port() : 0; }
 
 int node_from_name(const std::string& name) {
-  const char* names[] = {"LF", "RF", "LH", "RH"};
-  for (int i = 0; i < 4; ++i) {
-    if (name == names[i]) return i + 1;
+  for (int leg = 0; leg < sf::proto::kNumFeet; ++leg) {
+    if (name == sf::proto::kFeetNames[static_cast<size_t>(leg)]) return static_cast<int>(sf::proto::foot_node(leg));
   }
   return 0;
 }
