@@ -23,8 +23,8 @@ target_link_libraries(hil_sim PRIVATE sf_bench CLI11::CLI11)
 sf_project_warnings(hil_sim)
 
 find_package(GTest REQUIRED)
-add_executable(test_bench test/test_scenario.cpp test/test_codec.cpp test/test_step_pool.cpp
-               test/test_slip.cpp)
+add_executable(test_bench tests/test_scenario.cpp tests/test_codec.cpp tests/test_step_pool.cpp
+               tests/test_slip.cpp)
 target_link_libraries(test_bench PRIVATE sf_bench GTest::gtest_main)
 sf_project_warnings(test_bench)
 sf_add_test(test_bench LABEL unit KIND gtest)

@@ -7,7 +7,7 @@ target_link_libraries(sf_bus PUBLIC sf_can_frame)
 sf_project_warnings(sf_bus)
 
 find_package(GTest REQUIRED)
-add_executable(test_bus test/test_bit_timing.cpp test/test_sim_bus.cpp test/test_socket_port.cpp)
+add_executable(test_bus tests/test_bit_timing.cpp tests/test_sim_bus.cpp tests/test_socket_port.cpp)
 target_link_libraries(test_bus PRIVATE sf_bus GTest::gtest_main)
 sf_project_warnings(test_bus)
 sf_add_test(test_bus LABEL unit KIND gtest)
