@@ -17,13 +17,14 @@ import math
 import numpy as np
 import pytest
 
-from paper_support import HOST, run_dir, save_figure
-from sf_paper import LEGS, foot_series, run_closed_loop, scenario_text
+import paper_walks
+from paper_support import save_figure
+from sf_paper import LEGS, foot_series
 
 import matplotlib.pyplot as plt
 
 MODES = ("standard", "terrain_aware")
-DURATION_S = 17.0  # the ramp reaches 36 deg
+DURATION_S = paper_walks.VARIABLE_PITCH_DURATION_S  # the ramp reaches 36 deg
 ANCHOR_S = 2.0  # SlipDetector::kAnchorS: the ratio is plotted from when slip is tracked
 SLOPE_BIN_DEG = 0.5
 FRICTION = 0.6  # variable_pitch.yaml
@@ -60,10 +61,9 @@ def _front_ratio_by_slope(series, until_s):
 
 @pytest.fixture(scope="module")
 def fig12(feet_images):
-    scenario = scenario_text("variable_pitch", duration_s=DURATION_S, **HOST)
     numbers = {}
     for mode in MODES:
-        run = run_closed_loop(scenario, run_dir("fig12", mode), feet_images, mode)
+        run = paper_walks.variable_pitch(mode, feet_images)  # Fig. 8 reads the same runs
         feet = run.summary["feet_at_end"]
         slip_leg, slip = _first(feet, "slip_onset_s")
         tilt_leg, tilt = _first(feet, "sole_not_flat_onset_s")

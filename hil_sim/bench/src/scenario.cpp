@@ -118,8 +118,8 @@ class Node {
 
 void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
   t.only({"type", "friction", "direction", "slopes_deg", "block_height_m", "side",
-          "ramp_rate_degps", "ramp_max_deg", "tube_diameter_m", "tube_length_m", "stone_count",
-          "stone_radius_m", "stone_area_m"});
+          "ramp_rate_degps", "ramp_max_deg", "tube_diameter_m", "tube_length_m",
+          "stone_spacing_m", "stone_radius_m", "stone_area_m"});
   using sf::world::TerrainType;
   const std::string type = t.require("type").choice(
       {"flat", "blocks", "v_planks", "variable_pitch", "sewer_tube", "stones"});
@@ -137,7 +137,7 @@ void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
   only_for("ramp_max_deg", spec.type == TerrainType::variable_pitch, "variable_pitch");
   for (const char* k : {"tube_diameter_m", "tube_length_m"})
     only_for(k, spec.type == TerrainType::sewer_tube, "sewer_tube");
-  for (const char* k : {"stone_count", "stone_radius_m", "stone_area_m"})
+  for (const char* k : {"stone_spacing_m", "stone_radius_m", "stone_area_m"})
     only_for(k, spec.type == TerrainType::stones, "stones");
   if (t.has("direction"))
     spec.direction = t.child("direction").choice({"pitch", "roll"}) == "roll"
@@ -155,8 +155,7 @@ void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
   spec.ramp_max_deg = t.number("ramp_max_deg", spec.ramp_max_deg, 0.0, 60.0);
   spec.tube_diameter_m = t.number("tube_diameter_m", spec.tube_diameter_m, 0.6, 3.0);
   spec.tube_length_m = t.number("tube_length_m", spec.tube_length_m, 1.0, 20.0);
-  if (t.has("stone_count"))
-    spec.stone_count = static_cast<int>(t.child("stone_count").integer(1, 200));
+  spec.stone_spacing_m = t.number("stone_spacing_m", spec.stone_spacing_m, 0.05, 2.0);
   if (t.has("stone_radius_m")) {
     const auto r = t.child("stone_radius_m").numbers(2, 0.02, 1.0);
     if (r[0] > r[1]) t.child("stone_radius_m").fail("minimum larger than maximum");
@@ -164,6 +163,13 @@ void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
     spec.stone_radius_max_m = r[1];
   }
   spec.stone_area_m = t.number("stone_area_m", spec.stone_area_m, 0.5, 20.0);
+  // one geom per lattice site (terrain.cpp): bound the world's size
+  const double sites = 1.16 * (spec.stone_area_m / spec.stone_spacing_m) *
+                       (spec.stone_area_m / spec.stone_spacing_m);
+  if (spec.type == TerrainType::stones && sites > 5000.0)
+    t.child(t.has("stone_spacing_m") ? "stone_spacing_m" : "stone_area_m")
+        .fail("stone_area_m / stone_spacing_m gives " + std::to_string(static_cast<long>(sites)) +
+              " stones (at most 5000)");
 }
 
 void parse_start(const Node& s, Scenario& sc) {

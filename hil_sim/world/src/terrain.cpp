@@ -88,20 +88,39 @@ void emit_tube(std::ostringstream& o, const TerrainSpec& s) {
   emit_ground(o, s, -0.2);  // outside the tube, below its wall
 }
 
+// Paper Fig. 5d: large round stones close together. The stones sit on a triangular lattice
+// (pitch stone_spacing_m, rows offset by half a pitch) whose origin, each stone's jitter
+// (up to 15 % of the pitch) and radius are drawn from the seed. Buried by half their radius,
+// a stone's cap meets the ground in a circle of 0.87 r; with the default spacing (0.30 m for
+// r in [0.15, 0.25] m) neighbouring caps overlap and the lattice's holes are covered by
+// stones of the mean radius, so a foot lands on a stone almost anywhere in the field (the
+// share is measured per run: tools/sf_analysis/stones.py). A different seed moves the
+// lattice under the robot, not the density.
 void emit_stones(std::ostringstream& o, const TerrainSpec& s) {
   emit_ground(o, s, 0.0);
   std::mt19937_64 rng(s.seed);  // mt19937_64's sequence is fixed by the standard
   auto uniform = [&rng](double lo, double hi) {
     return lo + (hi - lo) * static_cast<double>(rng() >> 11) * 0x1.0p-53;
   };
-  for (int k = 0; k < s.stone_count; ++k) {
-    const double x = uniform(-s.stone_area_m / 2, s.stone_area_m / 2);
-    const double y = uniform(-s.stone_area_m / 2, s.stone_area_m / 2);
-    const double radius = uniform(s.stone_radius_min_m, s.stone_radius_max_m);
-    // buried by 40 % of the radius: a rounded hump fixed in the ground
-    o << "<geom name=\"stone" << k << "\" class=\"terrain\" group=\"" << kTerrainGeomGroup
-      << "\" type=\"sphere\" pos=\"" << x << ' ' << y << ' ' << -0.4 * radius << "\" size=\""
-      << radius << "\" " << friction_attr(s.friction) << "/>\n";
+  const double pitch = s.stone_spacing_m;
+  const double row = pitch * std::sqrt(3.0) / 2.0;
+  const double half = s.stone_area_m / 2.0;
+  const double origin_x = uniform(0.0, pitch), origin_y = uniform(0.0, row);
+  const int rows = static_cast<int>(std::ceil(s.stone_area_m / row)) + 2;
+  const int cols = static_cast<int>(std::ceil(s.stone_area_m / pitch)) + 2;
+  int k = 0;
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < cols; ++i) {
+      const double jitter_x = uniform(-0.15, 0.15) * pitch;
+      const double jitter_y = uniform(-0.15, 0.15) * pitch;
+      const double radius = uniform(s.stone_radius_min_m, s.stone_radius_max_m);
+      const double x = -half - pitch + origin_x + (j % 2) * pitch / 2.0 + i * pitch + jitter_x;
+      const double y = -half - row + origin_y + j * row + jitter_y;
+      if (std::fabs(x) > half || std::fabs(y) > half) continue;  // the field is a square
+      o << "<geom name=\"stone" << k++ << "\" class=\"terrain\" group=\"" << kTerrainGeomGroup
+        << "\" type=\"sphere\" pos=\"" << x << ' ' << y << ' ' << -0.5 * radius
+        << "\" size=\"" << radius << "\" " << friction_attr(s.friction) << "/>\n";
+    }
   }
 }
 

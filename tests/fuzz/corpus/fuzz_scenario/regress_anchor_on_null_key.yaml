@@ -1,7 +1,7 @@
 name: s
 seed: 18446744073709551615
 duration_s: 1
-terrain: {type: stones, stone_count: 4, &tone_radius_m: [0.05, 0.1]}
+terrain: {type: stones, stone_spacing_m: 0.3, &tone_radius_m: [0.05, 0.1]}
 start: {base_xy_m: [0, 1], posture: {bend_rad: 0.5}}
 outputs: {candump: ëëëëëfalse}
 feet: {images: imgs}

@@ -36,9 +36,10 @@ struct TerrainSpec {
   double tube_diameter_m = 1.0;
   double tube_length_m = 3.0;
   int tube_staves = 36;
-  // stones: large round stones, fixed, partly buried, placed from the seed.
-  int stone_count = 14;
-  double stone_radius_min_m = 0.12;
+  // stones (paper Fig. 5d): large round stones close together, half buried, on a jittered
+  // triangular lattice of pitch stone_spacing_m placed from the seed (terrain.cpp).
+  double stone_spacing_m = 0.30;
+  double stone_radius_min_m = 0.15;
   double stone_radius_max_m = 0.25;
   double stone_area_m = 2.0;  // square side around the origin
   uint64_t seed = 1;
