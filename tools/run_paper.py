@@ -9,7 +9,11 @@ and writes out/run/summary.json, out/run/forces.png, out/run/normals.png and eve
 both runs (candump logs of both buses, truth CSV, footd log and command log) under
 out/run/<controller>/; then the pictures of the paper's Fig. 6 (fig06_<controller>.png, both
 side by side in fig06.png), a video per controller (<controller>.mp4) and an MCAP recording
-per run (<controller>/run.mcap, for Foxglove and PlotJuggler).
+per run (<controller>/run.mcap, for Foxglove and PlotJuggler). Then the walking part: both
+controllers trot along the V planks' groove on a fixed profile (sf_paper.walking.WALKS
+["v_planks"]), with per controller the median and quartiles of F_par/F_perp over the stance
+samples of the walk, the slip events and the estimator's drift (summary.json "walking";
+out/run/walking/walking_forces.png, walking_lf.png; logs under out/run/walking/<controller>/).
 """
 import argparse
 import json
@@ -26,6 +30,8 @@ import numpy as np  # noqa: E402
 
 from sf_paper import LEGS, flash_feet, foot_metrics, run_closed_loop  # noqa: E402
 from sf_paper.runner import SCENARIOS  # noqa: E402
+from sf_paper.walk_plots import force_time_panel, scatter_panel  # noqa: E402
+from sf_paper.walking import WALKS, run_walk, stance_forces, walk_numbers  # noqa: E402
 from sf_viz.run_outputs import write_run_outputs  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
@@ -89,6 +95,50 @@ def plot(results, out):
                ("sensorized foot", per_foot("terrain_aware", "normal_error_deg"))])
 
 
+def walking(out, feet, step, steps):
+    """Both controllers trot along the V planks; returns summary.json's "walking" section."""
+    walk = WALKS["v_planks"]
+    section = {"walk": "v_planks", "trot_start_s": walk.trot_start_s,
+               "duration_s": walk.overrides["duration_s"]}
+    fig_s, axes_s = plt.subplots(1, 2, figsize=(8, 3.8), sharex=True, sharey=True)
+    fig_t, axes_t = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    for k, mode in enumerate(CONTROLLERS):
+        print(f"[{step}/{steps}] walking {k + 1}/{len(CONTROLLERS)}: {mode} trots along the V "
+              f"planks' groove ({section['duration_s']:.0f} s simulated)", flush=True)
+        t0 = time.monotonic()
+        run = run_walk("v_planks", mode, out / mode, feet)
+        n = walk_numbers(run, walk.trot_start_s)
+        print(f"      done in {time.monotonic() - t0:.1f} s wall: "
+              f"{'FELL at %.1f s' % n['fell_at_s'] if n['fell_at_s'] else 'walked to the end'}",
+              flush=True)
+        section[mode] = {k2: v for k2, v in n.items() if k2 != "slips"}
+        section[mode]["slips"] = n["slips"][:50]
+        forces = stance_forces(run.out, walk.trot_start_s, n["window_s"][1])
+        scatter_panel(axes_s[k], forces, n["ratio"], mode)
+        force_time_panel(axes_t[k], forces, "LF", mode, n["fell_at_s"])
+    axes_t[-1].set_xlabel("time [s]")
+    for fig, name in ((fig_s, "walking_forces.png"), (fig_t, "walking_lf.png")):
+        fig.suptitle("walking on the V planks (30/19 deg), 0.02 m/s along the groove")
+        fig.tight_layout()
+        fig.savefig(out / name, dpi=110)
+        plt.close(fig)
+    print("walking on the V planks: F_par/F_perp over the stance samples from the trot's start "
+          "to the end (or a fall); slips: sole sliding > 5 cm/s for 10 ms (truth)")
+    header = (f"{'walk':<5}{'controller':<14}{'window s':>12}{'p25':>8}{'median':>8}{'p75':>8}"
+              f"{'slips':>7}{'slid cm':>9}{'drift cm':>10}")
+    print(header)
+    print("-" * len(header))
+    for mode in CONTROLLERS:
+        n = section[mode]
+        r = n["ratio"]
+        fmt = lambda v: f"{v:>8.3f}" if v is not None else f"{'-':>8}"
+        print(f"{'walk':<5}{mode:<14}{n['window_s'][0]:>5.1f}-{n['window_s'][1]:<6.1f}"
+              f"{fmt(r['p25'])}{fmt(r['median'])}{fmt(r['p75'])}{n['slip_events']:>7d}"
+              f"{100 * n['slid_m']:>9.1f}{100 * n['estimator_drift_at_window_end_m']:>10.2f}"
+              + (f"  fell at {n['fell_at_s']:.1f} s" if n["fell_at_s"] else ""))
+    return section
+
+
 def main(argv=()):
     parser = argparse.ArgumentParser(prog="make run", description=__doc__.splitlines()[0])
     parser.add_argument("--scenario", default=str(SCENARIOS / "v_planks_host.yaml"),
@@ -108,7 +158,7 @@ def main(argv=()):
     import yaml
     duration_s = float(yaml.safe_load(scenario.read_text()).get("duration_s", 0.0))
 
-    steps = 3 + len(CONTROLLERS)
+    steps = 4 + len(CONTROLLERS)
     print(f"[1/{steps}] flashing build/firmware/foot.elf onto LF, RF, LH, RH", flush=True)
     feet = flash_feet(out / "feet")
     results, failures = {}, []
@@ -134,7 +184,7 @@ def main(argv=()):
             "settle_s": settle_s,
         }
 
-    print(f"[{steps - 1}/{steps}] results (from {args.settle_s:.1f} s after the stand-up, "
+    print(f"[{steps - 2}/{steps}] results (from {args.settle_s:.1f} s after the stand-up, "
           f"t >= {max(r['settle_s'] for r in results.values()):.1f} s; "
           f"normals vs MuJoCo truth)")
     header = (f"{'controller':<14}{'foot':<6}{'F_par/F_perp':>13}{'normal err':>12}"
@@ -161,9 +211,10 @@ def main(argv=()):
               f"{1000 * e['velocity_rmse_mps']:.1f} mm/s, contact right "
               f"{100 * acc['foot_sensor']['min_accuracy']:.1f} % (foot sensor) / "
               f"{100 * acc['kinematics_only']['min_accuracy']:.1f} % (kinematics only)")
+    walk_section = walking(out / "walking", feet, steps - 1, steps)
     summary = {"scenario": str(scenario.relative_to(ROOT) if scenario.is_relative_to(ROOT)
                                else scenario),
-               "settle_after_stand_up_s": args.settle_s, **results}
+               "settle_after_stand_up_s": args.settle_s, **results, "walking": walk_section}
     tmp = out / "summary.json.tmp"
     tmp.write_text(json.dumps(summary, indent=2) + "\n")
     tmp.replace(out / "summary.json")

@@ -14,7 +14,10 @@ from paper_support import save_figure
 from sf_paper.normals import error_stats, normal_tracks
 
 FRONT = ("LF", "RF")
-FEET_ANGLE_BOUND_DEG = 2.0  # measured: TBD
+# Measured (front feet against the plank's slope): median 0.06 deg with either controller, at
+# most 1.0 deg (standard, as it tips) / 0.25 deg; the plane fit 23.6 / 24.8 deg (median): it
+# averages the ramping plank with the fixed one under the hind feet.
+FEET_ANGLE_BOUND_DEG = 0.5
 START_S = 2.0  # the WBC stands the robot up within ~2 s (Fig. 12's ANCHOR_S)
 
 

@@ -6,6 +6,7 @@ import pytest
 
 from paper_support import (HOST, SETTLE_AFTER_STAND_UP_S, STANCE_DURATION_S, feet_only, over_feet, run_dir, save_figure,
                            stance_settle_s)
+from sf_analysis.stones import stone_footholds
 from sf_paper import LEGS, foot_metrics, run_closed_loop, scenario_text
 
 import matplotlib.pyplot as plt
@@ -15,13 +16,11 @@ MODES = ("standard", "terrain_aware")
 # (label, scenario, overrides) in the paper's order 1..4; every run from the scenario's own
 # start with the default scenario's robot-bus settings (paper_support.HOST), footd on its own
 # state estimate. Measured (mean F_par/F_perp over the feet, standard -> terrain-aware):
-# V pitch 0.451 -> 0.027, stones 0.123 -> 0.142 (RH on its sole's edge on a stone flank:
-# 0.478 -> 0.477). On the bench's base state (before the estimator): V pitch 0.441 -> 0.010,
-# V roll 0.484 -> 0.031, sewer tube 0.501 -> 0.438, stones 0.129 -> 0.014.
+# V pitch 0.451 -> 0.027. On the bench's base state (before the estimator): V pitch 0.441 ->
+# 0.010, V roll 0.484 -> 0.031, sewer tube 0.501 -> 0.438. Stones (the field of paper Fig. 5d,
+# every foot on a stone, issue 13): 0.351 -> 0.276, see the stones test below.
 # In the tube the staves sit ~25 deg in roll under the feet, beyond the ankle's 15 deg roll
 # stop, so the soles do not lie on the surface and the terrain-aware controller gains little.
-# (The stones from 0.4 m back, where an older version of this test started, put three
-# soles on flanks steeper than the ankle's range: 0.252 -> 0.269.)
 # The issue's finding is about the V planks; tube and stones are measured and plotted, and
 # both controllers must stand there and solve every tick.
 TERRAINS = (("V pitch", "v_planks_host", {}),
@@ -29,6 +28,7 @@ TERRAINS = (("V pitch", "v_planks_host", {}),
             ("sewer tube", "sewer_tube", {}),
             ("stones", "stones", {}))
 V_PLANKS_FACTOR = 0.35  # issue 7: terrain-aware <= 0.35 x standard on the V planks
+ON_STONE_SHARE_MIN = 0.8  # issue 13: most footholds on stones (measured 1.0, seeds 1-4 passive)
 
 
 @pytest.fixture(scope="module")
@@ -47,6 +47,8 @@ def fig11(feet_images):
             numbers[label][mode] = {"settle_s": settle_s, "ft_ratio": over_feet(metrics, "ft_ratio_mean"),
                                     "feet": metrics,
                                     "failed_solves": run.health.get("failed_solves")}
+            if base == "stones":
+                numbers[label][mode]["footholds"] = stone_footholds(run.out, settle_s)
     fig, ax = plt.subplots(figsize=(6, 3.8))
     for k, (mode, color) in enumerate(zip(MODES, ("tab:blue", "tab:red"))):
         x = [i + (k - 0.5) * 0.4 for i in range(len(TERRAINS))]
@@ -86,16 +88,23 @@ def test_both_controllers_solve_every_tick_on_every_terrain(fig11):
 
 
 @pytest.mark.slow
-def test_on_the_stones_a_sole_on_its_edge_leaves_no_normal_to_sense(fig11):
-    """A measured deviation, named rather than absorbed. On the bench's base state the WBC
-    took over at 0.50 s and rolled RH's sole flat onto a stone's flank: terrain-aware lowered
-    F_par/F_perp 0.129 -> 0.014. On footd's own estimate it takes over at 0.78 s; RH's sole,
-    landed on its edge, stays there in both runs (its sensed normal ~24 deg off the stone's),
-    RH stays at ~0.48 with either controller, and the terrain-aware controller, aligning RH's
-    force with that wrong normal, loads the other feet tangentially (0.02-0.045 against
-    0.002-0.008): on average 0.142 against 0.123, no gain. The sensed normal is the sole's
-    orientation; a sole not lying on the surface has none to give."""
+@pytest.mark.parametrize("mode", MODES)
+def test_on_the_stones_every_foot_stands_on_a_stone(fig11, mode):
+    holds = fig11["stones"][mode]["footholds"]
+    assert holds["on_stone_share"] >= ON_STONE_SHARE_MIN, holds
+    assert holds["inclination_deg"]["median"] > 5.0, holds  # on flanks, not flat tops
+
+
+@pytest.mark.slow
+def test_on_the_stones_soles_on_their_edges_leave_no_normal_to_sense(fig11):
+    """A measured deviation, named rather than absorbed. On the stones field of paper Fig. 5d
+    (every stance sample on a stone; true inclination under the feet: median 18.6 deg standard, 14.9 deg terrain-aware, 5-29 deg by foot), the soles of
+    RF and RH (standard) and of RF, LH and RH (terrain-aware) land on their edges on a stone's
+    flank and stay there: their sensed normals are 23-43 deg off the stone's (the sensed normal
+    is the sole's orientation; a sole not lying on the surface has none to give). The
+    terrain-aware controller lowers F_par/F_perp only a little, 0.351 -> 0.276 on average over
+    the feet (measured, seed 1), far from the V planks' factor."""
     ta = fig11["stones"]["terrain_aware"]["feet"]
-    assert ta["RH"]["normal_error_deg"] > 10.0, ta["RH"]
-    assert _ratio(fig11, "stones", "terrain_aware") > 0.5 * _ratio(fig11, "stones", "standard"), \
+    assert max(ta[leg]["normal_error_deg"] for leg in LEGS) > 10.0, ta
+    assert _ratio(fig11, "stones", "terrain_aware") > V_PLANKS_FACTOR * _ratio(fig11, "stones", "standard"), \
         fig11["stones"]

@@ -3,13 +3,16 @@ feet on the 30 deg plank, hind feet on 19 deg; sf_paper.walking.WALKS["v_planks"
 standard and the terrain-aware controller, same profile, terrain and seed, footd on its own
 state estimate. Fig. 13: LF's normal and absolute tangential force over time (standard on top).
 Fig. 14: F_perp against F_par of every stance sample of all feet from the trot's start, with
-the quartile lines of F_par / F_perp. Seeds 1-3 (the bench's sensor and base-state noise).
+the quartile lines of F_par / F_perp. make test runs seed 1 (walking runs cost ~2-5 s of wall
+time per simulated second on 2 cores); the 3-seed check the assertion rests on (measured below):
+`SF_PAPER_SEEDS=1,2,3 .venv/bin/python -m pytest tests/hil/test_fig13_14.py`.
 
 Where a controller falls (the standard one rolls over ~1.2 s into the trot today, a known
 failure: tests/hil/test_footd_terrains.py), its data go up to the fall; the comparison uses the
 window both controllers walked (trot start to the earlier fall), and the whole walk of each
 is reported beside it. Writes out/paper/fig13.png, fig14.png and their JSON."""
-import numpy as np
+import os
+
 import pytest
 
 import matplotlib.pyplot as plt
@@ -19,10 +22,14 @@ from paper_support import save_figure
 from sf_paper.walk_plots import force_time_panel, scatter_panel
 from sf_paper.walking import WALKS, stance_forces, walk_numbers
 
-SEEDS = (1, 2, 3)
+SEEDS = tuple(int(s) for s in os.environ.get("SF_PAPER_SEEDS", "1").split(","))
 WALK = "v_planks"
 TROT_S = WALKS[WALK].trot_start_s
-RATIO_FACTOR_BOUND = 0.5  # measured: TBD
+# The issue's aim: terrain-aware <= 0.5 x standard. Measured on the common window (trot start to
+# the standard's fall at 4.68 / 4.94 / 4.92 s, seeds 1 / 2 / 3): median 0.030 / 0.031 / 0.030
+# against 0.427 / 0.411 / 0.446 (0.07x), upper quartile 0.114 / 0.188 / 0.193 against 0.568 /
+# 0.569 / 0.569 (0.20-0.34x). Over its whole walk (3-14 s) terrain-aware: median 0.22, p75 0.31.
+RATIO_FACTOR_BOUND = 0.5
 
 
 @pytest.fixture(scope="module")
@@ -40,18 +47,19 @@ def v_walks(feet_images):
 
 @pytest.fixture(scope="module")
 def figures(v_walks):
-    runs = v_walks[1]["runs"]
+    first = SEEDS[0]
+    runs = v_walks[first]["runs"]
     fig13, axes = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
     fig14, axes14 = plt.subplots(1, 2, figsize=(8, 3.8), sharex=True, sharey=True)
     for ax, ax14, mode in zip(axes, axes14, paper_walks.MODES):
-        n = v_walks[1]["whole"][mode]
+        n = v_walks[first]["whole"][mode]
         forces = stance_forces(runs[mode].out, TROT_S, n["window_s"][1])
         force_time_panel(ax, forces, "LF", mode, n["fell_at_s"])
         scatter_panel(ax14, forces, n["ratio"], mode,
                       f"{mode.replace('_', '-')}: {n['window_s'][0]:.1f}-{n['window_s'][1]:.1f} s")
     axes[-1].set_xlabel("time [s] (trot from 3.0 s, 0.02 m/s along the groove)")
-    fig13.suptitle("Fig. 13: LF forces walking on the V planks (seed 1)")
-    fig14.suptitle("Fig. 14: F_perp vs F_par, all stance samples, V planks (seed 1)")
+    fig13.suptitle(f"Fig. 13: LF forces walking on the V planks (seed {first})")
+    fig14.suptitle(f"Fig. 14: F_perp vs F_par, all stance samples, V planks (seed {first})")
     numbers = {str(s): {k: v for k, v in r.items() if k != "runs"} for s, r in v_walks.items()}
     save_figure("fig13", {"walk": WALK, "trot_start_s": TROT_S, "seeds": numbers}, fig13)
     save_figure("fig14", {"walk": WALK, "trot_start_s": TROT_S, "seeds": numbers}, fig14)

@@ -18,7 +18,11 @@ from sf_paper.walk_plots import COLORS, label
 from sf_paper.walking import WALKS, foot_tracks, walk_numbers
 
 TROT_S = WALKS["tube"].trot_start_s
-DRIFT_BOUND_M = 0.05  # measured: TBD
+# Measured (seed 1): the standard controller's estimator drift at the end of the walk 3.4 cm,
+# LF's estimated position 3.3 cm off (the common drift of the base estimate); terrain-aware
+# 3.9 cm at its fall (15.75 s), and slipping more (212 events, 2.7 m slid over all, against
+# 163 and 1.6 m): the paper's direction (fewer slips, less drift) is not seen, not asserted.
+DRIFT_BOUND_M = 0.05
 ZOOM_S = (7.0, 9.0)  # the short-period panel: 2 s of steady trotting
 
 

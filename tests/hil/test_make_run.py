@@ -39,3 +39,14 @@ def test_make_run_writes_the_table_numbers_for_both_controllers(tmp_path, capsys
                                   for leg in ("LF", "RF", "LH", "RH")), table
     for mode in ("standard", "terrain_aware"):  # the estimator line of each controller
         assert re.search(rf"^{mode} +drift [0-9.]+ cm \(vs feet", table, re.MULTILINE), table
+    walking = summary["walking"]  # issue 13, point 9: both controllers trot on the V planks
+    assert walking["walk"] == "v_planks"
+    for mode in ("standard", "terrain_aware"):
+        w = walking[mode]
+        assert w["ratio"]["samples"] > 200, (mode, w["ratio"])
+        assert w["ratio"]["p25"] <= w["ratio"]["median"] <= w["ratio"]["p75"], (mode, w["ratio"])
+        assert w["slip_events"] >= 0 and math.isfinite(w["estimator_drift_at_window_end_m"]), w
+        assert re.search(rf"^walk +{mode} +[0-9.]+-[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9]+ ",
+                         table, re.MULTILINE), table
+    for png in ("walking_forces.png", "walking_lf.png"):
+        assert (tmp_path / "walking" / png).stat().st_size > 10_000

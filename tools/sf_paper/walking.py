@@ -160,6 +160,7 @@ def walk_numbers(run, t0_s, t1_s=None):
             "ratio": ratio_stats(par, perp),
             "ratio_by_foot": {l: ratio_stats(forces[l]["par_n"], forces[l]["perp_n"]) for l in LEGS},
             "slip_events": len(events), "slid_m": float(sum(e["slid_m"] for e in events)),
+            "slip_events_over_1cm": sum(e["slid_m"] > 0.01 for e in events),
             "slips": events,
             "estimator_drift_m": est.get("position_drift_m"),
             "estimator_drift_at_window_end_m": base_drift_m(run.out, end_s),
@@ -174,14 +175,14 @@ def foot_tracks(out, leg):
     estimate, host_commands.csv) turned into the simulator's world (frame alignment at the
     first initialised tick) and the true sole position (truth.csv). The sole body's origin
     and the ankle centre differ by a fixed offset in the foot: the median difference over the
-    first ALIGN_S of the estimate is taken out (offset_m, reported), as the frames are aligned
+    first ALIGN_S of the WBC's ticks is taken out (offset_m, reported), as the frames are aligned
     once there; what remains is the estimate's error growing over the walk."""
     truth = _read(out / "truth.csv")
     rot, shift = frame_alignment(*_join(_read(out / "host_estimate.csv"), truth), base_source(out))
     cmd, tru = _join(_read(out / "host_commands.csv"), truth)
     est = np.stack([cmd[f"{leg}_p{c}_m"] for c in "xyz"], -1) @ rot.T + shift
     true = np.stack([tru[f"{leg}_sole_{c}_m"] for c in "xyz"], -1)
-    ok = np.all(np.isfinite(est), axis=1)
+    ok = np.all(np.isfinite(est), axis=1) & np.isfinite(cmd["plane_nz"])  # the WBC's ticks
     t, est, true = cmd["t_s"][ok], est[ok], true[ok]
     first = t <= t[0] + ALIGN_S
     offset = np.median(est[first] - true[first], axis=0)
