@@ -95,6 +95,11 @@ def plot(results, out):
                ("sensorized foot", per_foot("terrain_aware", "normal_error_deg"))])
 
 
+def table_header(text):
+    print(text)
+    print("-" * len(text))
+
+
 def walking(out, feet, step, steps):
     """Both controllers trot along the V planks; returns summary.json's "walking" section."""
     walk = WALKS["v_planks"]
@@ -124,10 +129,8 @@ def walking(out, feet, step, steps):
         plt.close(fig)
     print("walking on the V planks: F_par/F_perp over the stance samples from the trot's start "
           "to the end (or a fall); slips: sole sliding > 5 cm/s for 10 ms (truth)")
-    header = (f"{'walk':<5}{'controller':<14}{'window s':>12}{'p25':>8}{'median':>8}{'p75':>8}"
-              f"{'slips':>7}{'slid cm':>9}{'drift cm':>10}")
-    print(header)
-    print("-" * len(header))
+    table_header(f"{'walk':<5}{'controller':<14}{'window s':>12}{'p25':>8}{'median':>8}{'p75':>8}"
+                 f"{'slips':>7}{'slid cm':>9}{'drift cm':>10}")
     for mode in CONTROLLERS:
         n = section[mode]
         r = n["ratio"]
@@ -187,10 +190,8 @@ def main(argv=()):
     print(f"[{steps - 2}/{steps}] results (from {args.settle_s:.1f} s after the stand-up, "
           f"t >= {max(r['settle_s'] for r in results.values()):.1f} s; "
           f"normals vs MuJoCo truth)")
-    header = (f"{'controller':<14}{'foot':<6}{'F_par/F_perp':>13}{'normal err':>12}"
-              f"{'plane err':>11}{'bus load':>10}{'WBC us':>9}")
-    print(header)
-    print("-" * len(header))
+    table_header(f"{'controller':<14}{'foot':<6}{'F_par/F_perp':>13}{'normal err':>12}"
+                 f"{'plane err':>11}{'bus load':>10}{'WBC us':>9}")
     for mode in CONTROLLERS:
         r = results[mode]
         for leg in LEGS:
