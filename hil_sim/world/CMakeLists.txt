@@ -34,7 +34,7 @@ add_dependencies(sf_world sf_world_model)
 sf_project_warnings(sf_world)
 
 find_package(GTest REQUIRED)
-add_executable(test_world test/test_model.cpp test/test_standing.cpp)
+add_executable(test_world test/test_model.cpp test/test_standing.cpp test/test_terrain.cpp)
 target_link_libraries(test_world PRIVATE sf_world GTest::gtest_main)
 sf_project_warnings(test_world)
 sf_add_test(test_world LABEL unit KIND gtest)
