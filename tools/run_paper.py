@@ -107,11 +107,12 @@ def walking(out, feet, step, steps):
                "duration_s": walk.overrides["duration_s"]}
     fig_s, axes_s = plt.subplots(1, 2, figsize=(8, 3.8), sharex=True, sharey=True)
     fig_t, axes_t = plt.subplots(2, 1, figsize=(7, 5), sharex=True)
+    runs = {}
     for k, mode in enumerate(CONTROLLERS):
         print(f"[{step}/{steps}] walking {k + 1}/{len(CONTROLLERS)}: {mode} trots along the V "
               f"planks' groove ({section['duration_s']:.0f} s simulated)", flush=True)
         t0 = time.monotonic()
-        run = run_walk("v_planks", mode, out / mode, feet)
+        run = runs[mode] = run_walk("v_planks", mode, out / mode, feet)
         n = walk_numbers(run, walk.trot_start_s)
         print(f"      done in {time.monotonic() - t0:.1f} s wall: "
               f"{'FELL at %.1f s' % n['fell_at_s'] if n['fell_at_s'] else 'walked to the end'}",
@@ -121,6 +122,10 @@ def walking(out, feet, step, steps):
         forces = stance_forces(run.out, walk.trot_start_s, n["window_s"][1])
         scatter_panel(axes_s[k], forces, n["ratio"], mode)
         force_time_panel(axes_t[k], forces, "LF", mode, n["fell_at_s"])
+    # a fall ends one walk early: compare the two over the window both walked as well
+    end_s = min(section[mode]["window_s"][1] for mode in CONTROLLERS)
+    section["common_window"] = {"window_s": [walk.trot_start_s, end_s], **{
+        mode: walk_numbers(runs[mode], walk.trot_start_s, end_s)["ratio"] for mode in CONTROLLERS}}
     axes_t[-1].set_xlabel("time [s]")
     for fig, name in ((fig_s, "walking_forces.png"), (fig_t, "walking_lf.png")):
         fig.suptitle("walking on the V planks (30/19 deg), 0.02 m/s along the groove")
@@ -139,6 +144,10 @@ def walking(out, feet, step, steps):
               f"{fmt(r['p25'])}{fmt(r['median'])}{fmt(r['p75'])}{n['slip_events']:>7d}"
               f"{100 * n['slid_m']:>9.1f}{100 * n['estimator_drift_at_window_end_m']:>10.2f}"
               + (f"  fell at {n['fell_at_s']:.1f} s" if n["fell_at_s"] else ""))
+    common = section["common_window"]
+    print(f"over the window both walked ({common['window_s'][0]:.1f}-{common['window_s'][1]:.1f} s): "
+          + ", ".join(f"{mode} median {common[mode]['median']:.3f} / p75 {common[mode]['p75']:.3f}"
+                      for mode in CONTROLLERS))
     return section
 
 

@@ -10,6 +10,8 @@ Walks (both controllers on the same terrain, profile and seed):
 - ``stones``: the stones field (paper Fig. 5d), 0.15 m/s forward across it.
 """
 import dataclasses
+import functools
+import pathlib
 
 import numpy as np
 
@@ -86,9 +88,20 @@ def run_walk(name, mode, out, feet, seed=1):
     return run_closed_loop(scenario, out, feet, mode, footd_config=walk.footd_config())
 
 
+@functools.lru_cache(maxsize=32)
+def _cached_read(path, mtime_ns):
+    del mtime_ns  # part of the cache key only
+    return _read(path)
+
+
+def _csv(path):
+    """A run's CSV log as a structured array, parsed once per file version."""
+    path = pathlib.Path(path)
+    return _cached_read(str(path), path.stat().st_mtime_ns)
+
+
 def _truth(out):
-    return np.genfromtxt(out / "truth.csv", delimiter=",", names=True, dtype=float,
-                         encoding="ascii")
+    return _csv(pathlib.Path(out) / "truth.csv")
 
 
 def fall_time_s(out, ground_z_m=0.0, after_s=0.5):
@@ -130,14 +143,22 @@ def ratio_stats(par, perp):
     return {"samples": int(ratio.size), "p25": float(q25), "median": float(q50), "p75": float(q75)}
 
 
+@functools.lru_cache(maxsize=16)
+def _stance_series(out, mtime_ns):
+    """foot_series of a whole run, decoded once per log version (decoding a walk's foot-bus
+    log takes seconds; the figures cut several windows from it)."""
+    del mtime_ns  # part of the cache key only
+    return foot_series(pathlib.Path(out), 0.0)[0]
+
+
 def stance_forces(out, t0_s, t1_s):
     """{leg: {t_s, par_n, perp_n}}: every stance FootState sample in [t0_s, t1_s], the force the
     foot measured split along the true terrain normal under it (results.foot_series)."""
-    series, _ = foot_series(out, t0_s)
+    series = _stance_series(str(out), (out / "foot_bus.log").stat().st_mtime_ns)
     forces = {}
     for leg in LEGS:
         s = series[leg]
-        keep = s["t_s"] <= t1_s
+        keep = (s["t_s"] >= t0_s) & (s["t_s"] <= t1_s)
         perp = s["normal_force_n"][keep]
         par = np.sqrt(np.maximum(s["force_n"][keep] ** 2 - perp ** 2, 0.0))
         forces[leg] = {"t_s": s["t_s"][keep], "par_n": par, "perp_n": perp}
@@ -151,7 +172,7 @@ def walk_numbers(run, t0_s, t1_s=None):
     end_s = run.summary["sim_time_s"] if t1_s is None else t1_s
     if fell_s is not None:
         end_s = min(end_s, fell_s)
-    forces = stance_forces(run.out, t0_s, end_s)
+    forces = stance_forces(pathlib.Path(run.out), t0_s, end_s)
     par = np.concatenate([forces[l]["par_n"] for l in LEGS])
     perp = np.concatenate([forces[l]["perp_n"] for l in LEGS])
     events = slip_events(run.out, t0_s, end_s)
@@ -177,9 +198,9 @@ def foot_tracks(out, leg):
     and the ankle centre differ by a fixed offset in the foot: the median difference over the
     first ALIGN_S of the WBC's ticks is taken out (offset_m, reported), as the frames are aligned
     once there; what remains is the estimate's error growing over the walk."""
-    truth = _read(out / "truth.csv")
-    rot, shift = frame_alignment(*_join(_read(out / "host_estimate.csv"), truth), base_source(out))
-    cmd, tru = _join(_read(out / "host_commands.csv"), truth)
+    truth = _truth(out)
+    rot, shift = frame_alignment(*_join(_csv(out / "host_estimate.csv"), truth), base_source(out))
+    cmd, tru = _join(_csv(out / "host_commands.csv"), truth)
     est = np.stack([cmd[f"{leg}_p{c}_m"] for c in "xyz"], -1) @ rot.T + shift
     true = np.stack([tru[f"{leg}_sole_{c}_m"] for c in "xyz"], -1)
     ok = np.all(np.isfinite(est), axis=1) & np.isfinite(cmd["plane_nz"])  # the WBC's ticks
@@ -192,7 +213,7 @@ def foot_tracks(out, leg):
 def base_drift_m(out, t_s):
     """|estimated - true| base position at t_s (the frames aligned at the first initialised
     tick, as sf_analysis.estimation)."""
-    est, tru = _join(_read(out / "host_estimate.csv"), _read(out / "truth.csv"))
+    est, tru = _join(_csv(out / "host_estimate.csv"), _truth(out))
     rot, shift = frame_alignment(est, tru, base_source(out))
     k = int(np.argmin(np.abs(est["t_s"] - t_s)))
     p_est = rot @ np.array([est[f"base_{c}_m"][k] for c in "xyz"]) + shift
