@@ -20,15 +20,18 @@ from sf_paper.walking import WALKS, foot_tracks, walk_numbers
 TROT_S = WALKS["tube"].trot_start_s
 # Measured (seed 1): the standard controller's estimator drift at the end of the walk 3.4 cm,
 # LF's estimated position 3.3 cm off (the common drift of the base estimate); terrain-aware
-# 3.9 cm at its fall (15.75 s), and slipping more (212 events, 2.7 m slid over all, against
-# 163 and 1.6 m): the paper's direction (fewer slips, less drift) is not seen, not asserted.
+# 3.9 cm at its fall (15.75 s). Over the window both walked (3-15.75 s) terrain-aware slips
+# more (131 events over 1 cm, 2.7 m slid over all events, against 69 and 1.6 m; to 14 s: 108
+# against 58) and drifts alike (3.3 against 3.1 cm at 14 s): the paper's direction (fewer,
+# smaller slips, less drift) is not seen; measured and plotted, not asserted.
 DRIFT_BOUND_M = 0.05
 ZOOM_S = (7.0, 9.0)  # the short-period panel: 2 s of steady trotting
 
 
 def _mark_slips(ax, slips, t0, t1):
+    """Slip events that slid more than 1 cm (the many shorter ones are touch-down skids)."""
     for e in slips:
-        if t0 <= e["start_s"] <= t1:
+        if t0 <= e["start_s"] <= t1 and e["slid_m"] > 0.01:
             ax.axvline(e["start_s"], color="tab:orange" if e["leg"] == "LF" else "0.8", lw=0.8,
                        zorder=0)
 
@@ -48,6 +51,11 @@ def tube(feet_images):
         n["travelled_m"] = float(tr["true_m"][keep][-1, 0] - tr["true_m"][keep][0, 0])
         numbers[mode] = n
         tracks[mode] = {k: (v[keep] if isinstance(v, np.ndarray) else v) for k, v in tr.items()}
+    end_s = min(numbers[m]["window_s"][1] for m in paper_walks.MODES)  # the window both walked
+    for mode in paper_walks.MODES:
+        common = walk_numbers(paper_walks.walk("tube", mode, 1, feet_images), TROT_S, end_s)
+        numbers[mode]["common_window"] = {k: common[k] for k in (
+            "window_s", "slip_events", "slip_events_over_1cm", "slid_m", "estimator_drift_at_window_end_m")}
     fig17, ax17 = plt.subplots(2, 2, figsize=(9, 5.5))
     fig18, ax18 = plt.subplots(2, 2, figsize=(9, 5.5), sharex=True)
     for col, mode in enumerate(paper_walks.MODES):
@@ -62,8 +70,8 @@ def tube(feet_images):
             ax.set_ylabel("LF y [m]")
             ax.set_title(f"{label(mode)}: {'whole walk' if row == 0 else '2 s'}; drift "
                          f"{100 * n['estimator_drift_at_window_end_m']:.1f} cm, "
-                         f"{n['slip_events']} slips", fontsize=8)
-            ax.legend(fontsize=7)
+                         f"{n['slip_events']} slips ({n['slip_events_over_1cm']} > 1 cm)", fontsize=8)
+            ax.legend(fontsize=7, loc="upper right")
         for row, axis in ((0, 0), (1, 2)):
             ax = ax18[row][col]
             ax.plot(t, tr["true_m"][:, axis], "k-", lw=1.2, label="true")
@@ -72,10 +80,10 @@ def tube(feet_images):
             ax.set_ylabel(f"LF {'xyz'[axis]} [m]")
             ax.set_title(label(mode) + (f" (fell {n['fell_at_s']:.1f} s)" if n["fell_at_s"] else ""),
                          fontsize=8)
-            ax.legend(fontsize=7)
+            ax.legend(fontsize=7, loc="upper right")
         ax17[1][col].set_xlabel("time [s]")
         ax18[1][col].set_xlabel("time [s]")
-    fig17.suptitle("Fig. 17: LF foot y in the sewer tube, estimated vs true (slips: orange LF, grey others)",
+    fig17.suptitle("Fig. 17: LF foot y in the sewer tube, estimated vs true (slips > 1 cm: orange LF, grey others)",
                    fontsize=9)
     fig18.suptitle("Fig. 18: LF foot x and z in the sewer tube, estimated vs true", fontsize=9)
     save_figure("fig17", {"walk": "tube", "seed": 1, "runs": numbers}, fig17)
