@@ -98,13 +98,13 @@ def test_on_the_stones_every_foot_stands_on_a_stone(fig11, mode):
 @pytest.mark.slow
 def test_on_the_stones_soles_on_their_edges_leave_no_normal_to_sense(fig11):
     """A measured deviation, named rather than absorbed. On the stones field of paper Fig. 5d
-    (every stance sample on a stone; true inclination under the feet: median 18.6 deg standard, 14.9 deg terrain-aware, 5-29 deg by foot), the soles of
-    RF and RH (standard) and of RF, LH and RH (terrain-aware) land on their edges on a stone's
-    flank and stay there: their sensed normals are 23-43 deg off the stone's (the sensed normal
+    (every stance sample on a stone; true inclination under the feet: median 18.6 deg
+    standard, 14.9 deg terrain-aware, 5-29 deg by foot), the soles of RF and RH (standard) and
+    of RF, LH and RH (terrain-aware) land on their edges on a stone's flank and stay there: their sensed normals are 23-43 deg off the stone's (the sensed normal
     is the sole's orientation; a sole not lying on the surface has none to give). The
     terrain-aware controller lowers F_par/F_perp only a little, 0.351 -> 0.276 on average over
     the feet (measured, seed 1), far from the V planks' factor."""
     ta = fig11["stones"]["terrain_aware"]["feet"]
     assert max(ta[leg]["normal_error_deg"] for leg in LEGS) > 10.0, ta
-    assert _ratio(fig11, "stones", "terrain_aware") > V_PLANKS_FACTOR * _ratio(fig11, "stones", "standard"), \
-        fig11["stones"]
+    assert _ratio(fig11, "stones", "terrain_aware") > \
+        V_PLANKS_FACTOR * _ratio(fig11, "stones", "standard"), fig11["stones"]
