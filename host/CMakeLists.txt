@@ -88,6 +88,8 @@ sf_host_target(sf_host_wbc)
 
 sf_host_gtest(host_test_wbc tests/test_wbc.cpp)
 target_link_libraries(host_test_wbc PRIVATE sf_host_wbc)
+sf_host_gtest(host_test_wbc_limits tests/test_wbc_limits.cpp)
+target_link_libraries(host_test_wbc_limits PRIVATE sf_host_wbc)
 
 # --- locomotion: velocity commands, trot timing, footholds, swing, walking reference -------
 # Velocity commands on their own (no Pinocchio): footd's configuration parser validates the

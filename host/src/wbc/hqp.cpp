@@ -171,6 +171,7 @@ bool HierarchicalQp::solve_level(int p) {
     const double scale = std::max(1.0, t.a.rowwise().norm().maxCoeff());
     const auto r_diag = lv.qr_t.matrixQR().diagonal();
     while (k < r_diag.size() && std::abs(r_diag(k)) > rank_tol_ * scale) ++k;
+    lv.report.min_pivot = k > 0 ? std::abs(r_diag(k - 1)) / scale : 0.0;
     if (k > 0) {
       HqpSquare q(r, r);
       HqpVarVector work(r);

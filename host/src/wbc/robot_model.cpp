@@ -65,7 +65,17 @@ RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const std::string name = std::string(kLegNames[leg]) + "_" + kJointNames[j];
       if (!m.existJointName(name)) throw ConfigError("robot model: URDF lacks joint " + name);
-      joint_v_index_[leg][j] = m.joints[m.getJointId(name)].idx_v();
+      const auto& joint = m.joints[m.getJointId(name)];
+      joint_v_index_[leg][j] = joint.idx_v();
+      const size_t k = static_cast<size_t>(leg * kJointsPerLeg + j);
+      limits_.lower_rad[k] = m.lowerPositionLimit(joint.idx_q());
+      limits_.upper_rad[k] = m.upperPositionLimit(joint.idx_q());
+      limits_.velocity_radps[k] = m.upperVelocityLimit(joint.idx_v());
+      limits_.effort_nm[k] = m.upperEffortLimit(joint.idx_v());
+      if (!(limits_.lower_rad[k] < limits_.upper_rad[k]) || !(limits_.velocity_radps[k] > 0.0) ||
+          !(limits_.effort_nm[k] > 0.0)) {
+        throw ConfigError("robot model: URDF joint " + name + " has no usable <limit> (lower < upper, velocity > 0, effort > 0)");
+      }
     }
     impl_->shank_frame[static_cast<size_t>(leg)] =
         m.getFrameId(std::string(kLegNames[leg]) + "_" + params.foot_frame);
@@ -130,6 +140,8 @@ Eigen::Isometry3d RobotModel::frame_in_base(const std::string& name) const {
 void RobotModel::update(const VectorQ& q, const VectorV& v) {
   const pinocchio::Model& m = impl_->model;
   pinocchio::Data& d = *impl_->data;
+  q_ = q;
+  v_ = v;
   // Mass matrix and C v + g first: their passes overwrite the kinematic quantities, which
   // the second-order pass below then recomputes for the frames.
   pinocchio::crba(m, d, q, pinocchio::Convention::WORLD);

@@ -5,7 +5,8 @@ namespace {
 
 std::vector<HqpLevelCapacity> table_ii_capacity() {
   return {
-      {6 + 3 * kNumLegs, 2 * kNumJoints + 6 * kNumLegs},  // priority 0 (pyramid + load bound)
+      // priority 0: torque limits, pyramid + load bound, joint limits
+      {6 + 3 * kNumLegs, 2 * kNumJoints + 6 * kNumLegs + 2 * kNumJoints},
       {6 + 3 * kNumLegs, 0},                              // priority 1
       {3 * kNumLegs, 0},                                  // priority 2
   };
@@ -47,12 +48,15 @@ void WholeBodyController::build_tasks(const ContactInput& contacts, const WbcRef
 
   {  // priority 0
     const int bounds = finite_bounds(c, contacts.max_normal_force_n);
-    TaskWriter w(hqp_.task(0), 6 + 3 * kNumLegs, 2 * kNumJoints + 5 * nc + bounds);
+    joint_acceleration_bounds(m, settings_.joint_limits, joint_bounds_);
+    const int limit_rows = joint_limit_rows(joint_bounds_, settings_.joint_limits);
+    TaskWriter w(hqp_.task(0), 6 + 3 * kNumLegs, 2 * kNumJoints + 5 * nc + bounds + limit_rows);
     floating_base_eom(m, w);
     contact_constraints(m, c, w, &contacts.contact_damping_per_s);
     torque_limits(m, settings_.torque_limit_nm, w);
     friction_pyramid(c, out.frames, settings_.mu, settings_.lambda_min_n, w);
     normal_force_bounds(c, out.frames, contacts.max_normal_force_n, w);
+    joint_limits(m, joint_bounds_, settings_.joint_limits, w);
   }
   {  // priority 1
     TaskWriter w(hqp_.task(1), 6 + 3 * (kNumLegs - nc), 0);

@@ -1,5 +1,6 @@
 #include "sf/host/wbc_tasks.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sf::host {
@@ -97,6 +98,50 @@ void normal_force_bounds(const ContactMask& c, const std::array<SurfaceFrame, kN
     w.in_d(1).middleCols(lambda_index(leg), 3) = frames[i].n.transpose();
     w.in_f(1)(0) = max_normal_force_n[i];
     w.next_in(1);
+  }
+}
+
+void joint_acceleration_bounds(const RobotModel& m, const JointLimitSettings& s, JointAccelerationBounds& out) {
+  const JointLimits& l = m.joint_limits();
+  const double hp = s.position_horizon_s, hv = s.velocity_horizon_s;
+  for (int k = 0; k < kNumJoints; ++k) {
+    const size_t i = static_cast<size_t>(k);
+    const double q = m.joint_pos_rad(k), v = m.joint_vel_radps(k);
+    const double up_v = (l.velocity_radps[i] - v) / hv, lo_v = (-l.velocity_radps[i] - v) / hv;
+    const double up_p = (l.upper_rad[i] - q - 2.0 * hp * v) / (hp * hp);
+    const double lo_p = (l.lower_rad[i] - q - 2.0 * hp * v) / (hp * hp);
+    // lo_v <= lower <= upper <= up_v (lo_p < up_p, since lower_rad < upper_rad).
+    out.upper[i] = std::min(up_v, std::max(up_p, lo_v));
+    out.lower[i] = std::max(lo_v, std::min(lo_p, up_v));
+  }
+}
+
+int joint_limit_rows(const JointAccelerationBounds& b, const JointLimitSettings& s) {
+  if (!s.enabled) return 0;
+  int n = 0;
+  for (int k = 0; k < kNumJoints; ++k) {
+    n += b.upper[static_cast<size_t>(k)] < s.inactive_above_radps2 ? 1 : 0;
+    n += b.lower[static_cast<size_t>(k)] > -s.inactive_above_radps2 ? 1 : 0;
+  }
+  return n;
+}
+
+void joint_limits(const RobotModel& m, const JointAccelerationBounds& b, const JointLimitSettings& s,
+                  TaskWriter& w) {
+  if (!s.enabled) return;
+  for (int k = 0; k < kNumJoints; ++k) {
+    const size_t i = static_cast<size_t>(k);
+    const int iv = m.joint_v_index(k / kJointsPerLeg, k % kJointsPerLeg);
+    if (b.upper[i] < s.inactive_above_radps2) {  // qdd_k <= upper
+      w.in_d(1)(0, iv) = 1.0;
+      w.in_f(1)(0) = b.upper[i];
+      w.next_in(1);
+    }
+    if (b.lower[i] > -s.inactive_above_radps2) {  // -qdd_k <= -lower
+      w.in_d(1)(0, iv) = -1.0;
+      w.in_f(1)(0) = -b.lower[i];
+      w.next_in(1);
+    }
   }
 }
 

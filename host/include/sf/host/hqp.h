@@ -30,7 +30,7 @@
 namespace sf::host {
 
 constexpr int kHqpMaxVars = 32;
-constexpr int kHqpMaxRows = 48;
+constexpr int kHqpMaxRows = 72;
 
 using HqpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
                                 kHqpMaxRows, kHqpMaxVars>;
@@ -63,6 +63,7 @@ struct HqpLevelReport {
   double eq_residual_sq = 0.0;  // ||A x - b||^2 at the final solution... of this level
   double slack_sq = 0.0;        // ||w||^2
   int rank = 0;                 // rank of this level's equality task in the remaining space
+  double min_pivot = 0.0;       // smallest kept |R_kk| of that rank decision, over the rows' scale
   int qp_iterations = 0;
   QpStatus qp_status = QpStatus::kOptimal;  // of the last QP of this level
 };

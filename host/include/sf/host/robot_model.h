@@ -37,6 +37,12 @@ struct RobotState {
   std::array<double, kNumJoints> joint_torque_nm{};  // measured by the drives
 };
 
+// The joints' ranges and the drives' limits, from the URDF (<limit lower upper velocity
+// effort>), canonical order [leg * 3 + joint].
+struct JointLimits {
+  std::array<double, kNumJoints> lower_rad{}, upper_rad{}, velocity_radps{}, effort_nm{};
+};
+
 struct LegKinematics {
   Eigen::Vector3d ankle_pos_w;  // contact point
   Eigen::Vector3d ankle_vel_w;
@@ -60,6 +66,7 @@ class RobotModel {
   RobotModel& operator=(const RobotModel&) = delete;
 
   const RobotParams& params() const { return params_; }
+  const JointLimits& joint_limits() const { return limits_; }
   double total_mass_kg() const { return total_mass_kg_; }
   // v index of joint `joint` (0 HAA, 1 HFE, 2 KFE) of canonical leg `leg`; q index is +1.
   int joint_v_index(int leg, int joint) const { return joint_v_index_[leg][joint]; }
@@ -83,6 +90,9 @@ class RobotModel {
   const Eigen::Vector3d& com_drift_w() const { return com_drift_; }
   const Eigen::Matrix3d& r_wb() const { return r_wb_; }
   const Eigen::Vector3d& base_angvel_w() const { return base_angvel_w_; }
+  // Joint position and rate at the last update(), canonical order [leg * 3 + joint].
+  double joint_pos_rad(int k) const { return q_(joint_v_index_[k / kJointsPerLeg][k % kJointsPerLeg] + 1); }
+  double joint_vel_radps(int k) const { return v_(joint_v_index_[k / kJointsPerLeg][k % kJointsPerLeg]); }
 
   // Inverse dynamics by RNEA (an algorithm independent of the CRBA + NLE path above):
   // tau = M(q) a + C(q,v) v + g(q) (rows 0..5: the generalised force on the floating base).
@@ -98,6 +108,9 @@ class RobotModel {
   RobotParams params_;
   double total_mass_kg_ = 0.0;
   std::array<std::array<int, kJointsPerLeg>, kNumLegs> joint_v_index_{};
+  JointLimits limits_;
+  VectorQ q_ = VectorQ::Zero();
+  VectorV v_ = VectorV::Zero();
   MatrixV mass_;
   VectorV nle_;
   std::array<LegKinematics, kNumLegs> legs_;

@@ -3,6 +3,7 @@
 //               friction pyramid (eq. 7-9) on per-contact normals
 //   priority 1: CoM linear and base angular motion (PD + feed-forward), swing-leg tracking
 //   priority 2: contact force optimisation (eq. 10-11)
+//               joint ranges and drive velocity limits as joint-acceleration bounds
 // Modes (switchable between two ticks):
 //   standard       every contact uses the plane-fit normal, gamma = 1 (force minimisation)
 //   terrain-aware  every contact uses its sensed normal (plane normal when the foot has none),
@@ -39,6 +40,7 @@ struct WbcSettings {
   PdGains com{100.0, 20.0};
   PdGains base_angular{150.0, 25.0};
   PdGains swing{400.0, 40.0};
+  JointLimitSettings joint_limits;  // joint ranges and drive velocity limits (URDF), priority 0
   QpSolverKind solver = QpSolverKind::kEiquadprog;
   ControllerMode mode = ControllerMode::kTerrainAware;
 };
@@ -108,6 +110,8 @@ class WholeBodyController {
   void set_gamma(double g) { settings_.gamma = g; }
   const WbcSettings& settings() const { return settings_; }
   const HierarchicalQp& hqp() const { return hqp_; }
+  // The joint-acceleration bounds of the last tick (joint ranges, drive velocity limits).
+  const JointAccelerationBounds& joint_bounds() const { return joint_bounds_; }
   RobotModel& model() { return model_; }
 
  private:
@@ -118,6 +122,7 @@ class WholeBodyController {
   HierarchicalQp hqp_;
   PlaneFit plane_fit_;
   Eigen::Matrix<double, 3, kNumLegs> contact_points_;
+  JointAccelerationBounds joint_bounds_;
 };
 
 }  // namespace sf::host

@@ -56,6 +56,28 @@ void friction_pyramid(const ContactMask& c, const std::array<SurfaceFrame, kNumL
 int finite_bounds(const ContactMask& c, const std::array<double, kNumLegs>& max_normal_force_n);
 void normal_force_bounds(const ContactMask& c, const std::array<SurfaceFrame, kNumLegs>& frames,
                          const std::array<double, kNumLegs>& max_normal_force_n, TaskWriter& w);
+// Joint ranges and the drives' velocity limits as bounds on the joint accelerations:
+//   position: qdd <= (upper - q - 2 h v) / h^2 (and the mirror for lower), h =
+//             position_horizon_s: a critically damped approach (kp = 1/h^2, kd = 2/h), so a
+//             joint driven into its range stops at the limit without overshoot;
+//   velocity: v + qdd h_v within [-vmax, vmax], h_v = velocity_horizon_s.
+// Where the two disagree (a joint far past its range) the velocity bound wins: the drive
+// cannot move it faster than that.
+struct JointLimitSettings {
+  bool enabled = true;
+  double position_horizon_s = 0.1;
+  double velocity_horizon_s = 0.01;
+  // A bound looser than this is left out (no row): far from every limit the torque limits
+  // bound the accelerations long before it, and the QP stays as small as it was.
+  double inactive_above_radps2 = 500.0;
+};
+struct JointAccelerationBounds {
+  std::array<double, kNumJoints> lower{}, upper{};  // rad/s^2, canonical order
+};
+void joint_acceleration_bounds(const RobotModel& m, const JointLimitSettings& s, JointAccelerationBounds& out);
+int joint_limit_rows(const JointAccelerationBounds& b, const JointLimitSettings& s);
+void joint_limits(const RobotModel& m, const JointAccelerationBounds& b, const JointLimitSettings& s,
+                  TaskWriter& w);
 // Priority 1 -------------------------------------------------------------------------------
 void com_motion(const RobotModel& m, const Eigen::Vector3d& com_acc_des_w, TaskWriter& w);
 void base_angular_motion(const RobotModel& m, const Eigen::Vector3d& angacc_des_w, TaskWriter& w);
