@@ -17,7 +17,7 @@ set(SF_SANITIZE_TESTS
   firmware_test_config firmware_test_ft_sensor firmware_test_contact firmware_test_frames
   firmware_test_app
   host_test_link host_test_estimation host_test_base_estimator host_test_driver host_test_foot_supervisor
-  host_test_supervision host_test_command_log host_test_wbc host_test_footd host_test_locomotion
+  host_test_supervision host_test_command_log host_test_wbc host_test_wbc_limits host_test_footd host_test_locomotion
   host_test_command_endpoint
   test_bus test_world test_emu test_bench)
 

@@ -222,5 +222,29 @@ TEST(WalkingController, ContactSetFollowsTheTrotWithLoadRamps) {
   EXPECT_GT(w.com_xy_ref().x() - com_x0, 0.1);
 }
 
+// Slip from the contact/slip estimator's p_slip: a one-tick spike is no slip; p_slip above
+// the threshold for slip_confirm_s is one slip event (contact damping for slip_hold_s).
+TEST(WalkingController, SlipIsASustainedSlipProbabilityNotASpike) {
+  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+  model.update(model.standing_configuration(0.6, -1.2), VectorV::Zero());
+  WalkingSettings ws;
+  WalkingController w(ws, 5.0, 9.81);
+  w.start(model, 0.0);
+  const VelocityCommand stand{0.0, 0.0, 0.0, false};
+  const std::array<bool, kNumLegs> sensed{true, true, true, true};
+  std::array<double, kNumLegs> p_slip{};
+  double damped_s = 0.0;
+  for (int k = 0; k < 400; ++k) {
+    const double t = k * kDt;
+    p_slip[1] = (k == 100) ? 0.99 : 0.0;                        // RF: one tick
+    p_slip[2] = (k >= 200 && k < 200 + 20) ? 0.9 : 0.0;         // LH: 50 ms
+    const WalkingOutput& o = w.update(model, stand, sensed, p_slip, t);
+    EXPECT_EQ(o.contact_damping_per_s[1], 0.0) << t;
+    if (o.contact_damping_per_s[2] > 0.0) damped_s += kDt;
+  }
+  EXPECT_EQ(w.counters().slips, 1u);
+  EXPECT_NEAR(damped_s, ws.slip_hold_s, 2 * kDt);
+}
+
 }  // namespace
 }  // namespace sf::host

@@ -95,7 +95,11 @@ WbcReference Footd::motion_reference() {
   if (!walking_.started()) return standing_.reference(t_s_, model_, contacts_.in_contact);
   const bool was_walking = walking_.walking(t_s_);
   const VelocityCommand& cmd = shaper_.update(wanted_command(), 1.0 / cfg_.rate_hz);
-  const WalkingOutput& o = walking_.update(model_, cmd, sensed_contacts(), t_s_);
+  // Slip evidence: the contact/slip estimator's p_slip of the variant the base filter uses.
+  std::array<double, kNumLegs> p_slip{};
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    p_slip[static_cast<size_t>(leg)] = estimation_.contact(estimation_.settings().variant, leg).p_slip;
+  const WalkingOutput& o = walking_.update(model_, cmd, sensed_contacts(), p_slip, t_s_);
   if (walking_.walking(t_s_) != was_walking) {
     log_.log("info", "locomotion: %s", walking_.walking(t_s_) ? "trot" : "stand");
   }

@@ -144,7 +144,7 @@ bool WalkingController::others_loaded(int leg, double t_s) const {
   return true;
 }
 
-void WalkingController::update_leg(int leg, const RobotModel& model, bool sensed, double t_s) {
+void WalkingController::update_leg(int leg, const RobotModel& model, bool sensed, double p_slip, double t_s) {
   const size_t i = static_cast<size_t>(leg);
   Leg& l = legs_[i];
   const LegSchedule sch = gait_.leg(leg, t_s);
@@ -207,8 +207,13 @@ void WalkingController::update_leg(int leg, const RobotModel& model, bool sensed
       bound = std::min(bound, lambda_min_n_ + span * std::clamp(1.0 - (t_s - l.unload_t0_s) / s_.unload_s, 0.0, 1.0));
     }
     out_.max_normal_force_n[i] = bound;
-    // Slip: the contact point should not move.
-    const bool slipping = k.ankle_vel_w.head<2>().norm() > s_.slip_speed_mps && t_s - l.touchdown_t_s > s_.load_s;
+    // Slip: the estimator sees the contact point move against the ground (not the foot
+    // rolling on its passive ankle at touch-down and lift-off, which a speed threshold on the
+    // ankle centre took for slips, ~50-60 per 20 s on flat ground).
+    const bool likely = p_slip > s_.slip_probability && t_s - l.touchdown_t_s > s_.load_s;
+    if (!likely) l.slip_since_s = -1.0;
+    if (likely && l.slip_since_s < 0.0) l.slip_since_s = t_s;
+    const bool slipping = likely && t_s - l.slip_since_s >= s_.slip_confirm_s - 1e-9;
     if (slipping && !l.slipping) {
       ++counters_.slips;
       l.slip_until_s = t_s + s_.slip_hold_s;
@@ -233,7 +238,8 @@ void WalkingController::update_leg(int leg, const RobotModel& model, bool sensed
 }
 
 const WalkingOutput& WalkingController::update(const RobotModel& model, const VelocityCommand& cmd,
-                                               const std::array<bool, kNumLegs>& sensed_contact, double t_s) {
+                                               const std::array<bool, kNumLegs>& sensed_contact,
+                                               const std::array<double, kNumLegs>& p_slip, double t_s) {
   const double dt = std::clamp(t_s - last_t_s_, 0.0, 0.1);
   if (cmd.walk && !gait_.walking(t_s)) gait_.start(t_s);
   if (!cmd.walk && gait_.walking(t_s)) gait_.request_stop(t_s);
@@ -247,7 +253,10 @@ const WalkingOutput& WalkingController::update(const RobotModel& model, const Ve
                    Eigen::AngleAxisd(roll_, Eigen::Vector3d::UnitX());
   r.base_angvel_w = Eigen::Vector3d(0.0, 0.0, wz_cmd_);
   r.base_angacc_w.setZero();
-  for (int leg = 0; leg < kNumLegs; ++leg) update_leg(leg, model, sensed_contact[static_cast<size_t>(leg)], t_s);
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const size_t i = static_cast<size_t>(leg);
+    update_leg(leg, model, sensed_contact[i], p_slip[i], t_s);
+  }
   return out_;
 }
 

@@ -9,8 +9,9 @@
 //     early touch-down: a swinging foot that senses contact past mid-swing becomes a contact;
 //     late touch-down: a foot without contact at the end of its swing keeps moving down
 //                      (up to late_max_m) until it senses one;
-//     slip: a stance foot sliding faster than slip_speed_mps gets contact damping (a
-//           stiffer leg) for slip_hold_s.
+//     slip: a stance foot the contact/slip estimator (contact_estimator.h) believes to be
+//           slipping (p_slip above slip_probability for slip_confirm_s) gets contact damping (a stiffer leg)
+//           for slip_hold_s; each onset is one slip event.
 // - Loads: a foot about to lift is unloaded over unload_s (upper bound on its normal force
 //   ramping down to lambda_min), a foot touching down is loaded over load_s from lambda_min.
 #pragma once
@@ -39,7 +40,8 @@ struct WalkingSettings {
   double min_swing_fraction = 0.7;  // a postponed step's swing lasts at least this much of the nominal
   double late_after_s = 0.04;    // a touch-down this late counts as a late touch-down event
   double touchdown_lead_m = 0.01;  // swing aims this far below the terrain estimate
-  double slip_speed_mps = 0.15;  // stance foot speed that counts as a slip
+  double slip_probability = 0.5;  // the estimator's p_slip above which a stance foot slips
+  double slip_confirm_s = 0.02;   // ... for this long (its single-tick spikes are not slips)
   double slip_damping_per_s = 40.0;
   double slip_hold_s = 0.3;
   double attitude_tau_s = 0.3;   // roll/pitch reference low-pass
@@ -75,9 +77,16 @@ class WalkingController {
   // The same from the model's current CoM and base orientation (tests, benchmarks).
   void start(const RobotModel& model, double t_s);
   bool started() const { return started_; }
-  // One tick. sensed_contact: the feet's own contact estimate (fresh, not latched).
+  // One tick. sensed_contact: the feet's own contact estimate (fresh, not latched); p_slip:
+  // the contact/slip estimator's slip probability per leg.
   const WalkingOutput& update(const RobotModel& model, const VelocityCommand& cmd,
-                              const std::array<bool, kNumLegs>& sensed_contact, double t_s);
+                              const std::array<bool, kNumLegs>& sensed_contact,
+                              const std::array<double, kNumLegs>& p_slip, double t_s);
+  // The same without slip evidence (no slip events).
+  const WalkingOutput& update(const RobotModel& model, const VelocityCommand& cmd,
+                              const std::array<bool, kNumLegs>& sensed_contact, double t_s) {
+    return update(model, cmd, sensed_contact, std::array<double, kNumLegs>{}, t_s);
+  }
   const WalkingCounters& counters() const { return counters_; }
   bool walking(double t_s) const { return gait_.walking(t_s); }
   double yaw_ref_rad() const { return yaw_; }
@@ -96,6 +105,7 @@ class WalkingController {
     double unload_t0_s = -1.0;   // unloading for lift-off since (-1: not unloading)
     bool late_counted = false;
     double slip_until_s = -1e9;
+    double slip_since_s = -1.0;  // p_slip above the threshold since (-1: not)
     bool slipping = false;
     Eigen::Vector2d nominal_b = Eigen::Vector2d::Zero();  // stance point from the CoM, yaw frame
   };
@@ -103,7 +113,7 @@ class WalkingController {
   void fit_terrain();
   double terrain_z(const Eigen::Vector2d& xy) const;
   bool others_loaded(int leg, double t_s) const;  // the other diagonal pair stands, loaded
-  void update_leg(int leg, const RobotModel& model, bool sensed, double t_s);
+  void update_leg(int leg, const RobotModel& model, bool sensed, double p_slip, double t_s);
   Eigen::Vector3d plan_foothold(int leg, const RobotModel& model, double remaining_s) const;
 
   WalkingSettings s_;
