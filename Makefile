@@ -87,8 +87,9 @@ format: deps ## reformat every C/C++ file with .clang-format (in place)
 	@clang-format -i $(FORMAT_FILES)
 
 format-check: deps ## list the C/C++ files .clang-format would change; exit 1 if any (changes nothing)
-	@bad=$$(for f in $(FORMAT_FILES); do clang-format --dry-run -Werror "$$f" >/dev/null 2>&1 || echo "$$f"; done); \
-	if [ -n "$$bad" ]; then echo "format-check: not formatted (make format):"; echo "$$bad" | sed 's/^/  /'; exit 1; fi
+	@out=$$(clang-format --dry-run -Werror $(FORMAT_FILES) 2>&1) || { \
+	  echo "format-check: not formatted (make format):"; \
+	  echo "$$out" | grep -oE '^[^: ]+\.(c|h|cpp|hpp):' | tr -d : | sort -u | sed 's/^/  /'; exit 1; }
 
 clean: ## remove build/ and out/ (keeps .venv and .deps)
 	rm -rf build out compile_commands.json

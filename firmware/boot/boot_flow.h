@@ -14,13 +14,13 @@
 #include "foot/image.h"
 
 typedef struct {
-  bool jump;                    /* the slot holds a verified image: start it */
-  foot_boot_phase phase;        /* journal phase after this boot's work */
-  foot_image_status slot;       /* the slot image's check */
-  foot_image_desc desc;         /* its descriptor (valid when slot == FOOT_IMAGE_OK) */
-  uint32_t initial_sp, entry;   /* its first two vectors */
-  uint16_t steps_run;           /* swap steps this boot performed */
-  foot_hal_status flash;        /* FOOT_HAL_OK, or the flash error that stopped the work */
+  bool jump;                  /* the slot holds a verified image: start it */
+  foot_boot_phase phase;      /* journal phase after this boot's work */
+  foot_image_status slot;     /* the slot image's check */
+  foot_image_desc desc;       /* its descriptor (valid when slot == FOOT_IMAGE_OK) */
+  uint32_t initial_sp, entry; /* its first two vectors */
+  uint16_t steps_run;         /* swap steps this boot performed */
+  foot_hal_status flash;      /* FOOT_HAL_OK, or the flash error that stopped the work */
 } foot_boot_result;
 
 /* Called with the watchdog running; kick() is called between flash operations. */

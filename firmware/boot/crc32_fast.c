@@ -21,8 +21,7 @@ uint32_t foot_crc32_update(uint32_t state, const uint8_t *data, size_t len) {
   CRC_INIT = rbit(state);
   CRC_CR = CRC_CR_REV_IN_WORD | CRC_CR_REV_OUT | CRC_CR_RESET; /* POLYSIZE 0: 32 bit */
   for (; len >= 4u; len -= 4u, data += 4) {
-    CRC_DR32 = (uint32_t)data[0] | ((uint32_t)data[1] << 8) | ((uint32_t)data[2] << 16) |
-               ((uint32_t)data[3] << 24);
+    CRC_DR32 = (uint32_t)data[0] | ((uint32_t)data[1] << 8) | ((uint32_t)data[2] << 16) | ((uint32_t)data[3] << 24);
   }
   for (; len > 0u; --len) CRC_DR8 = *data++;
   uint32_t crc = CRC_DR32;

@@ -16,15 +16,15 @@
 #include "foot/fw_update.h"
 
 typedef struct {
-  uint8_t node;                 /* from the config page (defaults: LF) */
+  uint8_t node; /* from the config page (defaults: LF) */
   bool config_valid;
-  uint32_t build_id;            /* of the bootloader itself */
+  uint32_t build_id; /* of the bootloader itself */
   foot_fw_update fw;
   foot_frames_rx rx;
   uint8_t heartbeat_counter, status_counter; /* E2E counters of the frames sent */
   uint32_t heartbeat_ms;
   uint32_t tx_dropped;
-  bool reboot_pending;          /* reboot on the next tick (the last frame is out) */
+  bool reboot_pending; /* reboot on the next tick (the last frame is out) */
 } foot_boot_service;
 
 /* Config, CAN FD on the node's filters, the transfer. Not FOOT_HAL_OK: no bus to serve. The

@@ -5,8 +5,8 @@
 typedef struct {
   bool write;
   uint8_t reg;
-  uint16_t value;   /* written, or expected on read */
-  uint16_t mask;    /* bits compared on read */
+  uint16_t value; /* written, or expected on read */
+  uint16_t mask;  /* bits compared on read */
 } config_step;
 
 /* Writes first (each acknowledged), then every register read back. */
@@ -24,9 +24,7 @@ static const config_step steps[] = {
 #define STEP_COUNT (sizeof steps / sizeof steps[0])
 
 /* The frame CRC is the protocol's CRC-16/CCITT-FALSE (on the MCU's CRC unit). */
-uint16_t foot_ads131m06_crc(const uint8_t *bytes, uint32_t len) {
-  return foot_hal_crc16_ccitt(0xFFFFu, bytes, len);
-}
+uint16_t foot_ads131m06_crc(const uint8_t *bytes, uint32_t len) { return foot_hal_crc16_ccitt(0xFFFFu, bytes, len); }
 
 static void put_word16(uint8_t *w, uint16_t v) {
   w[0] = (uint8_t)(v >> 8);
@@ -45,8 +43,7 @@ void foot_ads131m06_build_frame(uint16_t cmd, const uint16_t *data, uint32_t dat
 
 void foot_ads131m06_begin(foot_ads131m06 *adc) {
   if (adc->state != ADS131M06_RUNNING || adc->pending || foot_hal_gpio_read(adc->drdy)) return;
-  adc->pending = foot_hal_spi_start(adc->dev, FOOT_SPI_FAST, adc->tx, adc->rx,
-                                    ADS131M06_FRAME_BYTES) == FOOT_HAL_OK;
+  adc->pending = foot_hal_spi_start(adc->dev, FOOT_SPI_FAST, adc->tx, adc->rx, ADS131M06_FRAME_BYTES) == FOOT_HAL_OK;
 }
 
 void foot_ads131m06_init(foot_ads131m06 *adc, foot_spi_device dev, foot_pin drdy, foot_pin sync_reset) {
@@ -83,8 +80,7 @@ typedef enum { XFER_OK, XFER_SPI, XFER_CRC } xfer_result;
 
 /* Output CRC check of a received frame; *response is the device's answer to the previous
  * frame's command. */
-static xfer_result check_frame(foot_hal_status spi, const uint8_t rx[ADS131M06_FRAME_BYTES],
-                               uint16_t *response) {
+static xfer_result check_frame(foot_hal_status spi, const uint8_t rx[ADS131M06_FRAME_BYTES], uint16_t *response) {
   if (spi != FOOT_HAL_OK) return XFER_SPI;
   const uint32_t body = ADS131M06_FRAME_BYTES - ADS131M06_WORD_BYTES;
   uint16_t got = (uint16_t)((rx[body] << 8) | rx[body + 1u]);
@@ -93,8 +89,8 @@ static xfer_result check_frame(foot_hal_status spi, const uint8_t rx[ADS131M06_F
 }
 
 /* One full frame, blocking. */
-static xfer_result transfer(const foot_ads131m06 *adc, uint16_t cmd, const uint16_t *data,
-                            uint32_t words, uint8_t rx[ADS131M06_FRAME_BYTES], uint16_t *response) {
+static xfer_result transfer(const foot_ads131m06 *adc, uint16_t cmd, const uint16_t *data, uint32_t words,
+                            uint8_t rx[ADS131M06_FRAME_BYTES], uint16_t *response) {
   uint8_t tx[ADS131M06_FRAME_BYTES];
   foot_ads131m06_build_frame(cmd, data, words, tx);
   foot_hal_status st = foot_hal_spi_transfer(adc->dev, FOOT_SPI_FAST, tx, rx, ADS131M06_FRAME_BYTES);
@@ -138,8 +134,8 @@ static void configure_step(foot_ads131m06 *adc) {
   }
 }
 
-static bool process_conversion(foot_ads131m06 *adc, xfer_result r, const uint8_t *rx,
-                               uint16_t status, foot_adc_sample *out) {
+static bool process_conversion(foot_ads131m06 *adc, xfer_result r, const uint8_t *rx, uint16_t status,
+                               foot_adc_sample *out) {
   if (r == XFER_SPI) {
     fault(adc, ADS131M06_FAULT_SPI);
     return false;
@@ -205,9 +201,7 @@ bool foot_ads131m06_end(foot_ads131m06 *adc, foot_adc_sample *out) {
       }
       return false;
     }
-    case ADS131M06_CONFIGURE:
-      configure_step(adc);
-      return false;
+    case ADS131M06_CONFIGURE: configure_step(adc); return false;
     case ADS131M06_RUNNING: {
       if (adc->pending) { /* started by foot_ads131m06_begin() */
         adc->pending = false;

@@ -57,7 +57,7 @@ void foot_app_save_tick(foot_app *app) {
   if (hs == FOOT_HAL_OK) app->cfg_status = FOOT_CONFIG_OK; /* the page is valid now */
   foot_param_targets t = {&app->cfg, &app->cf_params, &app->contact, &app->ft, false, false, &app->save};
   foot_param_reply_msg reply = {2u, app->save_param_id, 0.0f,
-                               (uint8_t)(hs == FOOT_HAL_OK ? FOOT_PARAM_OK : FOOT_PARAM_FLASH_ERROR)};
+                                (uint8_t)(hs == FOOT_HAL_OK ? FOOT_PARAM_OK : FOOT_PARAM_FLASH_ERROR)};
   (void)foot_param_get(&t, app->save_param_id, &reply.value); /* the echo; 0 for an unknown ID */
   foot_app_send(app, FOOT_TX_PARAM_REPLY, &reply);
 }
@@ -79,8 +79,8 @@ static float sample_dt_s(uint64_t *last_us, uint64_t now_us) {
 
 /* One IMU's filter step; with poll, a port that services SPI by CPU gets a look between
  * its two halves so a background burst keeps shifting (with DMA that is a no-op). */
-static void filter_step(foot_cf *cf, const foot_cf_params *p, bool stance, const foot_imu_sample *s,
-                        uint64_t *last_us, uint64_t now_us, bool poll) {
+static void filter_step(foot_cf *cf, const foot_cf_params *p, bool stance, const foot_imu_sample *s, uint64_t *last_us,
+                        uint64_t now_us, bool poll) {
   float dt = sample_dt_s(last_us, now_us);
   bool initialised = foot_cf_propagate(cf, p, stance, s->gyro_radps, s->accel_g, dt);
   if (poll) foot_hal_spi_poll();

@@ -52,8 +52,9 @@ static void record_command(foot_app *app, uint8_t cmd, foot_command_status st) {
 }
 
 static void param_request(foot_app *app, uint8_t op, uint16_t id, float value, uint64_t now_us) {
-  foot_param_targets t = {&app->cfg, &app->cf_params, &app->contact, &app->ft, foot_app_loaded(app, now_us),
-                          foot_app_flash_busy(app), &app->save};
+  foot_param_targets t = {
+      &app->cfg, &app->cf_params, &app->contact, &app->ft, foot_app_loaded(app, now_us), foot_app_flash_busy(app),
+      &app->save};
   foot_param_reply_msg reply = {op, id, 0.0f, FOOT_PARAM_OK};
   foot_param_status st = FOOT_PARAM_OK;
   if (op == SF_PARAM_OP_SET) {
@@ -85,9 +86,7 @@ static void handle(foot_app *app, const foot_rx_msg *m, uint64_t now_us) {
       /* Modulo 2^64 (any host time is valid, signed arithmetic would overflow near 2^63). */
       app->host_offset_us = (int64_t)(m->u.host_time_us + FOOT_TIME_SYNC_WIRE_US - now_us);
       return;
-    case FOOT_RX_CONTACT_HINT:
-      foot_contact_set_hint(&app->contact, (foot_contact_hint)m->u.hint, now_us);
-      return;
+    case FOOT_RX_CONTACT_HINT: foot_contact_set_hint(&app->contact, (foot_contact_hint)m->u.hint, now_us); return;
     case FOOT_RX_COMMAND:
     case FOOT_RX_COMMAND_ALL:
       record_command(app, m->u.command.command,

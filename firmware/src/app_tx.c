@@ -101,8 +101,7 @@ void foot_app_send_heartbeat(foot_app *app, uint64_t now_us) {
       .adc_status_errors = sat16(app->adc.counters.status_errors),
       .can_rx_lost = sat16(lost),
       .can_tx_dropped = sat16(can.tx_dropped + app->tx_failed),
-      .reinits = sat16(app->imu_sole.counters.reinits + app->imu_shank.counters.reinits +
-                       app->adc.counters.reinits),
+      .reinits = sat16(app->imu_sole.counters.reinits + app->imu_shank.counters.reinits + app->adc.counters.reinits),
       .reboots = app->reboots > 255u ? 255u : (uint8_t)app->reboots,
       .config_valid = app->cfg_status == FOOT_CONFIG_OK,
       .imu_sole_ok = foot_mpu9250_ok(&app->imu_sole),

@@ -10,9 +10,7 @@ static uint32_t record_check(const uint8_t rec[4], uint16_t index) {
 
 static uint32_t record_addr(uint16_t index) { return FOOT_JOURNAL_ADDR + 8u * index; }
 
-uint32_t foot_journal_page_addr(uint32_t page) {
-  return FOOT_JOURNAL_ADDR + page * FOOT_FLASH_PAGE_BYTES;
-}
+uint32_t foot_journal_page_addr(uint32_t page) { return FOOT_JOURNAL_ADDR + page * FOOT_FLASH_PAGE_BYTES; }
 
 uint16_t foot_journal_pages_for(uint32_t old_bytes, uint32_t new_bytes) {
   uint32_t bytes = old_bytes > new_bytes ? old_bytes : new_bytes;
@@ -101,7 +99,7 @@ foot_hal_status foot_journal_append(foot_journal *j, foot_jrec_type type, uint8_
     } else if (st != FOOT_HAL_HW_ERROR) {
       return st;
     }
-    j->bad_records++; /* a double word that would not program: go past it */
+    j->bad_records++;                                        /* a double word that would not program: go past it */
     if (type == FOOT_JREC_REQUEST) return FOOT_HAL_HW_ERROR; /* only index 0 may hold it */
   }
   return FOOT_HAL_HW_ERROR;

@@ -52,4 +52,3 @@ void foot_cf_correct(foot_cf *f, const foot_cf_params *p, bool stance, const flo
   foot_quat dq_corr = foot_quat_slerp_identity(dq_acc, g->alpha_a);
   f->q = foot_quat_normalize(foot_quat_mul(dq_corr, f->q));
 }
-

@@ -36,8 +36,8 @@ bool foot_config_valid(const foot_config *cfg) {
   for (int i = 0; i < 6; ++i) {
     if (!isfinite(cfg->bridge_offset[i]) || fabsf(cfg->bridge_offset[i]) > 1.0f) return false;
   }
-  return isfinite(cfg->contact_on_n) && isfinite(cfg->contact_off_n) &&
-         cfg->contact_off_n >= 0.0f && cfg->contact_off_n < cfg->contact_on_n;
+  return isfinite(cfg->contact_on_n) && isfinite(cfg->contact_off_n) && cfg->contact_off_n >= 0.0f &&
+         cfg->contact_off_n < cfg->contact_on_n;
 }
 
 static bool all_erased(const uint8_t *p, size_t len) {

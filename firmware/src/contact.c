@@ -19,8 +19,7 @@ foot_contact_hint foot_contact_active_hint(const foot_contact *c, uint64_t now_u
   return now_us - c->hint_time_us <= FOOT_CONTACT_HINT_TIMEOUT_MS * 1000u ? c->hint : FOOT_HINT_NONE;
 }
 
-foot_contact_state foot_contact_update(foot_contact *c, float fz_n, bool wrench_valid,
-                                       uint64_t now_us) {
+foot_contact_state foot_contact_update(foot_contact *c, float fz_n, bool wrench_valid, uint64_t now_us) {
   foot_contact_hint hint = foot_contact_active_hint(c, now_us);
   if (!wrench_valid) {
     c->state = hint == FOOT_HINT_STANCE  ? FOOT_CONTACT_STANCE

@@ -28,10 +28,22 @@ static bool classify(uint8_t node, uint32_t id, foot_rx_kind *kind, uint8_t *len
   }
   if (SF_ID_NODE(id) != node) return false;
   switch (SF_ID_TYPE(id)) {
-    case SF_TYPE_FOOT_COMMAND: *kind = FOOT_RX_COMMAND; *len = SF_FOOT_COMMAND_BYTES; return true;
-    case SF_TYPE_PARAM_REQUEST: *kind = FOOT_RX_PARAM_REQUEST; *len = SF_PARAM_REQUEST_BYTES; return true;
-    case SF_TYPE_FW_UPDATE_CONTROL: *kind = FOOT_RX_FW_CONTROL; *len = SF_FW_UPDATE_CONTROL_BYTES; return true;
-    case SF_TYPE_FW_UPDATE_DATA: *kind = FOOT_RX_FW_DATA; *len = SF_FW_UPDATE_DATA_BYTES; return true;
+    case SF_TYPE_FOOT_COMMAND:
+      *kind = FOOT_RX_COMMAND;
+      *len = SF_FOOT_COMMAND_BYTES;
+      return true;
+    case SF_TYPE_PARAM_REQUEST:
+      *kind = FOOT_RX_PARAM_REQUEST;
+      *len = SF_PARAM_REQUEST_BYTES;
+      return true;
+    case SF_TYPE_FW_UPDATE_CONTROL:
+      *kind = FOOT_RX_FW_CONTROL;
+      *len = SF_FW_UPDATE_CONTROL_BYTES;
+      return true;
+    case SF_TYPE_FW_UPDATE_DATA:
+      *kind = FOOT_RX_FW_DATA;
+      *len = SF_FW_UPDATE_DATA_BYTES;
+      return true;
     default: return false;
   }
 }
@@ -117,8 +129,7 @@ static bool in_range(const foot_rx_msg *o) {
   }
 }
 
-foot_rx_status foot_frames_decode(foot_frames_rx *rx, uint8_t node, const foot_can_frame *frame,
-                                  foot_rx_msg *out) {
+foot_rx_status foot_frames_decode(foot_frames_rx *rx, uint8_t node, const foot_can_frame *frame, foot_rx_msg *out) {
   foot_rx_kind kind;
   uint8_t len;
   const bool foot = node >= SF_FIRST_FOOT_NODE && node < SF_FIRST_FOOT_NODE + SF_NUM_FEET;

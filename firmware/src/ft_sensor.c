@@ -28,8 +28,8 @@ static void wrench_from(const foot_ft *ft, const float bridge[6], const float w[
   }
   bool clipped = false;
   for (int j = 0; j < 6; ++j) clipped = clipped || fabsf(bridge[j]) >= FOOT_FT_BRIDGE_CLIP;
-  out->saturated_fxy = clipped || fabsf(out->force_n[0]) >= FOOT_FT_RANGE_FXY_N ||
-                       fabsf(out->force_n[1]) >= FOOT_FT_RANGE_FXY_N;
+  out->saturated_fxy =
+      clipped || fabsf(out->force_n[0]) >= FOOT_FT_RANGE_FXY_N || fabsf(out->force_n[1]) >= FOOT_FT_RANGE_FXY_N;
   out->saturated_fz = clipped || fabsf(out->force_n[2]) >= FOOT_FT_RANGE_FZ_N;
   out->saturated_torque = clipped;
   for (int i = 0; i < 3; ++i) {

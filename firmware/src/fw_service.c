@@ -5,9 +5,7 @@
 static bool control(foot_fw_update *u, const struct foot_rx_fw_control *c) {
   switch (c->op) {
     case SF_FW_OP_BEGIN: foot_fw_begin(u, c->image_size, c->image_crc32, c->allow_downgrade); return true;
-    case SF_FW_OP_COMMIT:
-      foot_fw_commit(u);
-      return !u->verifying; /* the status goes out when verification ends */
+    case SF_FW_OP_COMMIT: foot_fw_commit(u); return !u->verifying; /* the status goes out when verification ends */
     case SF_FW_OP_INSTALL:
       foot_fw_install(u);
       return u->state != FOOT_FW_INSTALLING; /* answered when the request is written */

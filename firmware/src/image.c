@@ -17,8 +17,8 @@ const char *foot_image_status_name(foot_image_status s) {
   return "?";
 }
 
-void foot_image_parse(const uint8_t head[FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES],
-                      foot_image_desc *desc, uint32_t *initial_sp, uint32_t *reset_vector) {
+void foot_image_parse(const uint8_t head[FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES], foot_image_desc *desc,
+                      uint32_t *initial_sp, uint32_t *reset_vector) {
   const uint8_t *d = head + FOOT_IMAGE_DESC_OFFSET;
   *initial_sp = foot_le32(head);
   *reset_vector = foot_le32(head + 4);
@@ -33,9 +33,8 @@ void foot_image_parse(const uint8_t head[FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DES
   desc->reserved = foot_le32(d + 28);
 }
 
-foot_image_status foot_image_check_header(const foot_image_desc *desc, uint32_t initial_sp,
-                                          uint32_t reset_vector, uint32_t bytes_present,
-                                          uint32_t run_addr) {
+foot_image_status foot_image_check_header(const foot_image_desc *desc, uint32_t initial_sp, uint32_t reset_vector,
+                                          uint32_t bytes_present, uint32_t run_addr) {
   if (desc->magic != FOOT_IMAGE_MAGIC || desc->desc_version != FOOT_IMAGE_DESC_VERSION ||
       desc->desc_bytes != FOOT_IMAGE_DESC_BYTES) {
     return FOOT_IMAGE_NO_DESCRIPTOR;
@@ -47,8 +46,7 @@ foot_image_status foot_image_check_header(const foot_image_desc *desc, uint32_t 
   if (desc->image_size > bytes_present) return FOOT_IMAGE_TRUNCATED;
   /* The stack grows down from the initial SP: it must be a double-word aligned address in
    * SRAM (its end included). The reset handler must be Thumb code behind the descriptor. */
-  if (initial_sp <= FOOT_SRAM_ADDR || initial_sp > FOOT_SRAM_ADDR + FOOT_SRAM_BYTES ||
-      (initial_sp & 7u) != 0u) {
+  if (initial_sp <= FOOT_SRAM_ADDR || initial_sp > FOOT_SRAM_ADDR + FOOT_SRAM_BYTES || (initial_sp & 7u) != 0u) {
     return FOOT_IMAGE_BAD_VECTORS;
   }
   uint32_t code = reset_vector & ~1u;
@@ -71,8 +69,7 @@ uint32_t foot_image_crc_update(uint32_t state, uint32_t offset, const uint8_t *d
   return state;
 }
 
-foot_image_status foot_image_check(uint32_t addr, uint32_t bytes_present, uint32_t run_addr,
-                                   foot_image_desc *desc) {
+foot_image_status foot_image_check(uint32_t addr, uint32_t bytes_present, uint32_t run_addr, foot_image_desc *desc) {
   uint8_t buf[256];
   if (bytes_present < FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES) return FOOT_IMAGE_TRUNCATED;
   foot_hal_flash_read(addr, buf, FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES);

@@ -11,8 +11,8 @@ typedef struct {
  * DLPF_CFG = 1 (184 Hz) with SMPLRT_DIV = 0 gives 1 kHz gyro output; A_DLPFCFG = 1 (184 Hz,
  * 1 kHz) with ACCEL_FCHOICE_B = 0; FS_SEL = 3: +-2000 dps and +-16 g. */
 static const reg_value config_table[] = {
-    {MPU9250_PWR_MGMT_1, 0x01u},  {MPU9250_USER_CTRL, 0x10u},   {MPU9250_PWR_MGMT_2, 0x00u},
-    {MPU9250_CONFIG, 0x01u},      {MPU9250_SMPLRT_DIV, 0x00u},  {MPU9250_GYRO_CONFIG, 0x18u},
+    {MPU9250_PWR_MGMT_1, 0x01u},   {MPU9250_USER_CTRL, 0x10u},     {MPU9250_PWR_MGMT_2, 0x00u},
+    {MPU9250_CONFIG, 0x01u},       {MPU9250_SMPLRT_DIV, 0x00u},    {MPU9250_GYRO_CONFIG, 0x18u},
     {MPU9250_ACCEL_CONFIG, 0x18u}, {MPU9250_ACCEL_CONFIG2, 0x01u},
 };
 #define CONFIG_COUNT (sizeof config_table / sizeof config_table[0])

@@ -60,8 +60,7 @@ foot_quat foot_quat_from_two_vectors(const float u[3], const float v[3]) {
   if (d < -0.999999f) {
     /* Opposite vectors: a half turn about any axis perpendicular to u; cross u with the
      * coordinate axis it is least aligned with. */
-    foot_quat q = fabsf(u[0]) < 0.9f * nu ? (foot_quat){0.0f, 0.0f, u[2], -u[1]}
-                                          : (foot_quat){0.0f, -u[2], 0.0f, u[0]};
+    foot_quat q = fabsf(u[0]) < 0.9f * nu ? (foot_quat){0.0f, 0.0f, u[2], -u[1]} : (foot_quat){0.0f, -u[2], 0.0f, u[0]};
     return foot_quat_normalize(q);
   }
   /* Half-angle form: q = [1 + d, u x v] normalised. */

@@ -13,7 +13,7 @@
 static NOINIT struct {
   uint32_t magic;
   uint32_t count;
-  uint32_t check;  /* ~count: guards against a power-on pattern that matches the magic */
+  uint32_t check; /* ~count: guards against a power-on pattern that matches the magic */
 } retained;
 
 uint32_t foot_reset_count_boot(void) {

@@ -42,9 +42,7 @@ void rig_boot(uint8_t node) {
   foot_app_init(&R.app);
 }
 
-void rig_restart(void) {
-  foot_app_init(&R.app);
-}
+void rig_restart(void) { foot_app_init(&R.app); }
 
 static void drain_tx(void) {
   foot_can_frame f;

@@ -19,7 +19,7 @@ typedef struct {
   sf_frame_rx_t host_rx;
   uint8_t host_counter[0x800];
   uint32_t frames_seen[0x800];
-  uint32_t host_errors;         /* foot frames the host decoder rejected */
+  uint32_t host_errors; /* foot frames the host decoder rejected */
   double last[0x800][SF_MSG_MAX_SIGNALS];
   /* What rig_run ticks instead of the application (NULL: the application): another loop on
    * the same board, e.g. the bootloader's service on the bus (test_update.c). */

@@ -27,7 +27,7 @@ static inline void test_image_make(uint8_t *buf, uint32_t size, uint32_t version
     x = x * 1664525u + 1013904223u;
     buf[i] = (uint8_t)(x >> 24);
   }
-  foot_put_le32(buf, FOOT_SRAM_ADDR + 0x6000u);          /* initial SP */
+  foot_put_le32(buf, FOOT_SRAM_ADDR + 0x6000u); /* initial SP */
   /* reset handler (Thumb): right behind the descriptor */
   foot_put_le32(buf + 4, FOOT_APP_ADDR + FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES + 1u);
   uint8_t *d = buf + FOOT_IMAGE_DESC_OFFSET;

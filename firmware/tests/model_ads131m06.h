@@ -12,23 +12,23 @@
 
 typedef struct {
   uint16_t regs[64];
-  uint16_t id;                  /* value of the ID register after reset */
-  uint16_t reset_ack;           /* first response after reset */
+  uint16_t id;        /* value of the ID register after reset */
+  uint16_t reset_ack; /* first response after reset */
   uint16_t pending_response;
-  bool pending_status;          /* next response is STATUS, latched at frame start */
-  bool input_crc_error;         /* reported in the next STATUS */
+  bool pending_status;  /* next response is STATUS, latched at frame start */
+  bool input_crc_error; /* reported in the next STATUS */
   bool new_data;
   uint8_t rx[ADS131M06_FRAME_BYTES], tx[ADS131M06_FRAME_BYTES];
   uint32_t index;
   int32_t base_code[ADS131M06_CHANNELS];  /* set point of each channel */
   int32_t truth_code[ADS131M06_CHANNELS]; /* current conversion */
   uint32_t seed;
-  bool stuck;                   /* conversions stop changing */
+  bool stuck;                     /* conversions stop changing */
   uint32_t corrupt_output_frames; /* flip the output CRC of this many frames */
-  bool reject_input_crc;        /* behave as if every input CRC were wrong */
+  bool reject_input_crc;          /* behave as if every input CRC were wrong */
   bool ignore_writes;
-  bool no_drdy;                 /* conversions stop altogether */
-  uint32_t input_crc_errors;    /* frames whose input CRC really was wrong */
+  bool no_drdy;              /* conversions stop altogether */
+  uint32_t input_crc_errors; /* frames whose input CRC really was wrong */
   uint32_t resets;
 } ads_model;
 

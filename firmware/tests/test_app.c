@@ -187,7 +187,8 @@ static void test_parameters(void **state) {
   assert_near(st, 1, 0);
   param(1, 0x0201, 1, &st);
   assert_near(st, 3, 0);
-  assert_near(param(0, 0x0201, 0, &st), FOOT_FW_VERSION_MAJOR * 65536.0 + FOOT_FW_VERSION_MINOR * 256.0 + FOOT_FW_VERSION_PATCH, 0);
+  assert_near(param(0, 0x0201, 0, &st),
+              FOOT_FW_VERSION_MAJOR * 65536.0 + FOOT_FW_VERSION_MINOR * 256.0 + FOOT_FW_VERSION_PATCH, 0);
   param(2, 0, 0, &st);
   assert_near(st, 0, 0);
   foot_config saved;

@@ -32,17 +32,21 @@ static void test_descriptor_checks(void **state) {
   assert_int_equal(d.image_size, OLD_BYTES);
   uint8_t *img = foot_native_flash(FOOT_APP_ADDR);
   /* Each field broken in turn, restored after. */
-  struct { uint32_t offset; uint8_t xor_mask; foot_image_status want; } cases[] = {
+  struct {
+    uint32_t offset;
+    uint8_t xor_mask;
+    foot_image_status want;
+  } cases[] = {
       {FOOT_IMAGE_DESC_OFFSET + 0, 0x01, FOOT_IMAGE_NO_DESCRIPTOR},
       {FOOT_IMAGE_DESC_OFFSET + 4, 0x02, FOOT_IMAGE_NO_DESCRIPTOR},
       {FOOT_IMAGE_DESC_OFFSET + 8, 0x01, FOOT_IMAGE_WRONG_BOARD},
-      {FOOT_IMAGE_DESC_OFFSET + 19, 0x01, FOOT_IMAGE_BAD_SIZE},   /* + 16 MiB */
-      {3, 0x10, FOOT_IMAGE_BAD_VECTORS},                           /* SP 0x30.. */
-      {0, 0x04, FOOT_IMAGE_BAD_VECTORS},                           /* SP not 8-aligned */
-      {4, 0x01, FOOT_IMAGE_BAD_VECTORS},                           /* reset vector not Thumb */
-      {7, 0x01, FOOT_IMAGE_BAD_VECTORS},                           /* reset vector outside */
-      {FOOT_IMAGE_DESC_OFFSET + 12, 0x01, FOOT_IMAGE_BAD_CRC},     /* version changed */
-      {OLD_BYTES - 1u, 0x80, FOOT_IMAGE_BAD_CRC},                  /* last byte */
+      {FOOT_IMAGE_DESC_OFFSET + 19, 0x01, FOOT_IMAGE_BAD_SIZE}, /* + 16 MiB */
+      {3, 0x10, FOOT_IMAGE_BAD_VECTORS},                        /* SP 0x30.. */
+      {0, 0x04, FOOT_IMAGE_BAD_VECTORS},                        /* SP not 8-aligned */
+      {4, 0x01, FOOT_IMAGE_BAD_VECTORS},                        /* reset vector not Thumb */
+      {7, 0x01, FOOT_IMAGE_BAD_VECTORS},                        /* reset vector outside */
+      {FOOT_IMAGE_DESC_OFFSET + 12, 0x01, FOOT_IMAGE_BAD_CRC},  /* version changed */
+      {OLD_BYTES - 1u, 0x80, FOOT_IMAGE_BAD_CRC},               /* last byte */
   };
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; ++i) {
     img[cases[i].offset] ^= cases[i].xor_mask;
@@ -197,8 +201,7 @@ static void test_failing_image_without_way_back_stays_in_the_bootloader(void **s
   test_image_put(FOOT_STAGING_ADDR, NEW_BYTES, 0x000200u, 22);
   foot_journal j;
   foot_journal_scan(&j);
-  assert_int_equal(foot_journal_append(&j, FOOT_JREC_REQUEST, 0, foot_journal_pages_for(0, NEW_BYTES)),
-                   FOOT_HAL_OK);
+  assert_int_equal(foot_journal_append(&j, FOOT_JREC_REQUEST, 0, foot_journal_pages_for(0, NEW_BYTES)), FOOT_HAL_OK);
   foot_boot_result r;
   for (unsigned boot = 0; boot < FOOT_BOOT_MAX_TRIALS; ++boot) {
     foot_boot_run(&r, NULL);
@@ -217,7 +220,9 @@ static void test_failing_image_without_way_back_stays_in_the_bootloader(void **s
  * boot (the cut boot and those after it) as the board would: `boots` resets in all, the new
  * image confirming itself at boot `confirm_at` (0: never). Every boot after the cut must
  * start a valid image, old or new: a boot that does not jump is a bricked foot. */
-typedef struct { unsigned cuts, bricked, ended_new, ended_old; } sweep_stats;
+typedef struct {
+  unsigned cuts, bricked, ended_new, ended_old;
+} sweep_stats;
 
 static void cut_scenario(uint64_t nth, uint32_t seed, unsigned confirm_at, sweep_stats *s) {
   foot_native_reset();
@@ -268,10 +273,11 @@ static void test_power_cut_at_every_flash_operation(void **state) {
     cut_scenario(n, (uint32_t)n * 7u, 0, &reverted);
     if (reverted.cuts == before) break;
   }
-  printf("power-cut sweep (native): install+confirm %u cuts (%u ended new, %u old), "
-         "unconfirmed+revert %u cuts (%u ended new, %u old), bricked %u\n",
-         confirmed.cuts, confirmed.ended_new, confirmed.ended_old, reverted.cuts, reverted.ended_new,
-         reverted.ended_old, confirmed.bricked + reverted.bricked);
+  printf(
+      "power-cut sweep (native): install+confirm %u cuts (%u ended new, %u old), "
+      "unconfirmed+revert %u cuts (%u ended new, %u old), bricked %u\n",
+      confirmed.cuts, confirmed.ended_new, confirmed.ended_old, reverted.cuts, reverted.ended_new, reverted.ended_old,
+      confirmed.bricked + reverted.bricked);
   assert_int_equal(confirmed.bricked + reverted.bricked, 0);
   assert_true(confirmed.cuts + reverted.cuts >= 1000u);
   assert_int_equal(confirmed.ended_new, confirmed.cuts); /* confirmed: the new image stays */

@@ -21,7 +21,7 @@ static void test_hysteresis_without_hint(void **state) {
   assert_int_equal(foot_contact_update(&c, 41.0f, true, 0), FOOT_CONTACT_STANCE);
   assert_int_equal(foot_contact_update(&c, 25.0f, true, 0), FOOT_CONTACT_STANCE); /* held */
   assert_int_equal(foot_contact_update(&c, 19.0f, true, 0), FOOT_CONTACT_SWING);
-  assert_int_equal(foot_contact_update(&c, 35.0f, true, 0), FOOT_CONTACT_SWING);  /* held */
+  assert_int_equal(foot_contact_update(&c, 35.0f, true, 0), FOOT_CONTACT_SWING); /* held */
 }
 
 static void test_swing_hint_needs_on_threshold(void **state) {

@@ -100,26 +100,40 @@ static void pack_vector(const vec_case_t *c, const vec_frame_t *f, foot_can_fram
     m.status = (uint16_t)val(f, "AdcStatus");
     ok = foot_frames_pack_raw_adc(node, counter, &m, out);
   } else if (starts_with(c->name, "Heartbeat_")) {
-    foot_heartbeat_msg m = {
-        (uint8_t)val(f, "FwVersionMajor"), (uint8_t)val(f, "FwVersionMinor"),
-        (uint8_t)val(f, "FwVersionPatch"), (uint8_t)val(f, "NodeId"), (uint8_t)val(f, "Mode"),
-        (uint32_t)val(f, "Uptime_ms"), (uint16_t)val(f, "TickCyclesMean"),
-        (uint16_t)val(f, "TickCyclesMax"), (uint16_t)val(f, "ImuSoleFaults"),
-        (uint16_t)val(f, "ImuShankFaults"), (uint16_t)val(f, "AdcCrcErrors"),
-        (uint16_t)val(f, "AdcStatusErrors"), (uint16_t)val(f, "CanRxLost"),
-        (uint16_t)val(f, "CanTxDropped"), (uint16_t)val(f, "Reinits"), (uint8_t)val(f, "Reboots"),
-        val(f, "ConfigValid") != 0, val(f, "ImuSoleOk") != 0, val(f, "ImuShankOk") != 0,
-        val(f, "AdcOk") != 0, (uint16_t)val(f, "StateRate_hz"), (uint8_t)val(f, "LastCommand"),
-        (uint8_t)val(f, "LastCommandStatus"), (uint8_t)val(f, "CommandsRefused"), val(f, "ConfigPageB") != 0,
-        (uint32_t)val(f, "BuildId"), (uint8_t)val(f, "ImagePhase")};
+    foot_heartbeat_msg m = {(uint8_t)val(f, "FwVersionMajor"),
+                            (uint8_t)val(f, "FwVersionMinor"),
+                            (uint8_t)val(f, "FwVersionPatch"),
+                            (uint8_t)val(f, "NodeId"),
+                            (uint8_t)val(f, "Mode"),
+                            (uint32_t)val(f, "Uptime_ms"),
+                            (uint16_t)val(f, "TickCyclesMean"),
+                            (uint16_t)val(f, "TickCyclesMax"),
+                            (uint16_t)val(f, "ImuSoleFaults"),
+                            (uint16_t)val(f, "ImuShankFaults"),
+                            (uint16_t)val(f, "AdcCrcErrors"),
+                            (uint16_t)val(f, "AdcStatusErrors"),
+                            (uint16_t)val(f, "CanRxLost"),
+                            (uint16_t)val(f, "CanTxDropped"),
+                            (uint16_t)val(f, "Reinits"),
+                            (uint8_t)val(f, "Reboots"),
+                            val(f, "ConfigValid") != 0,
+                            val(f, "ImuSoleOk") != 0,
+                            val(f, "ImuShankOk") != 0,
+                            val(f, "AdcOk") != 0,
+                            (uint16_t)val(f, "StateRate_hz"),
+                            (uint8_t)val(f, "LastCommand"),
+                            (uint8_t)val(f, "LastCommandStatus"),
+                            (uint8_t)val(f, "CommandsRefused"),
+                            val(f, "ConfigPageB") != 0,
+                            (uint32_t)val(f, "BuildId"),
+                            (uint8_t)val(f, "ImagePhase")};
     ok = foot_frames_pack_heartbeat(node, counter, &m, out);
   } else if (starts_with(c->name, "ParamReply_")) {
-    foot_param_reply_msg m = {(uint8_t)val(f, "Op"), (uint16_t)val(f, "ParamId"),
-                              (float)val(f, "Value"), (uint8_t)val(f, "Status")};
+    foot_param_reply_msg m = {(uint8_t)val(f, "Op"), (uint16_t)val(f, "ParamId"), (float)val(f, "Value"),
+                              (uint8_t)val(f, "Status")};
     ok = foot_frames_pack_param_reply(node, counter, &m, out);
   } else if (starts_with(c->name, "FwUpdateStatus_")) {
-    foot_fw_status_msg m = {(uint8_t)val(f, "State"), (uint32_t)val(f, "NextOffset"),
-                            (uint8_t)val(f, "Error")};
+    foot_fw_status_msg m = {(uint8_t)val(f, "State"), (uint32_t)val(f, "NextOffset"), (uint8_t)val(f, "Error")};
     ok = foot_frames_pack_fw_status(node, counter, &m, out);
   } else {
     fail_msg("no packer for %s", c->name);
@@ -127,8 +141,8 @@ static void pack_vector(const vec_case_t *c, const vec_frame_t *f, foot_can_fram
   assert_true(ok);
 }
 
-static const char *const foot_to_host[] = {"FootState_", "RawImu_", "RawAdc_", "Heartbeat_",
-                                           "ParamReply_", "FwUpdateStatus_"};
+static const char *const foot_to_host[] = {"FootState_", "RawImu_",     "RawAdc_",
+                                           "Heartbeat_", "ParamReply_", "FwUpdateStatus_"};
 
 static void test_foot_to_host_vectors_byte_exact(void **state) {
   (void)state;
@@ -195,8 +209,8 @@ static void check_decoded(const vec_case_t *c, const vec_frame_t *f, uint8_t nod
 static void test_host_to_foot_vectors_decode(void **state) {
   (void)state;
   static const char *const broadcast[] = {"TimeSync", "ContactHint", "FootCommand_ALL"};
-  static const char *const addressed[] = {"FootCommand_", "ParamRequest_", "FwUpdateControl_",
-                                          "FwUpdateData_", "error/range_float_nan"};
+  static const char *const addressed[] = {"FootCommand_", "ParamRequest_", "FwUpdateControl_", "FwUpdateData_",
+                                          "error/range_float_nan"};
   unsigned checked = 0;
   for (size_t ci = 0; ci < VEC_CASE_COUNT; ++ci) {
     const vec_case_t *c = &vec_cases[ci];

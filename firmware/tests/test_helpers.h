@@ -9,9 +9,9 @@
 #define DEG (3.14159265358979 / 180.0)
 
 /* Asserts |a - b| <= tol with a message naming the values (cmocka has no float assert). */
-#define assert_near(a, b, tol)                                                         \
-  do {                                                                                 \
-    double a_ = (double)(a), b_ = (double)(b), t_ = (double)(tol);                     \
+#define assert_near(a, b, tol)                                                                \
+  do {                                                                                        \
+    double a_ = (double)(a), b_ = (double)(b), t_ = (double)(tol);                            \
     if (!(fabs(a_ - b_) <= t_)) fail_msg("%s = %.9g, expected %.9g +- %.3g", #a, a_, b_, t_); \
   } while (0)
 

@@ -184,11 +184,10 @@ static void test_absent_device_never_comes_up(void **state) {
 
 static void test_decode_signs_and_scales(void **state) {
   (void)state;
-  const uint8_t burst[14] = {0xF8, 0x00, 0x08, 0x00, 0x00, 0x00, 0x00, 0x00,
-                             0x00, 0x00, 0xFF, 0xF0, 0x00, 0x00};
+  const uint8_t burst[14] = {0xF8, 0x00, 0x08, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0xFF, 0xF0, 0x00, 0x00};
   foot_imu_sample s;
   foot_mpu9250_decode(burst, &s);
-  assert_true(fabsf(s.accel_g[0] + 1.0f) < 1e-6f);  /* 0xF800 = -2048 LSB = -1 g */
+  assert_true(fabsf(s.accel_g[0] + 1.0f) < 1e-6f); /* 0xF800 = -2048 LSB = -1 g */
   assert_true(fabsf(s.accel_g[1] - 1.0f) < 1e-6f);
   assert_true(fabsf(s.temp_c - 21.0f) < 1e-6f);
   assert_int_equal(s.gyro_raw[1], -16);

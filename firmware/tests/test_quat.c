@@ -51,7 +51,7 @@ static void test_slerp_identity_scales_angle(void **state) {
   foot_quat q = quat_axis_angle(0.6, 0.8, 0, 40.0 * DEG);
   foot_quat h = foot_quat_slerp_identity(q, 0.25f);
   assert_near(quat_angle(h), 10.0 * DEG, 1e-6);
-  assert_near(h.x / h.y, 0.75, 1e-5); /* same axis */
+  assert_near(h.x / h.y, 0.75, 1e-5);       /* same axis */
   foot_quat neg = {-q.w, -q.x, -q.y, -q.z}; /* same rotation, other hemisphere */
   assert_near(quat_angle(foot_quat_slerp_identity(neg, 0.25f)), 10.0 * DEG, 1e-6);
   assert_near(foot_quat_slerp_identity(q, 0.0f).w, 1.0, 1e-7);

@@ -120,7 +120,7 @@ static void test_calibration_and_save_refused_while_loaded(void **state) {
   assert_near(st, PARAM_REFUSED_LOADED, 0);
   param(2, 0, 0, &st); /* save */
   assert_near(st, PARAM_REFUSED_LOADED, 0);
-  assert_int_equal(foot_native_flash_erases(), erases); /* the flash was not touched */
+  assert_int_equal(foot_native_flash_erases(), erases);   /* the flash was not touched */
   assert_near(param(1, 0x0001, 0.002, &st), 0.002, 1e-9); /* a filter gain is not calibration */
   assert_near(st, 0, 0);
   assert_near(rig_value(STATE_LH, "Force_Z"), 250, 0.1);
@@ -223,7 +223,7 @@ static void test_update_begin_erases_in_the_background(void **state) {
   assert_int_equal(R.app.fw.state, FOOT_FW_RECEIVING);
   assert_near(rig_value(FW_STATUS_LH, "State"), 1, 0); /* the status frame said so */
   assert_int_equal(foot_native_flash_erases() - erases, FOOT_FW_STAGING_BYTES / FOOT_FLASH_PAGE_BYTES);
-  assert_true(gap <= 3u);                 /* 400 Hz on the 1 ms loop: 2 or 3 ticks */
+  assert_true(gap <= 3u); /* 400 Hz on the 1 ms loop: 2 or 3 ticks */
   /* every page of the staging area (112, as large as the slot), 22 ms each, one after the other */
   assert_true(ran >= FOOT_FW_STAGING_BYTES / FOOT_FLASH_PAGE_BYTES * 22u - 2u);
   assert_true(foot_native_watchdog_kicks() - kicks >= ran);
@@ -287,7 +287,7 @@ static void test_save_runs_in_the_background(void **state) {
   print_message("config save: answered after %u ticks, longest FootState gap %u ticks\n", ticks, longest + 1u);
   assert_near(rig_value(PARAM_REPLY_LH, "Status"), 0, 0);
   assert_near(rig_value(PARAM_REPLY_LH, "Value"), 52.5, 0); /* the echo of the saved parameter */
-  assert_true(ticks >= 22u && ticks <= 30u);       /* one page erase + 3 program steps */
+  assert_true(ticks >= 22u && ticks <= 30u);                /* one page erase + 3 program steps */
   assert_true(longest + 1u <= 3u);
   foot_config saved;
   foot_config_page page;

@@ -84,7 +84,13 @@ static void test_valid_image_verifies(void **state) {
 
 static void test_each_bad_image_has_its_own_code(void **state) {
   (void)state;
-  struct { const char *what; uint32_t offset; uint8_t xor_mask; bool restamp; double error; } cases[] = {
+  struct {
+    const char *what;
+    uint32_t offset;
+    uint8_t xor_mask;
+    bool restamp;
+    double error;
+  } cases[] = {
       {"wrong transfer CRC", 0, 0, false, 4},
       {"wrong board", FOOT_IMAGE_DESC_OFFSET + 8u, 0x01, true, 7},
       {"not an application: no descriptor", FOOT_IMAGE_DESC_OFFSET, 0xFF, true, 9},
@@ -240,7 +246,7 @@ static void test_bootloader_installs_and_the_new_image_starts(void **state) {
   assert_true(foot_native_reboots() > reboots);
   foot_journal j;
   foot_journal_scan(&j);
-  assert_int_equal(j.pages, 2); /* the erased slot holds nothing to keep: the new image's pages */
+  assert_int_equal(j.pages, 2);                   /* the erased slot holds nothing to keep: the new image's pages */
   foot_native_flash_writable_from(FOOT_APP_ADDR); /* the reboot: the bootloader's swap */
   foot_boot_result r;
   foot_boot_run(&r, NULL);

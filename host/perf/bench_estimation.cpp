@@ -41,7 +41,7 @@ int main() {
   fs.p_bi = imu.translation();
   BaseEstimator filter(fs);
   std::array<LegContactEstimator, kNumLegs> sensed, kinematic;
-  for (auto& k : kinematic) k = LegContactEstimator(ContactVariant::kKinematicsOnly);
+  for (auto &k : kinematic) k = LegContactEstimator(ContactVariant::kKinematicsOnly);
 
   // The robot's sensors for the nominal stance: joints, the IMU of a still base, the feet.
   RobotState state;
@@ -97,7 +97,7 @@ int main() {
 
     const auto t0 = Clock::now();
     double dv[SF_MSG_MAX_SIGNALS];
-    for (const CanFrame& f : frames) dec.decode(f, dv);
+    for (const CanFrame &f : frames) dec.decode(f, dv);
     model.body_kinematics(state, body);
     ImuSample s;
     s.accel_mps2 = f_still + 0.01 * Eigen::Vector3d(g(rng), g(rng), g(rng));
@@ -112,7 +112,7 @@ int main() {
       e.force_valid = e.flag_valid = e.expected_valid = e.expected_stance = e.flag_stance = e.foot_valid = true;
       e.force_normal_n = 130.0;
       e.foot_vel_w = 0.005 * Eigen::Vector3d(g(rng), g(rng), g(rng));
-      const LegContact& c = sensed[static_cast<size_t>(leg)].update(e);
+      const LegContact &c = sensed[static_cast<size_t>(leg)].update(e);
       kinematic[static_cast<size_t>(leg)].update(e);
       legs[static_cast<size_t>(leg)].contact = c.state != LegContactState::kSwing;
     }

@@ -53,7 +53,7 @@ int main() {
     std::array<bool, kNumLegs> sensed{};
     for (int leg = 0; leg < kNumLegs; ++leg) sensed[static_cast<size_t>(leg)] = !schedule.leg(leg, t).swing;
     const auto r0 = Clock::now();
-    const WalkingOutput& w = walking.update(model, cmd, sensed, t);
+    const WalkingOutput &w = walking.update(model, cmd, sensed, t);
     const auto r1 = Clock::now();
     contacts.in_contact = w.in_contact;
     contacts.max_normal_force_n = w.max_normal_force_n;

@@ -37,7 +37,7 @@ Stats stats(std::vector<double> t) {
 // construction, then run(n) times the next n ticks.
 class OurWbcBench {
  public:
-  OurWbcBench(RobotModel& model, const Scenario& sc, QpSolverKind solver)
+  OurWbcBench(RobotModel &model, const Scenario &sc, QpSolverKind solver)
       : wbc_(model, settings_for(solver)), sc_(sc), states_(sc.q0) {
     for (int i = 0; i < kWarmupTicks; ++i) tick();
     failures = 0;  // warm-up solves are not counted, as before
@@ -66,7 +66,7 @@ class OurWbcBench {
   }
 
   WholeBodyController wbc_;
-  const Scenario& sc_;
+  const Scenario &sc_;
   StateSequence states_;
   WbcOutput out_;
   VectorQ q_;
@@ -108,7 +108,7 @@ int main() {
   }
   emit("wbc.model_us_median", stats(tm).median_us, "us");
 
-  const TsidRun& tsid = tsid_bench.result();
+  const TsidRun &tsid = tsid_bench.result();
   const Stats ts = stats(tsid.tick_us);
   emit("wbc.tsid_us_median", ts.median_us, "us");
   emit("wbc.tsid_us_p99", ts.p99_us, "us");
@@ -122,8 +122,7 @@ int main() {
 
   if (ours.failures != 0) std::fprintf(stderr, "bench_wbc: %d of our WBC ticks failed\n", ours.failures);
   if (tsid.failures != 0) {
-    std::fprintf(stderr, "bench_wbc: %d TSID ticks failed, first: %s\n", tsid.failures,
-                 tsid.first_failure.c_str());
+    std::fprintf(stderr, "bench_wbc: %d TSID ticks failed, first: %s\n", tsid.failures, tsid.first_failure.c_str());
   }
   return ours.failures == 0 && tsid.failures == 0 ? 0 : 1;
 }

@@ -25,12 +25,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr double kTaskWeight = 1.0;                 // CoM and base orientation, same level
+constexpr double kTaskWeight = 1.0;                  // CoM and base orientation, same level
 constexpr double kForceRegularisationWeight = 1e-5;  // TSID's customary value
-constexpr double kMaxNormalForceN = 1000.0;         // ~2 robot weights per foot: never active
-constexpr double kBalanceToleranceRel = 1e-6;       // of m g: Newton's law, exact up to round-off
-constexpr double kWeightToleranceRel = 0.01;        // of m g, at rest in the nominal stance
-constexpr char kBaseFrame[] = "base";               // URDF base link
+constexpr double kMaxNormalForceN = 1000.0;          // ~2 robot weights per foot: never active
+constexpr double kBalanceToleranceRel = 1e-6;        // of m g: Newton's law, exact up to round-off
+constexpr double kWeightToleranceRel = 0.01;         // of m g, at rest in the nominal stance
+constexpr char kBaseFrame[] = "base";                // URDF base link
 
 Eigen::VectorXd constant(int n, double value) { return Eigen::VectorXd::Constant(n, value); }
 
@@ -48,7 +48,7 @@ struct TsidBench::Problem {
   TsidQpSize size;
   Eigen::VectorXd q = Eigen::VectorXd::Zero(kNq), v = Eigen::VectorXd::Zero(kNv);  // TSID's types
 
-  Problem(const RobotParams& params, const WbcSettings& settings, const Scenario& sc)
+  Problem(const RobotParams &params, const WbcSettings &settings, const Scenario &sc)
       : robot(build_pinocchio_robot(params), tsid::robots::RobotWrapper::FLOATING_BASE_SYSTEM),
         formulation("tsid", robot),
         com_task("com", robot),
@@ -83,9 +83,9 @@ struct TsidBench::Problem {
 
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const std::string frame = ankle_frame_name(leg);
-      auto c = std::make_unique<tsid::contacts::ContactPoint>(
-          "contact_" + frame, robot, frame, sc.contacts.sensed_normal_w[static_cast<size_t>(leg)],
-          settings.mu, settings.lambda_min_n, kMaxNormalForceN);
+      auto c = std::make_unique<tsid::contacts::ContactPoint>("contact_" + frame, robot, frame,
+                                                              sc.contacts.sensed_normal_w[static_cast<size_t>(leg)],
+                                                              settings.mu, settings.lambda_min_n, kMaxNormalForceN);
       // Rigid contact as in our priority 0: J a + J̇ v = 0, no position feedback.
       c->Kp(Eigen::VectorXd::Zero(3));
       c->Kd(Eigen::VectorXd::Zero(3));
@@ -99,7 +99,7 @@ struct TsidBench::Problem {
             static_cast<int>(formulation.nIn())};
   }
 
-  static std::string require_frame(const tsid::robots::RobotWrapper& r, const std::string& name) {
+  static std::string require_frame(const tsid::robots::RobotWrapper &r, const std::string &name) {
     if (!r.model().existFrame(name)) throw ConfigError("TSID benchmark: the URDF lacks frame " + name);
     return name;
   }
@@ -107,16 +107,15 @@ struct TsidBench::Problem {
   // Newton's law on the solution, sum of contact forces = m (a_com - g), and the plain
   // "the feet carry the robot": vertical sum against m g. Both relative to m g; TSID's
   // ContactPoint forces are in W.
-  void check_forces(const tsid::solvers::HQPOutput& sol, double& balance_error_rel,
-                    double& weight_deviation_rel) {
-    const Eigen::VectorXd& qdd = formulation.getAccelerations(sol);
+  void check_forces(const tsid::solvers::HQPOutput &sol, double &balance_error_rel, double &weight_deviation_rel) {
+    const Eigen::VectorXd &qdd = formulation.getAccelerations(sol);
     Eigen::Vector3d sum_f = Eigen::Vector3d::Zero();
-    for (const auto& c : contacts) sum_f += formulation.getContactForces(c->name(), sol);
+    for (const auto &c : contacts) sum_f += formulation.getContactForces(c->name(), sol);
     const double m = mass_kg();
     const Eigen::Vector3d g = robot.model().gravity.linear();
     // J_com qdd + drift from the wrapper's own terms (TaskComEquality::getAcceleration in
     // TSID 1.10 returns J qdd - drift, so it is not used here).
-    const pinocchio::Data& d = formulation.data();
+    const pinocchio::Data &d = formulation.data();
     const Eigen::Vector3d a_com = robot.Jcom(d) * qdd + robot.com_acc(d);
     balance_error_rel = (sum_f - m * (a_com - g)).norm() / (m * g.norm());
     weight_deviation_rel = std::abs(sum_f.z() - m * g.norm()) / (m * g.norm());
@@ -124,19 +123,19 @@ struct TsidBench::Problem {
 
   double mass_kg() const {
     double m = 0.0;
-    for (const auto& inertia : robot.model().inertias) m += inertia.mass();  // universe: 0
+    for (const auto &inertia : robot.model().inertias) m += inertia.mass();  // universe: 0
     return m;
   }
 };
 
-TsidBench::TsidBench(const RobotParams& params, const WbcSettings& settings, const Scenario& sc)
+TsidBench::TsidBench(const RobotParams &params, const WbcSettings &settings, const Scenario &sc)
     : p_(std::make_unique<Problem>(params, settings, sc)), states_(sc.q0) {
   run_.qp = p_->size;
   // At rest in the nominal stance every task is met with zero acceleration: the feet must
   // carry exactly the weight. (Under the state noise the CoM PD asks for up to ~0.4 g, so
   // the per-tick check is Newton's law instead.)
   const Eigen::VectorXd q0 = sc.q0, v0 = Eigen::VectorXd::Zero(kNv);
-  const tsid::solvers::HQPOutput& sol = p_->solver.solve(p_->formulation.computeProblemData(0.0, q0, v0));
+  const tsid::solvers::HQPOutput &sol = p_->solver.solve(p_->formulation.computeProblemData(0.0, q0, v0));
   double err = 0.0, dev = 0.0;
   if (sol.status == tsid::solvers::HQP_STATUS_OPTIMAL) p_->check_forces(sol, err, dev);
   run_.rest_weight_deviation_rel = dev;
@@ -156,15 +155,15 @@ void TsidBench::run(int ticks) {
 }
 
 bool TsidBench::tick(bool timed) {
-  Problem& p = *p_;
+  Problem &p = *p_;
   VectorQ q;
   VectorV v;
   states_.next(q, v);
   p.q = q;
   p.v = v;
   const auto t0 = Clock::now();
-  const tsid::solvers::HQPData& data = p.formulation.computeProblemData(0.0, p.q, p.v);
-  const tsid::solvers::HQPOutput& sol = p.solver.solve(data);
+  const tsid::solvers::HQPData &data = p.formulation.computeProblemData(0.0, p.q, p.v);
+  const tsid::solvers::HQPOutput &sol = p.solver.solve(data);
   const auto t1 = Clock::now();
   // Checked on every tick, warm-up included: a wrong answer fast is not a result.
   std::string failure;

@@ -15,7 +15,7 @@ inline double percentile(std::vector<double> samples, double p) {
   return samples[static_cast<size_t>(p * static_cast<double>(samples.size() - 1))];
 }
 
-inline void emit(const char* name, double value, const char* unit) {
+inline void emit(const char *name, double value, const char *unit) {
   std::printf("{\"name\": \"%s\", \"value\": %.3f, \"unit\": \"%s\"}\n", name, value, unit);
 }
 

@@ -19,7 +19,7 @@ struct Scenario {
   ContactInput contacts;
 };
 
-inline Scenario v_planks(RobotModel& model) {
+inline Scenario v_planks(RobotModel &model) {
   Scenario s;
   s.q0 = model.standing_configuration(0.6, -1.2);
   model.update(s.q0, VectorV::Zero());
@@ -40,8 +40,8 @@ inline Scenario v_planks(RobotModel& model) {
 // joint; the base pose stays nominal. Same seed, same sequence.
 class StateSequence {
  public:
-  explicit StateSequence(const VectorQ& q0) : q0_(q0), rng_(1234) {}
-  void next(VectorQ& q, VectorV& v) {
+  explicit StateSequence(const VectorQ &q0) : q0_(q0), rng_(1234) {}
+  void next(VectorQ &q, VectorV &v) {
     q = q0_;
     for (int k = 0; k < kNv; ++k) v(k) = 0.05 * g_(rng_);
     for (int k = 7; k < kNq; ++k) q(k) += 0.01 * g_(rng_);

@@ -15,8 +15,8 @@ class AllocScope {
  public:
   AllocScope() { alloc_counting(true); }
   ~AllocScope() { alloc_counting(false); }
-  AllocScope(const AllocScope&) = delete;
-  AllocScope& operator=(const AllocScope&) = delete;
+  AllocScope(const AllocScope &) = delete;
+  AllocScope &operator=(const AllocScope &) = delete;
 };
 
 }  // namespace sf::host::test

@@ -17,7 +17,7 @@ namespace sf::host::test {
 class BenchServer {
  public:
   // In `dir` (a fresh temporary folder, removed afterwards, when empty).
-  explicit BenchServer(const std::string& dir = "", const std::string& name = "foot_bus.sock") {
+  explicit BenchServer(const std::string &dir = "", const std::string &name = "foot_bus.sock") {
     if (dir.empty()) {
       char dir_template[] = "/tmp/sf_link_test_XXXXXX";
       dir_ = ::mkdtemp(dir_template);
@@ -30,7 +30,7 @@ class BenchServer {
     sockaddr_un addr{};
     addr.sun_family = AF_UNIX;
     std::strncpy(addr.sun_path, path_.c_str(), sizeof addr.sun_path - 1);
-    EXPECT_EQ(::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+    EXPECT_EQ(::bind(listen_fd_, reinterpret_cast<sockaddr *>(&addr), sizeof addr), 0);
     EXPECT_EQ(::listen(listen_fd_, 4), 0);
   }
   ~BenchServer() {
@@ -45,9 +45,9 @@ class BenchServer {
     conn_fd_ = -1;
   }
   int conn() const { return conn_fd_; }
-  const std::string& path() const { return path_; }
-  const std::string& dir() const { return dir_; }
-  void send_frame(uint32_t id, const uint8_t* data, uint8_t len) {
+  const std::string &path() const { return path_; }
+  const std::string &dir() const { return dir_; }
+  void send_frame(uint32_t id, const uint8_t *data, uint8_t len) {
     canfd_frame k{};
     k.can_id = id;
     k.len = len;
@@ -56,7 +56,7 @@ class BenchServer {
   }
   // Waits up to timeout_ms for one frame from the client; false on timeout.
   // timeout_ms 0: only what is already waiting.
-  bool recv_frame(canfd_frame& k, int timeout_ms = 1000) {
+  bool recv_frame(canfd_frame &k, int timeout_ms = 1000) {
     if (timeout_ms == 0) return ::recv(conn_fd_, &k, sizeof k, MSG_DONTWAIT) == static_cast<ssize_t>(sizeof k);
     timeval tv{timeout_ms / 1000, (timeout_ms % 1000) * 1000};
     ::setsockopt(conn_fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
@@ -68,6 +68,5 @@ class BenchServer {
   bool owns_dir_ = false;
   int listen_fd_ = -1, conn_fd_ = -1;
 };
-
 
 }  // namespace sf::host::test

@@ -17,10 +17,8 @@ namespace sf::host::test {
 
 // Physical values by signal name for one message, packed with sf_frame_encode.
 struct FrameBuilder {
-  explicit FrameBuilder(uint32_t frame_id) : id(frame_id), info(sf_msg_find(frame_id)) {
-    EXPECT_NE(info, nullptr);
-  }
-  FrameBuilder& set(const char* name, double value) {
+  explicit FrameBuilder(uint32_t frame_id) : id(frame_id), info(sf_msg_find(frame_id)) { EXPECT_NE(info, nullptr); }
+  FrameBuilder &set(const char *name, double value) {
     for (int i = 0; i < info->signal_count; ++i) {
       if (std::strcmp(info->signals[i].name, name) == 0) {
         values[i] = value;
@@ -30,9 +28,9 @@ struct FrameBuilder {
     ADD_FAILURE() << "no signal " << name;
     return *this;
   }
-  int pack(uint8_t counter, uint8_t* out) const { return sf_frame_encode(id, values, counter, out, 64); }
+  int pack(uint8_t counter, uint8_t *out) const { return sf_frame_encode(id, values, counter, out, 64); }
   uint32_t id;
-  const sf_msg_info_t* info;
+  const sf_msg_info_t *info;
   double values[SF_MSG_MAX_SIGNALS] = {};
 };
 
@@ -47,10 +45,8 @@ inline FrameBuilder foot_state(int node) {
 }
 
 struct DriverFixture : ::testing::Test {
-  DriverFixture() : link(open_bench(server.path())), driver(*link, FootDriverSettings{}) {
-    server.accept_client();
-  }
-  void deliver(const FrameBuilder& b, uint8_t counter, uint64_t now_us) {
+  DriverFixture() : link(open_bench(server.path())), driver(*link, FootDriverSettings{}) { server.accept_client(); }
+  void deliver(const FrameBuilder &b, uint8_t counter, uint64_t now_us) {
     uint8_t buf[64];
     const int len = b.pack(counter, buf);
     ASSERT_GT(len, 0);
@@ -65,8 +61,8 @@ struct DriverFixture : ::testing::Test {
 };
 
 // Decodes what the driver sent, as the foot would.
-inline double field(const canfd_frame& k, const char* name) {
-  const sf_msg_info_t* info = nullptr;
+inline double field(const canfd_frame &k, const char *name) {
+  const sf_msg_info_t *info = nullptr;
   double v[SF_MSG_MAX_SIGNALS];
   EXPECT_EQ(sf_frame_decode(nullptr, k.can_id, k.data, k.len, &info, v, nullptr), SF_FRAME_OK);
   for (int i = 0; info && i < info->signal_count; ++i) {

@@ -19,8 +19,8 @@ std::array<Eigen::Vector3d, kNumLegs> stance_feet() {
           Eigen::Vector3d(-0.35, -0.2, -0.45)};
 }
 
-Legs legs_at(const Eigen::Matrix3d& r_wb, const Eigen::Vector3d& p_wb, bool contact,
-             const std::array<Eigen::Vector3d, kNumLegs>& feet_w) {
+Legs legs_at(const Eigen::Matrix3d &r_wb, const Eigen::Vector3d &p_wb, bool contact,
+             const std::array<Eigen::Vector3d, kNumLegs> &feet_w) {
   Legs l;
   for (int i = 0; i < kNumLegs; ++i) {
     l[i].ankle_pos_b = r_wb.transpose() * (feet_w[i] - p_wb);
@@ -30,14 +30,14 @@ Legs legs_at(const Eigen::Matrix3d& r_wb, const Eigen::Vector3d& p_wb, bool cont
   return l;
 }
 
-ImuSample still_sample(const Eigen::Vector3d& accel_bias = Eigen::Vector3d::Zero()) {
+ImuSample still_sample(const Eigen::Vector3d &accel_bias = Eigen::Vector3d::Zero()) {
   ImuSample s;
   s.accel_mps2 = Eigen::Vector3d(0.0, 0.0, kG) + accel_bias;
   return s;
 }
 
 // Initialises a filter on a still, level robot standing at the origin.
-void initialise(BaseEstimator& f, double& t, const Legs& legs) {
+void initialise(BaseEstimator &f, double &t, const Legs &legs) {
   for (int k = 0; k < f.settings().init_samples; ++k, t += kDt) f.propagate(still_sample(), t, legs);
   ASSERT_TRUE(f.initialised());
 }
@@ -164,10 +164,10 @@ TEST(BaseEstimator, BadSamplesAreRejectedAndCountedAndTheFilterRunsOn) {
   err.device_error = true;
   ImuSample wild = still_sample();
   wild.gyro_radps.y() = 1e4;
-  for (const ImuSample& s : {nan, inf, sat, err, wild}) {
+  for (const ImuSample &s : {nan, inf, sat, err, wild}) {
     EXPECT_FALSE(f.propagate(s, t += kDt, stance));
   }
-  const auto& c = f.counters().imu_rejected;
+  const auto &c = f.counters().imu_rejected;
   EXPECT_EQ(c[static_cast<size_t>(ImuReject::kNonFinite)], 2u);
   EXPECT_EQ(c[static_cast<size_t>(ImuReject::kSaturated)], 1u);
   EXPECT_EQ(c[static_cast<size_t>(ImuReject::kDeviceError)], 1u);
@@ -192,8 +192,9 @@ TEST(BaseEstimator, InitialisesTiltFromGravityWithYawZeroAndTheImuLeverArm) {
   s.p_bi = Eigen::Vector3d(0.2488, 0.00835, 0.04628);
   BaseEstimator f(s);
   // Base pitched 10 deg nose down and yawed 40 deg: the IMU sees gravity tilted.
-  const Eigen::Matrix3d r_wb = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(0.1745, Eigen::Vector3d::UnitY())).toRotationMatrix();
+  const Eigen::Matrix3d r_wb =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1745, Eigen::Vector3d::UnitY()))
+          .toRotationMatrix();
   ImuSample imu;
   imu.accel_mps2 = (r_wb * s.r_bi).transpose() * Eigen::Vector3d(0, 0, kG);
   double t = 0.0;
@@ -203,7 +204,7 @@ TEST(BaseEstimator, InitialisesTiltFromGravityWithYawZeroAndTheImuLeverArm) {
   const Eigen::Matrix3d r = e.quat_wb.toRotationMatrix();
   // tilt: gravity seen in the base frame
   EXPECT_NEAR((r.transpose() * Eigen::Vector3d::UnitZ()).dot(r_wb.transpose() * Eigen::Vector3d::UnitZ()), 1.0, 1e-9);
-  EXPECT_NEAR(std::atan2(r(1, 0), r(0, 0)), 0.0, 1e-9);                                        // yaw 0
+  EXPECT_NEAR(std::atan2(r(1, 0), r(0, 0)), 0.0, 1e-9);  // yaw 0
   EXPECT_LT(e.pos_w.norm(), 1e-12);
   // A moving robot does not initialise: the window restarts.
   BaseEstimator g(s);

@@ -15,8 +15,8 @@
 namespace sf::host {
 namespace {
 
-bool parse(const std::string& s, CommandMessage& m, std::string& why) {
-  const char* w = "";
+bool parse(const std::string &s, CommandMessage &m, std::string &why) {
+  const char *w = "";
   const bool ok = parse_command_message(s.data(), s.size(), m, &w);
   why = w;
   return ok;
@@ -64,7 +64,7 @@ TEST(CommandMessage, RefusesMalformedMessagesWithAReason) {
       {std::string("vel\0 1 2 3", 10), "not printable ASCII"},
       {std::string(200, 'a'), "longer than 128 bytes"},
   };
-  for (const auto& b : bad) {
+  for (const auto &b : bad) {
     EXPECT_FALSE(parse(b.text, m, why)) << b.text;
     EXPECT_NE(why.find(b.reason), std::string::npos) << b.text << " -> " << why;
     EXPECT_EQ(m.verb, CommandVerb::kWalk) << "a refused message changed the output";
@@ -100,9 +100,9 @@ TEST(CommandEndpoint, UdpRoundTripOnLoopback) {
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  ASSERT_EQ(::bind(probe, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  ASSERT_EQ(::bind(probe, reinterpret_cast<sockaddr *>(&a), sizeof a), 0);
   socklen_t len = sizeof a;
-  ::getsockname(probe, reinterpret_cast<sockaddr*>(&a), &len);
+  ::getsockname(probe, reinterpret_cast<sockaddr *>(&a), &len);
   const int port = ntohs(a.sin_port);
   ::close(probe);
   CommandEndpoint ep(port);
@@ -110,9 +110,9 @@ TEST(CommandEndpoint, UdpRoundTripOnLoopback) {
 
   int client = ::socket(AF_INET, SOCK_DGRAM, 0);
   const char msg[] = "vel 0.2 0 0";
-  ASSERT_GT(::sendto(client, msg, sizeof msg - 1, 0, reinterpret_cast<sockaddr*>(&a), sizeof a), 0);
+  ASSERT_GT(::sendto(client, msg, sizeof msg - 1, 0, reinterpret_cast<sockaddr *>(&a), sizeof a), 0);
   CommandMessage m;
-  const char* why = "";
+  const char *why = "";
   int r = 0;
   for (int k = 0; k < 1000 && r == 0; ++k) {
     r = ep.poll(m, &why);
@@ -128,7 +128,7 @@ TEST(CommandEndpoint, UdpRoundTripOnLoopback) {
   ASSERT_EQ(n, 9);
   EXPECT_STREQ(buf, "status ok");
   const char junk[] = "jump";
-  ::sendto(client, junk, sizeof junk - 1, 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  ::sendto(client, junk, sizeof junk - 1, 0, reinterpret_cast<sockaddr *>(&a), sizeof a);
   r = 0;
   for (int k = 0; k < 1000 && r == 0; ++k) {
     r = ep.poll(m, &why);

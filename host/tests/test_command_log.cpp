@@ -17,16 +17,16 @@ namespace {
 
 class NullLink : public CanLink {
  public:
-  bool send(const CanFrame&) override { return true; }
-  RecvStatus receive(CanFrame&, int) override { return RecvStatus::kTimeout; }
-  const LinkStats& stats() const override { return stats_; }
+  bool send(const CanFrame &) override { return true; }
+  RecvStatus receive(CanFrame &, int) override { return RecvStatus::kTimeout; }
+  const LinkStats &stats() const override { return stats_; }
   std::string describe() const override { return "null"; }
 
  private:
   LinkStats stats_;
 };
 
-std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+std::vector<std::vector<std::string>> read_csv(const std::string &path) {
   std::ifstream in(path);
   std::vector<std::vector<std::string>> rows;
   std::string line;
@@ -40,9 +40,7 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   return rows;
 }
 
-std::string temp_path(const char* name) {
-  return (testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name);
-}
+std::string temp_path(const char *name) { return (testing::TempDir() + "/" + std::to_string(getpid()) + "_" + name); }
 
 TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
@@ -69,10 +67,10 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   }
   const auto rows = read_csv(path);
   ASSERT_EQ(rows.size(), 3u);
-  const auto& h = rows[0];
+  const auto &h = rows[0];
   ASSERT_EQ(h.size(), 13u + 4u * 17u);
-  for (const auto& r : rows) EXPECT_EQ(r.size(), h.size());
-  auto col = [&](const std::string& name) {
+  for (const auto &r : rows) EXPECT_EQ(r.size(), h.size());
+  auto col = [&](const std::string &name) {
     for (size_t k = 0; k < h.size(); ++k) {
       if (h[k] == name) return k;
     }
@@ -86,7 +84,7 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   EXPECT_EQ(rows[1][col("plane_status")], "none");
   EXPECT_EQ(rows[1][col("t_s")], "0.0025");
   // WBC tick: forces at 3 decimals (correctly rounded, sign kept), unit vectors at 5.
-  const auto& r = rows[2];
+  const auto &r = rows[2];
   EXPECT_EQ(r[col("tick")], "1000");
   EXPECT_EQ(r[col("phase")], "wbc");
   EXPECT_EQ(r[col("mode")], "terrain_aware");
@@ -109,22 +107,21 @@ TEST(CommandLog, AnUnwritableFileIsNamed) {
   try {
     CommandLog log("/nonexistent/dir/host_commands.csv");
     FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const std::runtime_error &e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/host_commands.csv"), std::string::npos);
   }
 }
 
 TEST(CommandLog, OnTheBenchTheLogGoesIntoTheRunFolderUnlessTurnedOff) {
   const std::string dir = temp_path("cfg");
-  auto write = [&](const std::string& text) {
+  auto write = [&](const std::string &text) {
     const std::string path = dir + ".yaml";
     std::ofstream(path) << text;
     return load_footd_config(path);
   };
   EXPECT_EQ(write("links: {bench_dir: /run/x}\n").command_log_file, "/run/x/host_commands.csv");
   EXPECT_EQ(write("links: {bench_dir: /run/x}\nlog: {command_file: \"\"}\n").command_log_file, "");
-  EXPECT_EQ(write("links: {bench_dir: /run/x}\nlog: {command_file: /tmp/c.csv}\n").command_log_file,
-            "/tmp/c.csv");
+  EXPECT_EQ(write("links: {bench_dir: /run/x}\nlog: {command_file: /tmp/c.csv}\n").command_log_file, "/tmp/c.csv");
   EXPECT_EQ(write("links: {foot_bus: {type: socketcan, interface: can0}, robot_bus: {type: socketcan, "
                   "interface: can1}}\n")
                 .command_log_file,

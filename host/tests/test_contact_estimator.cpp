@@ -23,7 +23,7 @@ ContactEvidence evidence(double force_n, bool flag, double speed_mps, double hei
 }
 
 // Ticks until the estimator reports `want` (-1: never within `max`).
-int latency(LegContactEstimator& c, const ContactEvidence& e, LegContactState want, int max = 200) {
+int latency(LegContactEstimator &c, const ContactEvidence &e, LegContactState want, int max = 200) {
   for (int k = 0; k < max; ++k)
     if (c.update(e).state == want) return k;
   return -1;

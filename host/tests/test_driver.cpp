@@ -22,14 +22,15 @@ using test::FrameBuilder;
 
 TEST_F(DriverFixture, DecodesFootStateIntoTheRightFoot) {
   deliver(foot_state(3), 0, 1000);  // node 3 = LH = canonical leg 2
-  const FootState& f = driver.foot(2);
+  const FootState &f = driver.foot(2);
   ASSERT_TRUE(f.received);
   EXPECT_TRUE(f.valid);
   EXPECT_EQ(f.sample_time_us, 12345u);
   EXPECT_NEAR(f.force_n.z(), 130.0, 0.04);
   EXPECT_NEAR(f.force_n.x(), 4.0, 0.02);
   EXPECT_NEAR(f.torque_nm.y(), 0.5, 0.001);
-  EXPECT_NEAR(f.q_w1f.angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))), 0.0, 1e-4);
+  EXPECT_NEAR(f.q_w1f.angularDistance(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()))), 0.0,
+              1e-4);
   EXPECT_EQ(f.contact, FootContact::kStance);
   EXPECT_EQ(f.hint_echo, ContactHintValue::kStance);
   EXPECT_TRUE(f.orientation_usable());
@@ -74,7 +75,7 @@ TEST_F(DriverFixture, SilentFootTurnsStaleThenRecovers) {
   driver.check_validity(8500);
   EXPECT_TRUE(driver.foot(1).valid);
   EXPECT_EQ(driver.foot(1).age_us, 7500u);  // two 400 Hz frames missed: still fresh
-  driver.check_validity(9001);  // three missed: stale, within 10 ms of the last frame
+  driver.check_validity(9001);              // three missed: stale, within 10 ms of the last frame
   EXPECT_TRUE(driver.foot(1).stale);
   EXPECT_FALSE(driver.foot(1).valid);
   EXPECT_EQ(driver.foot(1).stale_events, 1u);
@@ -124,7 +125,6 @@ TEST_F(DriverFixture, HeartbeatAndParamReplyAreKept) {
   EXPECT_NEAR(driver.foot(0).param_value, 0.02, 1e-7);
 }
 
-
 TEST_F(DriverFixture, CommandsReachTheBusEncoded) {
   canfd_frame k{};
   ASSERT_TRUE(driver.tare(1));
@@ -144,8 +144,8 @@ TEST_F(DriverFixture, CommandsReachTheBusEncoded) {
   EXPECT_EQ(field(k, "Op"), 1.0);
   EXPECT_EQ(field(k, "ParamId"), 16.0);
   EXPECT_FLOAT_EQ(static_cast<float>(field(k, "Value")), 42.5f);
-  ASSERT_TRUE(driver.contact_hint({ContactHintValue::kStance, ContactHintValue::kSwing,
-                                   ContactHintValue::kStance, ContactHintValue::kNone}));
+  ASSERT_TRUE(driver.contact_hint(
+      {ContactHintValue::kStance, ContactHintValue::kSwing, ContactHintValue::kStance, ContactHintValue::kNone}));
   ASSERT_TRUE(server.recv_frame(k));
   EXPECT_EQ(k.can_id, 0x03Fu);
   EXPECT_EQ(field(k, "Hint_RF"), 1.0);
@@ -160,7 +160,7 @@ TEST_F(DriverFixture, CommandsReachTheBusEncoded) {
 // A robot bus on the bench transport, with the bench side sending frames (members are
 // initialised in order: server, client link, accept, bus).
 struct RobotBusFixture : ::testing::Test {
-  void send(const FrameBuilder& b, uint8_t counter) {
+  void send(const FrameBuilder &b, uint8_t counter) {
     uint8_t buf[64];
     const int len = b.pack(counter, buf);
     ASSERT_GT(len, 0);
@@ -208,7 +208,7 @@ TEST_F(RobotBusFixture, LockstepTickCarriesStateAndCommands) {
   EXPECT_FALSE(bus.state_complete(8));
   EXPECT_EQ(bus.joint_state_age_ticks(7), 0u);
   EXPECT_EQ(bus.base_state_age_ticks(7), 0u);
-  const char* oldest = nullptr;
+  const char *oldest = nullptr;
   EXPECT_EQ(bus.joint_state_age_ticks(10, &oldest), 3u);
   EXPECT_STREQ(oldest, "JointState_LF");
   EXPECT_EQ(bus.base_state_age_ticks(9, &oldest), 2u);

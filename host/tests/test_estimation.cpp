@@ -21,16 +21,14 @@ Matrix3d rx(double a) { return AngleAxisd(a, Vector3d::UnitX()).matrix(); }
 Matrix3d ry(double a) { return AngleAxisd(a, Vector3d::UnitY()).matrix(); }
 Matrix3d rz(double a) { return AngleAxisd(a, Vector3d::UnitZ()).matrix(); }
 
-double angle_between(const Matrix3d& a, const Matrix3d& b) {
-  return AngleAxisd(a.transpose() * b).angle();
-}
+double angle_between(const Matrix3d &a, const Matrix3d &b) { return AngleAxisd(a.transpose() * b).angle(); }
 
 struct Case {
   Matrix3d r_ws, r_wf, r_w1f;
   double pitch, roll, yaw;
 };
 
-Case make_case(const Matrix3d& r_ws, double pitch, double roll, double yaw) {
+Case make_case(const Matrix3d &r_ws, double pitch, double roll, double yaw) {
   Case c{r_ws, r_ws * ry(pitch) * rx(roll), Matrix3d(), pitch, roll, yaw};
   c.r_w1f = rz(-yaw) * c.r_wf;  // the filter's W' lags W by the drift yaw
   return c;
@@ -49,7 +47,7 @@ TEST(DriftCorrection, RandomRotationsRecoverAnkleAnglesAndYaw) {
     ASSERT_TRUE(solve_ankle_constraint(c.r_ws, c.r_w1f, AnkleLimits{}, sol));
     // Both are exact solutions of eq. 6; one of them is the true configuration.
     bool found_truth = false;
-    for (const AnkleSolution& s : sol) {
+    for (const AnkleSolution &s : sol) {
       const Matrix3d lhs = c.r_ws * ry(s.pitch_rad) * rx(s.roll_rad);
       const Matrix3d rhs = rz(s.yaw_rad) * c.r_w1f;
       EXPECT_LT((lhs - rhs).norm(), 1e-6) << "case " << i;
@@ -80,8 +78,7 @@ TEST(DriftCorrection, NearSingularFootPointingVerticalIsNotCorrected) {
   DriftCorrector corrector;
   // Establish a drift estimate from a regular pose first.
   const Case good = make_case(rz(0.4) * ry(0.3), 0.1, 0.05, 0.7);
-  ASSERT_EQ(corrector.update(Quaterniond(good.r_ws), Quaterniond(good.r_w1f)).status,
-            DriftStatus::kCorrected);
+  ASSERT_EQ(corrector.update(Quaterniond(good.r_ws), Quaterniond(good.r_w1f)).status, DriftStatus::kCorrected);
   ASSERT_NEAR(corrector.yaw_drift_rad(), 0.7, 1e-9);
   // Foot x axis exactly vertical: R_WS Ry(pitch) e_x = -e_z when R_WS = Ry(pi/2 - pitch).
   for (double offset : {0.0, 1e-9, 1e-8}) {
@@ -102,9 +99,8 @@ TEST(DriftCorrection, CloseToSingularStillSolvesAccurately) {
   const DriftResult r = corrector.update(Quaterniond(c.r_ws), Quaterniond(c.r_w1f));
   ASSERT_NE(r.status, DriftStatus::kSingular);
   bool found = false;
-  for (const AnkleSolution& s : r.solutions) {
-    found |= std::abs(std::remainder(s.yaw_rad - 0.25, 2 * M_PI)) < 1e-6 &&
-             std::abs(s.pitch_rad - pitch) < 1e-6;
+  for (const AnkleSolution &s : r.solutions) {
+    found |= std::abs(std::remainder(s.yaw_rad - 0.25, 2 * M_PI)) < 1e-6 && std::abs(s.pitch_rad - pitch) < 1e-6;
   }
   EXPECT_TRUE(found);
 }
@@ -117,17 +113,15 @@ TEST(DriftCorrection, BothSolutionsWithinLimitsLeavesDriftUncorrected) {
   // there both roots give ankle angles inside the limits: the drift must not be corrected.
   DriftCorrector corrector;
   const Case good = make_case(ry(0.2), 0.0, 0.0, -0.3);
-  ASSERT_EQ(corrector.update(Quaterniond(good.r_ws), Quaterniond(good.r_w1f)).status,
-            DriftStatus::kCorrected);
+  ASSERT_EQ(corrector.update(Quaterniond(good.r_ws), Quaterniond(good.r_w1f)).status, DriftStatus::kCorrected);
   for (double pitch : {-10.0 * kDeg, 0.0, 12.0 * kDeg}) {
     for (double off : {0.0, 0.2 * kDeg, -0.2 * kDeg}) {
       const Case c = make_case(rz(0.9) * ry(M_PI / 2 + off) * rz(M_PI / 4) * ry(-pitch), pitch, 3 * kDeg, 1.1);
       const DriftResult r = corrector.update(Quaterniond(c.r_ws), Quaterniond(c.r_w1f));
       ASSERT_NE(r.status, DriftStatus::kSingular);
       EXPECT_TRUE(r.solutions[0].within_limits && r.solutions[1].within_limits)
-          << pitch << " " << off << ": " << r.solutions[0].pitch_rad << "/"
-          << r.solutions[0].roll_rad << " " << r.solutions[1].pitch_rad << "/"
-          << r.solutions[1].roll_rad;
+          << pitch << " " << off << ": " << r.solutions[0].pitch_rad << "/" << r.solutions[0].roll_rad << " "
+          << r.solutions[1].pitch_rad << "/" << r.solutions[1].roll_rad;
       EXPECT_EQ(r.status, DriftStatus::kAmbiguous);
       EXPECT_NEAR(r.yaw_drift_rad, -0.3, 1e-12) << "previous drift held";
     }
@@ -145,8 +139,7 @@ TEST(DriftCorrection, NoSolutionWithinLimitsIsReported) {
 TEST(SurfaceFrame, OrthonormalWithHeadingAlongTorso) {
   std::mt19937 rng(3);
   for (int i = 0; i < 200; ++i) {
-    const Matrix3d r_wb = rz(std::uniform_real_distribution<double>(-M_PI, M_PI)(rng)) *
-                          ry(0.2 * std::sin(i));
+    const Matrix3d r_wb = rz(std::uniform_real_distribution<double>(-M_PI, M_PI)(rng)) * ry(0.2 * std::sin(i));
     const Vector3d n = (Vector3d::UnitZ() + 0.6 * Vector3d::Random()).normalized();
     const SurfaceFrame f = surface_frame(n, r_wb);
     Matrix3d basis;
@@ -183,8 +176,8 @@ TEST(PlaneFit, NoisyPointsGiveLeastSquaresNormalAndResidual) {
   // V planks: feet at different heights; the best plane is tilted, residual nonzero.
   Eigen::Matrix3Xd pts(3, 4);
   pts << 0.45, 0.45, -0.45, -0.45,  //
-      0.3, -0.3, 0.3, -0.3,           //
-      0.02, -0.02, -0.02, 0.02;       // twisted: no plane fits exactly
+      0.3, -0.3, 0.3, -0.3,         //
+      0.02, -0.02, -0.02, 0.02;     // twisted: no plane fits exactly
   PlaneFit fit;
   const PlaneFitResult r = fit.fit(pts);
   EXPECT_EQ(r.status, PlaneFitStatus::kFitted);

@@ -16,7 +16,7 @@ using test::foot_state;
 using test::FrameBuilder;
 
 struct Recorder : FootEventSink {
-  void on_foot_event(const FootEvent& e) override { events.push_back(e); }
+  void on_foot_event(const FootEvent &e) override { events.push_back(e); }
   std::vector<FootEvent> events;
 };
 
@@ -40,7 +40,7 @@ struct SupervisorFixture : test::DriverFixture {
   }
   int count(FootEventKind kind, int leg) const {
     int n = 0;
-    for (const FootEvent& e : recorder.events) n += e.kind == kind && e.leg == leg;
+    for (const FootEvent &e : recorder.events) n += e.kind == kind && e.leg == leg;
     return n;
   }
   // The reason of the latest event of that kind for that leg.

@@ -29,7 +29,7 @@ struct TempDir {
     path = ::mkdtemp(t);
   }
   ~TempDir() { std::system(("rm -rf " + path).c_str()); }
-  std::string write(const std::string& name, const std::string& text) const {
+  std::string write(const std::string &name, const std::string &text) const {
     const std::string p = path + "/" + name;
     std::ofstream(p) << text;
     return p;
@@ -37,7 +37,7 @@ struct TempDir {
   std::string path;
 };
 
-const char* kValid =
+const char *kValid =
     "links:\n"
     "  bench_dir: run\n"
     "controller:\n"
@@ -46,11 +46,11 @@ const char* kValid =
     "feet:\n"
     "  stale_after_ms: 30\n";
 
-std::string config_error(const std::string& text) {
+std::string config_error(const std::string &text) {
   TempDir d;
   try {
     load_footd_config(d.write("footd.yaml", text));
-  } catch (const FootdConfigError& e) {
+  } catch (const FootdConfigError &e) {
     return e.what();
   }
   return "";
@@ -75,16 +75,15 @@ TEST(FootdConfig, LocomotionProfileAndLimits) {
   TempDir d;
   const FootdConfig off = load_footd_config(d.write("off.yaml", kValid));
   EXPECT_FALSE(off.locomotion);  // no section: footd only stands
-  const FootdConfig c = load_footd_config(d.write(
-      "footd.yaml", std::string(kValid) +
-                        "locomotion:\n"
-                        "  gait: {period_s: 0.75, duty: 0.62}\n"
-                        "  limits: {vx_mps: 0.5}\n"
-                        "  profile:\n"
-                        "    - {t_s: 3, vx_mps: 0.0}\n"
-                        "    - {t_s: 5, ramp_s: 2, vx_mps: 0.3, wz_radps: 0.1}\n"
-                        "    - {t_s: 9, walk: false}\n"
-                        "command: {udp_port: 0}\n"));
+  const FootdConfig c = load_footd_config(
+      d.write("footd.yaml", std::string(kValid) + "locomotion:\n"
+                                                  "  gait: {period_s: 0.75, duty: 0.62}\n"
+                                                  "  limits: {vx_mps: 0.5}\n"
+                                                  "  profile:\n"
+                                                  "    - {t_s: 3, vx_mps: 0.0}\n"
+                                                  "    - {t_s: 5, ramp_s: 2, vx_mps: 0.3, wz_radps: 0.1}\n"
+                                                  "    - {t_s: 9, walk: false}\n"
+                                                  "command: {udp_port: 0}\n"));
   EXPECT_TRUE(c.locomotion);
   EXPECT_EQ(c.walking.gait.period_s, 0.75);
   EXPECT_EQ(c.walking.gait.duty, 0.62);
@@ -103,19 +102,22 @@ TEST(FootdConfig, LocomotionProfileAndLimits) {
   EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  profile:\n    - {t_s: 5, walk: maybe}\n")
                 .find("'locomotion.profile[0].walk' must be true or false"),
             std::string::npos);
-  EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  gait: {duty: 0.4}\n").find("'locomotion.gait.duty' must be in"),
+  EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  gait: {duty: 0.4}\n")
+                .find("'locomotion.gait.duty' must be in"),
             std::string::npos);
-  EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  profile: 3\n").find("'locomotion.profile' must be a list"),
-            std::string::npos);
+  EXPECT_NE(
+      config_error(std::string(kValid) + "locomotion:\n  profile: 3\n").find("'locomotion.profile' must be a list"),
+      std::string::npos);
   EXPECT_NE(config_error(std::string(kValid) + "command: {udp_port: 70000}\n").find("'command.udp_port' must be in"),
             std::string::npos);
 }
 
 TEST(FootdConfig, SocketCanLinks) {
   TempDir d;
-  const FootdConfig c = load_footd_config(d.write(
-      "f.yaml", "links:\n  foot_bus: {type: socketcan, interface: can0}\n"
-                "  robot_bus: {type: socketcan, interface: can1}\nloop: {clock: wall}\n"));
+  const FootdConfig c =
+      load_footd_config(d.write("f.yaml",
+                                "links:\n  foot_bus: {type: socketcan, interface: can0}\n"
+                                "  robot_bus: {type: socketcan, interface: can1}\nloop: {clock: wall}\n"));
   EXPECT_EQ(c.foot_bus.type, LinkConfig::Type::kSocketCan);
   EXPECT_EQ(c.foot_bus.interface, "can0");
   EXPECT_EQ(c.robot_bus.interface, "can1");
@@ -123,8 +125,8 @@ TEST(FootdConfig, SocketCanLinks) {
 }
 
 struct BadCase {
-  const char* yaml;
-  const char* expect;  // substring of the error
+  const char *yaml;
+  const char *expect;  // substring of the error
 };
 
 TEST(FootdConfig, BadFilesAreRefusedByName) {
@@ -136,7 +138,8 @@ TEST(FootdConfig, BadFilesAreRefusedByName) {
       {"links: {bench_dir: r}\ncontroller: {gamma: 1.5}\n", "'controller.gamma' must be in [0, 1]"},
       {"links: {bench_dir: r}\ncontroller: {mode: fancy}\n", "'controller.mode' must be 'standard' or 'terrain_aware'"},
       {"links: {bench_dir: r}\ncontroller: {solver: osqp}\n", "'controller.solver'"},
-      {"links: {bench_dir: r}\ncontroller: {torque_limit_nm: 120}\n", "'controller.torque_limit_nm' must be in [1, 80]"},
+      {"links: {bench_dir: r}\ncontroller: {torque_limit_nm: 120}\n",
+       "'controller.torque_limit_nm' must be in [1, 80]"},
       {"links: {bench_dir: r}\ncontroller: {gains: {com: {kp: -1}}}\n", "'controller.gains.com.kp'"},
       {"controller: {mode: standard}\n", "'links' is required"},
       {"links: {foot_bus: {type: usb}}\n", "'links.foot_bus.type' must be 'bench' or 'socketcan'"},
@@ -154,7 +157,7 @@ TEST(FootdConfig, BadFilesAreRefusedByName) {
       {"links:\n  bench_dir: r\ncontroller:\n  gamma: 0.5\n  mu: 0.4\n  gamma: 0.7\n",
        "footd.yaml:6: 'controller.gamma' is given twice (first on line 4)"},
   };
-  for (const BadCase& c : cases) {
+  for (const BadCase &c : cases) {
     const std::string err = config_error(c.yaml);
     EXPECT_NE(err.find(c.expect), std::string::npos) << "yaml:\n" << c.yaml << "\nerror: " << err;
     EXPECT_NE(err.find("footd.yaml"), std::string::npos) << "the message names the file: " << err;
@@ -163,7 +166,7 @@ TEST(FootdConfig, BadFilesAreRefusedByName) {
   try {
     load_footd_config("/nonexistent/footd.yaml");
     FAIL();
-  } catch (const FootdConfigError& e) {
+  } catch (const FootdConfigError &e) {
     EXPECT_NE(std::string(e.what()).find("cannot read"), std::string::npos);
   }
 }
@@ -175,15 +178,14 @@ TEST(FootdConfig, DirectoryIsNamed) {
   try {
     load_footd_config(d.path);
     FAIL();
-  } catch (const FootdConfigError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind(d.path + ": is a directory, not a configuration file", 0), 0u)
-        << e.what();
+  } catch (const FootdConfigError &e) {
+    EXPECT_EQ(std::string(e.what()).rfind(d.path + ": is a directory, not a configuration file", 0), 0u) << e.what();
   }
 }
 
-int run_footd(const std::string& args, std::string* output) {
+int run_footd(const std::string &args, std::string *output) {
   const std::string cmd = std::string(SF_FOOTD_PATH) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
+  FILE *p = popen(cmd.c_str(), "r");
   char buf[4096];
   std::string out;
   size_t n;
@@ -216,8 +218,8 @@ TEST(FootdCli, SigtermStopsCleanlyWhileWaitingForTheBench) {
   BenchServer foot_bus(d.path, "foot_bus.sock"), robot_bus(d.path, "robot_bus.sock");
   const std::string cfg = d.write("footd.yaml", "links: {bench_dir: .}\nlog: {file: footd.log}\n");
   const std::string exe = SF_FOOTD_PATH;
-  char* argv[] = {const_cast<char*>(exe.c_str()), const_cast<char*>("--config"),
-                  const_cast<char*>(cfg.c_str()), nullptr};
+  char *argv[] = {const_cast<char *>(exe.c_str()), const_cast<char *>("--config"), const_cast<char *>(cfg.c_str()),
+                  nullptr};
   pid_t pid = 0;
   ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv, environ), 0);
   foot_bus.accept_client();
@@ -237,25 +239,25 @@ TEST(FootdCli, SigtermStopsCleanlyWhileWaitingForTheBench) {
 
 struct Packer {
   explicit Packer(uint32_t id) : id_(id), info_(sf_msg_find(id)) {}
-  Packer& set(const char* name, double v) {
+  Packer &set(const char *name, double v) {
     for (int i = 0; i < info_->signal_count; ++i) {
       if (std::strcmp(info_->signals[i].name, name) == 0) values_[i] = v;
     }
     return *this;
   }
-  void send(BenchServer& s, uint8_t counter) {
+  void send(BenchServer &s, uint8_t counter) {
     uint8_t buf[64];
     const int len = sf_frame_encode(id_, values_, counter, buf, sizeof buf);
     ASSERT_GT(len, 0);
     s.send_frame(id_, buf, static_cast<uint8_t>(len));
   }
   uint32_t id_;
-  const sf_msg_info_t* info_;
+  const sf_msg_info_t *info_;
   double values_[SF_MSG_MAX_SIGNALS] = {};
 };
 
-double decoded(const canfd_frame& k, const char* name) {
-  const sf_msg_info_t* info = nullptr;
+double decoded(const canfd_frame &k, const char *name) {
+  const sf_msg_info_t *info = nullptr;
   double v[SF_MSG_MAX_SIGNALS];
   if (sf_frame_decode(nullptr, k.can_id, k.data, k.len, &info, v, nullptr) != SF_FRAME_OK) return std::nan("");
   for (int i = 0; i < info->signal_count; ++i) {
@@ -267,8 +269,8 @@ double decoded(const canfd_frame& k, const char* name) {
 // One tick of a robot standing still: FootState of four loaded feet and JointState at the
 // standing configuration q, plus joint_offset_rad(leg, joint) where a test wants a bad reading.
 template <class Offset>
-void send_standing_feet_and_joints(BenchServer& foot_bus, BenchServer& robot_bus, const RobotModel& model,
-                                   const VectorQ& q, int tick, Offset joint_offset_rad) {
+void send_standing_feet_and_joints(BenchServer &foot_bus, BenchServer &robot_bus, const RobotModel &model,
+                                   const VectorQ &q, int tick, Offset joint_offset_rad) {
   const uint8_t c = static_cast<uint8_t>(tick);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     Packer fs(0x021 + static_cast<uint32_t>(leg));
@@ -277,7 +279,7 @@ void send_standing_feet_and_joints(BenchServer& foot_bus, BenchServer& robot_bus
     fs.set("WrenchValid", 1).send(foot_bus, c);
     Packer js(0x221 + static_cast<uint32_t>(leg));
     js.set("Tick", tick);
-    const char* pos[3] = {"Position_HAA", "Position_HFE", "Position_KFE"};
+    const char *pos[3] = {"Position_HAA", "Position_HFE", "Position_KFE"};
     for (int j = 0; j < 3; ++j) js.set(pos[j], q(model.joint_v_index(leg, j) + 1) + joint_offset_rad(leg, j));
     js.send(robot_bus, c);
   }
@@ -285,7 +287,7 @@ void send_standing_feet_and_joints(BenchServer& foot_bus, BenchServer& robot_bus
 
 // footd against two stand-in bench sockets in a fresh folder, with its log in a temporary file.
 struct FootdRig {
-  explicit FootdRig(const std::string& yaml)
+  explicit FootdRig(const std::string &yaml)
       : foot_bus(d.path, "foot_bus.sock"),
         robot_bus(d.path, "robot_bus.sock"),
         cfg(load_footd_config(d.write("footd.yaml", yaml))),
@@ -296,7 +298,7 @@ struct FootdRig {
     robot_bus.accept_client();
   }
   ~FootdRig() { std::fclose(log_file); }
-  bool logged(const char* text) {
+  bool logged(const char *text) {
     std::rewind(log_file);
     char line[1024];
     while (std::fgets(line, sizeof line, log_file)) {
@@ -307,7 +309,7 @@ struct FootdRig {
   TempDir d;
   BenchServer foot_bus, robot_bus;
   FootdConfig cfg;
-  std::FILE* log_file;
+  std::FILE *log_file;
   Logger log;
   Footd footd;
   FootdControl control;
@@ -316,8 +318,8 @@ struct FootdRig {
 TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   FootdRig rig("links: {bench_dir: .}\n");
   BenchServer &foot_bus = rig.foot_bus, &robot_bus = rig.robot_bus;
-  Footd& footd = rig.footd;
-  FootdControl& control = rig.control;
+  Footd &footd = rig.footd;
+  FootdControl &control = rig.control;
   int rc = -1;
   std::thread loop([&] { rc = footd.run(control); });
 
@@ -347,7 +349,7 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
       ASSERT_EQ(k.can_id, 0x211u + static_cast<uint32_t>(leg));
       EXPECT_EQ(decoded(k, "Tick"), tick);
       EXPECT_EQ(decoded(k, "Mode"), 0.0) << "torque mode, tick " << tick;
-      for (const char* s : {"Torque_HAA", "Torque_HFE", "Torque_KFE"}) {
+      for (const char *s : {"Torque_HAA", "Torque_HFE", "Torque_KFE"}) {
         EXPECT_LE(std::abs(decoded(k, s)), 80.0);
       }
       if (tick == ticks && leg == 0) {
@@ -376,7 +378,7 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
   EXPECT_EQ(footd.health().mode_switches, 1u);
   // The state estimator initialised from the still IMU and ran on: every foot in stance in
   // both contact variants, the estimate against the bench's base state within millimetres.
-  const StateEstimation& est = footd.estimation();
+  const StateEstimation &est = footd.estimation();
   EXPECT_TRUE(est.filter().initialised());
   for (int leg = 0; leg < kNumLegs; ++leg) {
     EXPECT_EQ(est.contact(ContactVariant::kFootSensor, leg).state, LegContactState::kStance) << leg;
@@ -400,8 +402,8 @@ TEST(FootdLoop, AnswersEveryLockstepTickWithTorquesAndDone) {
 
 TEST(FootdLoop, BadTorsoImuAndEncoderDataAreEventsAndALongImuLossIsTheSafeMode) {
   FootdRig rig("links: {bench_dir: .}\n");
-  BenchServer& foot_bus = rig.foot_bus;
-  BenchServer& robot_bus = rig.robot_bus;
+  BenchServer &foot_bus = rig.foot_bus;
+  BenchServer &robot_bus = rig.robot_bus;
   int rc = -1;
   std::thread loop([&] { rc = rig.footd.run(rig.control); });
   RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
@@ -437,8 +439,8 @@ TEST(FootdLoop, BadTorsoImuAndEncoderDataAreEventsAndALongImuLossIsTheSafeMode) 
   loop.join();
   robot_bus.close_client();
   EXPECT_EQ(rc, 0);
-  const StateEstimation& est = rig.footd.estimation();
-  const auto& rejected = est.filter().counters().imu_rejected;
+  const StateEstimation &est = rig.footd.estimation();
+  const auto &rejected = est.filter().counters().imu_rejected;
   EXPECT_EQ(rejected[static_cast<size_t>(ImuReject::kDeviceError)], 1u);
   EXPECT_EQ(rejected[static_cast<size_t>(ImuReject::kSaturated)], 1u);
   EXPECT_TRUE(rig.logged("torso IMU: sample rejected (device_error)"));
@@ -471,9 +473,9 @@ TEST(FootdLoop, WallClockRunsAt400HzAndLeavesTheDrivesDamping) {
   // Hardware mode on the bench sockets: no robot state arrives, so every tick is answered
   // with damping; after run_for_s the daemon stops and sends a last damping command.
   FootdRig rig("links: {bench_dir: .}\nloop: {clock: wall, run_for_s: 0.25}\n");
-  BenchServer& robot_bus = rig.robot_bus;
-  Footd& footd = rig.footd;
-  FootdControl& control = rig.control;
+  BenchServer &robot_bus = rig.robot_bus;
+  Footd &footd = rig.footd;
+  FootdControl &control = rig.control;
   int frames = 0, damping = 0;
   std::thread reader([&] {
     canfd_frame k{};

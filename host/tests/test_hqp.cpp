@@ -25,7 +25,7 @@ struct Level {
   VectorXd b, f;
 };
 
-std::vector<Level> random_hierarchy(std::mt19937& rng, int n, int n_levels) {
+std::vector<Level> random_hierarchy(std::mt19937 &rng, int n, int n_levels) {
   std::normal_distribution<double> g(0.0, 1.0);
   std::uniform_int_distribution<int> eq_rows(0, n / 2), in_rows(0, 8);
   std::vector<Level> h;
@@ -43,13 +43,13 @@ std::vector<Level> random_hierarchy(std::mt19937& rng, int n, int n_levels) {
 }
 
 // Reference: returns the per-level objective values.
-std::vector<double> reference_solve(const std::vector<Level>& h, int n) {
+std::vector<double> reference_solve(const std::vector<Level> &h, int n) {
   std::vector<double> objectives;
   MatrixXd eq_a(0, n);
   VectorXd eq_b(0);
   MatrixXd in_d(0, n);
   VectorXd in_f(0);
-  for (const Level& l : h) {
+  for (const Level &l : h) {
     const int mi = static_cast<int>(l.d.rows());
     const int nv = n + mi;
     MatrixXd hess = MatrixXd::Zero(nv, nv);
@@ -103,7 +103,7 @@ std::vector<double> reference_solve(const std::vector<Level>& h, int n) {
     ea << eq_a, l.a;
     if (ea.rows() > 0) {
       Eigen::JacobiSVD<MatrixXd> svd(ea, Eigen::ComputeFullV);
-      const auto& sv = svd.singularValues();
+      const auto &sv = svd.singularValues();
       int rank = 0;
       while (rank < sv.size() && sv(rank) > 1e-9 * std::max(1.0, sv(0))) ++rank;
       eq_a = svd.matrixV().leftCols(rank).transpose();
@@ -121,9 +121,9 @@ std::vector<double> reference_solve(const std::vector<Level>& h, int n) {
   return objectives;
 }
 
-void load(HierarchicalQp& hqp, const std::vector<Level>& h, int n) {
+void load(HierarchicalQp &hqp, const std::vector<Level> &h, int n) {
   for (size_t p = 0; p < h.size(); ++p) {
-    HqpTask& t = hqp.task(static_cast<int>(p));
+    HqpTask &t = hqp.task(static_cast<int>(p));
     t.set_rows(static_cast<int>(h[p].a.rows()), static_cast<int>(h[p].d.rows()), n);
     t.a = h[p].a;
     t.b = h[p].b;
@@ -132,7 +132,7 @@ void load(HierarchicalQp& hqp, const std::vector<Level>& h, int n) {
   }
 }
 
-double level_objective(const HierarchicalQp& hqp, int p) {
+double level_objective(const HierarchicalQp &hqp, int p) {
   return hqp.report(p).eq_residual_sq + hqp.report(p).slack_sq;
 }
 
@@ -149,22 +149,20 @@ TEST(Hqp, MatchesReferenceOnRandomHierarchies) {
     const auto h = random_hierarchy(rng, n, n_levels);
     HierarchicalQp hqp(n, capacities(n_levels));
     load(hqp, h, n);
-    ASSERT_TRUE(hqp.solve()) << "trial " << trial << " n " << n << " status "
-                             << int(hqp.report(0).qp_status) << int(hqp.report(1).qp_status)
-                             << int(hqp.report(2).qp_status) << " ranks " << hqp.report(0).rank
-                             << hqp.report(1).rank << hqp.report(2).rank << " it "
-                             << hqp.report(0).qp_iterations << " " << hqp.report(1).qp_iterations
-                             << " " << hqp.report(2).qp_iterations;
+    ASSERT_TRUE(hqp.solve()) << "trial " << trial << " n " << n << " status " << int(hqp.report(0).qp_status)
+                             << int(hqp.report(1).qp_status) << int(hqp.report(2).qp_status) << " ranks "
+                             << hqp.report(0).rank << hqp.report(1).rank << hqp.report(2).rank << " it "
+                             << hqp.report(0).qp_iterations << " " << hqp.report(1).qp_iterations << " "
+                             << hqp.report(2).qp_iterations;
     const std::vector<double> ref = reference_solve(h, n);
     for (int p = 0; p < n_levels; ++p) {
-      EXPECT_NEAR(level_objective(hqp, p), ref[static_cast<size_t>(p)],
-                  1e-6 * (1.0 + ref[static_cast<size_t>(p)]))
+      EXPECT_NEAR(level_objective(hqp, p), ref[static_cast<size_t>(p)], 1e-6 * (1.0 + ref[static_cast<size_t>(p)]))
           << "trial " << trial << " level " << p;
       (hqp.report(p).phase == HqpPhase::kSlack ? slack_levels : exact_levels)++;
     }
     // Every inequality holds with the slack its level settled for.
     for (int p = 0; p < n_levels; ++p) {
-      const Level& l = h[static_cast<size_t>(p)];
+      const Level &l = h[static_cast<size_t>(p)];
       if (l.d.rows() == 0) continue;
       const VectorXd viol = l.d * hqp.x() - l.f - hqp.slack(p).head(l.d.rows());
       EXPECT_LT(viol.maxCoeff(), 1e-7) << "trial " << trial << " level " << p;
@@ -201,11 +199,11 @@ TEST(Hqp, EqualityOnlyHierarchyIsExactNullSpaceProjection) {
   // Two consistent levels: x must satisfy both exactly; the first level wins a conflict.
   const int n = 3;
   HierarchicalQp hqp(n, {{1, 0}, {2, 0}});
-  HqpTask& t0 = hqp.task(0);
+  HqpTask &t0 = hqp.task(0);
   t0.set_rows(1, 0, n);
   t0.a << 1, 0, 0;
   t0.b << 2;
-  HqpTask& t1 = hqp.task(1);
+  HqpTask &t1 = hqp.task(1);
   t1.set_rows(2, 0, n);
   t1.a << 1, 0, 0,  //
       0, 1, 0;
@@ -221,11 +219,11 @@ TEST(Hqp, InfeasibleInequalitiesKeepTheirSlackBelow) {
   // Level 0: x0 <= -1 and -x0 <= -1 (x0 >= 1): slack 1 split evenly (w = 1, 1 minimises
   // w1^2 + w2^2 with w1 + w2 = 2). Level 1 asks x0 = 10: it must not re-open the slacks.
   HierarchicalQp hqp(2, {{0, 2}, {1, 0}});
-  HqpTask& t0 = hqp.task(0);
+  HqpTask &t0 = hqp.task(0);
   t0.set_rows(0, 2, 2);
   t0.d << 1, 0, -1, 0;
   t0.f << -1, -1;
-  HqpTask& t1 = hqp.task(1);
+  HqpTask &t1 = hqp.task(1);
   t1.set_rows(1, 0, 2);
   t1.a << 1, 0;
   t1.b << 10;

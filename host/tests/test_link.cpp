@@ -41,8 +41,7 @@ TEST(BenchLink, FramesCrossBothWays) {
   from_bench.can_id = 0x021;
   from_bench.len = 48;
   from_bench.data[47] = 0xAB;
-  ASSERT_EQ(::send(server.conn(), &from_bench, sizeof from_bench, 0),
-            static_cast<ssize_t>(sizeof from_bench));
+  ASSERT_EQ(::send(server.conn(), &from_bench, sizeof from_bench, 0), static_cast<ssize_t>(sizeof from_bench));
   CanFrame in;
   ASSERT_EQ(link->receive(in, 1000), RecvStatus::kFrame);
   EXPECT_EQ(in.id, 0x021u);
@@ -87,7 +86,7 @@ TEST(BenchLink, MissingSocketNamesThePathAndErrno) {
   try {
     open_bench("/tmp/sf_no_such_dir_for_test/foot_bus.sock");
     FAIL() << "expected LinkError";
-  } catch (const LinkError& e) {
+  } catch (const LinkError &e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("/tmp/sf_no_such_dir_for_test/foot_bus.sock"), std::string::npos) << msg;
     EXPECT_NE(msg.find("ENOENT"), std::string::npos) << msg;
@@ -100,12 +99,10 @@ TEST(SocketCanLink, OpenFailsWithAClearError) {
   try {
     open_socketcan("sfnone0");
     FAIL() << "expected LinkError";
-  } catch (const LinkError& e) {
+  } catch (const LinkError &e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("socketcan:sfnone0"), std::string::npos) << msg;
-    EXPECT_TRUE(msg.find("EAFNOSUPPORT") != std::string::npos ||
-                msg.find("ENODEV") != std::string::npos)
-        << msg;
+    EXPECT_TRUE(msg.find("EAFNOSUPPORT") != std::string::npos || msg.find("ENODEV") != std::string::npos) << msg;
   }
 }
 

@@ -80,8 +80,8 @@ TEST(TrotGait, DiagonalPairsInPhaseAndDutyWithinOneTick) {
       sw[leg] = g.leg(leg, t).swing;
       stance_ticks[leg] += sw[leg] ? 0 : 1;
     }
-    EXPECT_EQ(sw[0], sw[3]) << t;  // LF with RH
-    EXPECT_EQ(sw[1], sw[2]) << t;  // RF with LH
+    EXPECT_EQ(sw[0], sw[3]) << t;       // LF with RH
+    EXPECT_EQ(sw[1], sw[2]) << t;       // RF with LH
     EXPECT_FALSE(sw[0] && sw[1]) << t;  // never both pairs in the air
     four_stance += (!sw[0] && !sw[1]) ? 1 : 0;
   }
@@ -97,7 +97,7 @@ TEST(TrotGait, StopLetsTheSwingsInProgressFinishThenStands) {
   TrotGait g(GaitSettings{0.8, 0.6});  // pair A swings [0, 0.32) s
   g.start(0.0);
   g.request_stop(0.1);
-  EXPECT_TRUE(g.leg(0, 0.2).swing);    // still finishing its swing
+  EXPECT_TRUE(g.leg(0, 0.2).swing);  // still finishing its swing
   EXPECT_FALSE(g.leg(1, 0.2).swing);
   EXPECT_FALSE(g.leg(0, 0.33).swing);  // landed
   EXPECT_FALSE(g.leg(1, 0.45).swing);  // pair B never lifts
@@ -196,7 +196,7 @@ TEST(WalkingController, ContactSetFollowsTheTrotWithLoadRamps) {
     const double t = k * kDt;
     std::array<bool, kNumLegs> sensed{};
     for (int leg = 0; leg < kNumLegs; ++leg) sensed[leg] = !ref.leg(leg, t).swing;
-    const WalkingOutput& o = w.update(model, cmd, sensed, t);
+    const WalkingOutput &o = w.update(model, cmd, sensed, t);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (o.in_contact[leg] != last[leg]) ++contact_changes;
       if (o.in_contact[leg]) {
@@ -236,9 +236,9 @@ TEST(WalkingController, SlipIsASustainedSlipProbabilityNotASpike) {
   double damped_s = 0.0;
   for (int k = 0; k < 400; ++k) {
     const double t = k * kDt;
-    p_slip[1] = (k == 100) ? 0.99 : 0.0;                        // RF: one tick
-    p_slip[2] = (k >= 200 && k < 200 + 20) ? 0.9 : 0.0;         // LH: 50 ms
-    const WalkingOutput& o = w.update(model, stand, sensed, p_slip, t);
+    p_slip[1] = (k == 100) ? 0.99 : 0.0;                 // RF: one tick
+    p_slip[2] = (k >= 200 && k < 200 + 20) ? 0.9 : 0.0;  // LH: 50 ms
+    const WalkingOutput &o = w.update(model, stand, sensed, p_slip, t);
     EXPECT_EQ(o.contact_damping_per_s[1], 0.0) << t;
     if (o.contact_damping_per_s[2] > 0.0) damped_s += kDt;
   }

@@ -70,8 +70,7 @@ TEST(NoAlloc, ControlTickAllocatesNothing) {
       const Eigen::Quaterniond q_ws(model.leg(0).r_ws);
       const DriftResult dr = drift.update(q_ws, q_ws);
       solved += wbc.update(q, v, ci, ref, out) ? 1 : 0;
-      slack_phases += wbc.hqp().report(0).phase == HqpPhase::kSlack ||
-                      wbc.hqp().report(1).phase == HqpPhase::kSlack;
+      slack_phases += wbc.hqp().report(0).phase == HqpPhase::kSlack || wbc.hqp().report(1).phase == HqpPhase::kSlack;
       EXPECT_TRUE(dr.q_wf.coeffs().allFinite());
     }
   }
@@ -113,7 +112,7 @@ TEST(NoAlloc, WalkingTickAllocatesNothing) {
       model.update(q0, VectorV::Zero());
       std::array<bool, kNumLegs> sensed{};
       for (int leg = 0; leg < kNumLegs; ++leg) sensed[leg] = !truth.leg(leg, t).swing;
-      const WalkingOutput& w = walking.update(model, shaper.update(profile.at(t), 1.0 / 400.0), sensed, t);
+      const WalkingOutput &w = walking.update(model, shaper.update(profile.at(t), 1.0 / 400.0), sensed, t);
       ci.in_contact = w.in_contact;
       ci.max_normal_force_n = w.max_normal_force_n;
       ci.contact_damping_per_s = w.contact_damping_per_s;
@@ -140,7 +139,7 @@ TEST(NoAlloc, BusTrafficOfATickAllocatesNothing) {
   RobotBus robot(*robot_link);
   CommandGuard guard(GuardSettings{});
   std::array<CanFrame, kNumLegs> frames;
-  const sf_msg_info_t* info = sf_msg_find(0x021);
+  const sf_msg_info_t *info = sf_msg_find(0x021);
   ASSERT_NE(info, nullptr);
   double values[SF_MSG_MAX_SIGNALS] = {};
   for (int i = 0; i < info->signal_count; ++i) {
@@ -152,7 +151,7 @@ TEST(NoAlloc, BusTrafficOfATickAllocatesNothing) {
     AllocScope scope;
     for (int tick = 0; tick < 200; ++tick) {
       for (int leg = 0; leg < kNumLegs; ++leg) {
-        CanFrame& f = frames[static_cast<size_t>(leg)];
+        CanFrame &f = frames[static_cast<size_t>(leg)];
         f.id = 0x021 + static_cast<uint32_t>(leg);
         const int len = sf_frame_encode(f.id, values, static_cast<uint8_t>(tick), f.data.data(), 64);
         f.len = static_cast<uint8_t>(len);
@@ -160,11 +159,11 @@ TEST(NoAlloc, BusTrafficOfATickAllocatesNothing) {
       }
       feet.check_validity(static_cast<uint64_t>(tick) * 2500);
       tau[0] = tick;
-      const GuardedCommand& cmd = guard.filter(tick % 50 != 0, tau);
+      const GuardedCommand &cmd = guard.filter(tick % 50 != 0, tau);
       robot.send_torques(static_cast<uint32_t>(tick), cmd.torque_nm, cmd.damping());
       robot.send_done(static_cast<uint32_t>(tick));
-      feet.contact_hint({ContactHintValue::kStance, ContactHintValue::kStance,
-                         ContactHintValue::kStance, ContactHintValue::kStance});
+      feet.contact_hint(
+          {ContactHintValue::kStance, ContactHintValue::kStance, ContactHintValue::kStance, ContactHintValue::kStance});
       // The bench side drains its sockets (outside the counted code would be cleaner, but
       // recv() does not allocate either).
       canfd_frame k{};
@@ -210,12 +209,12 @@ TEST(NoAlloc, StateEstimationTickAllocatesNothing) {
         e.force_normal_n = lifted ? 0.0 : 120.0;
         e.foot_pos_w.z() = lifted ? 0.002 * (tick - 200) : 0.0;
         e.foot_vel_w.z() = lifted ? 0.8 : 0.0;
-        const LegContact& c = sensed[static_cast<size_t>(leg)].update(e);
+        const LegContact &c = sensed[static_cast<size_t>(leg)].update(e);
         kinematic[static_cast<size_t>(leg)].update(e);
-        LegMeasurement& m = legs[static_cast<size_t>(leg)];
+        LegMeasurement &m = legs[static_cast<size_t>(leg)];
         // LH's kinematics jump 5 cm at tick 300 (a slide its contact estimate missed): gated
-        m.ankle_pos_b = body.ankle_pos_b[static_cast<size_t>(leg)] +
-                        Eigen::Vector3d(leg == 2 && tick > 300 ? 0.05 : 0.0, 0.0, 0.0);
+        m.ankle_pos_b =
+            body.ankle_pos_b[static_cast<size_t>(leg)] + Eigen::Vector3d(leg == 2 && tick > 300 ? 0.05 : 0.0, 0.0, 0.0);
         m.valid = true;
         m.contact = c.state != LegContactState::kSwing;
         m.slipping = c.state == LegContactState::kSlip;

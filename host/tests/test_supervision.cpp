@@ -18,7 +18,7 @@ TEST(CommandGuard, HoldsLastGoodThenDampsThenRecovers) {
   EXPECT_EQ(g.filter(true, torques(1.0)).mode, CommandMode::kTorque);
   EXPECT_EQ(g.filter(true, torques(2.0)).torque_nm[0], 2.0);
   for (int i = 0; i < 3; ++i) {
-    const GuardedCommand& c = g.filter(false, torques(99.0));
+    const GuardedCommand &c = g.filter(false, torques(99.0));
     EXPECT_EQ(c.mode, CommandMode::kHold);
     EXPECT_EQ(c.torque_nm[5], 2.0) << "last good command held";
   }
@@ -28,7 +28,7 @@ TEST(CommandGuard, HoldsLastGoodThenDampsThenRecovers) {
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(g.filter(true, torques(3.0)).damping()) << i;
   g.filter(false, torques(0.0));  // breaks the streak
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(g.filter(true, torques(3.0)).damping());
-  const GuardedCommand& back = g.filter(true, torques(3.0));
+  const GuardedCommand &back = g.filter(true, torques(3.0));
   EXPECT_EQ(back.mode, CommandMode::kTorque);
   EXPECT_EQ(back.torque_nm[11], 3.0);
   EXPECT_EQ(g.counters().failed_solves, 5u);
@@ -39,7 +39,7 @@ TEST(CommandGuard, HoldsLastGoodThenDampsThenRecovers) {
 
 TEST(CommandGuard, NoGoodSolveYetMeansDamping) {
   CommandGuard g(GuardSettings{10, 5});
-  const GuardedCommand& c = g.filter(false, torques(5.0));
+  const GuardedCommand &c = g.filter(false, torques(5.0));
   EXPECT_TRUE(c.damping());
   EXPECT_EQ(c.torque_nm[0], 0.0);
 }

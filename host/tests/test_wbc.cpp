@@ -12,15 +12,13 @@ namespace {
 
 using Eigen::Vector3d;
 
-RobotParams params() {
-  return load_robot_params(default_robot_params_path(), default_share_dir());
-}
+RobotParams params() { return load_robot_params(default_robot_params_path(), default_share_dir()); }
 
 // The V planks of the bench: two planks inclined towards each other about x (roll) at
 // 30 / 19 deg (paper Sec. III-C). Left feet on the +30 deg plank, right feet on -19 deg.
 std::array<Vector3d, kNumLegs> v_plank_normals() {
   const double l = 30.0 * M_PI / 180.0, r = 19.0 * M_PI / 180.0;
-  const Vector3d left(0.0, -std::sin(l), std::cos(l));   // plank rising to the left
+  const Vector3d left(0.0, -std::sin(l), std::cos(l));  // plank rising to the left
   const Vector3d right(0.0, std::sin(r), std::cos(r));
   return {left, right, left, right};
 }
@@ -45,11 +43,11 @@ std::array<SurfaceFrame, kNumLegs> v_plank_frames() {
 
 struct Fixture : ::testing::Test {
   Fixture() : model(params()) {}
-  void standing(VectorQ& q, VectorV& v) {
+  void standing(VectorQ &q, VectorV &v) {
     q = model.standing_configuration(0.6, -1.2);
     v.setZero();
   }
-  WbcReference hold_reference(const VectorQ& q) {
+  WbcReference hold_reference(const VectorQ &q) {
     model.update(q, VectorV::Zero());
     WbcReference ref;
     ref.com_pos_w = model.com_w();
@@ -87,7 +85,7 @@ TEST_F(Fixture, FrictionPyramidRowsAreEq7To9) {
   friction_pyramid(c, frames, 0.5, 5.0, w);
   EXPECT_TRUE(w.complete());
   // Rows of leg LF (first block): (+-t_h - mu n), (+-t_l - mu n), -n on lambda_LF only.
-  const SurfaceFrame& f = frames[0];
+  const SurfaceFrame &f = frames[0];
   EXPECT_LT((t.d.block(0, lambda_index(0), 1, 3).transpose() - (f.t_h - 0.5 * f.n)).norm(), 1e-15);
   EXPECT_LT((t.d.block(1, lambda_index(0), 1, 3).transpose() - (-f.t_h - 0.5 * f.n)).norm(), 1e-15);
   EXPECT_LT((t.d.block(2, lambda_index(0), 1, 3).transpose() - (f.t_l - 0.5 * f.n)).norm(), 1e-15);
@@ -120,7 +118,7 @@ TEST_F(Fixture, ContactForceTaskIsEq11) {
   double eq10 = 0.0;
   for (int leg : {0, 1, 3}) {
     const Vector3d l = x.segment<3>(lambda_index(leg));
-    const SurfaceFrame& f = frames[leg];
+    const SurfaceFrame &f = frames[leg];
     eq10 += std::pow(f.t_h.dot(l), 2) + std::pow(f.t_l.dot(l), 2) + std::pow(0.25 * f.n.dot(l), 2);
   }
   EXPECT_NEAR((t.a * x).squaredNorm(), eq10, 1e-9 * eq10);
@@ -195,7 +193,7 @@ TEST_P(WbcOnPlanks, SolutionSatisfiesEomFrictionAndTorqueLimits) {
   // Friction pyramid with mu = 0.5 on the normals in use, lambda_min = 5 N, torque limits.
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vector3d l = out.x.segment<3>(lambda_index(leg));
-    const SurfaceFrame& f = out.frames[leg];
+    const SurfaceFrame &f = out.frames[leg];
     const double fn = f.n.dot(l);
     EXPECT_GE(fn, 5.0 - 1e-7);
     EXPECT_LE(std::abs(f.t_h.dot(l)), 0.5 * fn + 1e-7);
@@ -245,8 +243,8 @@ TEST_F(Fixture, TerrainAwareAlignsForcesWithNormals) {
 }
 
 // Signed distance of p to the boundary of triangle (a, b, c) in the xy plane (> 0 inside).
-double triangle_margin(const Vector3d& p, const Vector3d& a, const Vector3d& b, const Vector3d& c) {
-  auto edge = [&](const Vector3d& u, const Vector3d& w, const Vector3d& other) {
+double triangle_margin(const Vector3d &p, const Vector3d &a, const Vector3d &b, const Vector3d &c) {
+  auto edge = [&](const Vector3d &u, const Vector3d &w, const Vector3d &other) {
     const Eigen::Vector2d d = (w - u).head<2>().normalized();
     const Eigen::Vector2d nrm(-d.y(), d.x());
     const double side = nrm.dot((other - u).head<2>()) > 0 ? 1.0 : -1.0;
@@ -269,8 +267,8 @@ TEST_F(Fixture, SwingLegTracksItsAccelerationAndCarriesNoForce) {
         qq(model.joint_v_index(leg, 1) + 1) += dhfe;
       }
       model.update(qq, VectorV::Zero());
-      const double margin = triangle_margin(model.com_w(), model.leg(0).ankle_pos_w,
-                                            model.leg(1).ankle_pos_w, model.leg(2).ankle_pos_w);
+      const double margin =
+          triangle_margin(model.com_w(), model.leg(0).ankle_pos_w, model.leg(1).ankle_pos_w, model.leg(2).ankle_pos_w);
       if (margin > best) {
         best = margin;
         best_q = qq;

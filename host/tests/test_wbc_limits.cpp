@@ -24,7 +24,7 @@ struct Limits : ::testing::Test {
 };
 
 TEST_F(Limits, RangesAndVelocityLimitsComeFromTheUrdf) {
-  const JointLimits& l = model.joint_limits();
+  const JointLimits &l = model.joint_limits();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t haa = static_cast<size_t>(leg * kJointsPerLeg);
     const bool left = leg == 0 || leg == 2;  // LF, LH
@@ -46,7 +46,7 @@ TEST_F(Limits, BoundsAreClosedFormAndOnlyNearALimitBecomeRows) {
   VectorQ q = model.standing_configuration(0.6, -1.2);
   VectorV v = VectorV::Zero();
   const int lf_haa = model.joint_v_index(0, 0), lf_kfe = model.joint_v_index(0, 2);
-  const JointLimits& l = model.joint_limits();
+  const JointLimits &l = model.joint_limits();
   q(lf_haa + 1) = l.upper_rad[0] - 0.01;  // 0.01 rad below the top of its range
   v(lf_haa) = 1.0;                        // and moving up at 1 rad/s
   v(lf_kfe) = 7.0;                        // KFE near its drive's 7.5 rad/s
@@ -85,7 +85,7 @@ struct Excursion {
   bool all_solved = true;
 };
 
-Excursion drive_legs_outwards(RobotModel& model, bool limits_on) {
+Excursion drive_legs_outwards(RobotModel &model, bool limits_on) {
   WbcSettings s;
   s.joint_limits.enabled = limits_on;
   WholeBodyController wbc(model, s);
@@ -102,7 +102,7 @@ Excursion drive_legs_outwards(RobotModel& model, bool limits_on) {
   }
   ContactInput ci;
   ci.in_contact = {false, false, false, false};
-  const JointLimits& l = model.joint_limits();
+  const JointLimits &l = model.joint_limits();
   Excursion e;
   WbcOutput out;
   for (int tick = 0; tick < 400; ++tick) {

@@ -6,13 +6,13 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#define SF_FUZZ_REQUIRE(cond, ...)                              \
-    do {                                                        \
-        if (!(cond)) {                                          \
-            fprintf(stderr, "fuzz property failed: " __VA_ARGS__); \
-            fputc('\n', stderr);                                \
-            abort();                                            \
-        }                                                       \
-    } while (0)
+#define SF_FUZZ_REQUIRE(cond, ...)                           \
+  do {                                                       \
+    if (!(cond)) {                                           \
+      fprintf(stderr, "fuzz property failed: " __VA_ARGS__); \
+      fputc('\n', stderr);                                   \
+      abort();                                               \
+    }                                                        \
+  } while (0)
 
 #endif /* SF_FUZZ_CHECK_H */

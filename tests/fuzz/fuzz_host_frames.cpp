@@ -15,7 +15,7 @@
 #include "sf/host/foot_driver.h"
 #include "sf/host/robot_bus.h"
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 namespace {
 
@@ -25,22 +25,22 @@ using sf::host::RecvStatus;
 // A link that delivers the one frame put into it, then reports an empty queue.
 class InputLink final : public sf::host::CanLink {
  public:
-  void put(const CanFrame& f) {
+  void put(const CanFrame &f) {
     pending_ = f;
     has_ = true;
   }
-  bool send(const CanFrame&) override {
+  bool send(const CanFrame &) override {
     ++stats_.tx_frames;
     return true;
   }
-  RecvStatus receive(CanFrame& out, int) override {
+  RecvStatus receive(CanFrame &out, int) override {
     if (!has_) return RecvStatus::kTimeout;
     out = pending_;
     has_ = false;
     ++stats_.rx_frames;
     return RecvStatus::kFrame;
   }
-  const sf::host::LinkStats& stats() const override { return stats_; }
+  const sf::host::LinkStats &stats() const override { return stats_; }
   std::string describe() const override { return "fuzz-input"; }
 
  private:
@@ -49,11 +49,11 @@ class InputLink final : public sf::host::CanLink {
   sf::host::LinkStats stats_;
 };
 
-bool finite_quat(const Eigen::Quaterniond& q) { return q.coeffs().allFinite(); }
+bool finite_quat(const Eigen::Quaterniond &q) { return q.coeffs().allFinite(); }
 
-void check_feet(const sf::host::FootDriver& feet) {
+void check_feet(const sf::host::FootDriver &feet) {
   for (int leg = 0; leg < sf::host::kNumLegs; ++leg) {
-    const sf::host::FootState& f = feet.foot(leg);
+    const sf::host::FootState &f = feet.foot(leg);
     SF_FUZZ_REQUIRE(!f.valid || (f.received && !f.stale), "foot %d valid but %s", leg,
                     !f.received ? "never received" : "stale");
     SF_FUZZ_REQUIRE(!f.orientation_usable() || (f.valid && f.orientation_valid && !f.fault_imu_sole),
@@ -67,7 +67,7 @@ void check_feet(const sf::host::FootDriver& feet) {
   }
 }
 
-void check_robot(const sf::host::RobotState& s) {
+void check_robot(const sf::host::RobotState &s) {
   SF_FUZZ_REQUIRE(s.base_pos_w.allFinite() && finite_quat(s.base_quat_wb) && s.base_linvel_w.allFinite() &&
                       s.base_angvel_b.allFinite(),
                   "base state not finite");
@@ -79,7 +79,7 @@ void check_robot(const sf::host::RobotState& s) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
   static sf_fuzz_reader_t reader;
   sf_fuzz_reader_init(&reader, data, size);
   InputLink foot_link, robot_link;

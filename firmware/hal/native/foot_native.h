@@ -57,8 +57,8 @@ void foot_native_flash_writable_from(uint32_t addr);
  * fails and changes nothing until foot_native_flash_restore() (power back on). */
 void foot_native_flash_cut_at(uint64_t nth_op, uint32_t seed);
 void foot_native_flash_restore(void);
-bool foot_native_flash_cut(void);        /* the cut happened, power not restored */
-uint64_t foot_native_flash_ops(void);    /* operations counted since foot_native_flash_cut_at */
+bool foot_native_flash_cut(void);     /* the cut happened, power not restored */
+uint64_t foot_native_flash_ops(void); /* operations counted since foot_native_flash_cut_at */
 
 uint32_t foot_native_watchdog_kicks(void);
 uint32_t foot_native_watchdog_timeout_ms(void);

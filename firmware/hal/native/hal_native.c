@@ -28,7 +28,7 @@ static struct {
   uint8_t flash[FOOT_NATIVE_FLASH_BYTES];
   bool flash_fail_next;
   uint64_t flash_busy_until_us; /* a background erase runs until then */
-  foot_hal_status flash_result;  /* of that erase, for the poll */
+  foot_hal_status flash_result; /* of that erase, for the poll */
   uint32_t flash_erases;
   uint32_t wd_kicks, wd_timeout_ms, reboots;
 } board;
@@ -64,8 +64,8 @@ void foot_native_set_cycles_per_read(uint32_t cycles) { board.cycles_per_read = 
 
 void foot_hal_init(void) {}
 
-foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
-                                      const uint8_t *tx, uint8_t *rx, size_t len) {
+foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx, uint8_t *rx,
+                                      size_t len) {
   if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
   spi_slot *s = &board.spi[dev];
   if (s->fail) return FOOT_HAL_TIMEOUT;
@@ -81,8 +81,8 @@ foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
 }
 
 /* Models answer instantly: a started transfer is complete at once; its status is kept. */
-foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
-                                   uint8_t *rx, size_t len) {
+foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx, uint8_t *rx,
+                                   size_t len) {
   if (dev >= FOOT_SPI_DEVICE_COUNT) return FOOT_HAL_BAD_ARG;
   if (board.spi_pending[dev]) return FOOT_HAL_BUSY;
   board.spi_pending[dev] = true;
@@ -119,9 +119,7 @@ uint32_t foot_hal_cycles(void) {
   return board.cycles;
 }
 
-uint16_t foot_hal_crc16_ccitt(uint16_t crc, const uint8_t *data, size_t len) {
-  return sf_crc16_ccitt(crc, data, len);
-}
+uint16_t foot_hal_crc16_ccitt(uint16_t crc, const uint8_t *data, size_t len) { return sf_crc16_ccitt(crc, data, len); }
 
 /* SPI here completes at start, so no wait ever sleeps. */
 uint32_t foot_hal_sleep_cycles(void) { return 0u; }
@@ -262,8 +260,8 @@ foot_hal_status foot_hal_flash_erase_start(uint32_t addr) {
     return FOOT_HAL_BAD_ARG;
   }
   board.flash_busy_until_us = board.time_us + FOOT_NATIVE_ERASE_US;
-  board.flash_result = consume_failure() || !flash_op(foot_native_flash(addr), FOOT_FLASH_PAGE_BYTES)
-                           ? FOOT_HAL_HW_ERROR : FOOT_HAL_OK;
+  board.flash_result =
+      consume_failure() || !flash_op(foot_native_flash(addr), FOOT_FLASH_PAGE_BYTES) ? FOOT_HAL_HW_ERROR : FOOT_HAL_OK;
   if (board.flash_result == FOOT_HAL_OK) memset(foot_native_flash(addr), 0xFF, FOOT_FLASH_PAGE_BYTES);
   board.flash_erases++;
   return FOOT_HAL_OK;
@@ -298,9 +296,7 @@ foot_hal_status foot_hal_flash_program(uint32_t addr, const void *data, size_t l
   return FOOT_HAL_OK;
 }
 
-void foot_hal_flash_read(uint32_t addr, void *out, size_t len) {
-  memcpy(out, foot_native_flash(addr), len);
-}
+void foot_hal_flash_read(uint32_t addr, void *out, size_t len) { memcpy(out, foot_native_flash(addr), len); }
 
 void foot_hal_watchdog_start(uint32_t timeout_ms) { board.wd_timeout_ms = timeout_ms; }
 void foot_hal_watchdog_kick(void) { board.wd_kicks++; }

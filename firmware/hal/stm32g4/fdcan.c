@@ -20,8 +20,10 @@ static uint32_t len_to_dlc(uint8_t len) {
 }
 
 static bool set_init(bool on) {
-  if (on) FDCAN_CCCR |= FDCAN_CCCR_INIT;
-  else FDCAN_CCCR &= ~FDCAN_CCCR_INIT;
+  if (on)
+    FDCAN_CCCR |= FDCAN_CCCR_INIT;
+  else
+    FDCAN_CCCR &= ~FDCAN_CCCR_INIT;
   for (uint32_t i = 0; i < INIT_POLLS; ++i) {
     if (((FDCAN_CCCR & FDCAN_CCCR_INIT) != 0u) == on) return true;
   }
@@ -48,8 +50,8 @@ foot_hal_status foot_hal_can_init(uint8_t node_id) {
   for (uint32_t off = 0; off < FDCAN_RAM_BYTES; off += 4u) REG32(FDCAN1_RAM + off) = 0u;
   REG32(FDCAN_RAM_STD_FILTER + 0u) = std_filter(node_id, SF_NODE_MASK);
   REG32(FDCAN_RAM_STD_FILTER + 4u) = std_filter(SF_NODE_ALL, SF_NODE_MASK);
-  FDCAN_RXGFC = (2u << FDCAN_RXGFC_LSS_SHIFT) | FDCAN_RXGFC_ANFS_REJECT |
-                FDCAN_RXGFC_ANFE_REJECT | FDCAN_RXGFC_RRFS | FDCAN_RXGFC_RRFE;
+  FDCAN_RXGFC = (2u << FDCAN_RXGFC_LSS_SHIFT) | FDCAN_RXGFC_ANFS_REJECT | FDCAN_RXGFC_ANFE_REJECT | FDCAN_RXGFC_RRFS |
+                FDCAN_RXGFC_RRFE;
   FDCAN_TXBC = 0u; /* TFQM = 0: FIFO, frames leave in the order they were queued */
   FDCAN_IR = 0xFFFFFFFFu;
   return set_init(false) ? FOOT_HAL_OK : FOOT_HAL_TIMEOUT;

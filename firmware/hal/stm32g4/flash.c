@@ -92,6 +92,4 @@ foot_hal_status foot_hal_flash_program(uint32_t addr, const void *data, size_t l
   return st;
 }
 
-void foot_hal_flash_read(uint32_t addr, void *out, size_t len) {
-  memcpy(out, (const void *)(uintptr_t)addr, len);
-}
+void foot_hal_flash_read(uint32_t addr, void *out, size_t len) { memcpy(out, (const void *)(uintptr_t)addr, len); }

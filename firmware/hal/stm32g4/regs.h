@@ -32,8 +32,8 @@
 #define RCC_CFGR_HPRE_DIV2 (0x8u << 4)
 #define RCC_PLLCFGR REG32(RCC_BASE + 0x0Cu)
 #define RCC_PLLCFGR_PLLSRC_HSE 0x3u
-#define RCC_PLLCFGR_PLLM_SHIFT 4u  /* M = field + 1 */
-#define RCC_PLLCFGR_PLLN_SHIFT 8u  /* N = field */
+#define RCC_PLLCFGR_PLLM_SHIFT 4u /* M = field + 1 */
+#define RCC_PLLCFGR_PLLN_SHIFT 8u /* N = field */
 #define RCC_PLLCFGR_PLLQEN (1u << 20)
 #define RCC_PLLCFGR_PLLQ_SHIFT 21u /* 0 = /2 */
 #define RCC_PLLCFGR_PLLREN (1u << 24)
@@ -125,19 +125,19 @@
 #define DMA_ISR REG32(DMA1_BASE + 0x00u)
 #define DMA_IFCR REG32(DMA1_BASE + 0x04u)
 /* Channel ch = 1..8: flags GIF, TCIF, HTIF, TEIF at bits 4 (ch - 1) + 0..3. */
-#define DMA_FLAG_GIF(ch) (1u << (4u * ((ch) - 1u)))
-#define DMA_FLAG_TCIF(ch) (2u << (4u * ((ch) - 1u)))
-#define DMA_FLAG_TEIF(ch) (8u << (4u * ((ch) - 1u)))
-#define DMA_CCR(ch) REG32(DMA1_BASE + 0x08u + 0x14u * ((ch) - 1u))
-#define DMA_CNDTR(ch) REG32(DMA1_BASE + 0x0Cu + 0x14u * ((ch) - 1u))
-#define DMA_CPAR(ch) REG32(DMA1_BASE + 0x10u + 0x14u * ((ch) - 1u))
-#define DMA_CMAR(ch) REG32(DMA1_BASE + 0x14u + 0x14u * ((ch) - 1u))
+#define DMA_FLAG_GIF(ch) (1u << (4u * ((ch)-1u)))
+#define DMA_FLAG_TCIF(ch) (2u << (4u * ((ch)-1u)))
+#define DMA_FLAG_TEIF(ch) (8u << (4u * ((ch)-1u)))
+#define DMA_CCR(ch) REG32(DMA1_BASE + 0x08u + 0x14u * ((ch)-1u))
+#define DMA_CNDTR(ch) REG32(DMA1_BASE + 0x0Cu + 0x14u * ((ch)-1u))
+#define DMA_CPAR(ch) REG32(DMA1_BASE + 0x10u + 0x14u * ((ch)-1u))
+#define DMA_CMAR(ch) REG32(DMA1_BASE + 0x14u + 0x14u * ((ch)-1u))
 #define DMA_CCR_EN (1u << 0)
 #define DMA_CCR_TCIE (1u << 1)
 #define DMA_CCR_TEIE (1u << 3)
 #define DMA_CCR_DIR_FROM_MEMORY (1u << 4)
 #define DMA_CCR_MINC (1u << 7)
-#define DMA_CCR_PL_HIGH (2u << 12) /* PSIZE = MSIZE = 0: 8-bit items */
+#define DMA_CCR_PL_HIGH (2u << 12)                   /* PSIZE = MSIZE = 0: 8-bit items */
 #define DMAMUX1_CCR(x) REG32(0x40020800u + 4u * (x)) /* DMAMUX channel x drives DMA1 channel x + 1 */
 #define DMAMUX_REQ_SPI1_RX 10u
 #define DMAMUX_REQ_SPI1_TX 11u

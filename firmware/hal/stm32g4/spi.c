@@ -34,8 +34,10 @@ typedef struct {
 #define CHANNEL(ch) (&DMA_CCR(ch))
 #define BUS_IRQS(rx, tx) ((1u << IRQ_DMA1_CH(rx)) | (1u << IRQ_DMA1_CH(tx)))
 #define BUS(base, rx, tx, orx, otx)                                                             \
-  {(base), CHANNEL(rx), CHANNEL(tx), DMA_FLAG_TCIF(rx), DMA_FLAG_TEIF(rx) | DMA_FLAG_TEIF(tx), \
-   DMA_FLAG_GIF(rx) | DMA_FLAG_GIF(tx), BUS_IRQS(rx, tx), BUS_IRQS(orx, otx)}
+  {                                                                                             \
+    (base), CHANNEL(rx), CHANNEL(tx), DMA_FLAG_TCIF(rx), DMA_FLAG_TEIF(rx) | DMA_FLAG_TEIF(tx), \
+        DMA_FLAG_GIF(rx) | DMA_FLAG_GIF(tx), BUS_IRQS(rx, tx), BUS_IRQS(orx, otx)               \
+  }
 static const spi_bus buses[2] = {
     BUS(SPI1_BASE, 1u, 2u, 3u, 4u), /* [0] SPI1: IMUs, DMA1 channels 1 (RX) and 2 (TX) */
     BUS(SPI2_BASE, 3u, 4u, 1u, 2u), /* [1] SPI2: ADC, channels 3 and 4 */
@@ -65,7 +67,10 @@ static void cs_write(foot_spi_device dev, bool high) {
   switch (dev) {
     case FOOT_SPI_IMU_SOLE: bit = 4; break;
     case FOOT_SPI_IMU_SHANK: bit = 3; break;
-    default: port = GPIOB_BASE; bit = 12; break;
+    default:
+      port = GPIOB_BASE;
+      bit = 12;
+      break;
   }
   GPIO_BSRR(port) = high ? (1u << bit) : (1u << (bit + 16u));
 }
@@ -148,8 +153,7 @@ static void dma_stop(const spi_bus *b) {
   NVIC_ICPR0 = b->irqs;
 }
 
-static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
-                             uint8_t *rx, size_t len) {
+static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx, uint8_t *rx, size_t len) {
   if (dev >= FOOT_SPI_DEVICE_COUNT || len > 0xFFFFu) return FOOT_HAL_BAD_ARG;
   unsigned bus = bus_of(dev);
   if (jobs[bus].active) return FOOT_HAL_BUSY;
@@ -163,8 +167,7 @@ static foot_hal_status begin(foot_spi_device dev, foot_spi_speed speed, const ui
   if (len == 0u) return FOOT_HAL_OK;
   b->rx[CMAR] = rx != NULL ? (uint32_t)(uintptr_t)rx : (uint32_t)(uintptr_t)&rx_sink;
   b->rx[CNDTR] = (uint32_t)len;
-  b->rx[CCR] = DMA_CCR_PL_HIGH | (rx != NULL ? DMA_CCR_MINC : 0u) | DMA_CCR_TCIE | DMA_CCR_TEIE |
-               DMA_CCR_EN;
+  b->rx[CCR] = DMA_CCR_PL_HIGH | (rx != NULL ? DMA_CCR_MINC : 0u) | DMA_CCR_TCIE | DMA_CCR_TEIE | DMA_CCR_EN;
   b->tx[CMAR] = tx != NULL ? (uint32_t)(uintptr_t)tx : (uint32_t)(uintptr_t)&tx_filler;
   b->tx[CNDTR] = (uint32_t)len;
   b->tx[CCR] = DMA_CCR_DIR_FROM_MEMORY | (tx != NULL ? DMA_CCR_MINC : 0u) | DMA_CCR_TEIE |
@@ -220,14 +223,14 @@ static foot_hal_status finish(unsigned bus) {
   return status;
 }
 
-foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
-                                      const uint8_t *tx, uint8_t *rx, size_t len) {
+foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx, uint8_t *rx,
+                                      size_t len) {
   foot_hal_status st = begin(dev, speed, tx, rx, len);
   return st == FOOT_HAL_OK ? finish(bus_of(dev)) : st;
 }
 
-foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
-                                   uint8_t *rx, size_t len) {
+foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx, uint8_t *rx,
+                                   size_t len) {
   return begin(dev, speed, tx, rx, len);
 }
 

@@ -28,9 +28,8 @@ static void clock_init(void) {
   RCC_CR |= RCC_CR_HSEON;
   wait_set(&RCC_CR, RCC_CR_HSERDY, RCC_CR_HSERDY);
   /* 8 MHz / M2 * N85 = 680 MHz VCO; R /2 -> 170 MHz SYSCLK, Q /2 -> 170 MHz FDCAN. */
-  RCC_PLLCFGR = RCC_PLLCFGR_PLLSRC_HSE | (1u << RCC_PLLCFGR_PLLM_SHIFT) |
-                (85u << RCC_PLLCFGR_PLLN_SHIFT) | RCC_PLLCFGR_PLLQEN |
-                (0u << RCC_PLLCFGR_PLLQ_SHIFT) | RCC_PLLCFGR_PLLREN |
+  RCC_PLLCFGR = RCC_PLLCFGR_PLLSRC_HSE | (1u << RCC_PLLCFGR_PLLM_SHIFT) | (85u << RCC_PLLCFGR_PLLN_SHIFT) |
+                RCC_PLLCFGR_PLLQEN | (0u << RCC_PLLCFGR_PLLQ_SHIFT) | RCC_PLLCFGR_PLLREN |
                 (0u << RCC_PLLCFGR_PLLR_SHIFT);
   RCC_CR |= RCC_CR_PLLON;
   wait_set(&RCC_CR, RCC_CR_PLLRDY, RCC_CR_PLLRDY);
@@ -41,12 +40,10 @@ static void clock_init(void) {
   RCC_APB1ENR1 |= RCC_APB1ENR1_PWREN;
   PWR_CR5 &= ~PWR_CR5_R1MODE;
   wait_set(&PWR_SR2, PWR_SR2_VOSF, 0u);
-  FLASH_ACR = (FLASH_ACR & ~FLASH_ACR_LATENCY_MASK) | 4u | FLASH_ACR_PRFTEN | FLASH_ACR_ICEN |
-              FLASH_ACR_DCEN;
+  FLASH_ACR = (FLASH_ACR & ~FLASH_ACR_LATENCY_MASK) | 4u | FLASH_ACR_PRFTEN | FLASH_ACR_ICEN | FLASH_ACR_DCEN;
   wait_set(&FLASH_ACR, FLASH_ACR_LATENCY_MASK, 4u);
   RCC_CFGR = (RCC_CFGR & ~RCC_CFGR_SW_MASK) | RCC_CFGR_SW_PLL;
-  wait_set(&RCC_CFGR, RCC_CFGR_SW_MASK << RCC_CFGR_SWS_SHIFT,
-           RCC_CFGR_SW_PLL << RCC_CFGR_SWS_SHIFT);
+  wait_set(&RCC_CFGR, RCC_CFGR_SW_MASK << RCC_CFGR_SWS_SHIFT, RCC_CFGR_SW_PLL << RCC_CFGR_SWS_SHIFT);
   /* >= 1 us before the full AHB speed: 64 register reads, each >= 4 core cycles with the
    * loop, are >= 256 cycles (1.5 us at 170 MHz). */
   for (uint32_t i = 0; i < 64u; ++i) (void)RCC_CFGR;
@@ -155,8 +152,14 @@ bool foot_hal_gpio_read(foot_pin pin) {
 void foot_hal_gpio_write(foot_pin pin, bool level_high) {
   uint32_t port, bit;
   switch (pin) {
-    case FOOT_PIN_ADC_SYNC_RESET: port = GPIOB_BASE; bit = 10; break;
-    case FOOT_PIN_LED: port = GPIOC_BASE; bit = 6; break;
+    case FOOT_PIN_ADC_SYNC_RESET:
+      port = GPIOB_BASE;
+      bit = 10;
+      break;
+    case FOOT_PIN_LED:
+      port = GPIOC_BASE;
+      bit = 6;
+      break;
     default: return; /* DRDY is an input */
   }
   GPIO_BSRR(port) = level_high ? (1u << bit) : (1u << (bit + 16u));

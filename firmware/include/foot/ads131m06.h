@@ -42,8 +42,8 @@
 #define ADS131M06_STATUS_WLENGTH_24 (1u << 8)
 #define ADS131M06_STATUS_DRDY_ALL 0x3Fu
 
-#define ADS131M06_STUCK_LIMIT 20u      /* identical 6-channel conversions in a row */
-#define ADS131M06_CRC_FAULT_LIMIT 10u  /* output CRC errors in a row */
+#define ADS131M06_STUCK_LIMIT 20u     /* identical 6-channel conversions in a row */
+#define ADS131M06_CRC_FAULT_LIMIT 10u /* output CRC errors in a row */
 #define ADS131M06_DRDY_TIMEOUT_TICKS 10u
 #define ADS131M06_RESET_ACK_TRIES 5u
 
@@ -60,23 +60,23 @@ typedef enum {
   ADS131M06_FAULT_SPI,
   ADS131M06_FAULT_RESET_ACK, /* no FF26 after reset: absent or wrong part */
   ADS131M06_FAULT_ID,
-  ADS131M06_FAULT_READBACK,  /* WREG not acknowledged or register reads back different */
-  ADS131M06_FAULT_CRC,       /* output CRC failed ADS131M06_CRC_FAULT_LIMIT times in a row */
-  ADS131M06_FAULT_STATUS,    /* STATUS shows a device reset or a wrong word length */
+  ADS131M06_FAULT_READBACK, /* WREG not acknowledged or register reads back different */
+  ADS131M06_FAULT_CRC,      /* output CRC failed ADS131M06_CRC_FAULT_LIMIT times in a row */
+  ADS131M06_FAULT_STATUS,   /* STATUS shows a device reset or a wrong word length */
   ADS131M06_FAULT_STUCK,
-  ADS131M06_FAULT_DRDY,      /* DRDY did not come for ADS131M06_DRDY_TIMEOUT_TICKS */
+  ADS131M06_FAULT_DRDY, /* DRDY did not come for ADS131M06_DRDY_TIMEOUT_TICKS */
 } foot_ads131m06_fault;
 
 typedef struct {
-  int32_t code[ADS131M06_CHANNELS];  /* 24-bit two's complement, sign-extended */
-  float norm[ADS131M06_CHANNELS];    /* code / 2^23 (full scale = 1.0 at gain 1) */
-  uint16_t status;                   /* STATUS word that came with the conversion */
+  int32_t code[ADS131M06_CHANNELS]; /* 24-bit two's complement, sign-extended */
+  float norm[ADS131M06_CHANNELS];   /* code / 2^23 (full scale = 1.0 at gain 1) */
+  uint16_t status;                  /* STATUS word that came with the conversion */
 } foot_adc_sample;
 
 typedef struct {
   uint32_t faults, spi_errors, reset_ack_errors, id_errors, readback_errors;
-  uint32_t crc_errors;     /* output frames with a bad CRC (each) */
-  uint32_t status_errors;  /* STATUS with CRC_ERR (the chip rejected our input CRC) */
+  uint32_t crc_errors;    /* output frames with a bad CRC (each) */
+  uint32_t status_errors; /* STATUS with CRC_ERR (the chip rejected our input CRC) */
   uint32_t stuck_events, drdy_timeouts, reinits;
 } foot_ads131m06_counters;
 
@@ -92,7 +92,7 @@ typedef struct {
   uint16_t crc_run, stuck_run, drdy_idle_ticks;
   bool have_last;
   int32_t last_code[ADS131M06_CHANNELS];
-  bool pending;                      /* a read started by foot_ads131m06_begin() */
+  bool pending; /* a read started by foot_ads131m06_begin() */
   uint8_t tx[ADS131M06_FRAME_BYTES], rx[ADS131M06_FRAME_BYTES];
   foot_ads131m06_counters counters;
 } foot_ads131m06;

@@ -48,14 +48,14 @@ typedef enum {
 } foot_boot_phase;
 
 typedef struct {
-  bool session;            /* record 0 is a valid install request */
-  uint16_t pages;          /* pages the swap exchanges */
-  uint16_t steps_done[2];  /* swap steps done, pass 0 (install) and 1 (revert) */
+  bool session;           /* record 0 is a valid install request */
+  uint16_t pages;         /* pages the swap exchanges */
+  uint16_t steps_done[2]; /* swap steps done, pass 0 (install) and 1 (revert) */
   bool swap_done[2];
-  uint8_t trials;          /* unconfirmed boots of the new image */
+  uint8_t trials; /* unconfirmed boots of the new image */
   bool confirmed;
-  uint16_t next_free;      /* index behind the last record written */
-  uint16_t bad_records;    /* records whose write was cut */
+  uint16_t next_free;   /* index behind the last record written */
+  uint16_t bad_records; /* records whose write was cut */
 } foot_journal;
 
 void foot_journal_scan(foot_journal *j);

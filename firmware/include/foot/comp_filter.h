@@ -17,8 +17,8 @@
 #include "foot/quat.h"
 
 typedef struct {
-  float alpha_b;  /* gyro-bias gain, eq. 1 */
-  float alpha_a;  /* SLERP coefficient, eq. 2 */
+  float alpha_b; /* gyro-bias gain, eq. 1 */
+  float alpha_a; /* SLERP coefficient, eq. 2 */
 } foot_cf_gains;
 
 typedef struct {
@@ -33,10 +33,10 @@ void foot_cf_params_default(foot_cf_params *p);
 #define FOOT_CF_INIT_SAMPLES 50u
 
 typedef struct {
-  foot_quat q;            /* q_FW' */
-  float bias_radps[3];    /* F b_w */
+  foot_quat q;         /* q_FW' */
+  float bias_radps[3]; /* F b_w */
   bool initialised;
-  bool accel_accepted;    /* last update used the accelerometer */
+  bool accel_accepted; /* last update used the accelerometer */
   uint16_t init_count;
   float init_sum_g[3];
 } foot_cf;

@@ -16,7 +16,7 @@
 
 #define FOOT_CONFIG_ADDR 0x0807F800u   /* page A */
 #define FOOT_CONFIG_B_ADDR 0x0807F000u /* page B */
-#define FOOT_CONFIG_MAGIC 0x46435346u /* "FSCF" in memory order */
+#define FOOT_CONFIG_MAGIC 0x46435346u  /* "FSCF" in memory order */
 #define FOOT_CONFIG_VERSION 1u
 #define FOOT_CONFIG_PAYLOAD_BYTES 180u
 #define FOOT_CONFIG_PAGE_BYTES (8u + FOOT_CONFIG_PAYLOAD_BYTES + 4u)
@@ -24,11 +24,11 @@
 #define FOOT_NODE_RH 4u
 
 typedef struct {
-  uint8_t node_id;             /* 1 LF, 2 RF, 3 LH, 4 RH */
-  float cal[36];               /* C, row-major: N and Nm per normalised bridge unit */
-  float bridge_offset[6];      /* x0, normalised units */
-  float contact_on_n;          /* normal force rising above it: stance */
-  float contact_off_n;         /* falling below it: swing */
+  uint8_t node_id;        /* 1 LF, 2 RF, 3 LH, 4 RH */
+  float cal[36];          /* C, row-major: N and Nm per normalised bridge unit */
+  float bridge_offset[6]; /* x0, normalised units */
+  float contact_on_n;     /* normal force rising above it: stance */
+  float contact_off_n;    /* falling below it: swing */
 } foot_config;
 
 typedef enum {

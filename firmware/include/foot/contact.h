@@ -20,7 +20,11 @@ typedef enum {
   FOOT_CONTACT_STANCE = SF_CONTACT_STANCE,
   FOOT_CONTACT_UNKNOWN = SF_CONTACT_UNKNOWN
 } foot_contact_state;
-typedef enum { FOOT_HINT_NONE = SF_HINT_NONE, FOOT_HINT_SWING = SF_HINT_SWING, FOOT_HINT_STANCE = SF_HINT_STANCE } foot_contact_hint;
+typedef enum {
+  FOOT_HINT_NONE = SF_HINT_NONE,
+  FOOT_HINT_SWING = SF_HINT_SWING,
+  FOOT_HINT_STANCE = SF_HINT_STANCE
+} foot_contact_hint;
 
 typedef struct {
   float on_n, off_n;
@@ -34,7 +38,6 @@ void foot_contact_init(foot_contact *c, float on_n, float off_n);
 void foot_contact_set_hint(foot_contact *c, foot_contact_hint hint, uint64_t now_us);
 /* The hint in use now (NONE once it timed out). */
 foot_contact_hint foot_contact_active_hint(const foot_contact *c, uint64_t now_us);
-foot_contact_state foot_contact_update(foot_contact *c, float normal_force_n, bool wrench_valid,
-                                       uint64_t now_us);
+foot_contact_state foot_contact_update(foot_contact *c, float normal_force_n, bool wrench_valid, uint64_t now_us);
 
 #endif

@@ -14,7 +14,7 @@
 /* FootState in physical units; packing rounds to the DBC step and saturates at its range. */
 typedef struct {
   uint32_t sample_time_us;
-  float sole_q[4];      /* w, x, y, z */
+  float sole_q[4]; /* w, x, y, z */
   float shank_q[4];
   float force_n[3];
   float torque_nm[3];
@@ -79,8 +79,8 @@ bool foot_frames_pack_fw_status(uint8_t node, uint8_t counter, const foot_fw_sta
 typedef enum {
   FOOT_RX_TIME_SYNC = 0,
   FOOT_RX_CONTACT_HINT,
-  FOOT_RX_COMMAND,       /* to this node */
-  FOOT_RX_COMMAND_ALL,   /* to every foot */
+  FOOT_RX_COMMAND,     /* to this node */
+  FOOT_RX_COMMAND_ALL, /* to every foot */
   FOOT_RX_PARAM_REQUEST,
   FOOT_RX_FW_CONTROL,
   FOOT_RX_FW_DATA,
@@ -91,7 +91,7 @@ typedef struct {
   foot_rx_kind kind;
   union {
     uint64_t host_time_us;
-    uint8_t hint;  /* this node's entry of ContactHint */
+    uint8_t hint; /* this node's entry of ContactHint */
     struct {
       uint8_t command, mode;
       uint16_t state_rate_hz, raw_rate_hz;
@@ -116,12 +116,12 @@ typedef struct {
 
 typedef enum {
   FOOT_RX_OK = 0,
-  FOOT_RX_NOT_MINE,     /* an ID this node does not consume */
+  FOOT_RX_NOT_MINE, /* an ID this node does not consume */
   FOOT_RX_BAD_LENGTH,
   FOOT_RX_BAD_CRC,
   FOOT_RX_REPEATED,
   FOOT_RX_COUNTER_JUMP,
-  FOOT_RX_BAD_RANGE,    /* enum or length beyond the DBC range, NaN value */
+  FOOT_RX_BAD_RANGE, /* enum or length beyond the DBC range, NaN value */
 } foot_rx_status;
 
 /* Receiver state: one E2E counter per received message. Zero-initialise. */
@@ -129,7 +129,6 @@ typedef struct {
   sf_e2e_rx_t e2e[FOOT_RX_KIND_COUNT];
 } foot_frames_rx;
 
-foot_rx_status foot_frames_decode(foot_frames_rx *rx, uint8_t node, const foot_can_frame *frame,
-                                  foot_rx_msg *out);
+foot_rx_status foot_frames_decode(foot_frames_rx *rx, uint8_t node, const foot_can_frame *frame, foot_rx_msg *out);
 
 #endif

@@ -33,13 +33,13 @@ typedef struct {
 typedef struct {
   float cal[36];
   float bridge_offset[6];
-  float zero[6];             /* w_zero, N and Nm */
-  float rezero_limit_n;      /* residual force beyond which swing re-zero pauses */
-  uint16_t tare_left;        /* samples still to average; 0 = no tare running */
+  float zero[6];        /* w_zero, N and Nm */
+  float rezero_limit_n; /* residual force beyond which swing re-zero pauses */
+  uint16_t tare_left;   /* samples still to average; 0 = no tare running */
   uint16_t tare_count;
   float tare_sum[6];
   uint16_t swing_run;
-  uint32_t rezero_rejects;   /* swing samples with a residual beyond the limit */
+  uint32_t rezero_rejects; /* swing samples with a residual beyond the limit */
 } foot_ft;
 
 void foot_ft_init(foot_ft *ft, const foot_config *cfg);

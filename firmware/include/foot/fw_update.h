@@ -26,14 +26,22 @@
 #define FOOT_FW_VERIFY_BYTES_PER_TICK 4096u
 
 typedef enum {
-  FOOT_FW_IDLE = 0, FOOT_FW_RECEIVING = 1, FOOT_FW_VERIFIED = 2, FOOT_FW_ERROR = 3, FOOT_FW_ABORTED = 4,
+  FOOT_FW_IDLE = 0,
+  FOOT_FW_RECEIVING = 1,
+  FOOT_FW_VERIFIED = 2,
+  FOOT_FW_ERROR = 3,
+  FOOT_FW_ABORTED = 4,
   FOOT_FW_ERASING = 5,
   FOOT_FW_INSTALLING = 6, /* journal erased and the request written; the reboot follows */
 } foot_fw_state;
 
 typedef enum {
-  FOOT_FW_ERR_NONE = 0, FOOT_FW_ERR_BAD_OFFSET = 1, FOOT_FW_ERR_TOO_LARGE = 2,
-  FOOT_FW_ERR_FLASH = 3, FOOT_FW_ERR_CRC_MISMATCH = 4, FOOT_FW_ERR_NOT_STARTED = 5,
+  FOOT_FW_ERR_NONE = 0,
+  FOOT_FW_ERR_BAD_OFFSET = 1,
+  FOOT_FW_ERR_TOO_LARGE = 2,
+  FOOT_FW_ERR_FLASH = 3,
+  FOOT_FW_ERR_CRC_MISMATCH = 4,
+  FOOT_FW_ERR_NOT_STARTED = 5,
   FOOT_FW_ERR_REPEATED = 6,        /* a chunk below NextOffset (already written) */
   FOOT_FW_ERR_WRONG_BOARD = 7,     /* the image's descriptor names another board */
   FOOT_FW_ERR_TRUNCATED = 8,       /* fewer bytes than the image's descriptor says */
@@ -52,18 +60,18 @@ typedef struct {
   uint32_t image_size, image_crc32, next_offset;
   bool verifying;
   uint32_t verify_offset, crc_state;
-  bool status_due; /* a FwUpdateStatus should go out (erase or verification finished) */
-  uint32_t erase_offset; /* next staging page to erase (while ERASING) */
-  bool erase_active;     /* a page erase runs in the background (kept across begin/abort) */
-  bool erase_stale;      /* ... and it belongs to an earlier transfer */
-  uint32_t erase_ticks;  /* ticks the erase took (begin to receiving), for diagnostics */
+  bool status_due;                  /* a FwUpdateStatus should go out (erase or verification finished) */
+  uint32_t erase_offset;            /* next staging page to erase (while ERASING) */
+  bool erase_active;                /* a page erase runs in the background (kept across begin/abort) */
+  bool erase_stale;                 /* ... and it belongs to an earlier transfer */
+  uint32_t erase_ticks;             /* ticks the erase took (begin to receiving), for diagnostics */
   uint32_t erase_base, erase_bytes; /* what the running erase clears: staging or journal */
-  uint32_t image_state;  /* CRC-32 state of the staged image, its own CRC field read as zero */
+  uint32_t image_state;             /* CRC-32 state of the staged image, its own CRC field read as zero */
   bool allow_downgrade;
-  uint32_t running_version; /* major << 16 | minor << 8 | patch of this firmware */
+  uint32_t running_version;  /* major << 16 | minor << 8 | patch of this firmware */
   uint32_t running_build_id; /* from this firmware's descriptor in flash */
-  foot_boot_phase phase;    /* of the running image, from the journal at start-up */
-  bool reboot_due;          /* install request written: reboot once the status is out */
+  foot_boot_phase phase;     /* of the running image, from the journal at start-up */
+  bool reboot_due;           /* install request written: reboot once the status is out */
 } foot_fw_update;
 
 /* Reads the journal: the running image's phase (a trial image must confirm itself). */

@@ -11,10 +11,10 @@
 
 typedef enum {
   FOOT_HAL_OK = 0,
-  FOOT_HAL_TIMEOUT = -1,   /* a peripheral flag did not come up in time */
-  FOOT_HAL_BUSY = -2,      /* queue full, try again next tick */
-  FOOT_HAL_BAD_ARG = -3,   /* address/length/alignment not allowed */
-  FOOT_HAL_HW_ERROR = -4,  /* the peripheral reported an error (flash SR, bus-off, ...) */
+  FOOT_HAL_TIMEOUT = -1,  /* a peripheral flag did not come up in time */
+  FOOT_HAL_BUSY = -2,     /* queue full, try again next tick */
+  FOOT_HAL_BAD_ARG = -3,  /* address/length/alignment not allowed */
+  FOOT_HAL_HW_ERROR = -4, /* the peripheral reported an error (flash SR, bus-off, ...) */
 } foot_hal_status;
 
 /* SPI devices: each maps to a bus (SPI1 for both IMUs, SPI2 for the ADC) and a chip select. */
@@ -41,15 +41,15 @@ typedef enum {
 #define FOOT_CAN_MAX_LEN 64u
 
 typedef struct {
-  uint32_t id;  /* 11-bit standard identifier */
-  uint8_t len;  /* payload bytes, one of the CAN FD lengths 0..8,12,16,20,24,32,48,64 */
+  uint32_t id; /* 11-bit standard identifier */
+  uint8_t len; /* payload bytes, one of the CAN FD lengths 0..8,12,16,20,24,32,48,64 */
   uint8_t data[FOOT_CAN_MAX_LEN];
 } foot_can_frame;
 
 typedef struct {
-  uint32_t tx_dropped;   /* frames refused because the TX queue was full */
-  uint32_t rx_overflow;  /* RX FIFO0 message lost events seen */
-  uint32_t bus_off;      /* bus-off events (recovered by leaving init mode) */
+  uint32_t tx_dropped;  /* frames refused because the TX queue was full */
+  uint32_t rx_overflow; /* RX FIFO0 message lost events seen */
+  uint32_t bus_off;     /* bus-off events (recovered by leaving init mode) */
 } foot_can_counters;
 
 /* Board bring-up: clocks, pins, SPI buses, SysTick, cycle counter. */
@@ -57,15 +57,15 @@ void foot_hal_init(void);
 
 /* Full-duplex transfer of len bytes with the device's chip select held low throughout.
  * rx may be NULL when the answer is not needed. */
-foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed,
-                                      const uint8_t *tx, uint8_t *rx, size_t len);
+foot_hal_status foot_hal_spi_transfer(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx, uint8_t *rx,
+                                      size_t len);
 
 /* Starts a transfer that keeps shifting while the CPU does other work (the stm32g4 port
  * moves it with DMA); foot_hal_spi_wait() completes it and returns its status (the
  * stm32g4 port sleeps until the last byte is in). One transfer per bus at a time
  * (FOOT_HAL_BUSY otherwise); buffers must stay valid until the wait. */
-foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx,
-                                   uint8_t *rx, size_t len);
+foot_hal_status foot_hal_spi_start(foot_spi_device dev, foot_spi_speed speed, const uint8_t *tx, uint8_t *rx,
+                                   size_t len);
 foot_hal_status foot_hal_spi_wait(foot_spi_device dev);
 /* One non-blocking look at both buses for started transfers, called between pieces of
  * other work; a port whose transfers progress by themselves (DMA) has nothing to do. */

@@ -26,8 +26,8 @@
 
 #define FOOT_BOOT_ADDR 0x08000000u
 #define FOOT_BOOT_BYTES (32u * 1024u)
-#define FOOT_APP_ADDR 0x08008000u           /* VTOR-aligned (128 B at least) */
-#define FOOT_APP_SLOT_BYTES (224u * 1024u)  /* up to the end of bank 1 */
+#define FOOT_APP_ADDR 0x08008000u          /* VTOR-aligned (128 B at least) */
+#define FOOT_APP_SLOT_BYTES (224u * 1024u) /* up to the end of bank 1 */
 #define FOOT_SRAM_ADDR 0x20000000u
 #define FOOT_SRAM_BYTES (96u * 1024u)
 
@@ -65,14 +65,13 @@ const char *foot_image_status_name(foot_image_status s);
 
 /* Decodes the descriptor and the two first vectors from the image's first
  * FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES bytes (little-endian). */
-void foot_image_parse(const uint8_t head[FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES],
-                      foot_image_desc *desc, uint32_t *initial_sp, uint32_t *reset_vector);
+void foot_image_parse(const uint8_t head[FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES], foot_image_desc *desc,
+                      uint32_t *initial_sp, uint32_t *reset_vector);
 
 /* Everything but the CRC: descriptor, board, size against the bytes present and the slot,
  * vectors of an image that runs at run_addr. */
-foot_image_status foot_image_check_header(const foot_image_desc *desc, uint32_t initial_sp,
-                                          uint32_t reset_vector, uint32_t bytes_present,
-                                          uint32_t run_addr);
+foot_image_status foot_image_check_header(const foot_image_desc *desc, uint32_t initial_sp, uint32_t reset_vector,
+                                          uint32_t bytes_present, uint32_t run_addr);
 
 /* CRC-32 state over image bytes [offset, offset + len), the CRC field read as zero.
  * Start with FOOT_CRC32_INIT, finish with foot_crc32_final(). */
@@ -80,7 +79,6 @@ uint32_t foot_image_crc_update(uint32_t state, uint32_t offset, const uint8_t *d
 
 /* The whole check of the image stored at addr (the slot, or the staging area) that runs at
  * run_addr, reading flash through the HAL; bytes_present bounds what may be read. */
-foot_image_status foot_image_check(uint32_t addr, uint32_t bytes_present, uint32_t run_addr,
-                                   foot_image_desc *desc);
+foot_image_status foot_image_check(uint32_t addr, uint32_t bytes_present, uint32_t run_addr, foot_image_desc *desc);
 
 #endif

@@ -52,25 +52,25 @@ typedef enum {
 
 typedef enum {
   MPU9250_FAULT_NONE = 0,
-  MPU9250_FAULT_SPI,       /* the HAL transfer failed */
-  MPU9250_FAULT_WHO_AM_I,  /* identity not 0x71/0x73 */
-  MPU9250_FAULT_READBACK,  /* a config register read back different from what was written */
-  MPU9250_FAULT_STUCK,     /* identical bursts */
-  MPU9250_FAULT_HEALTH,    /* periodic re-read found a register changed */
+  MPU9250_FAULT_SPI,      /* the HAL transfer failed */
+  MPU9250_FAULT_WHO_AM_I, /* identity not 0x71/0x73 */
+  MPU9250_FAULT_READBACK, /* a config register read back different from what was written */
+  MPU9250_FAULT_STUCK,    /* identical bursts */
+  MPU9250_FAULT_HEALTH,   /* periodic re-read found a register changed */
 } foot_mpu9250_fault;
 
 typedef struct {
   int16_t accel_raw[3], gyro_raw[3], temp_raw;
-  float accel_g[3];     /* specific force in the IMU frame, g */
-  float gyro_radps[3];  /* angular rate in the IMU frame, rad/s */
+  float accel_g[3];    /* specific force in the IMU frame, g */
+  float gyro_radps[3]; /* angular rate in the IMU frame, rad/s */
   float temp_c;
 } foot_imu_sample;
 
 typedef struct {
-  uint32_t faults;          /* every fault event, any kind */
+  uint32_t faults; /* every fault event, any kind */
   uint32_t spi_errors, id_errors, readback_errors, stuck_events, health_errors;
-  uint32_t duplicates;      /* single repeated bursts (not yet a fault) */
-  uint32_t reinits;         /* re-initialisations after a fault */
+  uint32_t duplicates; /* single repeated bursts (not yet a fault) */
+  uint32_t reinits;    /* re-initialisations after a fault */
 } foot_mpu9250_counters;
 
 typedef struct {
@@ -84,8 +84,8 @@ typedef struct {
   uint32_t health_ticks;
   uint16_t duplicate_run;
   bool have_last;
-  bool slow_allowed;  /* this tick may carry a 664 kHz health-check read */
-  bool used_slow;     /* the last step did a slow-clock transfer */
+  bool slow_allowed; /* this tick may carry a 664 kHz health-check read */
+  bool used_slow;    /* the last step did a slow-clock transfer */
   uint8_t last_burst[MPU9250_BURST_BYTES];
   uint8_t rx[1u + MPU9250_BURST_BYTES]; /* the burst being read (address byte + data) */
   foot_mpu9250_counters counters;

@@ -18,13 +18,13 @@
 namespace sf::bench {
 namespace {
 
-double tilt_deg(const sf::world::Quat& q) {
+double tilt_deg(const sf::world::Quat &q) {
   const double zz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
   return std::acos(std::max(-1.0, std::min(1.0, zz))) * 57.29577951308232;
 }
 
 // What a foot's sensors experience, from MuJoCo's truth of that foot.
-sf::emu::SensorTruth to_sensor_truth(const sf::world::FootTruth& t) {
+sf::emu::SensorTruth to_sensor_truth(const sf::world::FootTruth &t) {
   sf::emu::SensorTruth s;
   s.sole.specific_force_mps2 = t.sole_specific_force_mps2;
   s.sole.angular_rate_radps = t.sole_angular_rate_radps;
@@ -35,7 +35,7 @@ sf::emu::SensorTruth to_sensor_truth(const sf::world::FootTruth& t) {
 }
 
 // Runs the bus until everything queued has been delivered; returns the bus time then.
-uint64_t drain(sf::bus::SimBus& bus, uint64_t from_ns) {
+uint64_t drain(sf::bus::SimBus &bus, uint64_t from_ns) {
   uint64_t t = from_ns;
   while (!bus.idle()) {
     t += 50'000;  // 50 us steps: shorter than any frame, so no frame is skipped over
@@ -51,7 +51,7 @@ unsigned default_feet_threads() {
   return cores == 0 ? 1u : std::min(cores, static_cast<unsigned>(sf::world::kLegs));
 }
 
-RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
+RunResult run_bench(const Scenario &sc, const RunOptions &opt) {
   namespace fs = std::filesystem;
   fs::create_directories(opt.out_dir);
   const bool host_mode = sc.mode == ControllerMode::host && !opt.force_passive;
@@ -59,14 +59,14 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   sf::world::World world(opt.model_path, sc.terrain, sc.start);
   sf::bus::SimBus foot_bus("foot_bus", sf::bus::BitRates{}, sc.seed * 2 + 1);
   sf::bus::SimBus robot_bus("robot_bus", sf::bus::BitRates{}, sc.seed * 2 + 2);
-  for (const BusFault& f : sc.faults) (f.bus == "foot" ? foot_bus : robot_bus).add_fault(f.fault);
+  for (const BusFault &f : sc.faults) (f.bus == "foot" ? foot_bus : robot_bus).add_fault(f.fault);
   for (uint32_t id : {kLockstepSyncId, kLockstepDoneId, kLockstepEndId}) robot_bus.exempt_from_faults(id);
   std::optional<sf::bus::CandumpWriter> foot_log, robot_log;
   if (sc.write_candump) {
     foot_log.emplace((fs::path(opt.out_dir) / "foot_bus.log").string(), "foot_bus");
     robot_log.emplace((fs::path(opt.out_dir) / "robot_bus.log").string(), "robot_bus");
-    foot_bus.set_tap([&](const sf::bus::Frame& f) { foot_log->write(f); });
-    robot_bus.set_tap([&](const sf::bus::Frame& f) { robot_log->write(f); });
+    foot_bus.set_tap([&](const sf::bus::Frame &f) { foot_log->write(f); });
+    robot_bus.set_tap([&](const sf::bus::Frame &f) { robot_log->write(f); });
   }
   RobotNode robot(robot_bus, sc.base_noise, sc.base_state, sc.seed);
   TorsoImu torso_imu(world, sc.seed);
@@ -80,7 +80,7 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     throw BenchError("the scenario has foot faults but no feet (give feet.images or --feet)");
   }
   if (!opt.gdb.empty() && !feet) throw BenchError("--gdb: this scenario has no emulated feet (feet.images or --feet)");
-  for (const sf::emu::GdbEndpoint& e : opt.gdb) {
+  for (const sf::emu::GdbEndpoint &e : opt.gdb) {
     if (e.node == 0) throw BenchError("--gdb: name the foot, e.g. LF=3333");
     feet->serve_gdb(e);
   }
@@ -92,11 +92,10 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   const int timeout_ms = static_cast<int>(sc.host_timeout_s * 1000.0);
   if (host_mode) {
     robot_socket.accept_one_sender();
-    if (!opt.quiet)
-      std::fprintf(stderr, "hil_sim: waiting for the host on %s\n", robot_socket.path().c_str());
+    if (!opt.quiet) std::fprintf(stderr, "hil_sim: waiting for the host on %s\n", robot_socket.path().c_str());
     if (!robot_socket.wait_for_client(timeout_ms))
-      throw BenchError("no host connected to " + robot_socket.path() + " within " +
-                       std::to_string(sc.host_timeout_s) + " s");
+      throw BenchError("no host connected to " + robot_socket.path() + " within " + std::to_string(sc.host_timeout_s) +
+                       " s");
   }
 
   const uint64_t steps_per_tick = kTickNs / world.timestep_ns();
@@ -111,8 +110,7 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     const uint64_t t = world.time_ns();
     const uint32_t tick = static_cast<uint32_t>(k);
     // Robot bus: state of this tick, then the sync frame once the state is on the wire.
-    robot.publish_state(tick, t, encoders.read(world.joints()), torso_imu.output(world, kTickNs * 1e-9),
-                        world.base());
+    robot.publish_state(tick, t, encoders.read(world.joints()), torso_imu.output(world, kTickNs * 1e-9), world.base());
     const uint64_t state_done = drain(robot_bus, t);
     robot.publish_sync(tick, state_done);
     const uint64_t sync_done = drain(robot_bus, state_done);
@@ -120,15 +118,13 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     if (host_mode) {
       // The host answers JointTorqueCmd x4, then LockstepDone(tick); its frames go on the
       // bus at the bench's time, in arrival order.
-      const bool done = robot_socket.wait_for(sync_done, timeout_ms, [&](const sf::bus::Frame& f) {
-        return f.id == kLockstepDoneId;
-      });
+      const bool done = robot_socket.wait_for(sync_done, timeout_ms,
+                                              [&](const sf::bus::Frame &f) { return f.id == kLockstepDoneId; });
       drain(robot_bus, sync_done);
       robot.receive();
       if (!done || !robot.done_received(tick))
-        throw BenchError("lockstep: no LockstepDone for tick " + std::to_string(tick) +
-                         " from the host within " + std::to_string(sc.host_timeout_s) +
-                         " s (wall clock); the run is void");
+        throw BenchError("lockstep: no LockstepDone for tick " + std::to_string(tick) + " from the host within " +
+                         std::to_string(sc.host_timeout_s) + " s (wall clock); the run is void");
       robot_socket.forward();
       // What the host put on the foot bus during its tick (contact hints, time sync,
       // commands) is in the socket now, since it was sent before LockstepDone: take it at
@@ -174,8 +170,8 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
     const double slope_deg = plank_a_slope_deg(world);
     for (int l = 0; l < sf::world::kLegs; ++l) {
       feet_truth[static_cast<size_t>(l)] = world.foot(l);
-      slip.update(world.time_ns() * 1e-9, kTickNs * 1e-9, l,
-                  sole_sample(world, feet_truth[static_cast<size_t>(l)]), slope_deg);
+      slip.update(world.time_ns() * 1e-9, kTickNs * 1e-9, l, sole_sample(world, feet_truth[static_cast<size_t>(l)]),
+                  slope_deg);
     }
     if (truth) truth->row(world, feet_truth, slip);
     const auto base = world.base();
@@ -202,7 +198,7 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   if (feet) {
     for (int l = 0; l < sf::world::kLegs; ++l) {
       const size_t i = static_cast<size_t>(l);
-      const sf::emu::Counters& c = feet->mcu(l).counters();
+      const sf::emu::Counters &c = feet->mcu(l).counters();
       st.foot_resets += c.resets;
       st.foot_lockups += feet->mcu(l).lockup().locked ? 1 : 0;
       st.foot_mcu_resets[i] = c.resets;
@@ -214,12 +210,11 @@ RunResult run_bench(const Scenario& sc, const RunOptions& opt) {
   }
   st.foot_socket = {foot_socket.rejected_frames(), foot_socket.overflow_frames(), foot_socket.foreign_frames()};
   st.robot_socket = {robot_socket.rejected_frames(), robot_socket.overflow_frames(), robot_socket.foreign_frames()};
-  write_summary((fs::path(opt.out_dir) / "summary.json").string(), sc, world, st, foot_bus,
-                robot_bus);
+  write_summary((fs::path(opt.out_dir) / "summary.json").string(), sc, world, st, foot_bus, robot_bus);
   RunResult r;
   r.fell = st.fell;
   for (int l = 0; l < sf::world::kLegs; ++l) {
-    const FootSlip& fs = st.slip[static_cast<size_t>(l)];
+    const FootSlip &fs = st.slip[static_cast<size_t>(l)];
     if (fs.onset_s >= 0.0) r.slipped_feet += std::string(r.slipped_feet.empty() ? "" : " ") + sf::world::kLegNames[l];
     if (fs.not_flat_onset_s >= 0.0)
       r.not_flat_feet += std::string(r.not_flat_feet.empty() ? "" : " ") + sf::world::kLegNames[l];

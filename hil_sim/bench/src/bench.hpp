@@ -17,7 +17,7 @@ struct RunOptions {
   std::string model_path;  // MuJoCo model (generated at build time)
   bool realtime = false;   // pace ticks to the wall clock (outputs stay identical)
   bool force_passive = false;
-  std::string feet_dir;    // overrides the scenario's feet.images (LF.img .. RH.img)
+  std::string feet_dir;  // overrides the scenario's feet.images (LF.img .. RH.img)
   bool quiet = false;
   unsigned feet_threads = 1;  // threads the four emulated feet run on (outputs unchanged)
   // GDB servers on emulated feet (hil_sim --gdb LF=PORT): each waits for its client before
@@ -31,7 +31,7 @@ unsigned default_feet_threads();
 struct RunResult {
   bool fell = false;
   uint64_t ticks = 0;
-  double wall_s = 0.0;  // measured, printed, never written into the outputs
+  double wall_s = 0.0;                                     // measured, printed, never written into the outputs
   std::string slipped_feet, not_flat_feet, degraded_feet;  // "LF RH", empty: none
 };
 
@@ -40,7 +40,7 @@ class BenchError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-RunResult run_bench(const Scenario& scenario, const RunOptions& options);
+RunResult run_bench(const Scenario &scenario, const RunOptions &options);
 
 constexpr uint64_t kTickNs = 2'500'000;  // 400 Hz control tick
 

@@ -13,7 +13,7 @@
 
 namespace {
 
-double mujoco_alone_rtf(const sf::bench::Scenario& sc, double sim_s) {
+double mujoco_alone_rtf(const sf::bench::Scenario &sc, double sim_s) {
   sf::world::World world(sf::world::default_model_path(), sc.terrain, sc.start);
   const auto t0 = std::chrono::steady_clock::now();
   const uint64_t end_ns = static_cast<uint64_t>(sim_s * 1e9);
@@ -27,15 +27,14 @@ double mujoco_alone_rtf(const sf::bench::Scenario& sc, double sim_s) {
 }  // namespace
 
 // The four feet's images, flashed by tools/flash from the firmware ELF of the cross build.
-std::string flash_feet(const std::filesystem::path& dir) {
-  const char* cross = std::getenv("SF_CROSS");
+std::string flash_feet(const std::filesystem::path &dir) {
+  const char *cross = std::getenv("SF_CROSS");
   const std::filesystem::path elf = std::filesystem::path(cross ? cross : "build/firmware") / "foot.elf";
   if (!std::filesystem::exists(elf)) throw std::runtime_error(elf.string() + " not built");
   std::filesystem::create_directories(dir);
-  for (const char* node : sf::proto::kFeetNames) {
+  for (const char *node : sf::proto::kFeetNames) {
     const std::string cmd = "tools/flash " + elf.string() + " --image " +
-                            (dir / (std::string(node) + ".img")).string() + " --node " + node +
-                            " > /dev/null";
+                            (dir / (std::string(node) + ".img")).string() + " --node " + node + " > /dev/null";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("failed: " + cmd);
   }
   return dir.string();
@@ -55,18 +54,22 @@ int main() try {
   const double bench_1thread = sc.duration_s / sf::bench::run_bench(sc, opt).wall_s;
   opt.feet_threads = sf::bench::default_feet_threads();
   const double bench = sc.duration_s / sf::bench::run_bench(sc, opt).wall_s;
-  std::printf("{\"name\": \"mujoco.rtf\", \"value\": %.3f, \"unit\": \"x real time\", "
-              "\"scenario\": \"%s\", \"physics_step_s\": 0.0005}\n", mujoco, sc.name.c_str());
-  std::printf("{\"name\": \"bench.rtf\", \"value\": %.3f, \"unit\": \"x real time\", "
-              "\"scenario\": \"%s\", \"mode\": \"passive\", \"emulated_feet\": 4, \"feet_threads\": %u}\n",
-              bench, sc.name.c_str(), opt.feet_threads);
-  std::printf("{\"name\": \"bench.rtf_1thread\", \"value\": %.3f, \"unit\": \"x real time\", "
-              "\"scenario\": \"%s\", \"mode\": \"passive\", \"emulated_feet\": 4, \"feet_threads\": 1}\n",
-              bench_1thread, sc.name.c_str());
+  std::printf(
+      "{\"name\": \"mujoco.rtf\", \"value\": %.3f, \"unit\": \"x real time\", "
+      "\"scenario\": \"%s\", \"physics_step_s\": 0.0005}\n",
+      mujoco, sc.name.c_str());
+  std::printf(
+      "{\"name\": \"bench.rtf\", \"value\": %.3f, \"unit\": \"x real time\", "
+      "\"scenario\": \"%s\", \"mode\": \"passive\", \"emulated_feet\": 4, \"feet_threads\": %u}\n",
+      bench, sc.name.c_str(), opt.feet_threads);
+  std::printf(
+      "{\"name\": \"bench.rtf_1thread\", \"value\": %.3f, \"unit\": \"x real time\", "
+      "\"scenario\": \"%s\", \"mode\": \"passive\", \"emulated_feet\": 4, \"feet_threads\": 1}\n",
+      bench_1thread, sc.name.c_str());
   std::printf("{\"name\": \"bench.cost_ratio\", \"value\": %.3f, \"unit\": \"mujoco.rtf / bench.rtf\"}\n",
               mujoco / bench);
   return 0;
-} catch (const std::exception& e) {
+} catch (const std::exception &e) {
   std::fprintf(stderr, "bench_hil_rtf: %s\n", e.what());
   return 1;
 }

@@ -5,8 +5,8 @@
 
 namespace sf::bench {
 
-sf::bus::Frame Codec::encode_values(uint32_t id, const Values& values, uint64_t t_ns) {
-  const sf_msg_info_t* info = sf_msg_find(id);
+sf::bus::Frame Codec::encode_values(uint32_t id, const Values &values, uint64_t t_ns) {
+  const sf_msg_info_t *info = sf_msg_find(id);
   if (!info) throw std::invalid_argument("codec: ID 0x" + std::to_string(id) + " is not in the protocol");
   sf::bus::Frame f;
   f.id = id;
@@ -18,7 +18,7 @@ sf::bus::Frame Codec::encode_values(uint32_t id, const Values& values, uint64_t 
   return f;
 }
 
-bool Codec::decode(const sf::bus::Frame& frame, Values& values, const char*& status) {
+bool Codec::decode(const sf::bus::Frame &frame, Values &values, const char *&status) {
   const sf_frame_status_t st =
       sf_frame_decode(&rx_, frame.id, frame.data.data(), frame.len, nullptr, values.data(), nullptr);
   status = sf_frame_status_name(st);

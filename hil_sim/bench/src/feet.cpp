@@ -11,16 +11,16 @@ namespace {
 
 namespace proto = sf::proto;
 
-const char* leg_name(int leg) { return proto::kFeetNames[static_cast<size_t>(leg)]; }
+const char *leg_name(int leg) { return proto::kFeetNames[static_cast<size_t>(leg)]; }
 
-std::vector<std::string> bench_images(const std::string& image_dir) {
+std::vector<std::string> bench_images(const std::string &image_dir) {
   std::vector<std::string> images;
   for (int l = 0; l < proto::kNumFeet; ++l) {
     const auto path = std::filesystem::path(image_dir) / (std::string(leg_name(l)) + ".img");
     if (!std::filesystem::exists(path))
       throw std::runtime_error("feet: no image " + path.string() +
-                               " (flash it: tools/flash build/firmware/foot.elf --image " + path.string() +
-                               " --node " + leg_name(l) + ")");
+                               " (flash it: tools/flash build/firmware/foot.elf --image " + path.string() + " --node " +
+                               leg_name(l) + ")");
     images.push_back(path.string());
   }
   return images;
@@ -34,7 +34,7 @@ sf::emu::FootMcu::Options bench_options() {
 
 }  // namespace
 
-Feet::Feet(sf::bus::SimBus& bus, const std::vector<std::string>& images, uint64_t seed,
+Feet::Feet(sf::bus::SimBus &bus, const std::vector<std::string> &images, uint64_t seed,
            sf::emu::FootMcu::Options options, unsigned threads)
     : bus_(bus), pool_(threads) {
   if (images.empty() || images.size() > static_cast<size_t>(proto::kNumFeet))
@@ -57,7 +57,7 @@ Feet::Feet(sf::bus::SimBus& bus, const std::vector<std::string>& images, uint64_
   sent_.resize(mcus_.size());
 }
 
-Feet::Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed, unsigned threads)
+Feet::Feet(sf::bus::SimBus &bus, const std::string &image_dir, uint64_t seed, unsigned threads)
     : Feet(bus, bench_images(image_dir), seed, bench_options(), threads) {
   for (size_t i = 0; i < mcus_.size(); ++i) {
     if (legs_[i] != static_cast<int>(i))
@@ -70,20 +70,20 @@ Feet::Feet(sf::bus::SimBus& bus, const std::string& image_dir, uint64_t seed, un
 
 Feet::~Feet() = default;
 
-void Feet::serve_gdb(const sf::emu::GdbEndpoint& e) {
+void Feet::serve_gdb(const sf::emu::GdbEndpoint &e) {
   for (size_t i = 0; i < mcus_.size(); ++i) {
     if (e.node == 0 || legs_[i] == e.node - 1) {
       mcus_[i]->serve_gdb(e.port, std::string("foot ") + leg_name(legs_[i]));
       return;
     }
   }
-  throw std::invalid_argument("--gdb: no foot flashed as node " +
-                              (proto::is_foot_node(static_cast<uint32_t>(e.node)) ? std::string(leg_name(e.node - 1))
-                                                                                 : std::to_string(e.node)));
+  throw std::invalid_argument("--gdb: no foot flashed as node " + (proto::is_foot_node(static_cast<uint32_t>(e.node))
+                                                                       ? std::string(leg_name(e.node - 1))
+                                                                       : std::to_string(e.node)));
 }
 
 void Feet::run_foot(size_t i, uint64_t t_ns) {
-  sf::emu::FootMcu& mcu = *mcus_[i];
+  sf::emu::FootMcu &mcu = *mcus_[i];
   // Quantum by quantum, as the emulator's lockstep does; nothing else runs on this MCU.
   for (uint64_t now = mcu.now_ns(); now < t_ns;) {
     now = std::min(t_ns, now + sf::emu::FootMcu::kMaxQuantumNs);
@@ -93,12 +93,12 @@ void Feet::run_foot(size_t i, uint64_t t_ns) {
   while (mcu.pop_tx(f)) sent_[i].push_back(f);
 }
 
-void Feet::schedule(const std::vector<FootFault>& faults) {
-  for (const FootFault& f : faults) faults_.push_back(Scheduled{f});
+void Feet::schedule(const std::vector<FootFault> &faults) {
+  for (const FootFault &f : faults) faults_.push_back(Scheduled{f});
 }
 
 void Feet::apply_faults(uint64_t now_ns) {
-  for (Scheduled& s : faults_) {
+  for (Scheduled &s : faults_) {
     if (s.done) continue;
     const bool start = !s.on && now_ns >= s.fault.start_ns;
     const bool end = (s.on || start) && now_ns >= s.fault.end_ns;
@@ -114,7 +114,7 @@ void Feet::apply_faults(uint64_t now_ns) {
   }
 }
 
-void Feet::begin(uint64_t t_ns, const TruthOf& truth) {
+void Feet::begin(uint64_t t_ns, const TruthOf &truth) {
   if (!faults_.empty()) apply_faults(mcus_[0]->now_ns());
   for (size_t i = 0; i < mcus_.size(); ++i) mcus_[i]->set_truth(truth(legs_[i]));
   pool_.start(static_cast<int>(mcus_.size()), [this, t_ns](int i) { run_foot(static_cast<size_t>(i), t_ns); });
@@ -125,7 +125,7 @@ void Feet::finish() {
   // The bus arbitrates by ready time, then ID (each foot's IDs are its own): the order of
   // submission across feet does not change what goes on the wire.
   for (size_t i = 0; i < mcus_.size(); ++i) {
-    for (const sf::emu::CanFdFrame& f : sent_[i]) {
+    for (const sf::emu::CanFdFrame &f : sent_[i]) {
       health_.on_frame(legs_[i], f);
       bus_.submit(ports_[i], f);  // one frame type from the FDCAN model to the bus
     }
@@ -133,7 +133,7 @@ void Feet::finish() {
   }
 }
 
-void Feet::run_until(uint64_t t_ns, const TruthOf& truth) {
+void Feet::run_until(uint64_t t_ns, const TruthOf &truth) {
   begin(t_ns, truth);
   finish();
 }

@@ -11,10 +11,11 @@ namespace proto = sf::proto;
 
 FootHealth::FootHealth() = default;
 
-void FootHealth::on_frame(int leg, const sf::emu::CanFdFrame& frame) {
-  const bool state = proto::id_type(frame.id) == proto::FootState::kType && proto::is_foot_node(proto::id_node(frame.id));
+void FootHealth::on_frame(int leg, const sf::emu::CanFdFrame &frame) {
+  const bool state =
+      proto::id_type(frame.id) == proto::FootState::kType && proto::is_foot_node(proto::id_node(frame.id));
   if (!state) return;  // a foot sends only its own FootState
-  FootStreamStats& s = legs_[static_cast<size_t>(leg)];
+  FootStreamStats &s = legs_[static_cast<size_t>(leg)];
   if (s.state_frames > 0) s.max_gap_ns = std::max(s.max_gap_ns, frame.t_ns - s.last_ns);
   s.last_ns = frame.t_ns;
   ++s.state_frames;

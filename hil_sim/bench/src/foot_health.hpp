@@ -25,8 +25,8 @@ class FootHealth {
  public:
   FootHealth();
   // Every frame foot `leg` sent (others than its FootState are ignored).
-  void on_frame(int leg, const sf::emu::CanFdFrame& frame);
-  const FootStreamStats& leg(int l) const { return legs_[static_cast<size_t>(l)]; }
+  void on_frame(int leg, const sf::emu::CanFdFrame &frame);
+  const FootStreamStats &leg(int l) const { return legs_[static_cast<size_t>(l)]; }
   // A gap longer than this (three 400 Hz periods and a tick) makes a foot degraded.
   static constexpr uint64_t kMaxGapNs = 10'000'000;
 

@@ -14,17 +14,16 @@ namespace sf::bench {
 using sf::world::kLegNames;
 using sf::world::kLegs;
 
-double plank_a_slope_deg(const sf::world::World& w) {
-  const auto& t = w.terrain();
-  if (t.type == sf::world::TerrainType::variable_pitch)
-    return sf::world::variable_slope_deg(t, w.time_ns() * 1e-9);
+double plank_a_slope_deg(const sf::world::World &w) {
+  const auto &t = w.terrain();
+  if (t.type == sf::world::TerrainType::variable_pitch) return sf::world::variable_slope_deg(t, w.time_ns() * 1e-9);
   return t.type == sf::world::TerrainType::v_planks ? t.slope_a_deg : 0.0;
 }
 
-TruthCsv::TruthCsv(const std::string& path) : file_(std::fopen(path.c_str(), "w")) {
+TruthCsv::TruthCsv(const std::string &path) : file_(std::fopen(path.c_str(), "w")) {
   if (!file_) throw std::runtime_error("cannot write " + path);
   std::fprintf(file_, "t_s,base_x_m,base_y_m,base_z_m,base_qw,base_qx,base_qy,base_qz");
-  for (const char* l : kLegNames)
+  for (const char *l : kLegNames)
     std::fprintf(file_,
                  ",%s_contact,%s_normal_force_n,%s_nx,%s_ny,%s_nz,%s_px_m,%s_py_m,%s_pz_m,"
                  "%s_sole_qw,%s_sole_qx,%s_sole_qy,%s_sole_qz,%s_fx_n,%s_fy_n,%s_fz_n,"
@@ -33,7 +32,7 @@ TruthCsv::TruthCsv(const std::string& path) : file_(std::fopen(path.c_str(), "w"
                  l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l, l);
   std::fprintf(file_, ",plank_a_slope_deg,base_vx_mps,base_vy_mps,base_vz_mps");
   // The sole bodies' origins: the estimator's slip truth (tools/sf_analysis/estimation.py).
-  for (const char* l : kLegNames) std::fprintf(file_, ",%s_sole_x_m,%s_sole_y_m,%s_sole_z_m", l, l, l);
+  for (const char *l : kLegNames) std::fprintf(file_, ",%s_sole_x_m,%s_sole_y_m,%s_sole_z_m", l, l, l);
   std::fprintf(file_, "\n");
 }
 
@@ -56,7 +55,7 @@ class Row {
     separate();
     line_.push_back(v ? '1' : '0');
   }
-  void write(std::FILE* f) {
+  void write(std::FILE *f) {
     line_.push_back('\n');
     std::fwrite(line_.data(), 1, line_.size(), f);
   }
@@ -69,15 +68,15 @@ class Row {
 };
 }  // namespace
 
-void TruthCsv::row(const sf::world::World& w,
-                   const std::array<sf::world::FootTruth, kLegs>& feet, const SlipDetector& slip) {
+void TruthCsv::row(const sf::world::World &w, const std::array<sf::world::FootTruth, kLegs> &feet,
+                   const SlipDetector &slip) {
   Row r;
   const auto b = w.base();
   r.num(w.time_ns() * 1e-9, 4);
   for (int i = 0; i < 3; ++i) r.num(b.pos_m[i], 6);
   for (int i = 0; i < 4; ++i) r.num(b.quat[i], 6);
   for (int l = 0; l < kLegs; ++l) {
-    const auto& f = feet[static_cast<size_t>(l)];
+    const auto &f = feet[static_cast<size_t>(l)];
     r.flag(f.in_contact);
     r.num(f.normal_force_n, 3);
     for (int i = 0; i < 3; ++i) r.num(f.contact_normal[i], 6);
@@ -99,9 +98,9 @@ void TruthCsv::row(const sf::world::World& w,
 
 namespace {
 
-nlohmann::ordered_json bus_json(const sf::bus::SimBus& bus, double sim_s, uint64_t sim_ns) {
+nlohmann::ordered_json bus_json(const sf::bus::SimBus &bus, double sim_s, uint64_t sim_ns) {
   nlohmann::ordered_json j;
-  const auto& s = bus.stats();
+  const auto &s = bus.stats();
   j["nominal_bps"] = bus.rates().nominal_bps;
   j["data_bps"] = bus.rates().data_bps;
   j["frames"] = s.frames;
@@ -113,7 +112,7 @@ nlohmann::ordered_json bus_json(const sf::bus::SimBus& bus, double sim_s, uint64
   j["max_load_100ms"] = std::round(s.max_window_load * 1e6) / 1e6;
   nlohmann::ordered_json ids = nlohmann::ordered_json::object();
   char key[8];
-  for (const auto& [id, n] : s.frames_per_id) {
+  for (const auto &[id, n] : s.frames_per_id) {
     std::snprintf(key, sizeof key, "0x%03X", id);
     ids[key] = {{"frames", n}, {"rate_hz", std::round(n / sim_s * 1000.0) / 1000.0}};
   }
@@ -125,14 +124,13 @@ nlohmann::ordered_json bus_json(const sf::bus::SimBus& bus, double sim_s, uint64
 
 bool RunStats::foot_degraded(int leg) const {
   const size_t l = static_cast<size_t>(leg);
-  const FootStreamStats& f = foot_stream[l];
-  return f.max_gap_ns > FootHealth::kMaxGapNs || f.fault_frames > 0 || f.invalid_frames > 0 ||
-         foot_mcu_resets[l] > 1 || foot_power_losses[l] > 0 || foot_locked[l];
+  const FootStreamStats &f = foot_stream[l];
+  return f.max_gap_ns > FootHealth::kMaxGapNs || f.fault_frames > 0 || f.invalid_frames > 0 || foot_mcu_resets[l] > 1 ||
+         foot_power_losses[l] > 0 || foot_locked[l];
 }
 
-void write_summary(const std::string& path, const Scenario& sc, const sf::world::World& w,
-                   const RunStats& st, const sf::bus::SimBus& foot_bus,
-                   const sf::bus::SimBus& robot_bus) {
+void write_summary(const std::string &path, const Scenario &sc, const sf::world::World &w, const RunStats &st,
+                   const sf::bus::SimBus &foot_bus, const sf::bus::SimBus &robot_bus) {
   nlohmann::ordered_json j;
   j["scenario"] = sc.name;
   j["scenario_file"] = sc.path;
@@ -159,7 +157,7 @@ void write_summary(const std::string& path, const Scenario& sc, const sf::world:
   nlohmann::ordered_json feet;
   for (int l = 0; l < kLegs; ++l) {
     const auto f = w.foot(l);
-    const FootSlip& s = st.slip[static_cast<size_t>(l)];
+    const FootSlip &s = st.slip[static_cast<size_t>(l)];
     auto r = [](double v, double k) { return std::round(v * k) / k; };
     feet[kLegNames[l]] = {{"in_contact", f.in_contact},
                           {"slip_onset_s", s.onset_s},
@@ -174,15 +172,17 @@ void write_summary(const std::string& path, const Scenario& sc, const sf::world:
                           {"ankle_at_stop_at_not_flat", s.ankle_at_stop_at_not_flat},
                           {"sole_tilt_max_deg", r(s.tilt_max_deg, 1e3)},
                           {"normal_force_n", std::round(f.normal_force_n * 1000) / 1000},
-                          {"contact_normal", {std::round(f.contact_normal[0] * 1e6) / 1e6,
-                                              std::round(f.contact_normal[1] * 1e6) / 1e6,
-                                              std::round(f.contact_normal[2] * 1e6) / 1e6}}};
+                          {"contact_normal",
+                           {std::round(f.contact_normal[0] * 1e6) / 1e6, std::round(f.contact_normal[1] * 1e6) / 1e6,
+                            std::round(f.contact_normal[2] * 1e6) / 1e6}}};
   }
   j["feet_at_end"] = feet;
-  j["slip"] = {{"friction", st.friction}, {"anchor_s", SlipDetector::kAnchorS},
-               {"slip_m", SlipDetector::kSlipM}, {"not_flat_deg", SlipDetector::kNotFlatDeg},
+  j["slip"] = {{"friction", st.friction},
+               {"anchor_s", SlipDetector::kAnchorS},
+               {"slip_m", SlipDetector::kSlipM},
+               {"not_flat_deg", SlipDetector::kNotFlatDeg},
                {"creep_below_friction_fraction", SlipDetector::kCreepFraction}};
-  auto socket_json = [](const RunStats::SocketStats& k) {
+  auto socket_json = [](const RunStats::SocketStats &k) {
     return nlohmann::ordered_json{{"rejected", k.rejected}, {"overflow", k.overflow}, {"foreign", k.foreign}};
   };
   j["sockets"] = {{"foot", socket_json(st.foot_socket)}, {"robot", socket_json(st.robot_socket)}};
@@ -194,7 +194,7 @@ void write_summary(const std::string& path, const Scenario& sc, const sf::world:
     if (st.slip[static_cast<size_t>(l)].onset_s >= 0.0) slipped.push_back(kLegNames[l]);
     if (st.slip[static_cast<size_t>(l)].not_flat_onset_s >= 0.0) not_flat.push_back(kLegNames[l]);
     if (st.emulated_feet == 0) continue;
-    const FootStreamStats& f = st.foot_stream[static_cast<size_t>(l)];
+    const FootStreamStats &f = st.foot_stream[static_cast<size_t>(l)];
     health[kLegNames[l]] = {{"state_frames", f.state_frames},
                             {"max_gap_ms", std::round(f.max_gap_ns * 1e-3) / 1e3},
                             {"fault_frames", f.fault_frames},
@@ -206,8 +206,8 @@ void write_summary(const std::string& path, const Scenario& sc, const sf::world:
     if (st.foot_degraded(l)) degraded.push_back(kLegNames[l]);
   }
   if (st.emulated_feet > 0) j["feet_health"] = health;
-  j["verdict"] = {{"stood", !st.fell}, {"slipped_feet", slipped}, {"not_flat_feet", not_flat},
-                  {"degraded_feet", degraded}};
+  j["verdict"] = {
+      {"stood", !st.fell}, {"slipped_feet", slipped}, {"not_flat_feet", not_flat}, {"degraded_feet", degraded}};
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write " + path);
   out << j.dump(2) << "\n";

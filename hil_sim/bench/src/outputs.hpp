@@ -15,20 +15,20 @@
 namespace sf::bench {
 
 // Slope of the V's plank a now (the ramp of variable_pitch), 0 without planks.
-double plank_a_slope_deg(const sf::world::World& world);
+double plank_a_slope_deg(const sf::world::World &world);
 
 class TruthCsv {
  public:
-  explicit TruthCsv(const std::string& path);
+  explicit TruthCsv(const std::string &path);
   ~TruthCsv();
-  TruthCsv(const TruthCsv&) = delete;
-  TruthCsv& operator=(const TruthCsv&) = delete;
+  TruthCsv(const TruthCsv &) = delete;
+  TruthCsv &operator=(const TruthCsv &) = delete;
   // One row: the world's state, each foot's truth (World::foot) and the slip detector's tick.
-  void row(const sf::world::World& world,
-           const std::array<sf::world::FootTruth, sf::world::kLegs>& feet, const SlipDetector& slip);
+  void row(const sf::world::World &world, const std::array<sf::world::FootTruth, sf::world::kLegs> &feet,
+           const SlipDetector &slip);
 
  private:
-  std::FILE* file_;
+  std::FILE *file_;
 };
 
 struct RunStats {
@@ -59,8 +59,7 @@ struct RunStats {
   bool foot_degraded(int leg) const;
 };
 
-void write_summary(const std::string& path, const Scenario& sc, const sf::world::World& world,
-                   const RunStats& stats, const sf::bus::SimBus& foot_bus,
-                   const sf::bus::SimBus& robot_bus);
+void write_summary(const std::string &path, const Scenario &sc, const sf::world::World &world, const RunStats &stats,
+                   const sf::bus::SimBus &foot_bus, const sf::bus::SimBus &robot_bus);
 
 }  // namespace sf::bench

@@ -6,8 +6,7 @@
 namespace sf::bench {
 namespace {
 
-ImuAxisParams axis_params(const sf::world::World& w, const char* part, const char* unit_nd,
-                          const char* unit) {
+ImuAxisParams axis_params(const sf::world::World &w, const char *part, const char *unit_nd, const char *unit) {
   const std::string p = std::string("torso_imu_") + part + "_";
   ImuAxisParams a;
   a.noise_density = w.model_numeric(p + "noise_density_" + unit_nd);
@@ -22,7 +21,7 @@ double quantise(double v, double lsb) { return lsb > 0.0 ? lsb * std::nearbyint(
 
 }  // namespace
 
-TorsoImu::TorsoImu(const sf::world::World& world, uint64_t seed)
+TorsoImu::TorsoImu(const sf::world::World &world, uint64_t seed)
     : gyro_(axis_params(world, "gyro", "radps_per_sqrthz", "radps")),
       accel_(axis_params(world, "accel", "mps2_per_sqrthz", "mps2")),
       noise_(seed * 7 + 3) {
@@ -32,14 +31,14 @@ TorsoImu::TorsoImu(const sf::world::World& world, uint64_t seed)
   }
 }
 
-double TorsoImu::measure(double truth, double& bias, const ImuAxisParams& p, double step_s, bool& saturated) {
+double TorsoImu::measure(double truth, double &bias, const ImuAxisParams &p, double step_s, bool &saturated) {
   bias += noise_() * p.bias_random_walk * std::sqrt(step_s);
   const double v = truth + bias;
   if (std::fabs(v) >= p.full_scale) saturated = true;
   return std::clamp(v, -p.full_scale, p.full_scale);
 }
 
-void TorsoImu::sample(const sf::world::World& world) {
+void TorsoImu::sample(const sf::world::World &world) {
   const sf::world::ImuTruth t = world.torso_imu();
   const double step_s = static_cast<double>(world.timestep_ns()) * 1e-9;
   for (int i = 0; i < 3; ++i) {
@@ -49,7 +48,7 @@ void TorsoImu::sample(const sf::world::World& world) {
   ++samples_;
 }
 
-TorsoImuSample TorsoImu::output(const sf::world::World& world, double tick_s) {
+TorsoImuSample TorsoImu::output(const sf::world::World &world, double tick_s) {
   if (samples_ == 0) sample(world);  // the first tick: the reading at rest before any step
   TorsoImuSample s;
   const double rate_sqrt = std::sqrt(1.0 / tick_s);
@@ -68,14 +67,14 @@ TorsoImuSample TorsoImu::output(const sf::world::World& world, double tick_s) {
   return s;
 }
 
-JointEncoders::JointEncoders(const sf::world::World& world, uint64_t seed)
+JointEncoders::JointEncoders(const sf::world::World &world, uint64_t seed)
     : lsb_rad_(world.model_numeric("joint_encoders_position_lsb_rad")),
       noise_sd_rad_(world.model_numeric("joint_encoders_position_noise_sd_rad")),
       filter_hz_(world.model_numeric("joint_encoders_velocity_filter_hz")),
       differentiated_(world.model_numeric("joint_encoders_velocity_source") != 0.0),
       noise_(seed * 11 + 5) {}
 
-void JointEncoders::sample(const sf::world::World& world) {
+void JointEncoders::sample(const sf::world::World &world) {
   const sf::world::JointTruth t = world.joints();
   const double dt = static_cast<double>(world.timestep_ns()) * 1e-9;
   const double alpha = filter_hz_ > 0.0 ? 1.0 - std::exp(-2.0 * 3.14159265358979323846 * filter_hz_ * dt) : 1.0;
@@ -91,7 +90,7 @@ void JointEncoders::sample(const sf::world::World& world) {
   primed_ = true;
 }
 
-sf::world::JointTruth JointEncoders::read(const sf::world::JointTruth& truth) const {
+sf::world::JointTruth JointEncoders::read(const sf::world::JointTruth &truth) const {
   sf::world::JointTruth j = truth;
   if (!primed_) return j;
   j.position_rad = position_;

@@ -21,7 +21,7 @@
 namespace sf::bench {
 
 struct ImuAxisParams {
-  double noise_density = 0.0;   // per sqrt(Hz)
+  double noise_density = 0.0;  // per sqrt(Hz)
   double turn_on_bias_sd = 0.0;
   double bias_random_walk = 0.0;  // per sqrt(s)
   double full_scale = 0.0;
@@ -36,16 +36,16 @@ struct TorsoImuSample {
 class TorsoImu {
  public:
   // Reads the parameters from the world's model; throws WorldError if one is missing.
-  TorsoImu(const sf::world::World& world, uint64_t seed);
+  TorsoImu(const sf::world::World &world, uint64_t seed);
   // After each physics step.
-  void sample(const sf::world::World& world);
+  void sample(const sf::world::World &world);
   // Once per control tick: the tick's output (the instantaneous reading before any step).
-  TorsoImuSample output(const sf::world::World& world, double tick_s);
-  const sf::world::Vec3& gyro_bias() const { return bias_gyro_; }
-  const sf::world::Vec3& accel_bias() const { return bias_accel_; }
+  TorsoImuSample output(const sf::world::World &world, double tick_s);
+  const sf::world::Vec3 &gyro_bias() const { return bias_gyro_; }
+  const sf::world::Vec3 &accel_bias() const { return bias_accel_; }
 
  private:
-  double measure(double truth, double& bias, const ImuAxisParams& p, double step_s, bool& saturated);
+  double measure(double truth, double &bias, const ImuAxisParams &p, double step_s, bool &saturated);
 
   ImuAxisParams gyro_, accel_;
   SeededGaussian noise_;
@@ -57,11 +57,11 @@ class TorsoImu {
 
 class JointEncoders {
  public:
-  JointEncoders(const sf::world::World& world, uint64_t seed);
+  JointEncoders(const sf::world::World &world, uint64_t seed);
   // After each physics step (the drive's sampling).
-  void sample(const sf::world::World& world);
+  void sample(const sf::world::World &world);
   // Position and velocity as the drives report them now; torque is passed through.
-  sf::world::JointTruth read(const sf::world::JointTruth& truth) const;
+  sf::world::JointTruth read(const sf::world::JointTruth &truth) const;
 
  private:
   double lsb_rad_ = 0.0, noise_sd_rad_ = 0.0, filter_hz_ = 0.0;

@@ -8,11 +8,11 @@ namespace sf::bench {
 
 namespace proto = sf::proto;
 
-RobotNode::RobotNode(sf::bus::SimBus& bus, const BaseNoise& noise, BaseStateFrames base_state, uint64_t seed)
+RobotNode::RobotNode(sf::bus::SimBus &bus, const BaseNoise &noise, BaseStateFrames base_state, uint64_t seed)
     : bus_(bus), port_(bus.attach("bench")), noise_(noise), base_state_(base_state), gaussian_(seed) {}
 
-void RobotNode::publish_state(uint32_t tick, uint64_t t_ns, const sf::world::JointTruth& j,
-                              const TorsoImuSample& imu, const sf::world::BaseTruth& b) {
+void RobotNode::publish_state(uint32_t tick, uint64_t t_ns, const sf::world::JointTruth &j, const TorsoImuSample &imu,
+                              const sf::world::BaseTruth &b) {
   using proto::JointState;
   tick_ = tick;
   const auto vel = [](double v) { return std::clamp(v, JointState::kVelocityHaaMin, JointState::kVelocityHaaMax); };
@@ -32,7 +32,9 @@ void RobotNode::publish_state(uint32_t tick, uint64_t t_ns, const sf::world::Joi
     bus_.submit(port_, codec_.encode(JointState::id(proto::foot_node(l)), m, t_ns));
   }
   using Imu = proto::TorsoImu;
-  const auto rate = [&](int i) { return std::clamp(imu.angular_rate_radps[static_cast<size_t>(i)], Imu::kAngRateXMin, Imu::kAngRateXMax); };
+  const auto rate = [&](int i) {
+    return std::clamp(imu.angular_rate_radps[static_cast<size_t>(i)], Imu::kAngRateXMin, Imu::kAngRateXMax);
+  };
   const auto force = [&](int i) {
     return std::clamp(imu.specific_force_mps2[static_cast<size_t>(i)], Imu::kSpecForceXMin, Imu::kSpecForceXMax);
   };
@@ -51,20 +53,19 @@ void RobotNode::publish_state(uint32_t tick, uint64_t t_ns, const sf::world::Joi
   if (base_state_ == BaseStateFrames::truth) publish_base_state(tick, t_ns, b);
 }
 
-void RobotNode::publish_base_state(uint32_t tick, uint64_t t_ns, const sf::world::BaseTruth& b) {
+void RobotNode::publish_base_state(uint32_t tick, uint64_t t_ns, const sf::world::BaseTruth &b) {
   // The bench's stand-in for a base estimator: truth + noise (orientation noise as a small
-  // rotation vector). Diagnosis only: a real robot's bus has no such frames.: truth + noise (orientation noise as a small rotation vector).
+  // rotation vector). Diagnosis only: a real robot's bus has no such frames.: truth + noise (orientation noise as a
+  // small rotation vector).
   std::array<double, 4> q = b.quat;
   if (noise_.orientation_rad > 0.0) {
     const double rx = gaussian_() * noise_.orientation_rad, ry = gaussian_() * noise_.orientation_rad,
                  rz = gaussian_() * noise_.orientation_rad;
     const std::array<double, 4> d{1.0, rx / 2, ry / 2, rz / 2};
-    q = {q[0] * d[0] - q[1] * d[1] - q[2] * d[2] - q[3] * d[3],
-         q[0] * d[1] + q[1] * d[0] + q[2] * d[3] - q[3] * d[2],
-         q[0] * d[2] - q[1] * d[3] + q[2] * d[0] + q[3] * d[1],
-         q[0] * d[3] + q[1] * d[2] - q[2] * d[1] + q[3] * d[0]};
+    q = {q[0] * d[0] - q[1] * d[1] - q[2] * d[2] - q[3] * d[3], q[0] * d[1] + q[1] * d[0] + q[2] * d[3] - q[3] * d[2],
+         q[0] * d[2] - q[1] * d[3] + q[2] * d[0] + q[3] * d[1], q[0] * d[3] + q[1] * d[2] - q[2] * d[1] + q[3] * d[0]};
     const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    for (double& c : q) c /= n;
+    for (double &c : q) c /= n;
   }
   auto noisy = [this](double v, double sd) { return sd > 0.0 ? v + gaussian_() * sd : v; };
   proto::BaseStatePose pose;
@@ -114,7 +115,7 @@ void RobotNode::receive() {
   using Cmd = proto::JointTorqueCmd;
   sf::bus::Frame f;
   Codec::Values v{};
-  const char* status = "";
+  const char *status = "";
   while (bus_.receive(port_, f)) {
     const bool cmd = proto::id_type(f.id) == Cmd::kType && proto::is_foot_node(proto::id_node(f.id));
     if (f.id != proto::LockstepDone::kId && !cmd) continue;  // not for the drives
@@ -141,8 +142,8 @@ void RobotNode::receive() {
   }
 }
 
-void RobotNode::apply_due(uint64_t t_ns, const sf::world::JointTruth& joints, double kd,
-                          sf::world::JointArray& torque_nm) {
+void RobotNode::apply_due(uint64_t t_ns, const sf::world::JointTruth &joints, double kd,
+                          sf::world::JointArray &torque_nm) {
   auto it = queue_.begin();
   while (it != queue_.end()) {
     if (it->apply_at_ns > t_ns) {
@@ -155,8 +156,7 @@ void RobotNode::apply_due(uint64_t t_ns, const sf::world::JointTruth& joints, do
   }
   for (int l = 0; l < sf::world::kLegs; ++l)
     if (damping_[l])
-      for (int k = 0; k < 3; ++k)
-        torque_nm[3 * l + k] = -kd * joints.velocity_radps[3 * l + k];
+      for (int k = 0; k < 3; ++k) torque_nm[3 * l + k] = -kd * joints.velocity_radps[3 * l + k];
 }
 
 }  // namespace sf::bench

@@ -24,18 +24,18 @@ constexpr uint32_t kLockstepSyncId = sf::proto::LockstepSync::kId, kLockstepDone
 struct TorqueCommand {
   uint64_t apply_at_ns = 0;  // delivery time on the robot bus
   int leg = 0;
-  bool damping = false;      // Mode 1: the drive damps (tau = -kd qd) instead
+  bool damping = false;  // Mode 1: the drive damps (tau = -kd qd) instead
   std::array<double, 3> torque_nm{};
 };
 
 class RobotNode {
  public:
-  RobotNode(sf::bus::SimBus& bus, const BaseNoise& noise, BaseStateFrames base_state, uint64_t seed);
+  RobotNode(sf::bus::SimBus &bus, const BaseNoise &noise, BaseStateFrames base_state, uint64_t seed);
 
   // JointState x4 (as the encoders read `joints`), TorsoImu and, when configured,
   // BaseStatePose and BaseStateTwist for this tick, all ready at t_ns.
-  void publish_state(uint32_t tick, uint64_t t_ns, const sf::world::JointTruth& joints,
-                     const TorsoImuSample& imu, const sf::world::BaseTruth& base);
+  void publish_state(uint32_t tick, uint64_t t_ns, const sf::world::JointTruth &joints, const TorsoImuSample &imu,
+                     const sf::world::BaseTruth &base);
   void publish_sync(uint32_t tick, uint64_t t_ns);
   // The run is over (Reason 0 complete, 1 aborted): the host ends cleanly when it sees this.
   void publish_end(uint32_t last_tick, bool complete, uint64_t t_ns);
@@ -44,8 +44,7 @@ class RobotNode {
   void receive();
   bool done_received(uint32_t tick) const { return last_done_ >= 0 && last_done_ >= tick; }
   // Commands due at t_ns, applied to the held torques (per leg, latest wins).
-  void apply_due(uint64_t t_ns, const sf::world::JointTruth& joints, double kd,
-                 sf::world::JointArray& torque_nm);
+  void apply_due(uint64_t t_ns, const sf::world::JointTruth &joints, double kd, sf::world::JointArray &torque_nm);
 
   int port() const { return port_; }
   uint64_t bad_frames() const { return bad_frames_; }
@@ -53,9 +52,9 @@ class RobotNode {
   uint64_t stale_commands() const { return stale_commands_; }
 
  private:
-  void publish_base_state(uint32_t tick, uint64_t t_ns, const sf::world::BaseTruth& b);
+  void publish_base_state(uint32_t tick, uint64_t t_ns, const sf::world::BaseTruth &b);
 
-  sf::bus::SimBus& bus_;
+  sf::bus::SimBus &bus_;
   int port_;
   Codec codec_;
   BaseNoise noise_;

@@ -19,36 +19,35 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 class Node {
  public:
-  Node(YAML::Node node, std::string path, const std::string& origin)
+  Node(YAML::Node node, std::string path, const std::string &origin)
       : node_(std::move(node)), path_(std::move(path)), origin_(origin) {}
 
-  [[noreturn]] void fail(const std::string& what) const {
+  [[noreturn]] void fail(const std::string &what) const {
     throw ScenarioError("scenario " + origin_ + ": key '" + path_ + "': " + what);
   }
-  bool has(const std::string& key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
-  Node child(const std::string& key) const {
+  bool has(const std::string &key) const { return node_[key].IsDefined() && !node_[key].IsNull(); }
+  Node child(const std::string &key) const {
     return Node(node_[key], path_.empty() ? key : path_ + "." + key, origin_);
   }
-  Node require(const std::string& key) const {
+  Node require(const std::string &key) const {
     if (!has(key)) child(key).fail("missing (required)");
     return child(key);
   }
-  void only(const std::set<std::string>& allowed) const {
+  void only(const std::set<std::string> &allowed) const {
     if (!node_.IsMap()) fail("expected a mapping");
     // yaml-cpp keeps both entries of a key given twice and lookups see the first, so the
     // second value would be dropped silently.
     std::map<std::string, int> first_line;
-    for (const auto& kv : node_) {
+    for (const auto &kv : node_) {
       if (!kv.first.IsScalar()) fail("keys must be plain names (found a key that is a list, map or null)");
       const std::string key = kv.first.Scalar();
       const int line = kv.first.Mark().line + 1;
       const auto [it, fresh] = first_line.emplace(key, line);
       if (!fresh)
-        child(key).fail("given twice, on lines " + std::to_string(it->second) + " and " +
-                        std::to_string(line));
+        child(key).fail("given twice, on lines " + std::to_string(it->second) + " and " + std::to_string(line));
       if (!allowed.count(key)) {
         std::string list;
-        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        for (const auto &a : allowed) list += (list.empty() ? "" : ", ") + a;
         child(key).fail("unknown key (allowed here: " + list + ")");
       }
     }
@@ -58,7 +57,7 @@ class Node {
     if (!node_.IsScalar()) fail("expected a number");
     try {
       v = node_.as<double>();
-    } catch (const YAML::Exception&) {
+    } catch (const YAML::Exception &) {
       fail("expected a number, got '" + node_.Scalar() + "'");
     }
     if (!std::isfinite(v) || v < lo || v > hi) {
@@ -68,7 +67,7 @@ class Node {
     }
     return v;
   }
-  double number(const std::string& key, double def, double lo, double hi) const {
+  double number(const std::string &key, double def, double lo, double hi) const {
     return has(key) ? child(key).number(lo, hi) : def;
   }
   uint64_t integer(uint64_t lo, uint64_t hi) const {
@@ -76,59 +75,57 @@ class Node {
     uint64_t v = 0;
     try {
       v = node_.as<uint64_t>();
-    } catch (const YAML::Exception&) {
+    } catch (const YAML::Exception &) {
       fail("expected a non-negative integer, got '" + node_.Scalar() + "'");
     }
-    if (v < lo || v > hi) fail("value " + std::to_string(v) + " is outside [" +
-                               std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (v < lo || v > hi)
+      fail("value " + std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
-  bool boolean(const std::string& key, bool def) const {
+  bool boolean(const std::string &key, bool def) const {
     if (!has(key)) return def;
     try {
       return node_[key].as<bool>();
-    } catch (const YAML::Exception&) {
+    } catch (const YAML::Exception &) {
       child(key).fail("expected true or false");
     }
   }
-  std::string choice(const std::set<std::string>& options) const {
+  std::string choice(const std::set<std::string> &options) const {
     if (!node_.IsScalar()) fail("expected a string");
     const std::string v = node_.Scalar();
     if (!options.count(v)) {
       std::string list;
-      for (const auto& o : options) list += (list.empty() ? "" : ", ") + o;
+      for (const auto &o : options) list += (list.empty() ? "" : ", ") + o;
       fail("'" + v + "' is not one of: " + list);
     }
     return v;
   }
   std::vector<double> numbers(size_t count, double lo, double hi) const {
-    if (!node_.IsSequence() || node_.size() != count)
-      fail("expected a list of " + std::to_string(count) + " numbers");
+    if (!node_.IsSequence() || node_.size() != count) fail("expected a list of " + std::to_string(count) + " numbers");
     std::vector<double> out;
     for (size_t i = 0; i < count; ++i)
       out.push_back(Node(node_[i], path_ + "[" + std::to_string(i) + "]", origin_).number(lo, hi));
     return out;
   }
-  const YAML::Node& raw() const { return node_; }
-  const std::string& path() const { return path_; }
+  const YAML::Node &raw() const { return node_; }
+  const std::string &path() const { return path_; }
 
  private:
   YAML::Node node_;
   std::string path_;
-  const std::string& origin_;
+  const std::string &origin_;
 };
 
-void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
-  t.only({"type", "friction", "direction", "slopes_deg", "block_height_m", "side",
-          "ramp_rate_degps", "ramp_max_deg", "tube_diameter_m", "tube_length_m",
-          "stone_spacing_m", "stone_radius_m", "stone_area_m"});
+void parse_terrain(const Node &t, sf::world::TerrainSpec &spec) {
+  t.only({"type", "friction", "direction", "slopes_deg", "block_height_m", "side", "ramp_rate_degps", "ramp_max_deg",
+          "tube_diameter_m", "tube_length_m", "stone_spacing_m", "stone_radius_m", "stone_area_m"});
   using sf::world::TerrainType;
-  const std::string type = t.require("type").choice(
-      {"flat", "blocks", "v_planks", "variable_pitch", "sewer_tube", "stones"});
+  const std::string type =
+      t.require("type").choice({"flat", "blocks", "v_planks", "variable_pitch", "sewer_tube", "stones"});
   sf::world::parse_terrain_type(type, spec.type);
   spec.friction = t.number("friction", spec.friction, 0.05, 2.0);
   const bool planks = spec.type == TerrainType::v_planks || spec.type == TerrainType::variable_pitch;
-  auto only_for = [&](const char* key, bool ok, const char* types) {
+  auto only_for = [&](const char *key, bool ok, const char *types) {
     if (t.has(key) && !ok) t.child(key).fail(std::string("only applies to terrain ") + types);
   };
   only_for("direction", planks, "v_planks, variable_pitch");
@@ -137,13 +134,13 @@ void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
   only_for("side", spec.type == TerrainType::blocks, "blocks");
   only_for("ramp_rate_degps", spec.type == TerrainType::variable_pitch, "variable_pitch");
   only_for("ramp_max_deg", spec.type == TerrainType::variable_pitch, "variable_pitch");
-  for (const char* k : {"tube_diameter_m", "tube_length_m"})
+  for (const char *k : {"tube_diameter_m", "tube_length_m"})
     only_for(k, spec.type == TerrainType::sewer_tube, "sewer_tube");
-  for (const char* k : {"stone_spacing_m", "stone_radius_m", "stone_area_m"})
+  for (const char *k : {"stone_spacing_m", "stone_radius_m", "stone_area_m"})
     only_for(k, spec.type == TerrainType::stones, "stones");
   if (t.has("direction"))
-    spec.direction = t.child("direction").choice({"pitch", "roll"}) == "roll"
-                         ? sf::world::SlopeDirection::roll : sf::world::SlopeDirection::pitch;
+    spec.direction = t.child("direction").choice({"pitch", "roll"}) == "roll" ? sf::world::SlopeDirection::roll
+                                                                              : sf::world::SlopeDirection::pitch;
   if (t.has("slopes_deg")) {
     const auto s = t.child("slopes_deg").numbers(2, 0.0, 45.0);
     spec.slope_a_deg = s[0];
@@ -151,8 +148,8 @@ void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
   }
   spec.block_height_m = t.number("block_height_m", spec.block_height_m, 0.01, 0.4);
   if (t.has("side"))
-    spec.block_side = t.child("side").choice({"left", "front"}) == "front"
-                          ? sf::world::BlockSide::front : sf::world::BlockSide::left;
+    spec.block_side =
+        t.child("side").choice({"left", "front"}) == "front" ? sf::world::BlockSide::front : sf::world::BlockSide::left;
   spec.ramp_rate_degps = t.number("ramp_rate_degps", spec.ramp_rate_degps, 0.0, 20.0);
   spec.ramp_max_deg = t.number("ramp_max_deg", spec.ramp_max_deg, 0.0, 60.0);
   spec.tube_diameter_m = t.number("tube_diameter_m", spec.tube_diameter_m, 0.6, 3.0);
@@ -166,15 +163,14 @@ void parse_terrain(const Node& t, sf::world::TerrainSpec& spec) {
   }
   spec.stone_area_m = t.number("stone_area_m", spec.stone_area_m, 0.5, 20.0);
   // one geom per lattice site (terrain.cpp): bound the world's size
-  const double sites = 1.16 * (spec.stone_area_m / spec.stone_spacing_m) *
-                       (spec.stone_area_m / spec.stone_spacing_m);
+  const double sites = 1.16 * (spec.stone_area_m / spec.stone_spacing_m) * (spec.stone_area_m / spec.stone_spacing_m);
   if (spec.type == TerrainType::stones && sites > 5000.0)
     t.child(t.has("stone_spacing_m") ? "stone_spacing_m" : "stone_area_m")
         .fail("stone_area_m / stone_spacing_m gives " + std::to_string(static_cast<long>(sites)) +
               " stones (at most 5000)");
 }
 
-void parse_start(const Node& s, Scenario& sc) {
+void parse_start(const Node &s, Scenario &sc) {
   s.only({"base_xy_m", "base_yaw_deg", "posture", "fit_base_to_terrain", "clearance_m"});
   if (s.has("base_xy_m")) {
     const auto xy = s.child("base_xy_m").numbers(2, -50.0, 50.0);
@@ -186,8 +182,7 @@ void parse_start(const Node& s, Scenario& sc) {
   sc.start.clearance_m = s.number("clearance_m", sc.start.clearance_m, 0.0, 1.0);
   if (s.has("posture")) {
     const Node p = s.child("posture");
-    p.only({"bend_rad", "shank_tilt_front_rad", "shank_tilt_hind_rad", "haa_left_rad",
-            "haa_right_rad"});
+    p.only({"bend_rad", "shank_tilt_front_rad", "shank_tilt_hind_rad", "haa_left_rad", "haa_right_rad"});
     sc.posture.bend_rad = p.number("bend_rad", sc.posture.bend_rad, 0.0, 1.5);
     sc.posture.shank_tilt_front_rad = p.number("shank_tilt_front_rad", 0.0, -0.8, 0.8);
     sc.posture.shank_tilt_hind_rad = p.number("shank_tilt_hind_rad", 0.0, -0.8, 0.8);
@@ -200,7 +195,7 @@ void parse_start(const Node& s, Scenario& sc) {
 // One `faults:` entry names either a bus (`bus: foot|robot`, kind drop, corrupt, delay or
 // bus_off) or a foot (`foot: LF|RF|LH|RH|all`, kind one of sf/emu/mcu_fault.hpp's names),
 // with start_s and end_s (for how long) and what the kind needs (probability, delay_s, value).
-void parse_bus_fault(const Node& f, Scenario& sc, uint64_t start_ns, uint64_t end_ns) {
+void parse_bus_fault(const Node &f, Scenario &sc, uint64_t start_ns, uint64_t end_ns) {
   f.only({"bus", "kind", "id", "id_mask", "count", "probability", "start_s", "end_s", "delay_s"});
   BusFault bf;
   bf.bus = f.require("bus").choice({"foot", "robot"});
@@ -232,7 +227,7 @@ void parse_bus_fault(const Node& f, Scenario& sc, uint64_t start_ns, uint64_t en
   sc.faults.push_back(bf);
 }
 
-void parse_foot_fault(const Node& f, Scenario& sc, uint64_t start_ns, uint64_t end_ns) {
+void parse_foot_fault(const Node &f, Scenario &sc, uint64_t start_ns, uint64_t end_ns) {
   f.only({"foot", "kind", "value", "start_s", "end_s"});
   FootFault ff;
   const std::string foot = f.require("foot").choice({"LF", "RF", "LH", "RH", "all"});
@@ -259,7 +254,7 @@ void parse_foot_fault(const Node& f, Scenario& sc, uint64_t start_ns, uint64_t e
   sc.foot_faults.push_back(ff);
 }
 
-void parse_faults(const Node& list, Scenario& sc) {
+void parse_faults(const Node &list, Scenario &sc) {
   if (!list.raw().IsSequence()) list.fail("expected a list of faults");
   for (size_t i = 0; i < list.raw().size(); ++i) {
     const Node f(list.raw()[i], list.path() + "[" + std::to_string(i) + "]", sc.path);
@@ -278,19 +273,18 @@ void parse_faults(const Node& list, Scenario& sc) {
   }
 }
 
-Scenario parse_document(const std::string& text, const std::string& origin) {
+Scenario parse_document(const std::string &text, const std::string &origin) {
   Scenario sc;
   sc.path = origin;
   YAML::Node doc;
   try {
     doc = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception &e) {
     throw ScenarioError("scenario " + origin + ": not valid YAML: " + e.what());
   }
   const Node root(doc, "", sc.path);
   if (!doc.IsMap()) throw ScenarioError("scenario " + origin + ": expected a YAML mapping");
-  root.only({"name", "seed", "duration_s", "terrain", "start", "controller", "robot_bus",
-             "feet", "faults", "outputs"});
+  root.only({"name", "seed", "duration_s", "terrain", "start", "controller", "robot_bus", "feet", "faults", "outputs"});
   const Node name = root.require("name");
   if (!name.raw().IsScalar()) name.fail("expected a string");
   sc.name = name.raw().Scalar();
@@ -304,8 +298,7 @@ Scenario parse_document(const std::string& text, const std::string& origin) {
     const Node c = root.child("controller");
     c.only({"mode", "kp_nm_per_rad", "kd_nms_per_rad", "host_timeout_s"});
     if (c.has("mode"))
-      sc.mode = c.child("mode").choice({"passive", "host"}) == "host" ? ControllerMode::host
-                                                                      : ControllerMode::passive;
+      sc.mode = c.child("mode").choice({"passive", "host"}) == "host" ? ControllerMode::host : ControllerMode::passive;
     sc.gains.kp_nm_per_rad = c.number("kp_nm_per_rad", sc.gains.kp_nm_per_rad, 0.0, 5000.0);
     sc.gains.kd_nms_per_rad = c.number("kd_nms_per_rad", sc.gains.kd_nms_per_rad, 0.0, 200.0);
     sc.host_timeout_s = c.number("host_timeout_s", sc.host_timeout_s, 0.01, 600.0);
@@ -314,8 +307,8 @@ Scenario parse_document(const std::string& text, const std::string& origin) {
     const Node r = root.child("robot_bus");
     r.only({"base_noise", "base_state"});
     if (r.has("base_state"))
-      sc.base_state = r.child("base_state").choice({"none", "truth"}) == "truth" ? BaseStateFrames::truth
-                                                                                   : BaseStateFrames::none;
+      sc.base_state =
+          r.child("base_state").choice({"none", "truth"}) == "truth" ? BaseStateFrames::truth : BaseStateFrames::none;
     if (r.has("base_noise")) {
       const Node n = r.child("base_noise");
       n.only({"position_m", "orientation_rad", "linear_velocity_mps", "angular_velocity_radps"});
@@ -345,15 +338,15 @@ Scenario parse_document(const std::string& text, const std::string& origin) {
 }  // namespace
 
 // Any yaml-cpp error not foreseen above still names the file.
-Scenario parse_scenario(const std::string& text, const std::string& origin) {
+Scenario parse_scenario(const std::string &text, const std::string &origin) {
   try {
     return parse_document(text, origin);
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception &e) {
     throw ScenarioError("scenario " + origin + ": " + e.what());
   }
 }
 
-Scenario load_scenario(const std::string& path) {
+Scenario load_scenario(const std::string &path) {
   std::ifstream in(path);
   if (!in) throw ScenarioError("scenario " + path + ": cannot read the file");
   std::ostringstream s;

@@ -58,7 +58,7 @@ struct Scenario {
   bool write_truth_csv = true;
 };
 
-Scenario load_scenario(const std::string& path);
-Scenario parse_scenario(const std::string& yaml_text, const std::string& origin);
+Scenario load_scenario(const std::string &path);
+Scenario parse_scenario(const std::string &yaml_text, const std::string &origin);
 
 }  // namespace sf::bench

@@ -16,30 +16,29 @@ using sf::world::Vec3;
 
 constexpr double kRadToDeg = 57.29577951308232;
 
-Vec3 rotate(const Quat& q, const Vec3& v) {
+Vec3 rotate(const Quat &q, const Vec3 &v) {
   Vec3 r;
   mju_rotVecQuat(r.data(), v.data(), q.data());
   return r;
 }
-Quat conj(const Quat& q) { return {q[0], -q[1], -q[2], -q[3]}; }
-Quat mul(const Quat& a, const Quat& b) {
+Quat conj(const Quat &q) { return {q[0], -q[1], -q[2], -q[3]}; }
+Quat mul(const Quat &a, const Quat &b) {
   Quat r;
   mju_mulQuat(r.data(), a.data(), b.data());
   return r;
 }
-Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-Vec3 add(const Vec3& a, const Vec3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-Vec3 scaled(const Vec3& a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
-Vec3 tangential(const Vec3& v, const Vec3& n) { return sub(v, scaled(n, dot(v, n))); }
+Vec3 sub(const Vec3 &a, const Vec3 &b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 add(const Vec3 &a, const Vec3 &b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+double dot(const Vec3 &a, const Vec3 &b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double norm(const Vec3 &a) { return std::sqrt(dot(a, a)); }
+Vec3 scaled(const Vec3 &a, double k) { return {a[0] * k, a[1] * k, a[2] * k}; }
+Vec3 tangential(const Vec3 &v, const Vec3 &n) { return sub(v, scaled(n, dot(v, n))); }
 
 }  // namespace
 
-void SlipDetector::update(double t_s, double dt_s, int leg, const SoleSample& s,
-                          double slope_deg) {
-  FootSlip& f = feet_[static_cast<size_t>(leg)];
-  Previous& prev = prev_[static_cast<size_t>(leg)];
+void SlipDetector::update(double t_s, double dt_s, int leg, const SoleSample &s, double slope_deg) {
+  FootSlip &f = feet_[static_cast<size_t>(leg)];
+  Previous &prev = prev_[static_cast<size_t>(leg)];
   f.speed_mps = 0.0;
   f.tilt_deg = 0.0;
   if (!s.in_contact) {  // a lifted foot neither slides nor tilts on the surface
@@ -47,7 +46,7 @@ void SlipDetector::update(double t_s, double dt_s, int leg, const SoleSample& s,
     prev.sliding_since_s = -1.0;
     return;
   }
-  const Vec3& n = s.contact_normal;
+  const Vec3 &n = s.contact_normal;
   const Vec3 sole_z = rotate(s.sole_quat, {0.0, 0.0, 1.0});
   f.tilt_deg = std::acos(std::clamp(dot(sole_z, n), -1.0, 1.0)) * kRadToDeg;
   if (t_s < kAnchorS) return;  // settling: neither slip nor tilt is tracked yet
@@ -63,19 +62,17 @@ void SlipDetector::update(double t_s, double dt_s, int leg, const SoleSample& s,
     // took its point there (a contact that crossed onto the other plank: the surface's turn
     // in one tick is < 0.1 mm at the ramp's 1 deg/s, taken as none).
     const Quat sole_turn = mul(s.sole_quat, conj(prev.sole_quat));
-    const Vec3 sole_moved =
-        add(s.sole_pos_m, rotate(sole_turn, sub(prev.contact_point, prev.sole_pos)));
+    const Vec3 sole_moved = add(s.sole_pos_m, rotate(sole_turn, sub(prev.contact_point, prev.sole_pos)));
     const Vec3 surface_moved = s.surface_id == prev.surface_id
-        ? rotate(mul(s.surface_quat, conj(prev.surface_quat)), prev.contact_point)
-        : prev.contact_point;
+                                   ? rotate(mul(s.surface_quat, conj(prev.surface_quat)), prev.contact_point)
+                                   : prev.contact_point;
     const Vec3 slide = tangential(sub(sole_moved, surface_moved), n);
     const double step_m = norm(slide);
-    Vec3& net = slide_[static_cast<size_t>(leg)];  // summed in the surface's axes
+    Vec3 &net = slide_[static_cast<size_t>(leg)];  // summed in the surface's axes
     net = add(net, rotate(conj(s.surface_quat), slide));
     const double net_m = norm(net);
     const double normal_n = dot(s.contact_force_n, n);
-    const double ratio =
-        normal_n > 0.0 ? norm(tangential(s.contact_force_n, n)) / normal_n : 0.0;
+    const double ratio = normal_n > 0.0 ? norm(tangential(s.contact_force_n, n)) / normal_n : 0.0;
     f.speed_mps = dt_s > 0.0 ? step_m / dt_s : 0.0;
     if (f.speed_mps <= kSlidingMps) {
       prev.sliding_since_s = -1.0;
@@ -102,7 +99,7 @@ void SlipDetector::update(double t_s, double dt_s, int leg, const SoleSample& s,
   prev.surface_id = s.surface_id;
 }
 
-SoleSample sole_sample(const sf::world::World& world, const sf::world::FootTruth& foot) {
+SoleSample sole_sample(const sf::world::World &world, const sf::world::FootTruth &foot) {
   SoleSample s;
   s.in_contact = foot.in_contact;
   s.sole_pos_m = foot.sole_pos_m;
@@ -115,7 +112,7 @@ SoleSample sole_sample(const sf::world::World& world, const sf::world::FootTruth
                     std::fabs(foot.ankle_roll_rad) > foot.ankle_roll_stop_rad - margin_rad;
   // variable_pitch: a contact on plank a's side of the valley line (+x pitch, +y roll) is on
   // the plank that turns about that line; every other surface is static.
-  const auto& t = world.terrain();
+  const auto &t = world.terrain();
   if (t.type == sf::world::TerrainType::variable_pitch) {
     const bool pitch = t.direction == sf::world::SlopeDirection::pitch;
     if ((pitch ? foot.contact_point_m[0] : foot.contact_point_m[1]) > 0.0) {

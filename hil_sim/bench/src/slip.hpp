@@ -42,17 +42,17 @@ struct SoleSample {
 
 // What the detector found for one foot (summary.json feet_at_end.<leg>, hil_sim/README.md).
 struct FootSlip {
-  double onset_s = -1.0;          // first time the net slide exceeded kSlipM (-1: never)
-  double slope_at_onset_deg = 0;  // plank a's slope then
-  double slide_start_s = -1.0;    // where the sliding that reached the onset began
-  double ratio_at_onset = 0;      // F_par / F_perp at slide_start_s (at onset if it crept)
-  double slide_max_m = 0;         // largest net slide from the anchor
-  double path_m = 0;              // sliding path (sum of |slide| per tick) in contact
-  double creep_m = 0;             // the part of path_m at ratios below kCreepFraction x mu
-  double not_flat_onset_s = -1.0; // first time the sole tilted kNotFlatDeg off the surface
+  double onset_s = -1.0;           // first time the net slide exceeded kSlipM (-1: never)
+  double slope_at_onset_deg = 0;   // plank a's slope then
+  double slide_start_s = -1.0;     // where the sliding that reached the onset began
+  double ratio_at_onset = 0;       // F_par / F_perp at slide_start_s (at onset if it crept)
+  double slide_max_m = 0;          // largest net slide from the anchor
+  double path_m = 0;               // sliding path (sum of |slide| per tick) in contact
+  double creep_m = 0;              // the part of path_m at ratios below kCreepFraction x mu
+  double not_flat_onset_s = -1.0;  // first time the sole tilted kNotFlatDeg off the surface
   double slope_at_not_flat_deg = 0;
   bool ankle_at_stop_at_not_flat = false;
-  double tilt_max_deg = 0;        // largest sole tilt against the contact normal in contact
+  double tilt_max_deg = 0;  // largest sole tilt against the contact normal in contact
   // This tick: speed of the contact patch over the surface [m/s] (0 out of contact), sole
   // tilt [deg] (truth.csv <LEG>_slip_mps, <LEG>_sole_tilt_deg).
   double speed_mps = 0, tilt_deg = 0;
@@ -73,9 +73,9 @@ class SlipDetector {
   explicit SlipDetector(double friction) : friction_(friction) {}
 
   // Once per control tick (dt_s after the previous one), per leg; slope_deg: plank a's slope.
-  void update(double t_s, double dt_s, int leg, const SoleSample& s, double slope_deg);
+  void update(double t_s, double dt_s, int leg, const SoleSample &s, double slope_deg);
 
-  const FootSlip& foot(int leg) const { return feet_[static_cast<size_t>(leg)]; }
+  const FootSlip &foot(int leg) const { return feet_[static_cast<size_t>(leg)]; }
   double friction() const { return friction_; }
 
  private:
@@ -93,6 +93,6 @@ class SlipDetector {
 };
 
 // The sample of one leg from the world's truth (surface frame of the variable plank included).
-SoleSample sole_sample(const sf::world::World& world, const sf::world::FootTruth& foot);
+SoleSample sole_sample(const sf::world::World &world, const sf::world::FootTruth &foot);
 
 }  // namespace sf::bench

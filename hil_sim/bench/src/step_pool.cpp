@@ -49,7 +49,7 @@ StepPool::~StepPool() {
     generation_.fetch_add(1);
   }
   wake_.notify_all();
-  for (std::thread& t : workers_) t.join();
+  for (std::thread &t : workers_) t.join();
 }
 
 void StepPool::take_jobs(uint64_t generation, int count) {
@@ -92,7 +92,7 @@ void StepPool::wait() {
   take_jobs(running_, count);
   wait_for([&] { return done_.load(std::memory_order_acquire) == count; }, false);
   running_ = 0;
-  for (const std::exception_ptr& e : errors_) {
+  for (const std::exception_ptr &e : errors_) {
     if (e) std::rethrow_exception(e);
   }
 }

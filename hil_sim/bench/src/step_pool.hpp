@@ -27,8 +27,8 @@ class StepPool {
   // threads >= 1 (1: everything on the caller, no worker threads).
   explicit StepPool(unsigned threads);
   ~StepPool();
-  StepPool(const StepPool&) = delete;
-  StepPool& operator=(const StepPool&) = delete;
+  StepPool(const StepPool &) = delete;
+  StepPool &operator=(const StepPool &) = delete;
 
   // Runs job(0) .. job(count - 1) and returns when all are done; rethrows the first
   // exception a job threw (by job index).
@@ -52,7 +52,7 @@ class StepPool {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::function<void(int)> job_;
-  uint64_t running_ = 0;  // generation of the started, not yet waited for, step (0: none)
+  uint64_t running_ = 0;       // generation of the started, not yet waited for, step (0: none)
   std::atomic<int> count_{0};  // read by workers that may still hold the previous step
   std::vector<std::exception_ptr> errors_;
 };

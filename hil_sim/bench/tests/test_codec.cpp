@@ -20,7 +20,7 @@ TEST(Codec, JointStateRoundTripsWithE2eProtection) {
   EXPECT_EQ(f.id, 0x221u);
   EXPECT_EQ(f.len, proto::JointState::kBytes);
   Codec::Values v{};
-  const char* status = "";
+  const char *status = "";
   ASSERT_TRUE(rx.decode(f, v, status)) << status;
   const auto back = proto::JointState::from_values(v.data());
   EXPECT_EQ(back.tick, 7u);

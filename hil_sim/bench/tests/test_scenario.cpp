@@ -7,16 +7,16 @@
 namespace sf::bench {
 namespace {
 
-std::string error_of(const std::string& yaml) {
+std::string error_of(const std::string &yaml) {
   try {
     parse_scenario(yaml, "t.yaml");
-  } catch (const ScenarioError& e) {
+  } catch (const ScenarioError &e) {
     return e.what();
   }
   return "";
 }
 
-const char* kGood = R"(
+const char *kGood = R"(
 name: v
 seed: 3
 duration_s: 2
@@ -42,8 +42,8 @@ TEST(Scenario, ParsesEveryKey) {
   ASSERT_EQ(s.faults.size(), 1u);
   EXPECT_EQ(s.faults[0].fault.id, 0x021u);
   EXPECT_EQ(s.faults[0].fault.start_ns, 1'000'000'000u);
-  EXPECT_DOUBLE_EQ(s.start.joints_rad[0], 0.2);    // LF HAA abducted
-  EXPECT_DOUBLE_EQ(s.start.joints_rad[3], -0.4);   // RF HAA mirrored
+  EXPECT_DOUBLE_EQ(s.start.joints_rad[0], 0.2);   // LF HAA abducted
+  EXPECT_DOUBLE_EQ(s.start.joints_rad[3], -0.4);  // RF HAA mirrored
 }
 
 // A key given twice is an error naming the key and both lines (yaml-cpp kept the first).
@@ -72,25 +72,26 @@ TEST(Scenario, ErrorsNameTheKeyAndTheProblem) {
   EXPECT_EQ(error_of("name: a\nduration_s: 1\nterrain: {type: lava}\n"),
             "scenario t.yaml: key 'terrain.type': 'lava' is not one of: blocks, flat, "
             "sewer_tube, stones, v_planks, variable_pitch");
-  EXPECT_NE(error_of("name: a\nduration_s: -1\nterrain: {type: flat}\n")
-                .find("key 'duration_s': value -1 is outside"), std::string::npos);
-  EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat, slope: 3}\n")
-                .find("key 'terrain.slope': unknown key"), std::string::npos);
+  EXPECT_NE(error_of("name: a\nduration_s: -1\nterrain: {type: flat}\n").find("key 'duration_s': value -1 is outside"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("name: a\nduration_s: 1\nterrain: {type: flat, slope: 3}\n").find("key 'terrain.slope': unknown key"),
+      std::string::npos);
   EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat, slopes_deg: [1, 2]}\n")
                 .find("key 'terrain.slopes_deg': only applies to terrain v_planks"),
             std::string::npos);
   EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: v_planks, slopes_deg: [30]}\n")
                 .find("key 'terrain.slopes_deg': expected a list of 2 numbers"),
             std::string::npos);
-  EXPECT_NE(error_of("name: a\nterrain: {type: flat}\n").find("key 'duration_s': missing"),
-            std::string::npos);
-  EXPECT_NE(error_of("name: a\nduration_s: x\nterrain: {type: flat}\n")
-                .find("key 'duration_s': expected a number, got 'x'"), std::string::npos);
+  EXPECT_NE(error_of("name: a\nterrain: {type: flat}\n").find("key 'duration_s': missing"), std::string::npos);
+  EXPECT_NE(
+      error_of("name: a\nduration_s: x\nterrain: {type: flat}\n").find("key 'duration_s': expected a number, got 'x'"),
+      std::string::npos);
   EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat}\n"
                      "faults: [{bus: can2, kind: drop}]\n")
-                .find("key 'faults[0].bus'"), std::string::npos);
-  EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat\n").find("not valid YAML"),
+                .find("key 'faults[0].bus'"),
             std::string::npos);
+  EXPECT_NE(error_of("name: a\nduration_s: 1\nterrain: {type: flat\n").find("not valid YAML"), std::string::npos);
 }
 
 TEST(Scenario, FaultsNameABusOrAFoot) {
@@ -107,7 +108,8 @@ faults:
   - {foot: all, kind: adc_crc, value: 0.01, start_s: 2}
   - {foot: RH, kind: sole_who_am_i, value: 0x70}
   - {foot: LH, kind: power_loss, start_s: 3, end_s: 3.2}
-)", "t.yaml");
+)",
+                                    "t.yaml");
   ASSERT_EQ(s.faults.size(), 4u);
   EXPECT_EQ(s.faults[0].fault.kind, sf::bus::FaultKind::corrupt);
   EXPECT_EQ(s.faults[0].fault.max_frames, 1u);
@@ -136,12 +138,11 @@ TEST(Scenario, BadFaultsNameTheKey) {
             std::string::npos);
   EXPECT_NE(error_of(head + "  - {foot: LF, kind: adc_crc}\n").find("key 'faults[0].value': missing"),
             std::string::npos);
-  EXPECT_NE(error_of(head + "  - {foot: LF, kind: adc_crc, value: 2}\n").find("key 'faults[0].value': value 2 is outside"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + "  - {foot: LF, kind: reset, end_s: 2}\n").find("is instant: no end_s"),
-            std::string::npos);
-  EXPECT_NE(error_of(head + "  - {foot: LF, kind: sole_stuck, value: 1}\n").find("takes no value"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(head + "  - {foot: LF, kind: adc_crc, value: 2}\n").find("key 'faults[0].value': value 2 is outside"),
+      std::string::npos);
+  EXPECT_NE(error_of(head + "  - {foot: LF, kind: reset, end_s: 2}\n").find("is instant: no end_s"), std::string::npos);
+  EXPECT_NE(error_of(head + "  - {foot: LF, kind: sole_stuck, value: 1}\n").find("takes no value"), std::string::npos);
   EXPECT_NE(error_of(head + "  - {bus: foot, kind: delay}\n").find("key 'faults[0].delay_s': missing"),
             std::string::npos);
   EXPECT_NE(error_of(head + "  - {bus: foot, kind: bus_off, id: 3}\n").find("bus_off takes the whole bus"),
@@ -152,19 +153,20 @@ TEST(Scenario, BadFaultsNameTheKey) {
 }
 
 TEST(Scenario, BlocksSideIsLeftOrFront) {
-  const char* front = "name: b\nduration_s: 1\nterrain: {type: blocks, side: front}\n";
+  const char *front = "name: b\nduration_s: 1\nterrain: {type: blocks, side: front}\n";
   EXPECT_EQ(parse_scenario(front, "t.yaml").terrain.block_side, sf::world::BlockSide::front);
-  EXPECT_EQ(parse_scenario("name: b\nduration_s: 1\nterrain: {type: blocks}\n", "t.yaml")
-                .terrain.block_side, sf::world::BlockSide::left);
+  EXPECT_EQ(parse_scenario("name: b\nduration_s: 1\nterrain: {type: blocks}\n", "t.yaml").terrain.block_side,
+            sf::world::BlockSide::left);
   EXPECT_EQ(error_of("name: b\nduration_s: 1\nterrain: {type: blocks, side: back}\n"),
             "scenario t.yaml: key 'terrain.side': 'back' is not one of: front, left");
   EXPECT_NE(error_of("name: b\nduration_s: 1\nterrain: {type: flat, side: left}\n")
-                .find("key 'terrain.side': only applies to terrain blocks"), std::string::npos);
+                .find("key 'terrain.side': only applies to terrain blocks"),
+            std::string::npos);
 }
 
 TEST(Scenario, EveryShippedScenarioIsValid) {
   int count = 0;
-  for (const auto& entry : std::filesystem::directory_iterator("hil_sim/scenarios")) {
+  for (const auto &entry : std::filesystem::directory_iterator("hil_sim/scenarios")) {
     if (entry.path().extension() != ".yaml") continue;
     EXPECT_NO_THROW(load_scenario(entry.path().string())) << entry.path();
     ++count;

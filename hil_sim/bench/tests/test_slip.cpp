@@ -15,21 +15,21 @@ namespace {
 using sf::world::Quat;
 using sf::world::Vec3;
 
-constexpr double kDt = 0.0025;        // the bench's control tick
+constexpr double kDt = 0.0025;  // the bench's control tick
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kAnkleHeightM = 0.06;  // ankle centre above the sole's bottom (anymal_sf.yaml)
 constexpr double kHalfLengthM = 0.05;   // 100 mm sole
 constexpr double kMu = 0.6;
 
-Quat axis_angle(const Vec3& axis, double angle) {
+Quat axis_angle(const Vec3 &axis, double angle) {
   const double s = std::sin(angle / 2);
   return {std::cos(angle / 2), axis[0] * s, axis[1] * s, axis[2] * s};
 }
-Vec3 rotate(const Quat& q, const Vec3& v) {  // q v q*
+Vec3 rotate(const Quat &q, const Vec3 &v) {  // q v q*
   const double w = q[0], x = q[1], y = q[2], z = q[3];
-  const double r[9] = {1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
-                       2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-                       2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)};
+  const double r[9] = {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
+                       2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+                       2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
   return {r[0] * v[0] + r[1] * v[1] + r[2] * v[2], r[3] * v[0] + r[4] * v[1] + r[5] * v[2],
           r[6] * v[0] + r[7] * v[1] + r[8] * v[2]};
 }
@@ -46,10 +46,9 @@ SoleSample flat_sole(double x, double y, double ratio = 0.3) {
 }
 
 // Runs `motion(k)` for ticks from t = kAnchorS on (the detector ignores the settling before).
-SlipDetector run(int ticks, const std::function<SoleSample(int)>& motion) {
+SlipDetector run(int ticks, const std::function<SoleSample(int)> &motion) {
   SlipDetector d(kMu);
-  for (int k = 0; k < ticks; ++k)
-    d.update(SlipDetector::kAnchorS + k * kDt, kDt, 0, motion(k), 19.0);
+  for (int k = 0; k < ticks; ++k) d.update(SlipDetector::kAnchorS + k * kDt, kDt, 0, motion(k), 19.0);
   return d;
 }
 
@@ -91,7 +90,7 @@ TEST(SlipDetector, SoleTippingAboutItsToeEdgeIsNotFlatNotSlip) {
 TEST(SlipDetector, SlidingAlongTheSurfaceIsSlip) {
   // 5 cm at 2 cm/s along x at the friction limit, flat: slip once 2 cm are covered.
   const SlipDetector d = run(1000, [](int k) { return flat_sole(0.3 + 0.02 * k * kDt, 0.1, kMu); });
-  const FootSlip& f = d.foot(0);
+  const FootSlip &f = d.foot(0);
   EXPECT_NEAR(f.onset_s, SlipDetector::kAnchorS + 1.0, 2 * kDt);
   EXPECT_NEAR(f.ratio_at_onset, kMu, 1e-9);
   EXPECT_NEAR(f.slide_max_m, 0.02 * 999 * kDt, 1e-9);
@@ -107,7 +106,7 @@ TEST(SlipDetector, TheRatioAtSlipIsWhereTheSlideBegan) {
     const int moving = std::max(0, k - 200);
     return flat_sole(0.3 + 0.04 * moving * kDt, 0.1, moving == 0 ? 0.3 : (moving < 20 ? kMu : 0.45));
   });
-  const FootSlip& f = d.foot(0);
+  const FootSlip &f = d.foot(0);
   EXPECT_NEAR(f.slide_start_s, SlipDetector::kAnchorS + 201 * kDt, 1e-9);
   EXPECT_NEAR(f.onset_s, SlipDetector::kAnchorS + 401 * kDt, 2 * kDt);
   EXPECT_NEAR(f.ratio_at_onset, kMu, 1e-9);

@@ -19,7 +19,7 @@ TEST(StepPool, EveryJobRunsOncePerStepOnAnyThreadCount) {
     for (int step = 0; step < 2000; ++step) {
       pool.run(4, [&](int job) { runs[static_cast<size_t>(job)].fetch_add(1); });
     }
-    for (const auto& r : runs) EXPECT_EQ(r.load(), 2000) << threads << " threads";
+    for (const auto &r : runs) EXPECT_EQ(r.load(), 2000) << threads << " threads";
   }
 }
 
@@ -49,9 +49,11 @@ TEST(StepPool, CallerWorksBetweenStartAndWait) {
 
 TEST(StepPool, AJobsExceptionReachesTheCallerAndThePoolGoesOn) {
   StepPool pool(2);
-  EXPECT_THROW(pool.run(4, [](int job) {
-    if (job == 2) throw std::runtime_error("foot 2 failed");
-  }), std::runtime_error);
+  EXPECT_THROW(pool.run(4,
+                        [](int job) {
+                          if (job == 2) throw std::runtime_error("foot 2 failed");
+                        }),
+               std::runtime_error);
   std::atomic<int> runs{0};
   pool.run(4, [&](int) { runs.fetch_add(1); });
   EXPECT_EQ(runs.load(), 4);

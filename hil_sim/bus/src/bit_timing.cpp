@@ -8,12 +8,12 @@ namespace {
 
 constexpr unsigned kFdLengths[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 12, 16, 20, 24, 32, 48, 64};
 
-void push_bits(std::vector<uint8_t>& bits, uint32_t value, unsigned count) {
+void push_bits(std::vector<uint8_t> &bits, uint32_t value, unsigned count) {
   for (unsigned i = count; i-- > 0;) bits.push_back(static_cast<uint8_t>((value >> i) & 1u));
 }
 
 // Stuff bits the transmitter inserts into `bits` (after 5 equal bits, one opposite bit).
-unsigned dynamic_stuff_bits(const std::vector<uint8_t>& bits, std::vector<unsigned>& at) {
+unsigned dynamic_stuff_bits(const std::vector<uint8_t> &bits, std::vector<unsigned> &at) {
   unsigned inserted = 0, run = 0;
   uint8_t last = 2;
   for (size_t i = 0; i < bits.size(); ++i) {
@@ -43,7 +43,7 @@ unsigned fd_dlc(unsigned len) {
   return 15;
 }
 
-FrameTiming frame_timing(const Frame& f, const BitRates& rates) {
+FrameTiming frame_timing(const Frame &f, const BitRates &rates) {
   const bool brs = (f.flags & kFlagBrs) != 0;
   // Arbitration field: SOF, ID(11), RRS, IDE, FDF, res, BRS — all at the nominal rate.
   std::vector<uint8_t> bits;
@@ -68,8 +68,8 @@ FrameTiming frame_timing(const Frame& f, const BitRates& rates) {
   // bit per 4 bits, plus the fixed stuff bit in front of the stuff count.
   const unsigned crc_len = f.len <= 16 ? 17 : 21;
   const unsigned fixed = 1 + (crc_len + 3) / 4;
-  const unsigned data_phase = static_cast<unsigned>(bits.size() - arbitration_end) +
-                              (dynamic - stuff_nominal) + 4 + crc_len + fixed;
+  const unsigned data_phase =
+      static_cast<unsigned>(bits.size() - arbitration_end) + (dynamic - stuff_nominal) + 4 + crc_len + fixed;
   // CRC delimiter, ACK slot, ACK delimiter, EOF (7), intermission (3): nominal.
   const unsigned tail = 1 + 1 + 1 + 7 + 3;
 
@@ -79,8 +79,7 @@ FrameTiming frame_timing(const Frame& f, const BitRates& rates) {
   t.stuff_bits = dynamic + fixed;
   const uint64_t data_bps = brs ? rates.data_bps : rates.nominal_bps;
   // exact integer ns: bits * 1e9 / rate, rounded up
-  t.duration_ns = (uint64_t{t.nominal_bits} * 1'000'000'000ull + rates.nominal_bps - 1) /
-                      rates.nominal_bps +
+  t.duration_ns = (uint64_t{t.nominal_bits} * 1'000'000'000ull + rates.nominal_bps - 1) / rates.nominal_bps +
                   (uint64_t{t.data_bits} * 1'000'000'000ull + data_bps - 1) / data_bps;
   return t;
 }

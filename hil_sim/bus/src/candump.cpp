@@ -7,7 +7,7 @@
 
 namespace sf::bus {
 
-std::string candump_line(const Frame& f, const std::string& iface, bool fd) {
+std::string candump_line(const Frame &f, const std::string &iface, bool fd) {
   char head[64];
   const uint64_t sec = f.t_ns / 1'000'000'000u, usec = (f.t_ns / 1000u) % 1'000'000u;
   std::snprintf(head, sizeof head, "(%010" PRIu64 ".%06" PRIu64 ") ", sec, usec);
@@ -18,7 +18,7 @@ std::string candump_line(const Frame& f, const std::string& iface, bool fd) {
     std::snprintf(id, sizeof id, " %03X#", f.id);
   }
   std::string line = head + iface + id;
-  static const char* hex = "0123456789ABCDEF";
+  static const char *hex = "0123456789ABCDEF";
   for (unsigned i = 0; i < f.len; ++i) {
     line.push_back(hex[f.data[i] >> 4]);
     line.push_back(hex[f.data[i] & 0xF]);
@@ -27,7 +27,7 @@ std::string candump_line(const Frame& f, const std::string& iface, bool fd) {
   return line;
 }
 
-std::optional<Frame> parse_candump(const std::string& text, std::string& error) {
+std::optional<Frame> parse_candump(const std::string &text, std::string &error) {
   Frame f;
   f.flags = 0;  // a classic frame unless the line says "##"
   std::string s = text;
@@ -58,7 +58,7 @@ std::optional<Frame> parse_candump(const std::string& text, std::string& error) 
     error = "expected ID#DATA or ID##FDATA";
     return std::nullopt;
   }
-  char* end = nullptr;
+  char *end = nullptr;
   f.id = static_cast<uint32_t>(std::strtoul(s.substr(pos, hash - pos).c_str(), &end, 16));
   if (*end != '\0' || f.id > 0x7FF) {
     error = "identifier must be 1-3 hex digits, at most 7FF";
@@ -83,7 +83,8 @@ std::optional<Frame> parse_candump(const std::string& text, std::string& error) 
     return std::nullopt;
   }
   for (size_t i = 0; i < hexdata.size(); i += 2) {
-    if (!std::isxdigit(static_cast<unsigned char>(hexdata[i])) || !std::isxdigit(static_cast<unsigned char>(hexdata[i + 1]))) {
+    if (!std::isxdigit(static_cast<unsigned char>(hexdata[i])) ||
+        !std::isxdigit(static_cast<unsigned char>(hexdata[i + 1]))) {
       error = "data must be hex digits";
       return std::nullopt;
     }
@@ -93,7 +94,7 @@ std::optional<Frame> parse_candump(const std::string& text, std::string& error) 
   return f;
 }
 
-CandumpWriter::CandumpWriter(const std::string& path, std::string iface)
+CandumpWriter::CandumpWriter(const std::string &path, std::string iface)
     : file_(std::fopen(path.c_str(), "w")), iface_(std::move(iface)) {
   if (!file_) throw std::runtime_error("cannot write candump log " + path);
 }
@@ -102,7 +103,7 @@ CandumpWriter::~CandumpWriter() {
   if (file_) std::fclose(file_);
 }
 
-void CandumpWriter::write(const Frame& frame) {
+void CandumpWriter::write(const Frame &frame) {
   const std::string line = candump_line(frame, iface_);
   std::fwrite(line.data(), 1, line.size(), file_);
 }

@@ -8,7 +8,7 @@ namespace sf::bus {
 SimBus::SimBus(std::string name, BitRates rates, uint64_t seed)
     : name_(std::move(name)), rates_(rates), rng_state_(seed ^ 0x9E3779B97F4A7C15ull) {}
 
-int SimBus::attach(const std::string& port_name) {
+int SimBus::attach(const std::string &port_name) {
   ports_.push_back(Port{port_name, {}});
   return static_cast<int>(ports_.size()) - 1;
 }
@@ -22,13 +22,12 @@ double SimBus::uniform() {
   return static_cast<double>(z >> 11) * 0x1.0p-53;
 }
 
-void SimBus::submit(int port, const Frame& frame) {
+void SimBus::submit(int port, const Frame &frame) {
   if (port < 0 || port >= static_cast<int>(ports_.size()))
     throw std::invalid_argument(name_ + ": submit from unknown port");
   if (!valid_fd_length(frame.len))
-    throw std::invalid_argument(name_ + ": frame 0x" + std::to_string(frame.id) +
-                                " has length " + std::to_string(frame.len) +
-                                ", not a CAN FD length");
+    throw std::invalid_argument(name_ + ": frame 0x" + std::to_string(frame.id) + " has length " +
+                                std::to_string(frame.len) + ", not a CAN FD length");
   if (frame.id > 0x7FF) throw std::invalid_argument(name_ + ": ID beyond 11 bits");
   pending_.push_back(Pending{frame, port, seq_++});
 }
@@ -37,26 +36,24 @@ void SimBus::account_busy(uint64_t start_ns, uint64_t end_ns) {
   stats_.busy_ns += end_ns - start_ns;
   // 100 ms windows on the virtual clock; a frame is booked into the window it ends in
   while (end_ns >= stats_.window_start_ns + kLoadWindowNs) {
-    stats_.max_window_load = std::max(
-        stats_.max_window_load, static_cast<double>(stats_.window_busy_ns) / kLoadWindowNs);
+    stats_.max_window_load =
+        std::max(stats_.max_window_load, static_cast<double>(stats_.window_busy_ns) / kLoadWindowNs);
     stats_.window_start_ns += kLoadWindowNs;
     stats_.window_busy_ns = 0;
   }
   stats_.window_busy_ns += end_ns - start_ns;
 }
 
-bool SimBus::exempt(uint32_t id) const {
-  return std::find(exempt_.begin(), exempt_.end(), id) != exempt_.end();
-}
+bool SimBus::exempt(uint32_t id) const { return std::find(exempt_.begin(), exempt_.end(), id) != exempt_.end(); }
 
 bool SimBus::bus_off_at(uint64_t t_ns) const {
-  for (const Fault& fault : faults_) {
+  for (const Fault &fault : faults_) {
     if (fault.kind == FaultKind::bus_off && t_ns >= fault.start_ns && t_ns < fault.end_ns) return true;
   }
   return false;
 }
 
-void SimBus::deliver(const Frame& f, int from_port) {
+void SimBus::deliver(const Frame &f, int from_port) {
   for (size_t q = 0; q < ports_.size(); ++q)
     if (static_cast<int>(q) != from_port) ports_[q].rx.push_back(f);
   if (tap_) tap_(f);
@@ -72,7 +69,7 @@ void SimBus::release_delayed(uint64_t now_ns) {
   }
 }
 
-void SimBus::finish(const Pending& p, uint64_t start_ns, uint64_t end_ns, unsigned stuff_bits) {
+void SimBus::finish(const Pending &p, uint64_t start_ns, uint64_t end_ns, unsigned stuff_bits) {
   account_busy(start_ns, end_ns);
   Frame f = p.frame;
   f.t_ns = end_ns;
@@ -80,7 +77,7 @@ void SimBus::finish(const Pending& p, uint64_t start_ns, uint64_t end_ns, unsign
   ++stats_.frames_per_id[f.id];
   stats_.stuff_bits += stuff_bits;
   const bool faultable = !exempt(f.id);
-  for (Fault& fault : faults_) {
+  for (Fault &fault : faults_) {
     if (!faultable || fault.kind == FaultKind::bus_off || fault.hits >= fault.max_frames) continue;
     if ((f.id & fault.id_mask) != (fault.id & fault.id_mask)) continue;
     if (end_ns < fault.start_ns || end_ns >= fault.end_ns) continue;
@@ -94,7 +91,7 @@ void SimBus::finish(const Pending& p, uint64_t start_ns, uint64_t end_ns, unsign
       ++stats_.delayed;
       const uint64_t release = end_ns + fault.delay_ns;
       auto at = std::upper_bound(delayed_.begin(), delayed_.end(), release,
-                                 [](uint64_t r, const Delayed& d) { return r < d.release_ns; });
+                                 [](uint64_t r, const Delayed &d) { return r < d.release_ns; });
       delayed_.insert(at, Delayed{f, p.port, release});
       return;
     }
@@ -121,7 +118,7 @@ void SimBus::advance_to(uint64_t now_ns) {
     if (pending_.empty()) break;
     // The wire is free at wire_free_ns_; the next frame starts when one is ready.
     uint64_t earliest = UINT64_MAX;
-    for (const Pending& p : pending_) earliest = std::min(earliest, p.frame.t_ns);
+    for (const Pending &p : pending_) earliest = std::min(earliest, p.frame.t_ns);
     const uint64_t start = std::max(wire_free_ns_, earliest);
     if (start > now_ns) break;
     if (bus_off_at(start)) {
@@ -160,8 +157,8 @@ void SimBus::advance_to(uint64_t now_ns) {
   now_ns_ = std::max(now_ns_, now_ns);
 }
 
-bool SimBus::receive(int port, Frame& frame) {
-  auto& rx = ports_.at(port).rx;
+bool SimBus::receive(int port, Frame &frame) {
+  auto &rx = ports_.at(port).rx;
   if (rx.empty()) return false;
   frame = rx.front();
   rx.pop_front();

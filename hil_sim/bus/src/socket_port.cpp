@@ -18,28 +18,24 @@ namespace {
 
 static_assert(sizeof(canfd_frame) == 72, "struct canfd_frame is 72 bytes");
 
-std::runtime_error sys_error(const std::string& what) {
-  return std::runtime_error(what + ": " + std::strerror(errno));
-}
+std::runtime_error sys_error(const std::string &what) { return std::runtime_error(what + ": " + std::strerror(errno)); }
 
 }  // namespace
 
-SocketPort::SocketPort(SimBus& bus, const std::string& path) : bus_(bus), path_(path) {
+SocketPort::SocketPort(SimBus &bus, const std::string &path) : bus_(bus), path_(path) {
   sockaddr_un addr{};
-  if (path.size() >= sizeof addr.sun_path)
-    throw std::runtime_error("socket path too long (max 107 bytes): " + path);
+  if (path.size() >= sizeof addr.sun_path) throw std::runtime_error("socket path too long (max 107 bytes): " + path);
   addr.sun_family = AF_UNIX;
   std::memcpy(addr.sun_path, path.c_str(), path.size() + 1);
   listen_fd_ = ::socket(AF_UNIX, SOCK_SEQPACKET | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (listen_fd_ < 0) throw sys_error("socket(AF_UNIX, SOCK_SEQPACKET)");
   ::unlink(path.c_str());  // a stale socket of an earlier run
-  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0)
-    throw sys_error("bind " + path);
+  if (::bind(listen_fd_, reinterpret_cast<sockaddr *>(&addr), sizeof addr) != 0) throw sys_error("bind " + path);
   if (::listen(listen_fd_, 8) != 0) throw sys_error("listen " + path);
 }
 
 SocketPort::~SocketPort() {
-  for (Client& c : clients_)
+  for (Client &c : clients_)
     if (c.open) ::close(c.fd);
   if (listen_fd_ >= 0) ::close(listen_fd_);
   ::unlink(path_.c_str());
@@ -47,7 +43,7 @@ SocketPort::~SocketPort() {
 
 size_t SocketPort::clients() const {
   size_t n = 0;
-  for (const Client& c : clients_) n += c.open ? 1 : 0;
+  for (const Client &c : clients_) n += c.open ? 1 : 0;
   return n;
 }
 
@@ -64,8 +60,7 @@ void SocketPort::accept_new() {
   }
 }
 
-bool SocketPort::read_client(Client& c, uint64_t t_ns,
-                             const std::function<bool(const Frame&)>& until, size_t& count) {
+bool SocketPort::read_client(Client &c, uint64_t t_ns, const std::function<bool(const Frame &)> &until, size_t &count) {
   bool hit = false;
   for (;;) {
     canfd_frame raw{};
@@ -85,16 +80,17 @@ bool SocketPort::read_client(Client& c, uint64_t t_ns,
     if (n != static_cast<ssize_t>(sizeof raw) || (raw.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG)) ||
         !valid_fd_length(raw.len)) {
       if (rejected_++ == 0)
-        std::fprintf(stderr, "%s: rejected a packet of %zd bytes (want a 72-byte canfd_frame "
-                     "with an 11-bit ID and a CAN FD length)\n", path_.c_str(), n);
+        std::fprintf(stderr,
+                     "%s: rejected a packet of %zd bytes (want a 72-byte canfd_frame "
+                     "with an 11-bit ID and a CAN FD length)\n",
+                     path_.c_str(), n);
       continue;
     }
     if (one_sender_) {
       if (sender_fd_ < 0) sender_fd_ = c.fd;
       if (c.fd != sender_fd_) {
         if (foreign_++ == 0)
-          std::fprintf(stderr, "%s: ignoring frames from a second client (only the host's count)\n",
-                       path_.c_str());
+          std::fprintf(stderr, "%s: ignoring frames from a second client (only the host's count)\n", path_.c_str());
         continue;
       }
     }
@@ -105,34 +101,33 @@ bool SocketPort::read_client(Client& c, uint64_t t_ns,
   }
 }
 
-size_t SocketPort::poll(uint64_t t_ns, const std::function<void(const Frame&)>& on_frame) {
+size_t SocketPort::poll(uint64_t t_ns, const std::function<void(const Frame &)> &on_frame) {
   accept_new();
   size_t count = 0;
-  const std::function<bool(const Frame&)> each = [&](const Frame& f) {
+  const std::function<bool(const Frame &)> each = [&](const Frame &f) {
     if (on_frame) on_frame(f);
     return false;
   };
-  for (Client& c : clients_)
+  for (Client &c : clients_)
     if (c.open) read_client(c, t_ns, each, count);
   return count;
 }
 
-bool SocketPort::wait_for(uint64_t t_ns, int timeout_ms,
-                          const std::function<bool(const Frame&)>& until) {
+bool SocketPort::wait_for(uint64_t t_ns, int timeout_ms, const std::function<bool(const Frame &)> &until) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
   for (;;) {
     accept_new();
     size_t count = 0;
     bool hit = false;
     // Clients in connection order, frames in arrival order: deterministic for one writer.
-    for (Client& c : clients_)
+    for (Client &c : clients_)
       if (c.open && read_client(c, t_ns, until, count)) hit = true;
     if (hit) return true;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now()).count();
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
     if (left <= 0) return false;
     std::vector<pollfd> fds{{listen_fd_, POLLIN, 0}};
-    for (const Client& c : clients_)
+    for (const Client &c : clients_)
       if (c.open) fds.push_back({c.fd, POLLIN, 0});
     ::poll(fds.data(), fds.size(), static_cast<int>(std::min<long long>(left, 100)));
   }
@@ -143,8 +138,8 @@ bool SocketPort::wait_for_client(int timeout_ms) {
   for (;;) {
     accept_new();
     if (clients() > 0) return true;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now()).count();
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
     if (left <= 0) return false;
     pollfd fd{listen_fd_, POLLIN, 0};
     ::poll(&fd, 1, static_cast<int>(std::min<long long>(left, 100)));
@@ -152,7 +147,7 @@ bool SocketPort::wait_for_client(int timeout_ms) {
 }
 
 void SocketPort::forward() {
-  for (Client& c : clients_) {
+  for (Client &c : clients_) {
     Frame f;
     while (bus_.receive(c.port, f)) {
       if (!c.open) continue;  // drain the port of a closed client

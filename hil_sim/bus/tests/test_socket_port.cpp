@@ -12,12 +12,12 @@
 namespace sf::bus {
 namespace {
 
-int connect_to(const std::string& path) {
+int connect_to(const std::string &path) {
   const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET, 0);
   sockaddr_un addr{};
   addr.sun_family = AF_UNIX;
   std::strncpy(addr.sun_path, path.c_str(), sizeof addr.sun_path - 1);
-  EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  EXPECT_EQ(::connect(fd, reinterpret_cast<sockaddr *>(&addr), sizeof addr), 0);
   return fd;
 }
 
@@ -35,7 +35,7 @@ TEST(SocketPort, ClientFramesGoOnTheBusAndBusFramesReachOtherClients) {
   out.flags = CANFD_BRS;
   out.data[3] = 42;
   ASSERT_EQ(::send(a, &out, sizeof out, 0), static_cast<ssize_t>(sizeof out));
-  const bool seen = port.wait_for(5'000'000, 1000, [](const Frame& f) { return f.id == 0x201; });
+  const bool seen = port.wait_for(5'000'000, 1000, [](const Frame &f) { return f.id == 0x201; });
   ASSERT_TRUE(seen);
   EXPECT_EQ(port.clients(), 2u);
   bus.advance_to(10'000'000);
@@ -62,7 +62,7 @@ TEST(SocketPort, RejectsPacketsThatAreNotCanFdFrames) {
   const int a = connect_to(path);
   const char junk[5] = {1, 2, 3, 4, 5};
   ASSERT_EQ(::send(a, junk, sizeof junk, 0), 5);
-  EXPECT_FALSE(port.wait_for(0, 200, [](const Frame&) { return true; }));
+  EXPECT_FALSE(port.wait_for(0, 200, [](const Frame &) { return true; }));
   EXPECT_EQ(port.rejected_frames(), 1u);
   ::close(a);
 }
@@ -78,7 +78,7 @@ TEST(SocketPort, RefusesOversizePacketsInsteadOfCuttingThem) {
   ok.len = 8;
   std::memcpy(big, &ok, sizeof ok);  // a valid frame at the front, 8 bytes of trailer
   ASSERT_EQ(::send(a, big, sizeof big, 0), static_cast<ssize_t>(sizeof big));
-  EXPECT_FALSE(port.wait_for(0, 200, [](const Frame&) { return true; }));
+  EXPECT_FALSE(port.wait_for(0, 200, [](const Frame &) { return true; }));
   EXPECT_EQ(port.rejected_frames(), 1u);
   ::close(a);
 }
@@ -95,9 +95,9 @@ TEST(SocketPort, OnlyTheFirstSenderPutsFramesOnTheBus) {
   done.can_id = 0x201;
   done.len = 8;
   ASSERT_EQ(::send(host, &done, sizeof done, 0), static_cast<ssize_t>(sizeof done));
-  ASSERT_TRUE(port.wait_for(0, 1000, [](const Frame& f) { return f.id == 0x201; }));
+  ASSERT_TRUE(port.wait_for(0, 1000, [](const Frame &f) { return f.id == 0x201; }));
   ASSERT_EQ(::send(other, &done, sizeof done, 0), static_cast<ssize_t>(sizeof done));
-  EXPECT_FALSE(port.wait_for(0, 200, [](const Frame& f) { return f.id == 0x201; }));
+  EXPECT_FALSE(port.wait_for(0, 200, [](const Frame &f) { return f.id == 0x201; }));
   EXPECT_EQ(port.foreign_frames(), 1u);
   bus.advance_to(10'000'000);
   Frame f;

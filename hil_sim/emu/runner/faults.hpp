@@ -12,6 +12,6 @@
 namespace sf::emu::runner {
 
 // Throws std::invalid_argument naming what is wrong.
-sf::bench::FootFault parse_fault(const std::string& text);
+sf::bench::FootFault parse_fault(const std::string &text);
 
 }  // namespace sf::emu::runner

@@ -22,33 +22,33 @@ using namespace sf::emu;
 using namespace sf::emu::runner;
 
 namespace {
-void print_summary(const sf::bench::Feet& feet, double virtual_s, double wall_s, size_t frames) {
-  std::printf("{\"virtual_s\": %.6f, \"wall_s\": %.3f, \"rtf\": %.2f, \"frames\": %zu, \"feet\": [", virtual_s,
-              wall_s, wall_s > 0 ? virtual_s / wall_s : 0.0, frames);
+void print_summary(const sf::bench::Feet &feet, double virtual_s, double wall_s, size_t frames) {
+  std::printf("{\"virtual_s\": %.6f, \"wall_s\": %.3f, \"rtf\": %.2f, \"frames\": %zu, \"feet\": [", virtual_s, wall_s,
+              wall_s > 0 ? virtual_s / wall_s : 0.0, frames);
   for (size_t i = 0; i < feet.size(); ++i) {
-    const Counters& c = feet.mcu(i).counters();
-    const LockupInfo& l = feet.mcu(i).lockup();
-    std::printf("%s{\"node\": %u, \"cycles\": %llu, \"resets\": %llu, \"watchdog_resets\": %llu, "
-                "\"lockups\": %llu, \"unmodelled\": %llu, \"tx\": %llu, \"rx\": %llu, \"rx_lost\": %llu, "
-                "\"awake_mean\": %.1f, \"awake_max\": %llu, \"spi_protocol_errors\": %llu, \"flash_erases\": %llu, "
-                "\"flash_programs\": %llu, \"locked\": %s}",
-                i ? ", " : "", feet.mcu(i).node_id(), (unsigned long long)c.cycles, (unsigned long long)c.resets,
-                (unsigned long long)c.watchdog_resets, (unsigned long long)c.lockups,
-                (unsigned long long)c.unmodelled_accesses, (unsigned long long)c.can_tx_frames,
-                (unsigned long long)c.can_rx_frames, (unsigned long long)c.can_rx_lost, c.awake_cycles_mean,
-                (unsigned long long)c.awake_cycles_max, (unsigned long long)c.spi_protocol_errors,
-                (unsigned long long)c.flash_erases, (unsigned long long)c.flash_programs, l.locked ? "true" : "false");
+    const Counters &c = feet.mcu(i).counters();
+    const LockupInfo &l = feet.mcu(i).lockup();
+    std::printf(
+        "%s{\"node\": %u, \"cycles\": %llu, \"resets\": %llu, \"watchdog_resets\": %llu, "
+        "\"lockups\": %llu, \"unmodelled\": %llu, \"tx\": %llu, \"rx\": %llu, \"rx_lost\": %llu, "
+        "\"awake_mean\": %.1f, \"awake_max\": %llu, \"spi_protocol_errors\": %llu, \"flash_erases\": %llu, "
+        "\"flash_programs\": %llu, \"locked\": %s}",
+        i ? ", " : "", feet.mcu(i).node_id(), (unsigned long long)c.cycles, (unsigned long long)c.resets,
+        (unsigned long long)c.watchdog_resets, (unsigned long long)c.lockups, (unsigned long long)c.unmodelled_accesses,
+        (unsigned long long)c.can_tx_frames, (unsigned long long)c.can_rx_frames, (unsigned long long)c.can_rx_lost,
+        c.awake_cycles_mean, (unsigned long long)c.awake_cycles_max, (unsigned long long)c.spi_protocol_errors,
+        (unsigned long long)c.flash_erases, (unsigned long long)c.flash_programs, l.locked ? "true" : "false");
   }
   std::printf("]}\n");
 }
 // One line per block: pc size executions instructions stores cycles (hex pc, decimal rest);
 // the header names the run's virtual time so per-tick figures can be derived.
-bool write_profile(const std::string& path, const FootMcu& foot, double virtual_s) {
+bool write_profile(const std::string &path, const FootMcu &foot, double virtual_s) {
   std::ofstream out(path);
   if (!out) return false;
   out << "# sf_emu_run profile: virtual_s " << virtual_s << "\n# pc size executions instructions stores cycles\n";
   char line[96];
-  for (const BlockProfile& b : foot.profile()) {
+  for (const BlockProfile &b : foot.profile()) {
     std::snprintf(line, sizeof line, "%08x %u %llu %u %u %u\n", b.pc, b.size, (unsigned long long)b.executions,
                   b.instructions, b.stores, b.cycles);
     out << line;
@@ -59,7 +59,7 @@ bool write_profile(const std::string& path, const FootMcu& foot, double virtual_
 double gait_phase(int leg) { return leg == 1 || leg == 2 ? 0.5 : 0.0; }
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   CLI::App app{"Run emulated feet (flashed images) under scripted motion; log CAN frames as candump"};
   std::vector<std::string> images, sends, faults, gdb_specs;
   std::string log_path, send_file, profile_path;
@@ -69,7 +69,8 @@ int main(int argc, char** argv) {
   std::string cycle_model = "m4";
   ScenarioParams sp;
   app.add_option("--image", images, "target image written by tools/flash (1 or 4, repeat the option)")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   app.add_option("--duration-s", duration_s, "virtual time to run")->check(CLI::Range(0.0, 3600.0));
   app.add_option("--seed", seed, "sensor noise seed (same seed, same log)");
   app.add_option("--quantum-us", quantum_us, "lockstep quantum")->check(CLI::Range(1, 100));
@@ -77,7 +78,8 @@ int main(int argc, char** argv) {
   app.add_option("--send", sends, "frame for the feet, '(seconds.micros) can0 ID##FDATA' or 'T ID##FDATA'");
   app.add_option("--send-file", send_file, "candump file of frames for the feet")->check(CLI::ExistingFile);
   app.add_option("--fault", faults, "fault injection '[T@][NODE:]NAME[=VALUE]' (see faults.hpp), repeatable");
-  app.add_option("--cycle-model", cycle_model, "m4 (Cortex-M4 cycles per instruction, zero flash wait states), silicon (m4 plus flash "
+  app.add_option("--cycle-model", cycle_model,
+                 "m4 (Cortex-M4 cycles per instruction, zero flash wait states), silicon (m4 plus flash "
                  "wait states through the ART accelerator, branch direction, APB wait states) or 1cpi "
                  "(one per instruction)")
       ->check(CLI::IsMember({"m4", "silicon", "1cpi"}));
@@ -117,9 +119,9 @@ int main(int argc, char** argv) {
     options.profile = !profile_path.empty();
     sf::bench::Feet feet(bus, images, seed, options);
     std::vector<sf::bench::FootFault> foot_faults;
-    for (const std::string& text : faults) foot_faults.push_back(parse_fault(text));
+    for (const std::string &text : faults) foot_faults.push_back(parse_fault(text));
     feet.schedule(foot_faults);
-    for (const std::string& text : gdb_specs) feet.serve_gdb(parse_gdb_endpoint(text));
+    for (const std::string &text : gdb_specs) feet.serve_gdb(parse_gdb_endpoint(text));
     const int host_port = bus.attach("host");
     std::vector<CanFdFrame> host_frames;
     std::vector<std::string> lines = sends;
@@ -129,7 +131,7 @@ int main(int argc, char** argv) {
         if (!line.empty() && line[0] != '#') lines.push_back(line);
       }
     }
-    for (const std::string& text : lines) {
+    for (const std::string &text : lines) {
       std::string s = text, error;
       uint64_t t_ns = 0;
       if (!s.empty() && s[0] != '(') {  // "T ID##..." shorthand
@@ -150,9 +152,9 @@ int main(int argc, char** argv) {
       host_frames.push_back(*frame);
     }
     std::stable_sort(host_frames.begin(), host_frames.end(),
-                     [](const CanFdFrame& a, const CanFdFrame& b) { return a.t_ns < b.t_ns; });
+                     [](const CanFdFrame &a, const CanFdFrame &b) { return a.t_ns < b.t_ns; });
     std::ofstream file;
-    std::ostream* log = nullptr;
+    std::ostream *log = nullptr;
     if (log_path == "-") {
       log = &std::cout;
     } else if (!log_path.empty()) {
@@ -164,7 +166,7 @@ int main(int argc, char** argv) {
       log = &file;
     }
     size_t frames = 0;  // every frame the bus carried, the host's included
-    bus.set_tap([&](const sf::bus::Frame& f) {
+    bus.set_tap([&](const sf::bus::Frame &f) {
       ++frames;
       if (log) *log << sf::bus::candump_line(f, "can0", (f.flags & kCanFdFlagFdf) != 0);
     });
@@ -189,7 +191,7 @@ int main(int argc, char** argv) {
       std::cerr << "sf_emu_run: cannot write " << profile_path << "\n";
       return 2;
     }
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     std::cerr << "sf_emu_run: " << e.what() << "\n";
     return 1;
   }

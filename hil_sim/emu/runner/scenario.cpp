@@ -10,7 +10,7 @@ constexpr double kG = 9.80665;
 constexpr double kDeg = M_PI / 180.0;
 }  // namespace
 
-Scenario::Scenario(const ScenarioParams& params) : p_(params) {
+Scenario::Scenario(const ScenarioParams &params) : p_(params) {
   if (p_.kind != "static" && p_.kind != "tilt_ramp" && p_.kind != "gait" && p_.kind != "impacts") {
     throw std::invalid_argument("unknown scenario '" + p_.kind + "' (static, tilt_ramp, gait, impacts)");
   }

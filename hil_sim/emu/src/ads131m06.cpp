@@ -20,7 +20,7 @@ constexpr double kFullScaleCode = 8388608.0;  // 2^23
 unsigned ch_base(unsigned ch) { return 0x09 + 5 * ch; }
 
 // Inverse of a 6x6 matrix by Gauss-Jordan with partial pivoting; false when singular.
-bool invert6(const std::array<double, 36>& m, std::array<double, 36>& inv) {
+bool invert6(const std::array<double, 36> &m, std::array<double, 36> &inv) {
   double a[6][12];
   for (int r = 0; r < 6; ++r) {
     for (int c = 0; c < 6; ++c) {
@@ -36,7 +36,7 @@ bool invert6(const std::array<double, 36>& m, std::array<double, 36>& inv) {
     if (std::fabs(a[pivot][col]) < 1e-12) return false;
     std::swap(a[col], a[pivot]);
     const double p = a[col][col];
-    for (double& v : a[col]) v /= p;
+    for (double &v : a[col]) v /= p;
     for (int r = 0; r < 6; ++r) {
       if (r == col) continue;
       const double f = a[r][col];
@@ -50,9 +50,9 @@ bool invert6(const std::array<double, 36>& m, std::array<double, 36>& inv) {
 }
 }  // namespace
 
-Ads131m06::Ads131m06(const VirtualClock& clock, uint64_t seed, const Ads131m06Params& params)
+Ads131m06::Ads131m06(const VirtualClock &clock, uint64_t seed, const Ads131m06Params &params)
     : clock_(clock), prng_(seed), params_(params) {
-  for (auto& e : offset_err_) e = prng_.symmetric(params_.offset_error);
+  for (auto &e : offset_err_) e = prng_.symmetric(params_.offset_error);
   clkin_factor_ = 1.0 + prng_.symmetric(params_.clkin_error);
   std::array<double, 36> identity{};
   for (int i = 0; i < 6; ++i) identity[i * 6 + i] = 1.0;
@@ -60,7 +60,7 @@ Ads131m06::Ads131m06(const VirtualClock& clock, uint64_t seed, const Ads131m06Pa
   power_on();
 }
 
-void Ads131m06::set_calibration(const std::array<double, 36>& c, const std::array<double, 6>& x0) {
+void Ads131m06::set_calibration(const std::array<double, 36> &c, const std::array<double, 6> &x0) {
   if (!invert6(c, c_inv_)) throw std::invalid_argument("ADS131M06 model: calibration matrix is singular");
   x0_ = x0;
 }
@@ -130,7 +130,8 @@ void Ads131m06::compute_codes() {
     const unsigned pga = (gain_reg >> (4 * (ch % 4))) & 7u;
     double code = x * static_cast<double>(1u << pga) * kFullScaleCode + noise * prng_.gaussian();
     const unsigned b = ch_base(ch);
-    const int32_t ocal = static_cast<int32_t>((static_cast<uint32_t>(regs_[b + 1]) << 16 | (regs_[b + 2] & 0xFF00u)) ) >> 8;
+    const int32_t ocal =
+        static_cast<int32_t>((static_cast<uint32_t>(regs_[b + 1]) << 16 | (regs_[b + 2] & 0xFF00u))) >> 8;
     const uint32_t gcal = static_cast<uint32_t>(regs_[b + 3]) << 8 | (regs_[b + 4] >> 8);
     code = (code - ocal) * (gcal / kFullScaleCode);
     if (saturated_) code = kFullScaleCode;
@@ -145,7 +146,7 @@ uint16_t Ads131m06::status() const {
                                (mode & (kModeCrcType | kModeReset | 0x0300u)));
 }
 
-uint16_t Ads131m06::frame_crc(const uint8_t* data, size_t len) const {
+uint16_t Ads131m06::frame_crc(const uint8_t *data, size_t len) const {
   return (regs_[kRegMode] & kModeCrcType) ? crc16_ansi(data, len) : crc16_ccitt(data, len);
 }
 
@@ -209,7 +210,7 @@ void Ads131m06::select(uint64_t now) {
   response_is_status_ = true;  // unless this frame's command says otherwise
 }
 
-uint8_t Ads131m06::exchange(uint8_t mosi, const SpiLine& line, uint64_t) {
+uint8_t Ads131m06::exchange(uint8_t mosi, const SpiLine &line, uint64_t) {
   if (!selected_ || in_reset_) return 0x00;
   if (line.mode != 1) {  // CPOL = 0, CPHA = 1 only
     ++mode_errors_;
@@ -251,13 +252,28 @@ void Ads131m06::execute(uint64_t now) {
     return;
   }
   switch (cmd) {
-    case 0x0000: return;                                             // NULL: STATUS next
-    case 0x0022: standby_ = true; response_ = cmd; response_is_status_ = false; return;
+    case 0x0000: return;  // NULL: STATUS next
+    case 0x0022:
+      standby_ = true;
+      response_ = cmd;
+      response_is_status_ = false;
+      return;
     case 0x0033:
       if (standby_) restart_conversions(now);
-      standby_ = false; response_ = cmd; response_is_status_ = false; return;
-    case 0x0555: locked_ = true; response_ = cmd; response_is_status_ = false; return;
-    case 0x0655: locked_ = false; response_ = cmd; response_is_status_ = false; return;
+      standby_ = false;
+      response_ = cmd;
+      response_is_status_ = false;
+      return;
+    case 0x0555:
+      locked_ = true;
+      response_ = cmd;
+      response_is_status_ = false;
+      return;
+    case 0x0655:
+      locked_ = false;
+      response_ = cmd;
+      response_is_status_ = false;
+      return;
     default: break;
   }
   if (is_rreg) {
@@ -276,7 +292,7 @@ void Ads131m06::execute(uint64_t now) {
       const unsigned a = (address + i) & kRegLast;
       const size_t at = wb * (1 + i);
       const uint16_t v = static_cast<uint16_t>(in_[at] << 8 | in_[at + 1]);
-      if (a == kRegId || a == kRegStatus || a == kRegMapCrc) continue;  // read-only
+      if (a == kRegId || a == kRegStatus || a == kRegMapCrc) continue;           // read-only
       if (a == kRegClock && ((v ^ regs_[a]) & 0x1Cu)) restart_conversions(now);  // OSR change
       regs_[a] = a == kRegMode ? static_cast<uint16_t>((regs_[a] & kModeReset & v) | (v & ~kModeReset & 0x3F1Fu)) : v;
     }

@@ -3,14 +3,14 @@
 namespace sf::emu {
 
 namespace {
-constexpr unsigned kPinShankCs = 3, kPinSoleCs = 4;                       // port A
-constexpr unsigned kPinAdcSync = 10, kPinAdcDrdy = 11, kPinAdcCs = 12;    // port B
+constexpr unsigned kPinShankCs = 3, kPinSoleCs = 4;                     // port A
+constexpr unsigned kPinAdcSync = 10, kPinAdcDrdy = 11, kPinAdcCs = 12;  // port B
 constexpr unsigned kIrqFdcan1It0 = 21, kIrqFdcan1It1 = 22;
 }  // namespace
 
-Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, double noise_scale,
-             bool report_unmodelled, const uint32_t& block_pc,
-             std::function<void(uint32_t, uint32_t)> flash_changed, std::function<void()> reset_request)
+Board::Board(VirtualClock &clk, std::vector<uint8_t> &flash, uint64_t seed, double noise_scale, bool report_unmodelled,
+             const uint32_t &block_pc, std::function<void(uint32_t, uint32_t)> flash_changed,
+             std::function<void()> reset_request)
     : clock(clk),
       log(report_unmodelled),
       bus(log, block_pc),
@@ -21,12 +21,14 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
              if (p == Port::b && pin == kPinAdcDrdy) return adc.drdy_low(clock.cycles) ? 0 : 1;
              return -1;
            }),
-      spi1("SPI1", kSpi1Base, clk, [this] { return spi1_selected(); },
-           [this] { return gpio.is_af(Port::a, 5, 5) && gpio.is_af(Port::a, 6, 5) && gpio.is_af(Port::a, 7, 5); },
-           log, block_pc),
-      spi2("SPI2", kSpi2Base, clk, [this]() -> SpiSlave* { return cs_adc_low_ ? &adc : nullptr; },
-           [this] { return gpio.is_af(Port::b, 13, 5) && gpio.is_af(Port::b, 14, 5) && gpio.is_af(Port::b, 15, 5); },
-           log, block_pc),
+      spi1(
+          "SPI1", kSpi1Base, clk, [this] { return spi1_selected(); },
+          [this] { return gpio.is_af(Port::a, 5, 5) && gpio.is_af(Port::a, 6, 5) && gpio.is_af(Port::a, 7, 5); }, log,
+          block_pc),
+      spi2(
+          "SPI2", kSpi2Base, clk, [this]() -> SpiSlave * { return cs_adc_low_ ? &adc : nullptr; },
+          [this] { return gpio.is_af(Port::b, 13, 5) && gpio.is_af(Port::b, 14, 5) && gpio.is_af(Port::b, 15, 5); },
+          log, block_pc),
       dmamux(log, block_pc, [this] { serve_dma(); }),
       dma(clk, dmamux, log, block_pc,
           Dma::Hooks{[this] { sync_dma(); }, [this] { serve_dma(); },
@@ -38,9 +40,24 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
       flash_ctrl(clk, flash, std::move(flash_changed)),
       scs(clk, std::move(reset_request)),
       dwt(clk, scs),
-      imu_sole(clk, seed * 4 + 1, [noise_scale] { Mpu9250Params p; p.noise_scale = noise_scale; return p; }()),
-      imu_shank(clk, seed * 4 + 2, [noise_scale] { Mpu9250Params p; p.noise_scale = noise_scale; return p; }()),
-      adc(clk, seed * 4 + 3, [noise_scale] { Ads131m06Params p; p.noise_scale = noise_scale; return p; }()),
+      imu_sole(clk, seed * 4 + 1,
+               [noise_scale] {
+                 Mpu9250Params p;
+                 p.noise_scale = noise_scale;
+                 return p;
+               }()),
+      imu_shank(clk, seed * 4 + 2,
+                [noise_scale] {
+                  Mpu9250Params p;
+                  p.noise_scale = noise_scale;
+                  return p;
+                }()),
+      adc(clk, seed * 4 + 3,
+          [noise_scale] {
+            Ads131m06Params p;
+            p.noise_scale = noise_scale;
+            return p;
+          }()),
       spi_noise(seed * 4 + 4) {
   scs.on_trace_enable_change([this] { dwt.freeze_count(); });
   spi1.set_noise(&spi_noise);
@@ -67,7 +84,7 @@ Board::Board(VirtualClock& clk, std::vector<uint8_t>& flash, uint64_t seed, doub
   bus.attach(kDwtBase, 0x1000, &dwt);
 }
 
-void Board::attach_gated(uint32_t base, uint32_t size, Peripheral& p, ClockGate gate, const char* name) {
+void Board::attach_gated(uint32_t base, uint32_t size, Peripheral &p, ClockGate gate, const char *name) {
   std::function<bool(uint32_t)> on;
   if (base == kGpioBase) {  // one window for three ports, one enable bit each
     on = [this](uint32_t offset) {
@@ -81,7 +98,7 @@ void Board::attach_gated(uint32_t base, uint32_t size, Peripheral& p, ClockGate 
   bus.attach(base, size, gates_.back().get());
 }
 
-void Board::power_on_sensors(const FootConfig& physical) {
+void Board::power_on_sensors(const FootConfig &physical) {
   imu_sole.power_on();
   imu_shank.power_on();
   adc.set_calibration(physical.calibration, physical.bridge_offset);
@@ -98,7 +115,7 @@ void Board::system_reset() {
   pins_changed(Port::b, 0xFFFF, gpio.levels(Port::b));
 }
 
-SpiSlave* Board::spi1_selected() {
+SpiSlave *Board::spi1_selected() {
   if (cs_sole_low_ && cs_shank_low_) {
     ++cs_conflicts_;  // both drive MISO: what the master reads is garbage
     return nullptr;
@@ -113,7 +130,7 @@ void Board::pins_changed(Port port, uint16_t changed, uint16_t levels) {
   spi1.advance();
   spi2.advance();
   const uint64_t now = clock.cycles;
-  auto edge = [&](unsigned pin, bool& low_state, SpiSlave& slave) {
+  auto edge = [&](unsigned pin, bool &low_state, SpiSlave &slave) {
     if (!((changed >> pin) & 1u)) return;
     const bool low = !((levels >> pin) & 1u);
     if (low == low_state) return;
@@ -134,8 +151,8 @@ void Board::pins_changed(Port port, uint16_t changed, uint16_t levels) {
 }
 
 uint64_t Board::spi_protocol_errors() const {
-  return imu_sole.mode_errors() + imu_sole.sck_violations() + imu_shank.mode_errors() +
-         imu_shank.sck_violations() + adc.mode_errors() + cs_conflicts_;
+  return imu_sole.mode_errors() + imu_sole.sck_violations() + imu_shank.mode_errors() + imu_shank.sck_violations() +
+         adc.mode_errors() + cs_conflicts_;
 }
 
 uint64_t Board::next_wake_cycle() const {

@@ -29,11 +29,11 @@ class Board {
  public:
   // flash: the core's flash array (the FLASH controller programs it); reset_request: the
   // firmware asked for a system reset (SCB AIRCR).
-  Board(VirtualClock& clock, std::vector<uint8_t>& flash, uint64_t seed, double noise_scale,
-        bool report_unmodelled, const uint32_t& block_pc,
-        std::function<void(uint32_t, uint32_t)> flash_changed, std::function<void()> reset_request);
+  Board(VirtualClock &clock, std::vector<uint8_t> &flash, uint64_t seed, double noise_scale, bool report_unmodelled,
+        const uint32_t &block_pc, std::function<void(uint32_t, uint32_t)> flash_changed,
+        std::function<void()> reset_request);
 
-  void power_on_sensors(const FootConfig& physical);
+  void power_on_sensors(const FootConfig &physical);
   void system_reset();  // every peripheral to its reset state (sensors keep theirs)
   // Earliest cycle >= now at which `wfi` wakes (UINT64_MAX: nothing enabled can wake it).
   uint64_t next_wake_cycle() const;
@@ -45,7 +45,7 @@ class Board {
   bool wake_pending();
   uint64_t spi_protocol_errors() const;
 
-  VirtualClock& clock;
+  VirtualClock &clock;
   UnmodelledLog log;
   MmioBus bus;
   Rcc rcc;
@@ -67,11 +67,11 @@ class Board {
 
  private:
   void pins_changed(Port port, uint16_t changed, uint16_t levels);
-  void attach_gated(uint32_t base, uint32_t size, Peripheral& p, ClockGate gate, const char* name);
-  SpiSlave* spi1_selected();
-  void sync_dma();              // SPIs with DMA requests on: complete their bytes up to now
-  void serve_dma();             // a DMA channel was enabled or re-routed
-  uint64_t dma_event_cycle();   // next SPI byte completion with DMA requests on
+  void attach_gated(uint32_t base, uint32_t size, Peripheral &p, ClockGate gate, const char *name);
+  SpiSlave *spi1_selected();
+  void sync_dma();             // SPIs with DMA requests on: complete their bytes up to now
+  void serve_dma();            // a DMA channel was enabled or re-routed
+  uint64_t dma_event_cycle();  // next SPI byte completion with DMA requests on
   bool dma_irq_enabled() const;
 
   bool cs_sole_low_ = false, cs_shank_low_ = false, cs_adc_low_ = false;

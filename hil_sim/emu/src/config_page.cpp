@@ -9,7 +9,7 @@ namespace sf::emu {
 
 namespace {
 template <typename T>
-T load(const uint8_t* p) {
+T load(const uint8_t *p) {
   T v;
   std::memcpy(&v, p, sizeof v);  // little-endian host, as the MCU
   return v;
@@ -25,9 +25,9 @@ FootConfig default_foot_config() {
 
 namespace {
 // One page of the A/B pair; sequence is set for a valid page.
-FootConfig parse_page(const uint8_t* page, uint16_t& sequence) {
+FootConfig parse_page(const uint8_t *page, uint16_t &sequence) {
   FootConfig cfg = default_foot_config();
-  auto fail = [&cfg](const char* why) {
+  auto fail = [&cfg](const char *why) {
     cfg.problem = why;
     return cfg;
   };
@@ -37,7 +37,7 @@ FootConfig parse_page(const uint8_t* page, uint16_t& sequence) {
   if (load<uint16_t>(page + 6) != kConfigPayloadBytes) return fail("wrong payload length");
   const uint32_t crc = load<uint32_t>(page + 8 + kConfigPayloadBytes);
   if (crc != crc32_ieee(page, 8 + kConfigPayloadBytes)) return fail("CRC mismatch");
-  const uint8_t* p = page + 8;
+  const uint8_t *p = page + 8;
   FootConfig parsed;
   parsed.node_id = p[0];
   for (int i = 0; i < 36; ++i) parsed.calibration[i] = static_cast<double>(load<float>(p + 4 + 4 * i));
@@ -61,7 +61,7 @@ FootConfig parse_page(const uint8_t* page, uint16_t& sequence) {
 }
 }  // namespace
 
-FootConfig parse_config_page(const std::vector<uint8_t>& flash) {
+FootConfig parse_config_page(const std::vector<uint8_t> &flash) {
   if (flash.size() < kConfigPageOffset + 2048) {
     FootConfig cfg = default_foot_config();
     cfg.problem = "flash image too small";

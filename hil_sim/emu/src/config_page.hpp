@@ -13,7 +13,7 @@ namespace sf::emu {
 
 constexpr uint32_t kConfigPageOffset = 0x7F800;   // page A, 0x0807_F800 in flash
 constexpr uint32_t kConfigPageBOffset = 0x7F000;  // page B, 0x0807_F000
-constexpr uint32_t kConfigMagic = 0x46435346u;   // "FSCF"
+constexpr uint32_t kConfigMagic = 0x46435346u;    // "FSCF"
 constexpr uint16_t kConfigVersion = 1;
 constexpr uint16_t kConfigPayloadBytes = 180;
 
@@ -29,6 +29,6 @@ struct FootConfig {
 
 // Built-in defaults (firmware/src/config.c): node 1 (LF), C = diag(800, 800, 2000, 20, 20, 20).
 FootConfig default_foot_config();
-FootConfig parse_config_page(const std::vector<uint8_t>& flash);
+FootConfig parse_config_page(const std::vector<uint8_t> &flash);
 
 }  // namespace sf::emu

@@ -19,24 +19,28 @@ constexpr std::pair<uint64_t, uint64_t> kUnmappedRanges[] = {
     {kSramBase + kSramSize, 0xFFFFFFFFull},
 };
 
-uint32_t load32(const std::vector<uint8_t>& mem, size_t offset) {
+uint32_t load32(const std::vector<uint8_t> &mem, size_t offset) {
   uint32_t v;
   std::memcpy(&v, mem.data() + offset, 4);
   return v;
 }
 }  // namespace
 
-Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint32_t& block_pc,
-           FlashStore flash_store, bool m4_cycles, const uint32_t* silicon_acr)
-    : clock_(clock), bus_(bus), flash_store_(std::move(flash_store)), flash_(flash),
-      block_pc_(block_pc), sram_(kSramSize, 0), flash_counts_(kFlashSize / 2, 0),
+Core::Core(VirtualClock &clock, MmioBus &bus, std::vector<uint8_t> &flash, uint32_t &block_pc, FlashStore flash_store,
+           bool m4_cycles, const uint32_t *silicon_acr)
+    : clock_(clock),
+      bus_(bus),
+      flash_store_(std::move(flash_store)),
+      flash_(flash),
+      block_pc_(block_pc),
+      sram_(kSramSize, 0),
+      flash_counts_(kFlashSize / 2, 0),
       sram_counts_(kSramSize / 2, 0) {
   m4_cycles_ = m4_cycles;
   silicon_acr_ = silicon_acr;
   clear_silicon_blocks();
   if (flash_.size() != kFlashSize) throw EmuError("flash array must be 512 KiB");
-  check(uc_open(UC_ARCH_ARM, static_cast<uc_mode>(UC_MODE_THUMB | UC_MODE_MCLASS), &uc_),
-        "uc_open");
+  check(uc_open(UC_ARCH_ARM, static_cast<uc_mode>(UC_MODE_THUMB | UC_MODE_MCLASS), &uc_), "uc_open");
   check(uc_ctl_set_cpu_model(uc_, UC_CPU_ARM_CORTEX_M4), "set CPU model Cortex-M4");
   // Unicorn's default code buffer is 1 GiB per engine, which spreads the JIT code of several
   // feet over gigabytes of address space (measured: four feet ~14 % faster with 32 MiB, no
@@ -44,10 +48,8 @@ Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint3
   // would only mean a flush and retranslation, not a wrong result.
   check(uc_ctl_set_tcg_buffer_size(uc_, kTcgBufferBytes), "TCG buffer size");
 
-  check(uc_mem_map_ptr(uc_, kFlashBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()),
-        "map flash");
-  check(uc_mem_map_ptr(uc_, kAliasBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()),
-        "map flash alias");
+  check(uc_mem_map_ptr(uc_, kFlashBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()), "map flash");
+  check(uc_mem_map_ptr(uc_, kAliasBase, kFlashSize, UC_PROT_READ | UC_PROT_EXEC, flash_.data()), "map flash alias");
   check(uc_mem_map_ptr(uc_, kSramBase, kSramSize, UC_PROT_ALL, sram_.data()), "map SRAM");
   bus_.map(uc_);
   uc_hook h;
@@ -63,31 +65,28 @@ Core::Core(VirtualClock& clock, MmioBus& bus, std::vector<uint8_t>& flash, uint3
   // none registered, Unicorn no longer invalidates the translation at `until` after every
   // run (which cost a TLB fill of the unmapped page at 0xFFFFFC00 per wake-up).
   check(uc_ctl_exits_enable(uc_), "exits mode");
-  check(uc_hook_add(uc_, &h, UC_HOOK_TLB_FILL, reinterpret_cast<void*>(on_tlb_fill), this, 1, 0),
-        "TLB fill hook");
-  check(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(on_block), this, 1, 0),
-        "block hook");
+  check(uc_hook_add(uc_, &h, UC_HOOK_TLB_FILL, reinterpret_cast<void *>(on_tlb_fill), this, 1, 0), "TLB fill hook");
+  check(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void *>(on_block), this, 1, 0), "block hook");
   // Memory hooks only over the ranges where they fire: a memory hook whose range covers SRAM
   // makes Unicorn check it on accesses there (measured ~20 % slower with a whole-space hook).
-  for (const auto& [begin, end] : kUnmappedRanges) {
-    check(uc_hook_add(uc_, &h, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void*>(on_unmapped), this, begin, end),
+  for (const auto &[begin, end] : kUnmappedRanges) {
+    check(uc_hook_add(uc_, &h, UC_HOOK_MEM_UNMAPPED, reinterpret_cast<void *>(on_unmapped), this, begin, end),
           "unmapped hook");
   }
-  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_WRITE_PROT, reinterpret_cast<void*>(on_flash_store), this,
-                    kFlashBase, kFlashBase + kFlashSize - 1),
+  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_WRITE_PROT, reinterpret_cast<void *>(on_flash_store), this, kFlashBase,
+                    kFlashBase + kFlashSize - 1),
         "flash store hook");
-  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_WRITE_PROT, reinterpret_cast<void*>(on_flash_store), this,
-                    kAliasBase, kAliasBase + kFlashSize - 1),
+  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_WRITE_PROT, reinterpret_cast<void *>(on_flash_store), this, kAliasBase,
+                    kAliasBase + kFlashSize - 1),
         "flash alias store hook");
-  check(uc_hook_add(uc_, &h, UC_HOOK_INTR, reinterpret_cast<void*>(on_interrupt), this, 1, 0),
-        "interrupt hook");
+  check(uc_hook_add(uc_, &h, UC_HOOK_INTR, reinterpret_cast<void *>(on_interrupt), this, 1, 0), "interrupt hook");
 }
 
 Core::~Core() {
   if (uc_) uc_close(uc_);
 }
 
-void Core::check(uc_err err, const char* what) {
+void Core::check(uc_err err, const char *what) {
   if (err != UC_ERR_OK) throw EmuError(std::string("unicorn: ") + what + ": " + uc_strerror(err));
 }
 
@@ -122,8 +121,8 @@ void Core::reset() {
   const uint32_t code = entry & ~1u;
   const bool pc_ok = (entry & 1u) && code >= kFlashBase && code < kFlashBase + kFlashSize;
   if (!sp_ok || !pc_ok) {
-    lock_up(entry, sp == 0xFFFFFFFFu ? "flash erased: no vector table"
-                                     : "vector table: initial SP or reset vector invalid");
+    lock_up(entry,
+            sp == 0xFFFFFFFFu ? "flash erased: no vector table" : "vector table: initial SP or reset vector invalid");
     return;
   }
   const uint32_t zero = 0;
@@ -147,8 +146,8 @@ uint32_t Core::block_cycles(uint32_t address, uint32_t size) {
     const uint32_t cached = flash_counts_[off / 2];
     if ((cached >> 16) == size) return cached & 0xFFFFu;
   }
-  uint32_t* slot = nullptr;
-  const uint8_t* code = nullptr;
+  uint32_t *slot = nullptr;
+  const uint8_t *code = nullptr;
   if (address >= kFlashBase && address - kFlashBase + size <= kFlashSize) {
     slot = &flash_counts_[(address - kFlashBase) / 2];
     code = flash_.data() + (address - kFlashBase);
@@ -167,7 +166,7 @@ uint32_t Core::block_cycles(uint32_t address, uint32_t size) {
   return count;
 }
 
-uint32_t Core::code_cycles(const uint8_t* code, uint32_t size) const {
+uint32_t Core::code_cycles(const uint8_t *code, uint32_t size) const {
   uint32_t count = 0;
   for (uint32_t at = 0; at + 1 < size;) {
     const uint16_t hw1 = static_cast<uint16_t>(code[at] | (code[at + 1] << 8));
@@ -181,13 +180,13 @@ uint32_t Core::code_cycles(const uint8_t* code, uint32_t size) const {
 }
 
 void Core::apply_flash_fixups() {
-  for (const FlashFixup& f : fixups_) std::memcpy(flash_.data() + f.offset, f.bytes, f.size);
+  for (const FlashFixup &f : fixups_) std::memcpy(flash_.data() + f.offset, f.bytes, f.size);
   fixups_.clear();
   flash_pending_ = !stale_code_.empty();
 }
 
-void Core::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) {
-  auto* self = static_cast<Core*>(user);
+void Core::on_block(uc_engine *uc, uint64_t address, uint32_t size, void *user) {
+  auto *self = static_cast<Core *>(user);
   if (__builtin_expect(self->flash_pending_, 0)) {  // one test per block for the rare cases
     if (!self->fixups_.empty()) self->apply_flash_fixups();
     if (!self->stale_code_.empty()) {
@@ -214,7 +213,7 @@ void Core::on_block(uc_engine* uc, uint64_t address, uint32_t size, void* user) 
   if (self->profiling_) ++self->block_runs_[(static_cast<uint64_t>(size) << 32) | pc];
 }
 
-const uint8_t* Core::code_at(uint32_t address, uint32_t size) const {
+const uint8_t *Core::code_at(uint32_t address, uint32_t size) const {
   if (address >= kFlashBase && address - kFlashBase + size <= kFlashSize) return flash_.data() + (address - kFlashBase);
   if (address - kAliasBase + size <= kFlashSize) return flash_.data() + address;
   if (address >= kSramBase && address - kSramBase + size <= kSramSize) return sram_.data() + (address - kSramBase);
@@ -223,12 +222,12 @@ const uint8_t* Core::code_at(uint32_t address, uint32_t size) const {
 
 std::vector<BlockProfile> Core::profile() const {
   std::vector<BlockProfile> out;
-  for (const auto& [key, runs] : block_runs_) {
+  for (const auto &[key, runs] : block_runs_) {
     BlockProfile b;
     b.pc = static_cast<uint32_t>(key);
     b.size = static_cast<uint32_t>(key >> 32);
     b.executions = runs;
-    const uint8_t* code = code_at(b.pc, b.size);
+    const uint8_t *code = code_at(b.pc, b.size);
     for (uint32_t at = 0; code && at + 1 < b.size;) {
       const uint16_t hw1 = static_cast<uint16_t>(code[at] | (code[at + 1] << 8));
       const uint16_t hw2 = at + 3 < b.size ? static_cast<uint16_t>(code[at + 2] | (code[at + 3] << 8)) : 0;
@@ -241,28 +240,27 @@ std::vector<BlockProfile> Core::profile() const {
     }
     out.push_back(b);
   }
-  std::sort(out.begin(), out.end(), [](const BlockProfile& a, const BlockProfile& b) {
-    return a.pc != b.pc ? a.pc < b.pc : a.size < b.size;
-  });
+  std::sort(out.begin(), out.end(),
+            [](const BlockProfile &a, const BlockProfile &b) { return a.pc != b.pc ? a.pc < b.pc : a.size < b.size; });
   return out;
 }
 
-bool Core::on_unmapped(uc_engine* uc, uc_mem_type type, uint64_t address, int size, int64_t,
-                       void* user) {
-  auto* self = static_cast<Core*>(user);
+bool Core::on_unmapped(uc_engine *uc, uc_mem_type type, uint64_t address, int size, int64_t, void *user) {
+  auto *self = static_cast<Core *>(user);
   const auto a = static_cast<uint32_t>(address);
   if (type != UC_MEM_FETCH_UNMAPPED && self->bus_.map_catch_all(uc, a)) return true;
   char why[96];
   std::snprintf(why, sizeof why, "bus fault: %s of %d bytes at unmapped 0x%08X",
-                type == UC_MEM_FETCH_UNMAPPED ? "fetch" : type == UC_MEM_WRITE_UNMAPPED ? "write" : "read",
+                type == UC_MEM_FETCH_UNMAPPED   ? "fetch"
+                : type == UC_MEM_WRITE_UNMAPPED ? "write"
+                                                : "read",
                 size, a);
   self->lock_up(self->block_pc_, why);
   return false;
 }
 
-bool Core::on_flash_store(uc_engine*, uc_mem_type, uint64_t address, int size, int64_t value,
-                          void* user) {
-  auto* self = static_cast<Core*>(user);
+bool Core::on_flash_store(uc_engine *, uc_mem_type, uint64_t address, int size, int64_t value, void *user) {
+  auto *self = static_cast<Core *>(user);
   auto a = static_cast<uint32_t>(address);
   if (a < kFlashBase) a += kFlashBase;  // store through the alias at 0
   self->apply_flash_fixups();           // an earlier store of the same block has landed by now
@@ -277,8 +275,8 @@ bool Core::on_flash_store(uc_engine*, uc_mem_type, uint64_t address, int size, i
   return true;  // what flash holds is the controller's business, not the store's
 }
 
-void Core::on_interrupt(uc_engine* uc, uint32_t intno, void* user) {
-  auto* self = static_cast<Core*>(user);
+void Core::on_interrupt(uc_engine *uc, uint32_t intno, void *user) {
+  auto *self = static_cast<Core *>(user);
   // QEMU exception numbers: 1 UDEF, 2 SWI (svc), 6 BKPT, 7 EXCEPTION_EXIT, 8 KERNEL_TRAP ...
   // There is no NVIC to vector them: report the exception and stop the core (lockup).
   char why[64];
@@ -287,7 +285,7 @@ void Core::on_interrupt(uc_engine* uc, uint32_t intno, void* user) {
   uc_emu_stop(uc);
 }
 
-bool Core::on_tlb_fill(uc_engine*, uint64_t vaddr, uc_mem_type type, uc_tlb_entry* entry, void* user) {
+bool Core::on_tlb_fill(uc_engine *, uint64_t vaddr, uc_mem_type type, uc_tlb_entry *entry, void *user) {
   entry->paddr = vaddr;  // no MPU: physical = virtual
   entry->perms = static_cast<uc_prot>(UC_PROT_READ | UC_PROT_WRITE);
   if (type != UC_MEM_FETCH) return true;
@@ -295,7 +293,7 @@ bool Core::on_tlb_fill(uc_engine*, uint64_t vaddr, uc_mem_type type, uc_tlb_entr
   // (devices, the private peripheral bus, vendor system) are execute-never.
   const auto a = static_cast<uint32_t>(vaddr);
   if ((a >= 0x40000000u && a < 0x60000000u) || a >= 0xA0000000u) {
-    auto* self = static_cast<Core*>(user);
+    auto *self = static_cast<Core *>(user);
     char why[96];
     std::snprintf(why, sizeof why, "MemManage fault: instruction fetch at 0x%08X, an execute-never region", a);
     self->lock_up(self->block_pc_, why);
@@ -316,7 +314,7 @@ void Core::flash_changed(uint32_t address, uint32_t size) {
 }
 
 void Core::drop_stale_code() {
-  for (const auto& [address, size] : stale_code_) {
+  for (const auto &[address, size] : stale_code_) {
     uc_ctl_remove_cache(uc_, address, address + size);
     if (address - kFlashBase >= kFlashSize) continue;
     uc_ctl_remove_cache(uc_, address - kFlashBase, address - kFlashBase + size);

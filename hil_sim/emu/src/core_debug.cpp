@@ -18,7 +18,7 @@ bool Core::add_breakpoint(uint32_t pc) {
   pc &= ~1u;
   if (breakpoints_.count(pc)) return true;
   uc_hook hook = 0;
-  if (uc_hook_add(uc_, &hook, UC_HOOK_CODE, reinterpret_cast<void*>(on_breakpoint), this, pc, pc) != UC_ERR_OK)
+  if (uc_hook_add(uc_, &hook, UC_HOOK_CODE, reinterpret_cast<void *>(on_breakpoint), this, pc, pc) != UC_ERR_OK)
     return false;
   breakpoints_[pc] = hook;
   uc_ctl_remove_cache(uc_, pc, pc + kThumbInstructionMax);
@@ -37,7 +37,7 @@ bool Core::remove_breakpoint(uint32_t pc) {
 
 bool Core::add_watchpoint(Watch kind, uint32_t address, uint32_t length) {
   if (length == 0) return false;
-  for (const WatchPoint& w : watchpoints_) {
+  for (const WatchPoint &w : watchpoints_) {
     if (w.kind == kind && w.address == address && w.length == length) return true;
   }
   const int types = kind == Watch::write  ? UC_HOOK_MEM_WRITE
@@ -45,7 +45,7 @@ bool Core::add_watchpoint(Watch kind, uint32_t address, uint32_t length) {
                                           : UC_HOOK_MEM_READ | UC_HOOK_MEM_WRITE;
   const uint64_t begin = address >= kLongestAccess ? address - (kLongestAccess - 1) : 0;
   uc_hook hook = 0;
-  if (uc_hook_add(uc_, &hook, types, reinterpret_cast<void*>(on_watch), this, begin,
+  if (uc_hook_add(uc_, &hook, types, reinterpret_cast<void *>(on_watch), this, begin,
                   static_cast<uint64_t>(address) + length - 1) != UC_ERR_OK)
     return false;
   watchpoints_.push_back({kind, address, length, hook});
@@ -55,7 +55,7 @@ bool Core::add_watchpoint(Watch kind, uint32_t address, uint32_t length) {
 }
 
 bool Core::remove_watchpoint(Watch kind, uint32_t address, uint32_t length) {
-  const auto it = std::find_if(watchpoints_.begin(), watchpoints_.end(), [&](const WatchPoint& w) {
+  const auto it = std::find_if(watchpoints_.begin(), watchpoints_.end(), [&](const WatchPoint &w) {
     return w.kind == kind && w.address == address && w.length == length;
   });
   if (it == watchpoints_.end()) return false;
@@ -68,7 +68,7 @@ bool Core::remove_watchpoint(Watch kind, uint32_t address, uint32_t length) {
 
 void Core::clear_debug_points() {
   while (!breakpoints_.empty()) remove_breakpoint(breakpoints_.begin()->first);
-  for (const WatchPoint& w : watchpoints_) uc_hook_del(uc_, w.hook);
+  for (const WatchPoint &w : watchpoints_) uc_hook_del(uc_, w.hook);
   const bool had_watchpoints = !watchpoints_.empty();
   watchpoints_.clear();
   stepping_ = false;
@@ -87,7 +87,7 @@ void Core::update_code_hook() {
   const bool wanted = stepping_ || !watchpoints_.empty();
   if (wanted == code_hooked_) return;
   if (wanted) {
-    check(uc_hook_add(uc_, &code_hook_, UC_HOOK_CODE, reinterpret_cast<void*>(on_debug_code), this, 1, 0),
+    check(uc_hook_add(uc_, &code_hook_, UC_HOOK_CODE, reinterpret_cast<void *>(on_debug_code), this, 1, 0),
           "debug code hook");
   } else {
     uc_hook_del(uc_, code_hook_);
@@ -103,13 +103,13 @@ void Core::debug_halt(uint32_t pc) {
   // from pc runs that rest as a block of its own: it is charged only what it costs beyond
   // the prepaid part, and not stopped by the budget (the whole block would have run).
   const uint32_t end = block_pc_ + block_size_;
-  const uint8_t* code = pc >= block_pc_ && pc < end ? code_at(pc, end - pc) : nullptr;
+  const uint8_t *code = pc >= block_pc_ && pc < end ? code_at(pc, end - pc) : nullptr;
   resume_pc_ = code ? pc : kNoResume;
   prepaid_cycles_ = code ? code_cycles(code, end - pc) : 0;
   uc_emu_stop(uc_);
 }
 
-void Core::resume_block(Core* self, uint32_t pc, uint32_t size) {
+void Core::resume_block(Core *self, uint32_t pc, uint32_t size) {
   self->resume_block_ = false;
   self->flash_pending_ = !self->fixups_.empty() || !self->stale_code_.empty();
   self->block_pc_ = pc;
@@ -118,14 +118,14 @@ void Core::resume_block(Core* self, uint32_t pc, uint32_t size) {
   if (cycles > self->prepaid_cycles_) self->clock_.cycles += cycles - self->prepaid_cycles_;
 }
 
-void Core::on_breakpoint(uc_engine*, uint64_t address, uint32_t, void* user) {
-  auto* self = static_cast<Core*>(user);
+void Core::on_breakpoint(uc_engine *, uint64_t address, uint32_t, void *user) {
+  auto *self = static_cast<Core *>(user);
   self->debug_stop_ = DebugStop{};
   self->debug_halt(static_cast<uint32_t>(address));
 }
 
-void Core::on_debug_code(uc_engine*, uint64_t address, uint32_t, void* user) {
-  auto* self = static_cast<Core*>(user);
+void Core::on_debug_code(uc_engine *, uint64_t address, uint32_t, void *user) {
+  auto *self = static_cast<Core *>(user);
   if (self->watch_pending_) {  // the accessing instruction has completed
     self->watch_pending_ = false;
     self->debug_stop_ = self->pending_watch_;
@@ -142,11 +142,11 @@ void Core::on_debug_code(uc_engine*, uint64_t address, uint32_t, void* user) {
   self->debug_halt(static_cast<uint32_t>(address));
 }
 
-void Core::on_watch(uc_engine*, uc_mem_type type, uint64_t address, int size, int64_t, void* user) {
-  auto* self = static_cast<Core*>(user);
+void Core::on_watch(uc_engine *, uc_mem_type type, uint64_t address, int size, int64_t, void *user) {
+  auto *self = static_cast<Core *>(user);
   const auto a = static_cast<uint32_t>(address);
   const bool write = type == UC_MEM_WRITE;
-  for (const WatchPoint& w : self->watchpoints_) {
+  for (const WatchPoint &w : self->watchpoints_) {
     const bool kind_ok = w.kind == Watch::access || (w.kind == Watch::write) == write;
     const bool overlaps = a < w.address + w.length && w.address < a + static_cast<uint32_t>(size);
     if (!kind_ok || !overlaps || self->watch_pending_) continue;

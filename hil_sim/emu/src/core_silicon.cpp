@@ -28,8 +28,8 @@ void Core::clear_silicon_blocks() {
   literal_offsets_.clear();
 }
 
-const Core::SiliconBlock& Core::silicon_block(uint32_t pc, uint32_t size) {
-  uint32_t* slot = nullptr;
+const Core::SiliconBlock &Core::silicon_block(uint32_t pc, uint32_t size) {
+  uint32_t *slot = nullptr;
   if (const uint32_t off = pc - kFlashBase; off < kFlashSize) slot = &silicon_slot_[off / 2];
   if (slot && *slot != 0 && silicon_blocks_[*slot - 1].size == size) return silicon_blocks_[*slot - 1];
   const uint64_t key = (static_cast<uint64_t>(size) << 32) | pc;
@@ -38,10 +38,12 @@ const Core::SiliconBlock& Core::silicon_block(uint32_t pc, uint32_t size) {
   }
   SiliconBlock b;
   b.size = size;
-  const uint8_t* code = code_at(pc, size);
+  const uint8_t *code = code_at(pc, size);
   uint32_t flash_offset = ~0u;
-  if (pc >= kFlashBase && pc - kFlashBase < kFlashSize) flash_offset = pc - kFlashBase;
-  else if (pc < kFlashSize) flash_offset = pc;  // the boot alias at 0
+  if (pc >= kFlashBase && pc - kFlashBase < kFlashSize)
+    flash_offset = pc - kFlashBase;
+  else if (pc < kFlashSize)
+    flash_offset = pc;  // the boot alias at 0
   if (flash_offset != ~0u && size > 0) {
     b.first_word = flash_offset / FlashTiming::kWordBytes;
     b.words = (flash_offset + size - 1) / FlashTiming::kWordBytes - b.first_word + 1;
@@ -69,13 +71,15 @@ const Core::SiliconBlock& Core::silicon_block(uint32_t pc, uint32_t size) {
       }
     }
     if (b.words) {  // the cycles go to the double word holding the instruction's first halfword
-      uint8_t& word = word_cycles_[b.pool + (flash_offset + at) / FlashTiming::kWordBytes - b.first_word];
+      uint8_t &word = word_cycles_[b.pool + (flash_offset + at) / FlashTiming::kWordBytes - b.first_word];
       word = static_cast<uint8_t>(word + cycles > 255 ? 255 : word + cycles);
     }
     at += 2 * halfwords;
   }
-  if (slot) *slot = static_cast<uint32_t>(silicon_blocks_.size()) + 1;
-  else silicon_index_[key] = static_cast<uint32_t>(silicon_blocks_.size());
+  if (slot)
+    *slot = static_cast<uint32_t>(silicon_blocks_.size()) + 1;
+  else
+    silicon_index_[key] = static_cast<uint32_t>(silicon_blocks_.size());
   silicon_blocks_.push_back(b);
   return silicon_blocks_.back();
 }
@@ -85,7 +89,7 @@ uint32_t Core::silicon_cycles(uint32_t pc, uint32_t size) {
     acr_seen_ = *silicon_acr_;
     flash_timing_.configure(acr_seen_);
   }
-  const SiliconBlock& b = silicon_block(pc, size);
+  const SiliconBlock &b = silicon_block(pc, size);
   const bool sequential = pc == previous_end_;
   uint32_t cycles = b.cycles;
   if (previous_conditional_ && !sequential) cycles += kPipelineRefill;  // it was taken: 1 + P

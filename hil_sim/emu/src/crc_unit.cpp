@@ -82,7 +82,7 @@ void CrcUnit::feed(uint32_t data, unsigned bits) {
   crc_ = crc;
 }
 
-bool CrcUnit::read(uint32_t offset, unsigned size, uint32_t& v) {
+bool CrcUnit::read(uint32_t offset, unsigned size, uint32_t &v) {
   switch (offset & ~3u) {
     case 0x00: {
       wait_done();

@@ -18,9 +18,9 @@ constexpr uint32_t kCrcBase = 0x40023000;
 
 class CrcUnit : public Peripheral {
  public:
-  explicit CrcUnit(VirtualClock& clock) : clock_(clock) {}
-  const char* name() const override { return "CRC"; }
-  bool read(uint32_t offset, unsigned size, uint32_t& value) override;
+  explicit CrcUnit(VirtualClock &clock) : clock_(clock) {}
+  const char *name() const override { return "CRC"; }
+  bool read(uint32_t offset, unsigned size, uint32_t &value) override;
   bool write(uint32_t offset, unsigned size, uint32_t value) override;
   void reset() override;
 
@@ -29,7 +29,7 @@ class CrcUnit : public Peripheral {
   void feed(uint32_t data, unsigned bits);
   void wait_done();
 
-  VirtualClock& clock_;
+  VirtualClock &clock_;
   uint32_t crc_ = 0xFFFFFFFFu, idr_ = 0, cr_ = 0, init_ = 0xFFFFFFFFu, pol_ = 0x04C11DB7u;
   uint64_t busy_until_ = 0;
   // Byte table for the polynomial in use (8, 16 or 32 bits), rebuilt when it changes; a

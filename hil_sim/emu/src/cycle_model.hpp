@@ -15,7 +15,7 @@ namespace sf::emu {
 
 // Cycles of the instruction starting with halfword hw1 (hw2: the next halfword, used for
 // 32-bit encodings). Sets `halfwords` to 1 or 2.
-unsigned thumb_cycles(uint16_t hw1, uint16_t hw2, unsigned& halfwords);
+unsigned thumb_cycles(uint16_t hw1, uint16_t hw2, unsigned &halfwords);
 
 }  // namespace sf::emu
 
@@ -29,5 +29,5 @@ namespace sf::emu {
 // B<cond>, B<cond>.W, CBZ/CBNZ: the instructions whose cost depends on the direction taken.
 bool thumb_conditional_branch(uint16_t hw1, uint16_t hw2);
 // A PC-relative load (LDR/LDRB/LDRH/LDRSB/LDRSH/VLDR literal) at `pc`: sets the address read.
-bool thumb_literal_load(uint16_t hw1, uint16_t hw2, uint32_t pc, uint32_t& address);
+bool thumb_literal_load(uint16_t hw1, uint16_t hw2, uint32_t pc, uint32_t &address);
 }  // namespace sf::emu

@@ -24,15 +24,14 @@ void Dma::reset() {
   last_isr_ = 0xFFFFFFFFu;
 }
 
-void Dma::report(uint32_t address, uint32_t value, bool write, const char* what) {
+void Dma::report(uint32_t address, uint32_t value, bool write, const char *what) {
   log_.report({address, pc_, value, 4, write}, what);
 }
 
 bool Dma::line(unsigned i) const {
   const uint32_t flags = (isr_ >> (4 * i)) & 0xFu;
   const uint32_t ccr = ch_[i].ccr;
-  return ((flags & kTcif) && (ccr & kTcie)) || ((flags & kHtif) && (ccr & kHtie)) ||
-         ((flags & kTeif) && (ccr & kTeie));
+  return ((flags & kTcif) && (ccr & kTcie)) || ((flags & kHtif) && (ccr & kHtie)) || ((flags & kTeif) && (ccr & kTeie));
 }
 
 uint32_t Dma::lines(unsigned word) const {
@@ -55,12 +54,12 @@ void Dma::transfer_error(unsigned i) {
   raise(i, kTeif);
 }
 
-Dma::Channel* Dma::routed(unsigned request, unsigned& index) {
+Dma::Channel *Dma::routed(unsigned request, unsigned &index) {
   if (hooks_.clocked && !hooks_.clocked()) return nullptr;
   // Two enabled channels on one request is "unpredictable" on silicon (RM0440 13.3.2); the
   // lowest channel number serves it here.
   for (unsigned i = 0; i < kDmaChannels; ++i) {
-    Channel& c = ch_[i];
+    Channel &c = ch_[i];
     if (mux_.request(i) == request && (c.ccr & kEn) && c.cndtr > 0) {
       index = i;
       return &c;
@@ -70,7 +69,7 @@ Dma::Channel* Dma::routed(unsigned request, unsigned& index) {
 }
 
 bool Dma::peripheral_ok(unsigned i, uint32_t dr_address, bool to_memory) {
-  const Channel& c = ch_[i];
+  const Channel &c = ch_[i];
   if (c.cpar != dr_address) {
     report(c.cpar, c.ccr, !to_memory, "DMA1: CPAR is not the DR of the SPI whose request the DMAMUX routes here");
     transfer_error(i);
@@ -86,9 +85,9 @@ bool Dma::peripheral_ok(unsigned i, uint32_t dr_address, bool to_memory) {
   return true;
 }
 
-uint32_t Dma::memory_address(const Channel& c) const { return c.cmar + ((c.ccr & kMinc) ? c.moved : 0); }
+uint32_t Dma::memory_address(const Channel &c) const { return c.cmar + ((c.ccr & kMinc) ? c.moved : 0); }
 
-bool Dma::memory_read(uint32_t a, uint8_t& byte) const {
+bool Dma::memory_read(uint32_t a, uint8_t &byte) const {
   if (flash_ && a >= kFlashBase && a - kFlashBase < flash_->size()) {
     byte = (*flash_)[a - kFlashBase];
     return true;
@@ -110,7 +109,7 @@ bool Dma::memory_write(uint32_t a, uint8_t byte) {
 }
 
 void Dma::item_done(unsigned i) {
-  Channel& c = ch_[i];
+  Channel &c = ch_[i];
   ++c.moved;
   --c.cndtr;
   uint32_t flags = 0;
@@ -127,7 +126,7 @@ void Dma::item_done(unsigned i) {
 
 bool Dma::peripheral_to_memory(unsigned request, uint32_t dr_address, uint8_t byte) {
   unsigned i = 0;
-  Channel* c = routed(request, i);
+  Channel *c = routed(request, i);
   if (!c) return false;
   // The byte has left the RX FIFO whatever happens next (the DMA read the DR).
   if (!peripheral_ok(i, dr_address, true)) return true;
@@ -139,9 +138,9 @@ bool Dma::peripheral_to_memory(unsigned request, uint32_t dr_address, uint8_t by
   return true;
 }
 
-bool Dma::memory_to_peripheral(unsigned request, uint32_t dr_address, uint8_t& byte) {
+bool Dma::memory_to_peripheral(unsigned request, uint32_t dr_address, uint8_t &byte) {
   unsigned i = 0;
-  Channel* c = routed(request, i);
+  Channel *c = routed(request, i);
   if (!c || !peripheral_ok(i, dr_address, false)) return false;
   if (!memory_read(memory_address(*c), byte)) {
     transfer_error(i);
@@ -151,7 +150,7 @@ bool Dma::memory_to_peripheral(unsigned request, uint32_t dr_address, uint8_t& b
   return true;
 }
 
-bool Dma::read_word(uint32_t off, uint32_t& v) {
+bool Dma::read_word(uint32_t off, uint32_t &v) {
   if (hooks_.sync) hooks_.sync();
   if (off == 0x00) {
     v = isr_;
@@ -167,9 +166,12 @@ bool Dma::read_word(uint32_t off, uint32_t& v) {
     return true;
   }
   last_isr_ = 0xFFFFFFFFu;
-  if (off == 0x04) { v = 0; return true; }  // IFCR is write-only
+  if (off == 0x04) {
+    v = 0;
+    return true;
+  }  // IFCR is write-only
   if (off < 0x08 || off >= 0x08 + kChannelStride * kDmaChannels) return false;
-  const Channel& c = ch_[(off - 0x08) / kChannelStride];
+  const Channel &c = ch_[(off - 0x08) / kChannelStride];
   switch ((off - 0x08) % kChannelStride) {
     case 0x00: v = c.ccr; return true;
     case 0x04: v = c.cndtr; return true;
@@ -180,7 +182,7 @@ bool Dma::read_word(uint32_t off, uint32_t& v) {
 }
 
 void Dma::write_ccr(unsigned i, uint32_t v) {
-  Channel& c = ch_[i];
+  Channel &c = ch_[i];
   v &= kCcrWritable;
   if (c.ccr & kEn) {
     if ((v & kEn) && ((v ^ c.ccr) & kCcrWritable & ~kEn)) {
@@ -212,7 +214,7 @@ bool Dma::write_word(uint32_t off, uint32_t v) {
   }
   if (off < 0x08 || off >= 0x08 + kChannelStride * kDmaChannels) return false;
   const unsigned i = (off - 0x08) / kChannelStride;
-  Channel& c = ch_[i];
+  Channel &c = ch_[i];
   const uint32_t reg = (off - 0x08) % kChannelStride;
   if (reg == 0x00) {
     write_ccr(i, v);

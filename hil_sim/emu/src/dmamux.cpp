@@ -18,12 +18,20 @@ void DmaMux::report(uint32_t offset, uint32_t value) {
   log_.report({kDmamuxBase + offset, pc_, value, 4, true}, "DMAMUX1 (only DMAREQ_ID routing is modelled)");
 }
 
-bool DmaMux::read_word(uint32_t off, uint32_t& v) {
-  if (off < 4 * kDmamuxChannels) { v = ccr_[off / 4]; return true; }
-  if (off >= 0x100 && off < 0x110) { v = rgcr_[(off - 0x100) / 4]; return true; }
+bool DmaMux::read_word(uint32_t off, uint32_t &v) {
+  if (off < 4 * kDmamuxChannels) {
+    v = ccr_[off / 4];
+    return true;
+  }
+  if (off >= 0x100 && off < 0x110) {
+    v = rgcr_[(off - 0x100) / 4];
+    return true;
+  }
   switch (off) {
-    case 0x80: case 0x140: v = 0; return true;  // CSR, RGSR: no synchronisation/trigger overrun
-    case 0x84: case 0x144: v = 0; return true;  // CFR, RGCFR: write-only clear registers
+    case 0x80:
+    case 0x140: v = 0; return true;  // CSR, RGSR: no synchronisation/trigger overrun
+    case 0x84:
+    case 0x144: v = 0; return true;  // CFR, RGCFR: write-only clear registers
     default: return false;
   }
 }
@@ -41,8 +49,10 @@ bool DmaMux::write_word(uint32_t off, uint32_t v) {
     return true;
   }
   switch (off) {
-    case 0x84: case 0x144: return true;  // clear flags: none is ever set
-    case 0x80: case 0x140: return true;  // read-only status: the write has no effect
+    case 0x84:
+    case 0x144: return true;  // clear flags: none is ever set
+    case 0x80:
+    case 0x140: return true;  // read-only status: the write has no effect
     default: return false;
   }
 }

@@ -21,23 +21,23 @@ constexpr unsigned kReqSpi1Rx = 10, kReqSpi1Tx = 11, kReqSpi2Rx = 12, kReqSpi2Tx
 class DmaMux : public WordPeripheral {
  public:
   // routing_changed: called after a CxCR write (a request may now reach an enabled channel).
-  DmaMux(UnmodelledLog& log, const uint32_t& pc, std::function<void()> routing_changed)
+  DmaMux(UnmodelledLog &log, const uint32_t &pc, std::function<void()> routing_changed)
       : log_(log), pc_(pc), routing_changed_(std::move(routing_changed)) {}
-  const char* name() const override { return "DMAMUX1"; }
+  const char *name() const override { return "DMAMUX1"; }
   void reset() override;
 
   // DMAREQ_ID of DMAMUX channel x (0: no request).
   unsigned request(unsigned channel) const { return ccr_[channel] & 0x7Fu; }
 
  protected:
-  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool read_word(uint32_t offset, uint32_t &value) override;
   bool write_word(uint32_t offset, uint32_t value) override;
 
  private:
   void report(uint32_t offset, uint32_t value);
 
-  UnmodelledLog& log_;
-  const uint32_t& pc_;
+  UnmodelledLog &log_;
+  const uint32_t &pc_;
   std::function<void()> routing_changed_;
   std::array<uint32_t, kDmamuxChannels> ccr_{};
   std::array<uint32_t, 4> rgcr_{};

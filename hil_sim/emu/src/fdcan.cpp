@@ -23,7 +23,7 @@ unsigned len_to_dlc(unsigned len) {
 }
 }  // namespace
 
-bool FdCanRam::read(uint32_t offset, unsigned size, uint32_t& value) {
+bool FdCanRam::read(uint32_t offset, unsigned size, uint32_t &value) {
   if (offset + size > kFdcanRamBytes) return false;
   value = 0;
   std::memcpy(&value, bytes_.data() + offset, size);
@@ -168,15 +168,15 @@ void FdCan::advance() {
   }
 }
 
-void FdCan::push_rx(const CanFdFrame& frame) {
+void FdCan::push_rx(const CanFdFrame &frame) {
   CanFdFrame f = frame;
   f.t_ns = std::max(f.t_ns, clock_.ns());
   auto at = std::upper_bound(arrivals_.begin(), arrivals_.end(), f,
-                             [](const CanFdFrame& a, const CanFdFrame& b) { return a.t_ns < b.t_ns; });
+                             [](const CanFdFrame &a, const CanFdFrame &b) { return a.t_ns < b.t_ns; });
   arrivals_.insert(at, f);
 }
 
-void FdCan::receive(const CanFdFrame& f) {
+void FdCan::receive(const CanFdFrame &f) {
   if (!online() || !(cccr_ & (1u << 8)) || f.id > 0x7FF) {
     // Offline, an FD frame without FDOE (a protocol error for this node), or an extended ID
     // (the foot bus uses 11-bit IDs only): not received.
@@ -189,9 +189,9 @@ void FdCan::receive(const CanFdFrame& f) {
     const unsigned sft = e >> 30, sfec = (e >> 27) & 7u;
     const uint32_t id1 = (e >> 16) & 0x7FFu, id2 = e & 0x7FFu;
     if (sfec == 0 || sft == 3) continue;
-    const bool match = sft == 0 ? (f.id >= id1 && f.id <= id2)
-                     : sft == 1 ? (f.id == id1 || f.id == id2)
-                                : ((f.id & id2) == (id1 & id2));
+    const bool match = sft == 0   ? (f.id >= id1 && f.id <= id2)
+                       : sft == 1 ? (f.id == id1 || f.id == id2)
+                                  : ((f.id & id2) == (id1 & id2));
     if (!match) continue;
     if (sfec == 3 || sfec == 4 || sfec == 7) {  // reject, or priority only (no store)
       ++rx_rejected;
@@ -208,8 +208,8 @@ void FdCan::receive(const CanFdFrame& f) {
   store(anfs, f, 0, false);
 }
 
-void FdCan::store(unsigned fifo, const CanFdFrame& f, unsigned filter_index, bool matched) {
-  RxFifo& q = rx_[fifo];
+void FdCan::store(unsigned fifo, const CanFdFrame &f, unsigned filter_index, bool matched) {
+  RxFifo &q = rx_[fifo];
   const bool overwrite = (rxgfc_ >> (fifo == 0 ? 9 : 8)) & 1u;
   if (q.fill == kFifoDepth) {
     if (!overwrite) {
@@ -240,15 +240,14 @@ void FdCan::store(unsigned fifo, const CanFdFrame& f, unsigned filter_index, boo
 }
 
 uint32_t FdCan::rxfs(unsigned fifo) const {
-  const RxFifo& q = rx_[fifo];
+  const RxFifo &q = rx_[fifo];
   // RFnL mirrors IR.RFnL (cleared with it).
   const bool lost = (ir_ >> (fifo == 0 ? kIrRf0l : kIrRf1l)) & 1u;
-  return q.fill | (q.get << 8) | (q.put << 16) | (q.fill == kFifoDepth ? 1u << 24 : 0u) |
-         (lost ? 1u << 25 : 0u);
+  return q.fill | (q.get << 8) | (q.put << 16) | (q.fill == kFifoDepth ? 1u << 24 : 0u) | (lost ? 1u << 25 : 0u);
 }
 
 void FdCan::ack_rx(unsigned fifo, unsigned index) {
-  RxFifo& q = rx_[fifo];
+  RxFifo &q = rx_[fifo];
   if (index >= kFifoDepth || q.fill == 0) return;
   const unsigned released = (index + kFifoDepth - q.get) % kFifoDepth + 1;
   if (released > q.fill) return;
@@ -263,7 +262,10 @@ uint32_t FdCan::txfqs() const {
   unsigned get = tx_put_;
   for (unsigned k = 0; k < kTxBufferCount; ++k) {
     const unsigned b = (tx_put_ + k) % kTxBufferCount;
-    if ((txbrp_ >> b) & 1u) { get = b; break; }
+    if ((txbrp_ >> b) & 1u) {
+      get = b;
+      break;
+    }
   }
   return free_level | (get << 8) | (tx_put_ << 16) | (free_level == 0 ? 1u << 21 : 0u);
 }
@@ -302,7 +304,7 @@ uint64_t FdCan::next_line_event(unsigned line) const {
   return next;
 }
 
-bool FdCan::read_word(uint32_t off, uint32_t& v) {
+bool FdCan::read_word(uint32_t off, uint32_t &v) {
   advance();
   switch (off) {
     case 0x00: v = 0x32141218u; return true;  // CREL
@@ -315,8 +317,8 @@ bool FdCan::read_word(uint32_t off, uint32_t& v) {
     case 0x20: v = tscc_; return true;
     case 0x24: v = timestamp(); return true;
     case 0x28: v = tocc_; return true;
-    case 0x2C: v = 0xFFFFu; return true;  // TOCV: timeout counter unused
-    case 0x40: v = 0; return true;         // ECR: no errors on the simulated bus
+    case 0x2C: v = 0xFFFFu; return true;                     // TOCV: timeout counter unused
+    case 0x40: v = 0; return true;                           // ECR: no errors on the simulated bus
     case 0x44: v = online() ? 0x70Fu : 0x707u; return true;  // PSR: LEC/DLEC no change, ACT idle
     case 0x48: v = tdcr_; return true;
     case 0x50: v = ir_; return true;
@@ -328,11 +330,13 @@ bool FdCan::read_word(uint32_t off, uint32_t& v) {
     case 0x88: v = 0; return true;  // HPMS
     case 0x90: v = rxfs(0); return true;
     case 0x98: v = rxfs(1); return true;
-    case 0x94: case 0x9C: v = 0; return true;
+    case 0x94:
+    case 0x9C: v = 0; return true;
     case 0xC0: v = txbc_; return true;
     case 0xC4: v = txfqs(); return true;
     case 0xC8: v = txbrp_; return true;
-    case 0xCC: case 0xD0: v = 0; return true;
+    case 0xCC:
+    case 0xD0: v = 0; return true;
     case 0xD4: v = txbto_; return true;
     case 0xD8: v = txbcf_; return true;
     case 0xDC: v = txbtie_; return true;
@@ -351,15 +355,21 @@ bool FdCan::write_word(uint32_t off, uint32_t v) {
   advance();
   const bool cfg = configurable();
   switch (off) {
-    case 0x0C: if (cfg) dbtp_ = v & 0x009F1FFFu; return true;
-    case 0x10: if (cfg) test_ = v & 0x70u; return true;
-    case 0x14: if (cfg) rwd_ = v & 0xFFu; return true;
+    case 0x0C:
+      if (cfg) dbtp_ = v & 0x009F1FFFu;
+      return true;
+    case 0x10:
+      if (cfg) test_ = v & 0x70u;
+      return true;
+    case 0x14:
+      if (cfg) rwd_ = v & 0xFFu;
+      return true;
     case 0x18: {
-      uint32_t next = (cccr_ & ~1u) | (v & 1u);                       // INIT: always
-      if ((cccr_ & 1u) && (v & 1u)) next = (next & ~2u) | (v & 2u);   // CCE: only in INIT
-      if (cfg) next = (next & ~0xF3E4u) | (v & 0xF3E4u);               // protected bits
-      next = (next & ~0x10u) | (v & 0x10u);                            // CSR
-      if (!(next & 1u)) next &= ~2u;                                   // leaving INIT clears CCE
+      uint32_t next = (cccr_ & ~1u) | (v & 1u);                      // INIT: always
+      if ((cccr_ & 1u) && (v & 1u)) next = (next & ~2u) | (v & 2u);  // CCE: only in INIT
+      if (cfg) next = (next & ~0xF3E4u) | (v & 0xF3E4u);             // protected bits
+      next = (next & ~0x10u) | (v & 0x10u);                          // CSR
+      if (!(next & 1u)) next &= ~2u;                                 // leaving INIT clears CCE
       const bool joins = (cccr_ & 1u) && !(next & 1u);
       cccr_ = next;
       if (joins) {  // leaves INIT: joins the bus, pending requests go out
@@ -368,24 +378,37 @@ bool FdCan::write_word(uint32_t off, uint32_t v) {
       }
       return true;
     }
-    case 0x1C: if (cfg) nbtp_ = v; return true;
-    case 0x20: if (cfg) tscc_ = v & 0x000F0003u; return true;
+    case 0x1C:
+      if (cfg) nbtp_ = v;
+      return true;
+    case 0x20:
+      if (cfg) tscc_ = v & 0x000F0003u;
+      return true;
     case 0x24: tsc_anchor_ = 0; return true;  // any write resets the counter (approximately)
-    case 0x28: if (cfg) tocc_ = v; return true;
+    case 0x28:
+      if (cfg) tocc_ = v;
+      return true;
     case 0x2C: return true;
-    case 0x48: if (cfg) tdcr_ = v & 0x7F7Fu; return true;
+    case 0x48:
+      if (cfg) tdcr_ = v & 0x7F7Fu;
+      return true;
     case 0x50: ir_ &= ~v; return true;  // write 1 to clear
     case 0x54: ie_ = v & 0xFFFFFFu; return true;
     case 0x58: ils_ = v & 0x7Fu; return true;
     case 0x5C: ile_ = v & 3u; return true;
-    case 0x80: if (cfg) rxgfc_ = v & 0x0F1F033Fu; return true;
-    case 0x84: if (cfg) xidam_ = v & 0x1FFFFFFFu; return true;
-    case 0x90: case 0x98: return true;
-    case 0x94:
-      ack_rx(0, v & 7u);
+    case 0x80:
+      if (cfg) rxgfc_ = v & 0x0F1F033Fu;
       return true;
+    case 0x84:
+      if (cfg) xidam_ = v & 0x1FFFFFFFu;
+      return true;
+    case 0x90:
+    case 0x98: return true;
+    case 0x94: ack_rx(0, v & 7u); return true;
     case 0x9C: ack_rx(1, v & 7u); return true;
-    case 0xC0: if (cfg) txbc_ = v & 0x01000000u; return true;
+    case 0xC0:
+      if (cfg) txbc_ = v & 0x01000000u;
+      return true;
     case 0xCC: {  // TXBAR: request transmission of buffers
       for (unsigned b = 0; b < kTxBufferCount; ++b) {
         if (((v >> b) & 1u) && !((txbrp_ >> b) & 1u)) {
@@ -421,7 +444,9 @@ bool FdCan::write_word(uint32_t off, uint32_t v) {
       }
       return true;
     }
-    case 0x100: if (cfg) ckdiv_ = v & 0xFu; return true;
+    case 0x100:
+      if (cfg) ckdiv_ = v & 0xFu;
+      return true;
     default: return false;
   }
 }

@@ -12,8 +12,8 @@ constexpr uint32_t kPageBytes = 2048;
 constexpr uint32_t kBankBytes = kFlashSize / 2;
 constexpr uint32_t kCrPg = 1u << 0, kCrPer = 1u << 1, kCrBker = 1u << 11, kCrStrt = 1u << 16;
 constexpr uint32_t kCrEopie = 1u << 24, kCrOptlock = 1u << 30, kCrLock = 1u << 31;
-constexpr uint32_t kSrEop = 1u << 0, kSrProgerr = 1u << 3, kSrWrperr = 1u << 4,
-                   kSrPgaerr = 1u << 5, kSrSizerr = 1u << 6, kSrPgserr = 1u << 7;
+constexpr uint32_t kSrEop = 1u << 0, kSrProgerr = 1u << 3, kSrWrperr = 1u << 4, kSrPgaerr = 1u << 5,
+                   kSrSizerr = 1u << 6, kSrPgserr = 1u << 7;
 constexpr uint32_t kSrErrors = 0xC3FAu;
 // Datasheet typical times: page erase 22 ms, double-word program 82 us.
 constexpr uint64_t kEraseCycles = kCoreHz / 1000 * 22;
@@ -118,11 +118,13 @@ void FlashCtrl::store(uint32_t address, unsigned size, uint32_t value) {
   started(offset, 8);
 }
 
-bool FlashCtrl::read_word(uint32_t off, uint32_t& v) {
+bool FlashCtrl::read_word(uint32_t off, uint32_t &v) {
   if (off != 0x10) last_sr_ = 0xFFFFFFFFu;
   switch (off) {
     case 0x00: v = acr_; return true;
-    case 0x04: case 0x08: case 0x0C: v = 0; return true;  // key registers are write-only
+    case 0x04:
+    case 0x08:
+    case 0x0C: v = 0; return true;  // key registers are write-only
     case 0x10: {
       v = sr_ | (busy() ? 1u << 16 : 0u);
       // Only a spin (two reads a few cycles apart) stalls to the end: a driver that looks
@@ -161,7 +163,7 @@ bool FlashCtrl::write_word(uint32_t off, uint32_t v) {
         key_step_ = 0;
       }
       return true;
-    case 0x0C: return true;  // OPTKEYR: option bytes are not reprogrammed
+    case 0x0C: return true;                                      // OPTKEYR: option bytes are not reprogrammed
     case 0x10: sr_ &= ~(v & (kSrErrors | kSrEop)); return true;  // write 1 to clear
     case 0x14:
       if (cr_ & kCrLock) return true;  // locked: CR ignores writes

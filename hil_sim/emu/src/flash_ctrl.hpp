@@ -27,10 +27,9 @@ constexpr uint32_t kFlashCtrlBase = 0x40022000;
 class FlashCtrl : public WordPeripheral {
  public:
   // changed(address, size): flash bytes were erased or programmed.
-  FlashCtrl(VirtualClock& clock, std::vector<uint8_t>& flash,
-            std::function<void(uint32_t, uint32_t)> changed)
+  FlashCtrl(VirtualClock &clock, std::vector<uint8_t> &flash, std::function<void(uint32_t, uint32_t)> changed)
       : clock_(clock), flash_(flash), changed_(std::move(changed)) {}
-  const char* name() const override { return "FLASH"; }
+  const char *name() const override { return "FLASH"; }
   void reset() override;
   void store(uint32_t address, unsigned size, uint32_t value);
   uint64_t erases() const { return erases_; }
@@ -43,10 +42,10 @@ class FlashCtrl : public WordPeripheral {
   uint64_t operations() const { return erases_ + programs_; }
   uint64_t cuts_in_operation() const { return cuts_in_operation_; }
   uint32_t latency() const { return acr_ & 0xFu; }
-  const uint32_t& acr() const { return acr_; }  // FLASH_ACR, read by the silicon cycle model
+  const uint32_t &acr() const { return acr_; }  // FLASH_ACR, read by the silicon cycle model
 
  protected:
-  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool read_word(uint32_t offset, uint32_t &value) override;
   bool write_word(uint32_t offset, uint32_t value) override;
 
  private:
@@ -55,8 +54,8 @@ class FlashCtrl : public WordPeripheral {
   void finish_ok(uint64_t duration_cycles);
   void started(uint32_t offset, uint32_t bytes);  // an operation on these bytes began
 
-  VirtualClock& clock_;
-  std::vector<uint8_t>& flash_;
+  VirtualClock &clock_;
+  std::vector<uint8_t> &flash_;
   uint32_t last_sr_ = 0xFFFFFFFFu;
   uint64_t last_sr_cycles_ = 0;
   uint64_t stalls_ = 0;

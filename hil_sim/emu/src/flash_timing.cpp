@@ -45,11 +45,11 @@ void FlashTiming::invalidate() {
   last_exec_ = 0;
 }
 
-uint32_t FlashTiming::fetch(uint32_t first_word, uint32_t count, const uint8_t* exec_cycles, bool sequential) {
+uint32_t FlashTiming::fetch(uint32_t first_word, uint32_t count, const uint8_t *exec_cycles, bool sequential) {
   if (count == 0) return 0;
   uint32_t stalls = 0;
   uint32_t i = 0;
-  uint32_t previous = last_exec_;  // cycles on the word before word i (prefetch overlap)
+  uint32_t previous = last_exec_;                // cycles on the word before word i (prefetch overlap)
   if (sequential && first_word == last_word_) {  // still in the buffer the core was reading
     previous += exec_cycles[0];
     i = 1;

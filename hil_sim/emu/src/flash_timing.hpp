@@ -30,8 +30,8 @@ namespace sf::emu {
 
 class FlashTiming {
  public:
-  static constexpr uint32_t kWordBytes = 8;   // one flash read: 64 bits
-  static constexpr uint32_t kLineWords = 4;   // a cache line: 4 x 64 bits
+  static constexpr uint32_t kWordBytes = 8;  // one flash read: 64 bits
+  static constexpr uint32_t kLineWords = 4;  // a cache line: 4 x 64 bits
   static constexpr unsigned kICacheLines = 32;
   static constexpr unsigned kDCacheLines = 8;
 
@@ -39,10 +39,10 @@ class FlashTiming {
   void configure(uint32_t acr);
   void invalidate();  // reset: both caches empty, no prefetched word
 
-  // Flash offsets: 0 .. 512 KiB (the G474's flash). Wait states of fetching the double words [first_word, first_word + count) (word index =
-  // flash offset / 8), the core spending exec_cycles[i] cycles on word i. `sequential`: the
-  // block follows the previous one without a branch (the prefetch may have its first word).
-  uint32_t fetch(uint32_t first_word, uint32_t count, const uint8_t* exec_cycles, bool sequential);
+  // Flash offsets: 0 .. 512 KiB (the G474's flash). Wait states of fetching the double words [first_word, first_word +
+  // count) (word index = flash offset / 8), the core spending exec_cycles[i] cycles on word i. `sequential`: the block
+  // follows the previous one without a branch (the prefetch may have its first word).
+  uint32_t fetch(uint32_t first_word, uint32_t count, const uint8_t *exec_cycles, bool sequential);
   // Wait states of a D-Code read of flash at `offset` (a literal load).
   uint32_t data_read(uint32_t offset);
 
@@ -63,8 +63,8 @@ class FlashTiming {
   bool prefetch_ = false, icache_on_ = false, dcache_on_ = false;
   Cache<kICacheLines> icache_;
   Cache<kDCacheLines> dcache_;
-  uint32_t last_word_ = ~0u;   // the double word the core was executing at the last block's end
-  uint32_t last_exec_ = 0;     // cycles the core spent on it
+  uint32_t last_word_ = ~0u;  // the double word the core was executing at the last block's end
+  uint32_t last_exec_ = 0;    // cycles the core spent on it
 };
 
 }  // namespace sf::emu

@@ -16,16 +16,21 @@ namespace sf::emu {
 
 class FootMcu::Impl {
  public:
-  Impl(const std::string& path, const Options& options)
-      : path_(path), options_(options),
+  Impl(const std::string &path, const Options &options)
+      : path_(path),
+        options_(options),
         flash_(read_image_file(path)),
-        board_(clock_, flash_, options.seed, options.sensor_noise_scale, options.report_unmodelled,
-               block_pc_, [this](uint32_t a, uint32_t n) { on_flash_changed(a, n); },
-               [this] { reset_requested_ = true; core_->request_stop(); }) {
-    core_ = std::make_unique<Core>(clock_, board_.bus, flash_, block_pc_,
-                                   [this](uint32_t a, unsigned s, uint32_t v) { board_.flash_ctrl.store(a, s, v); },
-                                   options.m4_cycle_model,
-                                   options.silicon_timing ? &board_.flash_ctrl.acr() : nullptr);
+        board_(
+            clock_, flash_, options.seed, options.sensor_noise_scale, options.report_unmodelled, block_pc_,
+            [this](uint32_t a, uint32_t n) { on_flash_changed(a, n); },
+            [this] {
+              reset_requested_ = true;
+              core_->request_stop();
+            }) {
+    core_ = std::make_unique<Core>(
+        clock_, board_.bus, flash_, block_pc_,
+        [this](uint32_t a, unsigned s, uint32_t v) { board_.flash_ctrl.store(a, s, v); }, options.m4_cycle_model,
+        options.silicon_timing ? &board_.flash_ctrl.acr() : nullptr);
     board_.dma.set_memory(&flash_, &core_->sram());
     if (options.profile) core_->enable_profile();
     config_ = parse_config_page(flash_);
@@ -57,18 +62,17 @@ class FootMcu::Impl {
     if (lockup_reported_) return;
     lockup_reported_ = true;
     ++counters_.lockups;
-    std::fprintf(stderr, "emu: core locked up at pc 0x%08X: %s\n", core_->lockup_pc(),
-                 core_->lockup_reason().c_str());
+    std::fprintf(stderr, "emu: core locked up at pc 0x%08X: %s\n", core_->lockup_pc(), core_->lockup_reason().c_str());
     if (gdb_ && gdb_->client_connected()) gdb_->serve_halted(gdb::StopReason{11, 0, 0});  // SIGSEGV
   }
 
-  void serve_gdb(FootMcu& mcu, uint16_t port, const std::string& name, bool wait) {
+  void serve_gdb(FootMcu &mcu, uint16_t port, const std::string &name, bool wait) {
     gdb_target_ = std::make_unique<GdbTarget>(
         mcu, *core_, board_, flash_, [this] { reset(ResetCause::software); },
         [this](uint32_t a, uint32_t n) { on_flash_changed(a, n); });
     try {
       gdb_ = std::make_unique<gdb::Server>(*gdb_target_, port, name);
-    } catch (const std::runtime_error& e) {
+    } catch (const std::runtime_error &e) {
       throw EmuError(e.what());
     }
     gdb_halt_pending_ = wait;
@@ -160,9 +164,7 @@ class FootMcu::Impl {
             reset(ResetCause::software);
           }
           break;
-        case Core::Stop::lockup:
-          note_lockup();
-          break;
+        case Core::Stop::lockup: note_lockup(); break;
         case Core::Stop::debug:  // only with a GDB client: its breakpoint, watchpoint or step
           gdb_->serve_halted(GdbTarget::stop_reason(core_->debug_stop()));
           break;
@@ -175,8 +177,8 @@ class FootMcu::Impl {
     }
   }
 
-  const Counters& counters() {
-    Counters& c = counters_;
+  const Counters &counters() {
+    Counters &c = counters_;
     c.cycles = clock_.cycles;
     c.unmodelled_accesses = board_.log.count();
     c.can_tx_frames = board_.can.tx_frames;
@@ -197,9 +199,9 @@ class FootMcu::Impl {
   }
 
   void clear_awake_stats() { awake_periods_ = awake_sum_ = awake_max_ = 0; }
-  Mpu9250& imu(Imu which);
+  Mpu9250 &imu(Imu which);
 
-  const LockupInfo& lockup() {
+  const LockupInfo &lockup() {
     lockup_.locked = core_->locked();
     lockup_.pc = core_->lockup_pc();
     lockup_.reason = core_->lockup_reason();
@@ -229,12 +231,12 @@ class FootMcu::Impl {
 
 namespace sf::emu {
 
-FootMcu::FootMcu(const std::string& image_path) : FootMcu(image_path, Options{}) {}
-FootMcu::FootMcu(const std::string& image_path, const Options& options)
+FootMcu::FootMcu(const std::string &image_path) : FootMcu(image_path, Options{}) {}
+FootMcu::FootMcu(const std::string &image_path, const Options &options)
     : impl_(std::make_unique<Impl>(image_path, options)) {}
 FootMcu::~FootMcu() = default;
 
-void FootMcu::set_truth(const SensorTruth& truth) {
+void FootMcu::set_truth(const SensorTruth &truth) {
   impl_->board_.imu_sole.set_truth(truth.sole);
   impl_->board_.imu_shank.set_truth(truth.shank);
   impl_->board_.adc.set_wrench(truth.wrench);
@@ -243,27 +245,27 @@ void FootMcu::set_truth(const SensorTruth& truth) {
 void FootMcu::run_until(uint64_t t_ns) { impl_->run_until(t_ns); }
 uint64_t FootMcu::now_ns() const { return impl_->clock_.ns(); }
 
-bool FootMcu::pop_tx(CanFdFrame& frame) {
-  auto& q = impl_->board_.can.tx_out;
+bool FootMcu::pop_tx(CanFdFrame &frame) {
+  auto &q = impl_->board_.can.tx_out;
   if (q.empty()) return false;
   frame = q.front();
   q.pop_front();
   return true;
 }
 
-void FootMcu::serve_gdb(uint16_t port, const std::string& name, bool wait_for_client) {
+void FootMcu::serve_gdb(uint16_t port, const std::string &name, bool wait_for_client) {
   impl_->serve_gdb(*this, port, name, wait_for_client);
 }
 uint16_t FootMcu::gdb_port() const { return impl_->gdb_ ? impl_->gdb_->port() : 0; }
 
-int node_from_name(const std::string& name) {
+int node_from_name(const std::string &name) {
   for (int leg = 0; leg < sf::proto::kNumFeet; ++leg) {
     if (name == sf::proto::kFeetNames[static_cast<size_t>(leg)]) return static_cast<int>(sf::proto::foot_node(leg));
   }
   return 0;
 }
 
-GdbEndpoint parse_gdb_endpoint(const std::string& text) {
+GdbEndpoint parse_gdb_endpoint(const std::string &text) {
   GdbEndpoint e;
   std::string port = text;
   const size_t eq = text.find('=');
@@ -272,7 +274,7 @@ GdbEndpoint parse_gdb_endpoint(const std::string& text) {
     if (e.node == 0) throw std::invalid_argument("--gdb '" + text + "': foot must be LF, RF, LH or RH");
     port = text.substr(eq + 1);
   }
-  char* end = nullptr;
+  char *end = nullptr;
   const long value = std::strtol(port.c_str(), &end, 10);
   if (port.empty() || *end != '\0' || value < 0 || value > 65535)
     throw std::invalid_argument("--gdb '" + text + "': port must be a number 0..65535");
@@ -280,11 +282,11 @@ GdbEndpoint parse_gdb_endpoint(const std::string& text) {
   return e;
 }
 
-void FootMcu::push_rx(const CanFdFrame& frame) {
+void FootMcu::push_rx(const CanFdFrame &frame) {
   if (impl_->powered_) impl_->board_.can.push_rx(frame);
 }
 
-Mpu9250& FootMcu::Impl::imu(Imu which) { return which == Imu::sole ? board_.imu_sole : board_.imu_shank; }
+Mpu9250 &FootMcu::Impl::imu(Imu which) { return which == Imu::sole ? board_.imu_sole : board_.imu_shank; }
 
 void FootMcu::inject_imu_wrong_id(Imu imu, uint8_t who_am_i) { impl_->imu(imu).set_wrong_id(who_am_i); }
 void FootMcu::clear_imu_wrong_id(Imu imu) { impl_->imu(imu).set_wrong_id(-1); }
@@ -299,7 +301,7 @@ void FootMcu::inject_adc_crc_errors(double p) { impl_->board_.adc.set_crc_error_
 void FootMcu::inject_reset() { impl_->reset(ResetCause::pin); }
 void FootMcu::set_power(bool on) { impl_->set_power(on); }
 void FootMcu::cut_power_at_flash_operation(uint64_t n) {
-  Impl* impl = impl_.get();
+  Impl *impl = impl_.get();
   impl->board_.flash_ctrl.cut_at_operation(n, [impl] {
     impl->cut_requested_ = true;
     impl->core_->request_stop();
@@ -308,15 +310,15 @@ void FootMcu::cut_power_at_flash_operation(uint64_t n) {
 uint64_t FootMcu::flash_operations() const { return impl_->board_.flash_ctrl.operations(); }
 bool FootMcu::powered() const { return impl_->powered_; }
 
-const Counters& FootMcu::counters() const { return impl_->counters(); }
+const Counters &FootMcu::counters() const { return impl_->counters(); }
 void FootMcu::clear_awake_stats() { impl_->clear_awake_stats(); }
-const std::vector<UnmodelledAccess>& FootMcu::unmodelled_accesses() const { return impl_->board_.log.distinct(); }
-const LockupInfo& FootMcu::lockup() const { return impl_->lockup(); }
+const std::vector<UnmodelledAccess> &FootMcu::unmodelled_accesses() const { return impl_->board_.log.distinct(); }
+const LockupInfo &FootMcu::lockup() const { return impl_->lockup(); }
 std::vector<BlockProfile> FootMcu::profile() const { return impl_->core_->profile(); }
-const std::vector<uint8_t>& FootMcu::flash() const { return impl_->flash_; }
+const std::vector<uint8_t> &FootMcu::flash() const { return impl_->flash_; }
 uint8_t FootMcu::node_id() const { return impl_->config_.valid ? impl_->config_.node_id : 1; }
 bool FootMcu::config_valid() const { return impl_->config_.valid; }
-bool FootMcu::clock_tree_ok(std::string* why) const {
+bool FootMcu::clock_tree_ok(std::string *why) const {
   return impl_->board_.rcc.clock_tree_ok(why) && impl_->board_.pwr.boost_ok(why);
 }
 

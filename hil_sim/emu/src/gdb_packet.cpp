@@ -40,8 +40,10 @@ PacketReader::Event PacketReader::feed(uint8_t byte) {
         return Event::none;
       }
       sum_ = static_cast<uint8_t>(sum_ + byte);
-      if (payload_.size() < kMaxPacket) payload_.push_back(c);
-      else overflow_ = true;
+      if (payload_.size() < kMaxPacket)
+        payload_.push_back(c);
+      else
+        overflow_ = true;
       return Event::none;
     case State::checksum_hi: {
       const int d = hex_digit(c);
@@ -77,7 +79,7 @@ std::string escape_binary(std::string_view raw) {
   return out;
 }
 
-bool unescape_binary(std::string_view escaped, std::string& raw) {
+bool unescape_binary(std::string_view escaped, std::string &raw) {
   raw.clear();
   for (size_t i = 0; i < escaped.size(); ++i) {
     if (escaped[i] != '}') {
@@ -104,7 +106,7 @@ std::string frame(std::string_view payload) {
   return out;
 }
 
-std::string to_hex(const uint8_t* bytes, size_t n) {
+std::string to_hex(const uint8_t *bytes, size_t n) {
   std::string out(2 * n, '0');
   for (size_t i = 0; i < n; ++i) {
     out[2 * i] = kHex[bytes[i] >> 4];
@@ -114,10 +116,10 @@ std::string to_hex(const uint8_t* bytes, size_t n) {
 }
 
 std::string to_hex(std::string_view text) {
-  return to_hex(reinterpret_cast<const uint8_t*>(text.data()), text.size());
+  return to_hex(reinterpret_cast<const uint8_t *>(text.data()), text.size());
 }
 
-bool from_hex(std::string_view hex, std::vector<uint8_t>& bytes) {
+bool from_hex(std::string_view hex, std::vector<uint8_t> &bytes) {
   bytes.clear();
   if (hex.size() % 2) return false;
   for (size_t i = 0; i < hex.size(); i += 2) {
@@ -128,7 +130,7 @@ bool from_hex(std::string_view hex, std::vector<uint8_t>& bytes) {
   return true;
 }
 
-bool parse_hex(std::string_view hex, uint64_t& value) {
+bool parse_hex(std::string_view hex, uint64_t &value) {
   if (hex.empty() || hex.size() > 16) return false;
   value = 0;
   for (char c : hex) {

@@ -27,7 +27,7 @@ class PacketReader {
     nack,          // '-': resend the last reply
   };
   Event feed(uint8_t byte);
-  const std::string& payload() const { return payload_; }
+  const std::string &payload() const { return payload_; }
 
  private:
   enum class State { idle, body, checksum_hi, checksum_lo };
@@ -41,13 +41,13 @@ class PacketReader {
 std::string frame(std::string_view payload);
 // The escaping the protocol uses for binary data, and its inverse (false: dangling '}').
 std::string escape_binary(std::string_view raw);
-bool unescape_binary(std::string_view escaped, std::string& raw);
+bool unescape_binary(std::string_view escaped, std::string &raw);
 
-std::string to_hex(const uint8_t* bytes, size_t n);
+std::string to_hex(const uint8_t *bytes, size_t n);
 std::string to_hex(std::string_view text);
 // Even number of hex digits, nothing else; false otherwise.
-bool from_hex(std::string_view hex, std::vector<uint8_t>& bytes);
+bool from_hex(std::string_view hex, std::vector<uint8_t> &bytes);
 // A non-empty run of hex digits that fits 64 bits; false otherwise.
-bool parse_hex(std::string_view hex, uint64_t& value);
+bool parse_hex(std::string_view hex, uint64_t &value);
 
 }  // namespace sf::emu::gdb

@@ -22,10 +22,10 @@ constexpr char kErrorMemory[] = "E0e";  // EFAULT: no memory (or register) there
 constexpr char kErrorFailed[] = "E01";  // the target could not do it
 constexpr int kSendTimeoutS = 10;
 
-bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+bool starts_with(const std::string &s, const char *prefix) { return s.rfind(prefix, 0) == 0; }
 
 // "ADDR,LEN" (LEN up to `end`, which is ':' or the end of the string).
-bool parse_range(const std::string& args, uint64_t& address, uint64_t& length, size_t& end) {
+bool parse_range(const std::string &args, uint64_t &address, uint64_t &length, size_t &end) {
   const size_t comma = args.find(',');
   if (comma == std::string::npos) return false;
   end = args.find(':', comma);
@@ -35,7 +35,7 @@ bool parse_range(const std::string& args, uint64_t& address, uint64_t& length, s
 }
 }  // namespace
 
-Server::Server(Target& target, uint16_t port, std::string name) : target_(target), name_(std::move(name)) {
+Server::Server(Target &target, uint16_t port, std::string name) : target_(target), name_(std::move(name)) {
   listen_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (listen_ < 0) throw std::runtime_error("gdb server: socket: " + std::string(std::strerror(errno)));
   const int one = 1;
@@ -44,14 +44,14 @@ Server::Server(Target& target, uint16_t port, std::string name) : target_(target
   addr.sin_family = AF_INET;
   addr.sin_port = htons(port);
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // never reachable from another machine
-  if (::bind(listen_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0 || ::listen(listen_, 1) != 0) {
+  if (::bind(listen_, reinterpret_cast<sockaddr *>(&addr), sizeof addr) != 0 || ::listen(listen_, 1) != 0) {
     const std::string why = std::strerror(errno);
     ::close(listen_);
-    throw std::runtime_error("gdb server for " + name_ + ": cannot listen on 127.0.0.1:" + std::to_string(port) +
-                             ": " + why);
+    throw std::runtime_error("gdb server for " + name_ + ": cannot listen on 127.0.0.1:" + std::to_string(port) + ": " +
+                             why);
   }
   socklen_t len = sizeof addr;
-  ::getsockname(listen_, reinterpret_cast<sockaddr*>(&addr), &len);
+  ::getsockname(listen_, reinterpret_cast<sockaddr *>(&addr), &len);
   port_ = ntohs(addr.sin_port);
 }
 
@@ -104,24 +104,19 @@ bool Server::receive(bool block) {
         packets_.push_back(reader_.payload());
         break;
       case PacketReader::Event::bad_checksum:
-      case PacketReader::Event::overflow:
-        send_raw("-");
-        break;
+      case PacketReader::Event::overflow: send_raw("-"); break;
       case PacketReader::Event::nack:
         if (!last_reply_.empty()) send_raw(last_reply_);
         break;
-      case PacketReader::Event::interrupt:
-        interrupt_ = true;
-        break;
+      case PacketReader::Event::interrupt: interrupt_ = true; break;
       case PacketReader::Event::ack:
-      case PacketReader::Event::none:
-        break;
+      case PacketReader::Event::none: break;
     }
   }
   return true;
 }
 
-void Server::send_raw(const std::string& bytes) {
+void Server::send_raw(const std::string &bytes) {
   if (client_ < 0) return;
   size_t sent = 0;
   while (sent < bytes.size()) {
@@ -135,12 +130,12 @@ void Server::send_raw(const std::string& bytes) {
   }
 }
 
-void Server::reply(const std::string& payload) {
+void Server::reply(const std::string &payload) {
   last_reply_ = frame(payload);
   send_raw(last_reply_);
 }
 
-bool Server::poll_running(StopReason& why) {
+bool Server::poll_running(StopReason &why) {
   if (client_ < 0) {
     if (!accept_client(false)) return false;
     why = StopReason{5, 0, 0};
@@ -158,7 +153,7 @@ bool Server::poll_running(StopReason& why) {
   return true;
 }
 
-void Server::serve_halted(const StopReason& why) {
+void Server::serve_halted(const StopReason &why) {
   last_stop_ = why;
   if (client_ < 0) {
     std::fprintf(stderr, "emu: %s: waiting for GDB on 127.0.0.1:%u\n", name_.c_str(), port_);
@@ -187,9 +182,9 @@ void Server::serve_halted(const StopReason& why) {
   }
 }
 
-std::string Server::stop_reply(const StopReason& why) const {
+std::string Server::stop_reply(const StopReason &why) const {
   char text[48];
-  static const char* const kWatch[] = {"", "", "watch", "rwatch", "awatch"};
+  static const char *const kWatch[] = {"", "", "watch", "rwatch", "awatch"};
   if (why.watch_type >= 2 && why.watch_type <= 4) {
     std::snprintf(text, sizeof text, "T%02x%s:%x;", why.signal, kWatch[why.watch_type], why.watch_address);
   } else {
@@ -198,28 +193,25 @@ std::string Server::stop_reply(const StopReason& why) const {
   return text;
 }
 
-Server::Next Server::handle(const std::string& packet) {
+Server::Next Server::handle(const std::string &packet) {
   if (packet.empty()) {
     reply("");
     return Next::stay;
   }
   const std::string args = packet.substr(1);
   switch (packet[0]) {
-    case '?':
-      reply(stop_reply(last_stop_));
-      return Next::stay;
-    case 'g':
-      reply(read_registers());
-      return Next::stay;
-    case 'G':
-      reply(write_registers(args));
-      return Next::stay;
+    case '?': reply(stop_reply(last_stop_)); return Next::stay;
+    case 'g': reply(read_registers()); return Next::stay;
+    case 'G': reply(write_registers(args)); return Next::stay;
     case 'p': {
       uint64_t n = 0;
       std::vector<uint8_t> bytes;
-      if (!parse_hex(args, n)) reply(kErrorArgs);
-      else if (n >= target_.register_count() || !target_.read_register(static_cast<unsigned>(n), bytes)) reply(kErrorMemory);
-      else reply(to_hex(bytes.data(), bytes.size()));
+      if (!parse_hex(args, n))
+        reply(kErrorArgs);
+      else if (n >= target_.register_count() || !target_.read_register(static_cast<unsigned>(n), bytes))
+        reply(kErrorMemory);
+      else
+        reply(to_hex(bytes.data(), bytes.size()));
       return Next::stay;
     }
     case 'P': {
@@ -231,22 +223,15 @@ Server::Next Server::handle(const std::string& packet) {
         reply(kErrorArgs);
       else if (n >= target_.register_count() || !target_.write_register(static_cast<unsigned>(n), bytes))
         reply(kErrorMemory);
-      else reply("OK");
+      else
+        reply("OK");
       return Next::stay;
     }
-    case 'm':
-      reply(read_memory(args));
-      return Next::stay;
-    case 'M':
-      reply(write_memory(args, false));
-      return Next::stay;
-    case 'X':
-      reply(write_memory(args, true));
-      return Next::stay;
+    case 'm': reply(read_memory(args)); return Next::stay;
+    case 'M': reply(write_memory(args, false)); return Next::stay;
+    case 'X': reply(write_memory(args, true)); return Next::stay;
     case 'Z':
-    case 'z':
-      reply(point(packet, packet[0] == 'Z'));
-      return Next::stay;
+    case 'z': reply(point(packet, packet[0] == 'Z')); return Next::stay;
     case 'c':
     case 's':
     case 'C':
@@ -301,13 +286,11 @@ Server::Next Server::handle(const std::string& packet) {
       }
       reply("");  // vCont, vFile, vRun ...: not supported, GDB falls back or says so
       return Next::stay;
-    default:
-      reply("");
-      return Next::stay;
+    default: reply(""); return Next::stay;
   }
 }
 
-std::string Server::query(const std::string& packet) {
+std::string Server::query(const std::string &packet) {
   if (starts_with(packet, "qSupported")) {
     char text[96];
     std::snprintf(text, sizeof text, "PacketSize=%zx;qXfer:features:read+;QStartNoAckMode+", kMaxPacket);
@@ -327,7 +310,7 @@ std::string Server::query(const std::string& packet) {
     uint64_t offset = 0, length = 0;
     size_t end = 0;
     if (!parse_range(rest.substr(colon + 1), offset, length, end)) return kErrorArgs;
-    const std::string& xml = target_.target_xml();
+    const std::string &xml = target_.target_xml();
     if (offset > xml.size()) return kErrorArgs;
     const std::string chunk = xml.substr(offset, std::min<uint64_t>(length, kMaxPacket / 2));
     return (offset + chunk.size() >= xml.size() ? "l" : "m") + chunk;
@@ -345,7 +328,7 @@ std::string Server::read_registers() {
   return out;
 }
 
-std::string Server::write_registers(const std::string& hex) {
+std::string Server::write_registers(const std::string &hex) {
   std::vector<uint8_t> all, current;
   if (!from_hex(hex, all)) return kErrorArgs;
   size_t at = 0;
@@ -360,7 +343,7 @@ std::string Server::write_registers(const std::string& hex) {
   return "OK";
 }
 
-std::string Server::read_memory(const std::string& args) {
+std::string Server::read_memory(const std::string &args) {
   uint64_t address = 0, length = 0;
   size_t end = 0;
   if (!parse_range(args, address, length, end) || end != args.size()) return kErrorArgs;
@@ -371,7 +354,7 @@ std::string Server::read_memory(const std::string& args) {
   return to_hex(bytes.data(), bytes.size());
 }
 
-std::string Server::write_memory(const std::string& args, bool binary) {
+std::string Server::write_memory(const std::string &args, bool binary) {
   uint64_t address = 0, length = 0;
   size_t colon = 0;
   if (!parse_range(args, address, length, colon) || colon == args.size()) return kErrorArgs;
@@ -389,7 +372,7 @@ std::string Server::write_memory(const std::string& args, bool binary) {
   return target_.write_memory(static_cast<uint32_t>(address), bytes) ? "OK" : kErrorMemory;
 }
 
-std::string Server::point(const std::string& packet, bool insert) {
+std::string Server::point(const std::string &packet, bool insert) {
   // Z TYPE,ADDR,KIND[;cond...]: conditions and commands are not supported (GDB evaluates them).
   const size_t comma = packet.find(',');
   uint64_t type = 0, address = 0, kind = 0;
@@ -401,14 +384,14 @@ std::string Server::point(const std::string& packet, bool insert) {
   if (!parse_range(range, address, kind, end) || end != range.size()) return kErrorArgs;
   if (type > 4) return "";  // unknown kind of point: unsupported
   if (kind == 0 || kind > 0x10000) return kErrorArgs;
-  const bool ok = insert ? target_.insert_point(static_cast<int>(type), static_cast<uint32_t>(address),
-                                                static_cast<uint32_t>(kind))
-                         : target_.remove_point(static_cast<int>(type), static_cast<uint32_t>(address),
-                                                static_cast<uint32_t>(kind));
+  const bool ok =
+      insert
+          ? target_.insert_point(static_cast<int>(type), static_cast<uint32_t>(address), static_cast<uint32_t>(kind))
+          : target_.remove_point(static_cast<int>(type), static_cast<uint32_t>(address), static_cast<uint32_t>(kind));
   return ok ? "OK" : kErrorFailed;
 }
 
-std::string Server::monitor(const std::string& hex_command) {
+std::string Server::monitor(const std::string &hex_command) {
   std::vector<uint8_t> bytes;
   if (!from_hex(hex_command, bytes)) return kErrorArgs;
   const std::string command(bytes.begin(), bytes.end());
@@ -424,7 +407,7 @@ std::string Server::monitor(const std::string& hex_command) {
   return known ? "OK" : kErrorFailed;
 }
 
-bool Server::resume_address(const std::string& args) {
+bool Server::resume_address(const std::string &args) {
   uint64_t address = 0;
   if (!parse_hex(args, address) || address > 0xFFFFFFFFu) return false;
   std::vector<uint8_t> pc(4);

@@ -14,7 +14,7 @@ struct Register {
   std::string name;
   int uc;          // Unicorn register
   unsigned bytes;  // 4, or 8 for the d registers
-  const char* type;
+  const char *type;
 };
 constexpr unsigned kPc = 15, kFirstSystem = 17, kFirstVfp = 23, kRegisterCount = 40;
 
@@ -30,15 +30,16 @@ std::vector<Register> make_registers() {
   r.push_back({"xpsr", UC_ARM_REG_XPSR, 4, "uint32"});
   r.push_back({"msp", UC_ARM_REG_MSP, 4, "data_ptr"});
   r.push_back({"psp", UC_ARM_REG_PSP, 4, "data_ptr"});
-  for (const auto& [name, uc] : {std::pair<const char*, int>{"primask", UC_ARM_REG_PRIMASK},
-                                 {"basepri", UC_ARM_REG_BASEPRI}, {"faultmask", UC_ARM_REG_FAULTMASK},
+  for (const auto &[name, uc] : {std::pair<const char *, int>{"primask", UC_ARM_REG_PRIMASK},
+                                 {"basepri", UC_ARM_REG_BASEPRI},
+                                 {"faultmask", UC_ARM_REG_FAULTMASK},
                                  {"control", UC_ARM_REG_CONTROL}})
     r.push_back({name, uc, 4, "uint32"});
   for (int i = 0; i < 16; ++i) r.push_back({"d" + std::to_string(i), UC_ARM_REG_D0 + i, 8, "ieee_double"});
   r.push_back({"fpscr", UC_ARM_REG_FPSCR, 4, "uint32"});
   return r;
 }
-const std::vector<Register>& registers() {
+const std::vector<Register> &registers() {
   static const std::vector<Register> table = make_registers();
   return table;
 }
@@ -47,14 +48,18 @@ std::string make_target_xml() {
   std::ostringstream x;
   x << "<?xml version=\"1.0\"?>\n<!DOCTYPE target SYSTEM \"gdb-target.dtd\">\n<target version=\"1.0\">\n"
        "<architecture>arm</architecture>\n";
-  const char* features[] = {"org.gnu.gdb.arm.m-profile", "org.gnu.gdb.arm.m-system", "org.gnu.gdb.arm.vfp"};
+  const char *features[] = {"org.gnu.gdb.arm.m-profile", "org.gnu.gdb.arm.m-system", "org.gnu.gdb.arm.vfp"};
   const unsigned starts[] = {0, kFirstSystem, kFirstVfp, kRegisterCount};
   for (int f = 0; f < 3; ++f) {
     x << "<feature name=\"" << features[f] << "\">\n";
     for (unsigned n = starts[f]; n < starts[f + 1]; ++n) {
-      const Register& r = registers()[n];
-      x << "<reg name=\"" << r.name << "\" bitsize=\"" << 8 * r.bytes << "\" regnum=\"" << n << "\" type=\""
-        << r.type << "\"" << (f == 2 ? " group=\"float\"" : f == 1 ? " group=\"system\"" : "") << "/>\n";
+      const Register &r = registers()[n];
+      x << "<reg name=\"" << r.name << "\" bitsize=\"" << 8 * r.bytes << "\" regnum=\"" << n << "\" type=\"" << r.type
+        << "\""
+        << (f == 2   ? " group=\"float\""
+            : f == 1 ? " group=\"system\""
+                     : "")
+        << "/>\n";
     }
     x << "</feature>\n";
   }
@@ -72,14 +77,19 @@ constexpr char kHelp[] =
     "  fault NAME[=VALUE]    inject a fault (VALUE off clears it), e.g. fault sole_stuck, fault spi1_ber=1e-4\n";
 }  // namespace
 
-GdbTarget::GdbTarget(FootMcu& mcu, Core& core, Board& board, std::vector<uint8_t>& flash,
-                     std::function<void()> reset, std::function<void(uint32_t, uint32_t)> flash_written)
-    : mcu_(mcu), core_(core), board_(board), flash_(flash), reset_(std::move(reset)),
-      flash_written_(std::move(flash_written)), xml_(make_target_xml()) {}
+GdbTarget::GdbTarget(FootMcu &mcu, Core &core, Board &board, std::vector<uint8_t> &flash, std::function<void()> reset,
+                     std::function<void(uint32_t, uint32_t)> flash_written)
+    : mcu_(mcu),
+      core_(core),
+      board_(board),
+      flash_(flash),
+      reset_(std::move(reset)),
+      flash_written_(std::move(flash_written)),
+      xml_(make_target_xml()) {}
 
 unsigned GdbTarget::register_count() const { return kRegisterCount; }
 
-bool GdbTarget::read_register(unsigned n, std::vector<uint8_t>& bytes) {
+bool GdbTarget::read_register(unsigned n, std::vector<uint8_t> &bytes) {
   if (n >= kRegisterCount) return false;
   uint64_t value = 0;
   if (uc_reg_read(core_.uc(), registers()[n].uc, &value) != UC_ERR_OK) return false;
@@ -91,7 +101,7 @@ bool GdbTarget::read_register(unsigned n, std::vector<uint8_t>& bytes) {
   return true;
 }
 
-bool GdbTarget::write_register(unsigned n, const std::vector<uint8_t>& bytes) {
+bool GdbTarget::write_register(unsigned n, const std::vector<uint8_t> &bytes) {
   if (n >= kRegisterCount || bytes.size() != registers()[n].bytes) return false;
   uint64_t value = 0;
   for (unsigned i = 0; i < bytes.size(); ++i) value |= static_cast<uint64_t>(bytes[i]) << (8 * i);
@@ -103,9 +113,9 @@ bool GdbTarget::write_register(unsigned n, const std::vector<uint8_t>& bytes) {
   return uc_reg_write(core_.uc(), registers()[n].uc, &value) == UC_ERR_OK;
 }
 
-uint8_t* GdbTarget::memory_at(uint32_t address, uint32_t length) {
+uint8_t *GdbTarget::memory_at(uint32_t address, uint32_t length) {
   const uint64_t end = static_cast<uint64_t>(address) + length;
-  std::vector<uint8_t>& flash = flash_;
+  std::vector<uint8_t> &flash = flash_;
   if (end <= kFlashSize) return flash.data() + address;  // the alias at 0
   if (address >= kFlashBase && end <= kFlashBase + static_cast<uint64_t>(kFlashSize))
     return flash.data() + (address - kFlashBase);
@@ -114,12 +124,12 @@ uint8_t* GdbTarget::memory_at(uint32_t address, uint32_t length) {
   return nullptr;
 }
 
-void GdbTarget::read_memory(uint32_t address, uint32_t length, std::vector<uint8_t>& bytes) {
+void GdbTarget::read_memory(uint32_t address, uint32_t length, std::vector<uint8_t> &bytes) {
   bytes.clear();
   uint32_t at = address;
   const uint64_t end = static_cast<uint64_t>(address) + length;
   while (at < end) {
-    if (const uint8_t* p = memory_at(at, 1)) {
+    if (const uint8_t *p = memory_at(at, 1)) {
       bytes.push_back(*p);
       ++at;
       continue;
@@ -135,9 +145,9 @@ void GdbTarget::read_memory(uint32_t address, uint32_t length, std::vector<uint8
   }
 }
 
-bool GdbTarget::write_memory(uint32_t address, const std::vector<uint8_t>& bytes) {
+bool GdbTarget::write_memory(uint32_t address, const std::vector<uint8_t> &bytes) {
   const auto length = static_cast<uint32_t>(bytes.size());
-  if (uint8_t* p = memory_at(address, length)) {
+  if (uint8_t *p = memory_at(address, length)) {
     std::memcpy(p, bytes.data(), bytes.size());
     if (address < kSramBase) {
       flash_written_(address < kFlashBase ? address + kFlashBase : address, length);
@@ -172,7 +182,7 @@ void GdbTarget::kill() {
   reset_();
 }
 
-gdb::StopReason GdbTarget::stop_reason(const Core::DebugStop& stop) {
+gdb::StopReason GdbTarget::stop_reason(const Core::DebugStop &stop) {
   gdb::StopReason why;
   if (stop.watch) {
     why.watch_type = static_cast<int>(stop.kind);
@@ -183,7 +193,7 @@ gdb::StopReason GdbTarget::stop_reason(const Core::DebugStop& stop) {
 
 // Monitor "fault NAME[=VALUE|on|off]": the emulator's fault injection, with the names of
 // sf/emu/mcu_fault.hpp (the bench's scenario files and sf_emu_run --fault use them too).
-bool GdbTarget::fault(const std::string& spec, std::string& output) {
+bool GdbTarget::fault(const std::string &spec, std::string &output) {
   if (spec.empty()) {
     output = "fault hooks (monitor fault NAME[=VALUE|off]): " + mcu_fault_names() + "\n";
     return true;
@@ -196,7 +206,7 @@ bool GdbTarget::fault(const std::string& spec, std::string& output) {
     return false;
   }
   const bool off = value == "off" || value == "0";
-  char* end = nullptr;
+  char *end = nullptr;
   const double v = std::strtod(value.c_str(), &end);
   const bool numeric = end != value.c_str() && *end == '\0';
   double lo = 0.0, hi = 0.0;
@@ -211,7 +221,7 @@ bool GdbTarget::fault(const std::string& spec, std::string& output) {
   return true;
 }
 
-bool GdbTarget::monitor(const std::string& command, std::string& output) {
+bool GdbTarget::monitor(const std::string &command, std::string &output) {
   std::istringstream in(command);
   std::string word, rest;
   in >> word;
@@ -228,7 +238,7 @@ bool GdbTarget::monitor(const std::string& command, std::string& output) {
     output = text;
     return true;
   }
-  const Counters& c = mcu_.counters();
+  const Counters &c = mcu_.counters();
   if (word == "time") {
     std::snprintf(text, sizeof text, "virtual time %.9f s (%llu ns), %llu core cycles at %llu MHz",
                   static_cast<double>(mcu_.now_ns()) * 1e-9, static_cast<unsigned long long>(mcu_.now_ns()),
@@ -239,19 +249,18 @@ bool GdbTarget::monitor(const std::string& command, std::string& output) {
   }
   if (word == "counters" || word == "cycles") {
     std::ostringstream o;
-    o << "cycles " << c.cycles << "\nwfi_sleeps " << c.wfi_sleeps << "\nresets " << c.resets
-      << "\nwatchdog_resets " << c.watchdog_resets << "\nsoftware_resets " << c.software_resets
-      << "\nlockups " << c.lockups << "\nunmodelled_accesses " << c.unmodelled_accesses
-      << "\ncan_tx_frames " << c.can_tx_frames << "\ncan_rx_frames " << c.can_rx_frames
-      << "\ncan_rx_lost " << c.can_rx_lost << "\nspi1_bytes " << c.spi_bytes[0] << "\nspi2_bytes "
-      << c.spi_bytes[1] << "\nspi_bit_errors " << c.spi_bit_errors << "\nspi_protocol_errors "
+    o << "cycles " << c.cycles << "\nwfi_sleeps " << c.wfi_sleeps << "\nresets " << c.resets << "\nwatchdog_resets "
+      << c.watchdog_resets << "\nsoftware_resets " << c.software_resets << "\nlockups " << c.lockups
+      << "\nunmodelled_accesses " << c.unmodelled_accesses << "\ncan_tx_frames " << c.can_tx_frames
+      << "\ncan_rx_frames " << c.can_rx_frames << "\ncan_rx_lost " << c.can_rx_lost << "\nspi1_bytes " << c.spi_bytes[0]
+      << "\nspi2_bytes " << c.spi_bytes[1] << "\nspi_bit_errors " << c.spi_bit_errors << "\nspi_protocol_errors "
       << c.spi_protocol_errors << "\nadc_crc_errors " << c.adc_crc_errors << "\nawake_cycles_mean "
       << c.awake_cycles_mean << "\nawake_cycles_max " << c.awake_cycles_max;
     output = o.str();
     return true;
   }
   if (word == "lockup") {
-    const LockupInfo& l = mcu_.lockup();
+    const LockupInfo &l = mcu_.lockup();
     std::snprintf(text, sizeof text, "locked up at pc 0x%08x: ", l.pc);
     output = l.locked ? text + l.reason : "not locked up";
     return true;

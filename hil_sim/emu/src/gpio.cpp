@@ -10,12 +10,12 @@ void Gpio::reset() {
 }
 
 unsigned Gpio::alternate(Port port, unsigned pin) const {
-  const Regs& r = regs_[idx(port)];
+  const Regs &r = regs_[idx(port)];
   return pin < 8 ? (r.afrl >> (4 * pin)) & 0xFu : (r.afrh >> (4 * (pin - 8))) & 0xFu;
 }
 
 uint16_t Gpio::levels(Port port) const {
-  const Regs& r = regs_[idx(port)];
+  const Regs &r = regs_[idx(port)];
   uint16_t out = 0;
   for (unsigned pin = 0; pin < 16; ++pin) {
     const unsigned m = (r.moder >> (2 * pin)) & 3u;
@@ -31,17 +31,17 @@ uint16_t Gpio::levels(Port port) const {
   return out;
 }
 
-void Gpio::update(Port port, const std::function<void(Regs&)>& change) {
+void Gpio::update(Port port, const std::function<void(Regs &)> &change) {
   const uint16_t before = levels(port);
   change(regs_[idx(port)]);
   const uint16_t after = levels(port);
   if (before != after) on_change_(port, static_cast<uint16_t>(before ^ after), after);
 }
 
-bool Gpio::read_word(uint32_t offset, uint32_t& v) {
+bool Gpio::read_word(uint32_t offset, uint32_t &v) {
   const unsigned p = offset / kGpioPortStride;
   if (p > 2) return false;
-  const Regs& r = regs_[p];
+  const Regs &r = regs_[p];
   switch (offset % kGpioPortStride) {
     case 0x00: v = r.moder; return true;
     case 0x04: v = r.otyper; return true;
@@ -63,19 +63,19 @@ bool Gpio::write_word(uint32_t offset, uint32_t v) {
   if (p > 2) return false;
   const auto port = static_cast<Port>(p);
   switch (offset % kGpioPortStride) {
-    case 0x00: update(port, [v](Regs& r) { r.moder = v; }); return true;
+    case 0x00: update(port, [v](Regs &r) { r.moder = v; }); return true;
     case 0x04: regs_[p].otyper = v & 0xFFFFu; return true;
     case 0x08: regs_[p].ospeedr = v; return true;
-    case 0x0C: update(port, [v](Regs& r) { r.pupdr = v; }); return true;
+    case 0x0C: update(port, [v](Regs &r) { r.pupdr = v; }); return true;
     case 0x10: return true;  // IDR is read-only: the write has no effect on silicon either
-    case 0x14: update(port, [v](Regs& r) { r.odr = v & 0xFFFFu; }); return true;
+    case 0x14: update(port, [v](Regs &r) { r.odr = v & 0xFFFFu; }); return true;
     case 0x18:  // BSRR: set bits 0-15, reset bits 16-31 (set wins)
-      update(port, [v](Regs& r) { r.odr = ((r.odr & ~(v >> 16)) | v) & 0xFFFFu; });
+      update(port, [v](Regs &r) { r.odr = ((r.odr & ~(v >> 16)) | v) & 0xFFFFu; });
       return true;
     case 0x1C: regs_[p].lckr = v & 0x1FFFFu; return true;
     case 0x20: regs_[p].afrl = v; return true;
     case 0x24: regs_[p].afrh = v; return true;
-    case 0x28: update(port, [v](Regs& r) { r.odr &= ~(v & 0xFFFFu); }); return true;
+    case 0x28: update(port, [v](Regs &r) { r.odr &= ~(v & 0xFFFFu); }); return true;
     default: return false;
   }
 }

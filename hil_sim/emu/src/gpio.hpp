@@ -29,7 +29,7 @@ class Gpio : public WordPeripheral {
       : on_change_(std::move(on_change)), external_(std::move(external)) {
     reset();
   }
-  const char* name() const override { return "GPIO"; }
+  const char *name() const override { return "GPIO"; }
   void reset() override;
 
   uint16_t levels(Port port) const;
@@ -40,7 +40,7 @@ class Gpio : public WordPeripheral {
   bool is_af(Port port, unsigned pin, unsigned af) const { return mode(port, pin) == 2 && alternate(port, pin) == af; }
 
  protected:
-  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool read_word(uint32_t offset, uint32_t &value) override;
   bool write_word(uint32_t offset, uint32_t value) override;
 
  private:
@@ -48,7 +48,7 @@ class Gpio : public WordPeripheral {
     uint32_t moder, otyper, ospeedr, pupdr, odr, lckr, afrl, afrh;
   };
   static unsigned idx(Port p) { return static_cast<unsigned>(p); }
-  void update(Port port, const std::function<void(Regs&)>& change);
+  void update(Port port, const std::function<void(Regs &)> &change);
 
   PinsChanged on_change_;
   ExternalLevel external_;

@@ -18,7 +18,7 @@
 namespace sf::emu {
 
 namespace {
-[[noreturn]] void fail(const std::string& what, const std::string& path) {
+[[noreturn]] void fail(const std::string &what, const std::string &path) {
   throw EmuError(what + " '" + path + "': " + std::strerror(errno));
 }
 
@@ -30,14 +30,14 @@ struct Fd {
   }
 };
 
-bool same_file(int fd, const std::string& path) {
+bool same_file(int fd, const std::string &path) {
   struct stat a, b;
   return ::fstat(fd, &a) == 0 && ::stat(path.c_str(), &b) == 0 && a.st_dev == b.st_dev && a.st_ino == b.st_ino;
 }
 
 // Opens and exclusively locks the file path names now (waiting for a tools/flash to finish);
 // retries when another writer renamed a new file into place between the open and the lock.
-void lock_target(const std::string& target, Fd& lock) {
+void lock_target(const std::string &target, Fd &lock) {
   for (int attempt = 0; attempt < 100; ++attempt) {
     lock.fd = ::open(target.c_str(), O_RDWR | O_CLOEXEC);
     if (lock.fd < 0) fail("cannot open target image", target);
@@ -49,7 +49,7 @@ void lock_target(const std::string& target, Fd& lock) {
   throw EmuError("target image '" + target + "' keeps being replaced by another process");
 }
 
-void write_all(int fd, const std::vector<uint8_t>& bytes, const std::string& name) {
+void write_all(int fd, const std::vector<uint8_t> &bytes, const std::string &name) {
   size_t done = 0;
   while (done < bytes.size()) {
     ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
@@ -60,7 +60,7 @@ void write_all(int fd, const std::vector<uint8_t>& bytes, const std::string& nam
 }
 }  // namespace
 
-std::vector<uint8_t> read_image_file(const std::string& path) {
+std::vector<uint8_t> read_image_file(const std::string &path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw EmuError("cannot open target image '" + path + "'");
   std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -71,7 +71,7 @@ std::vector<uint8_t> read_image_file(const std::string& path) {
   return bytes;
 }
 
-void write_image_file(const std::string& path, const std::vector<uint8_t>& bytes) {
+void write_image_file(const std::string &path, const std::vector<uint8_t> &bytes) {
   char resolved[PATH_MAX];
   if (::realpath(path.c_str(), resolved) == nullptr) fail("cannot resolve target image", path);
   const std::string target(resolved);  // absolute, symlinks followed

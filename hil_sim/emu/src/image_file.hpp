@@ -13,8 +13,8 @@
 namespace sf::emu {
 
 // The whole 512 KiB image; EmuError if it cannot be read or has another size.
-std::vector<uint8_t> read_image_file(const std::string& path);
+std::vector<uint8_t> read_image_file(const std::string &path);
 // Atomically replaces the image (see above); EmuError naming the step that failed.
-void write_image_file(const std::string& path, const std::vector<uint8_t>& bytes);
+void write_image_file(const std::string &path, const std::vector<uint8_t> &bytes);
 
 }  // namespace sf::emu

@@ -7,7 +7,7 @@ namespace sf::emu {
 namespace {
 // A PR/RLR/WINR update crosses into the LSI domain: ~5 LSI periods (RM0440 42.3.6).
 constexpr uint64_t kUpdateCycles = 5 * kCoreHz / kLsiHz;
-}
+}  // namespace
 
 void Iwdg::reset() {
   running_ = unlocked_ = window_violation_ = false;
@@ -34,7 +34,7 @@ void Iwdg::reload() {
   reloaded_at_ = clock_.cycles;
 }
 
-bool Iwdg::read_word(uint32_t off, uint32_t& v) {
+bool Iwdg::read_word(uint32_t off, uint32_t &v) {
   const uint64_t now = clock_.cycles;
   switch (off) {
     case 0x00: v = 0; return true;  // KR is write-only
@@ -60,16 +60,25 @@ bool Iwdg::write_word(uint32_t off, uint32_t v) {
             reloaded_at_ = now;
           }
           break;
-        case 0xAAAA: unlocked_ = false; if (running_) reload(); break;
+        case 0xAAAA:
+          unlocked_ = false;
+          if (running_) reload();
+          break;
         case 0x5555: unlocked_ = true; break;
         default: unlocked_ = false; break;
       }
       return true;
     case 0x04:
-      if (unlocked_) { pr_ = v & 7u; pvu_until_ = now + kUpdateCycles; }
+      if (unlocked_) {
+        pr_ = v & 7u;
+        pvu_until_ = now + kUpdateCycles;
+      }
       return true;
     case 0x08:
-      if (unlocked_) { rlr_ = v & 0xFFFu; rvu_until_ = now + kUpdateCycles; }
+      if (unlocked_) {
+        rlr_ = v & 0xFFFu;
+        rvu_until_ = now + kUpdateCycles;
+      }
       return true;
     case 0x0C: return true;  // SR is read-only
     case 0x10:

@@ -16,8 +16,8 @@ constexpr uint64_t kLsiHz = 32'000;
 
 class Iwdg : public WordPeripheral {
  public:
-  explicit Iwdg(const VirtualClock& clock) : clock_(clock) {}
-  const char* name() const override { return "IWDG"; }
+  explicit Iwdg(const VirtualClock &clock) : clock_(clock) {}
+  const char *name() const override { return "IWDG"; }
   void reset() override;
   bool running() const { return running_; }
   // Cycle at which the counter reaches 0 (UINT64_MAX while stopped).
@@ -26,7 +26,7 @@ class Iwdg : public WordPeripheral {
   bool window_violation() const { return window_violation_; }
 
  protected:
-  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool read_word(uint32_t offset, uint32_t &value) override;
   bool write_word(uint32_t offset, uint32_t value) override;
 
  private:
@@ -34,7 +34,7 @@ class Iwdg : public WordPeripheral {
   uint32_t counter() const;
   void reload();
 
-  const VirtualClock& clock_;
+  const VirtualClock &clock_;
   bool running_ = false, unlocked_ = false, window_violation_ = false;
   uint32_t pr_ = 0, rlr_ = 0xFFF, winr_ = 0xFFF;
   uint64_t reloaded_at_ = 0;  // cycle of the last reload (counter = rlr then)

@@ -9,7 +9,7 @@
 namespace sf::emu {
 namespace {
 
-constexpr std::array<std::pair<McuFault, const char*>, 13> kNames{{
+constexpr std::array<std::pair<McuFault, const char *>, 13> kNames{{
     {McuFault::reset, "reset"},
     {McuFault::power_loss, "power_loss"},
     {McuFault::sole_who_am_i, "sole_who_am_i"},
@@ -27,25 +27,25 @@ constexpr std::array<std::pair<McuFault, const char*>, 13> kNames{{
 
 }  // namespace
 
-std::optional<McuFault> mcu_fault_from_name(const std::string& name) {
-  for (const auto& [f, n] : kNames)
+std::optional<McuFault> mcu_fault_from_name(const std::string &name) {
+  for (const auto &[f, n] : kNames)
     if (name == n) return f;
   return std::nullopt;
 }
 
-const char* mcu_fault_name(McuFault f) {
-  for (const auto& [k, n] : kNames)
+const char *mcu_fault_name(McuFault f) {
+  for (const auto &[k, n] : kNames)
     if (k == f) return n;
   return "?";
 }
 
 std::string mcu_fault_names() {
   std::string out;
-  for (const auto& [f, n] : kNames) out += (out.empty() ? "" : ", ") + std::string(n);
+  for (const auto &[f, n] : kNames) out += (out.empty() ? "" : ", ") + std::string(n);
   return out;
 }
 
-bool mcu_fault_needs_value(McuFault f, double* lo, double* hi) {
+bool mcu_fault_needs_value(McuFault f, double *lo, double *hi) {
   double l = 0.0, h = 1.0;
   bool needs = true;
   switch (f) {

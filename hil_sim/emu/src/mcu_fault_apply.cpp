@@ -5,7 +5,7 @@
 
 namespace sf::emu {
 
-void apply_mcu_fault(FootMcu& mcu, McuFault f, double value, bool on) {
+void apply_mcu_fault(FootMcu &mcu, McuFault f, double value, bool on) {
   switch (f) {
     case McuFault::reset:
       if (on) mcu.inject_reset();

@@ -21,10 +21,10 @@ namespace sf::emu {
 class Peripheral {
  public:
   virtual ~Peripheral() = default;
-  virtual const char* name() const = 0;
+  virtual const char *name() const = 0;
   // Sub-word accesses arrive with their own offset and size (1, 2 or 4 bytes). Return false
   // when no register exists there: the bus then reports an unmodelled access (reads give 0).
-  virtual bool read(uint32_t offset, unsigned size, uint32_t& value) = 0;
+  virtual bool read(uint32_t offset, unsigned size, uint32_t &value) = 0;
   virtual bool write(uint32_t offset, unsigned size, uint32_t value) = 0;
   virtual void reset() = 0;  // system reset (nRST, watchdog, SYSRESETREQ)
 };
@@ -33,20 +33,20 @@ class Peripheral {
 // extracts the lanes, or merges the lanes into the word (what the APB bridge does on the G4).
 class WordPeripheral : public Peripheral {
  public:
-  bool read(uint32_t offset, unsigned size, uint32_t& value) final;
+  bool read(uint32_t offset, unsigned size, uint32_t &value) final;
   bool write(uint32_t offset, unsigned size, uint32_t value) final;
 
  protected:
-  virtual bool read_word(uint32_t offset, uint32_t& value) = 0;
+  virtual bool read_word(uint32_t offset, uint32_t &value) = 0;
   virtual bool write_word(uint32_t offset, uint32_t value) = 0;
 };
 
 class UnmodelledLog {
  public:
   explicit UnmodelledLog(bool print) : print_(print) {}
-  void report(UnmodelledAccess access, const char* where);
+  void report(UnmodelledAccess access, const char *where);
   uint64_t count() const { return count_; }
-  const std::vector<UnmodelledAccess>& distinct() const { return distinct_; }
+  const std::vector<UnmodelledAccess> &distinct() const { return distinct_; }
 
  private:
   bool print_;
@@ -57,17 +57,17 @@ class UnmodelledLog {
 
 class MmioBus {
  public:
-  MmioBus(UnmodelledLog& log, const uint32_t& last_block_pc) : log_(log), pc_(last_block_pc) {}
-  void attach(uint32_t base, uint32_t size, Peripheral* peripheral);
+  MmioBus(UnmodelledLog &log, const uint32_t &last_block_pc) : log_(log), pc_(last_block_pc) {}
+  void attach(uint32_t base, uint32_t size, Peripheral *peripheral);
   // Maps every page that holds a peripheral (and every catch-all page created so far).
-  void map(uc_engine* uc);
+  void map(uc_engine *uc);
   // Called for an unmapped access: pages in the peripheral and system regions become
   // catch-all pages (every access reported). Returns false outside those regions.
-  bool map_catch_all(uc_engine* uc, uint32_t address);
+  bool map_catch_all(uc_engine *uc, uint32_t address);
   void reset_all();
   // A debugger's access (1, 2 or 4 bytes) through the model, not counted as the firmware's;
   // false where no model implements the register.
-  bool debug_read(uint32_t address, unsigned size, uint32_t& value);
+  bool debug_read(uint32_t address, unsigned size, uint32_t &value);
   bool debug_write(uint32_t address, unsigned size, uint32_t value);
   // The firmware's accesses to APB peripherals (0x4000_0000..0x4001_FFFF), for the silicon
   // cycle model's bridge wait states (core_silicon.cpp).
@@ -77,22 +77,22 @@ class MmioBus {
   struct Window {
     uint32_t base;
     uint32_t size;
-    Peripheral* peripheral;
+    Peripheral *peripheral;
   };
   struct Page {
-    MmioBus* bus;
+    MmioBus *bus;
     uint32_t base;
     std::vector<Window> windows;
   };
-  static uint64_t on_read(uc_engine* uc, uint64_t offset, unsigned size, void* user);
-  static void on_write(uc_engine* uc, uint64_t offset, unsigned size, uint64_t value, void* user);
-  const Window* find(const Page& page, uint32_t address) const;
-  void map_page(uc_engine* uc, Page& page);
+  static uint64_t on_read(uc_engine *uc, uint64_t offset, unsigned size, void *user);
+  static void on_write(uc_engine *uc, uint64_t offset, unsigned size, uint64_t value, void *user);
+  const Window *find(const Page &page, uint32_t address) const;
+  void map_page(uc_engine *uc, Page &page);
 
-  UnmodelledLog& log_;
-  const uint32_t& pc_;
+  UnmodelledLog &log_;
+  const uint32_t &pc_;
   std::map<uint32_t, std::unique_ptr<Page>> pages_;
-  std::vector<Peripheral*> peripherals_;
+  std::vector<Peripheral *> peripherals_;
 };
 
 }  // namespace sf::emu
@@ -103,10 +103,10 @@ namespace sf::emu {
 // reads 0; here such an access is also reported (it is always a firmware bug).
 class GatedPeripheral : public Peripheral {
  public:
-  GatedPeripheral(Peripheral& inner, std::function<bool(uint32_t offset)> clock_on, std::string name)
+  GatedPeripheral(Peripheral &inner, std::function<bool(uint32_t offset)> clock_on, std::string name)
       : inner_(inner), clock_on_(std::move(clock_on)), name_(std::move(name)) {}
-  const char* name() const override { return gated_ ? name_.c_str() : inner_.name(); }
-  bool read(uint32_t offset, unsigned size, uint32_t& value) override {
+  const char *name() const override { return gated_ ? name_.c_str() : inner_.name(); }
+  bool read(uint32_t offset, unsigned size, uint32_t &value) override {
     gated_ = !clock_on_(offset);
     return !gated_ && inner_.read(offset, size, value);
   }
@@ -117,7 +117,7 @@ class GatedPeripheral : public Peripheral {
   void reset() override { inner_.reset(); }
 
  private:
-  Peripheral& inner_;
+  Peripheral &inner_;
   std::function<bool(uint32_t)> clock_on_;
   std::string name_;
   bool gated_ = false;

@@ -13,7 +13,7 @@ constexpr uint8_t kConfig = 0x1A, kGyroConfig = 0x1B, kAccelConfig = 0x1C, kAcce
 constexpr uint8_t kSmplrtDiv = 0x19, kDataFirst = 0x3B, kDataLast = 0x48;
 constexpr double kGyroBandwidthHz[8] = {250, 184, 92, 41, 20, 10, 5, 3600};
 constexpr double kAccelBandwidthHz[8] = {218.1, 218.1, 99, 44.8, 21.2, 10.2, 5.05, 420};
-constexpr double kRegisterSckMaxHz = 1.0e6;  // datasheet: 1 MHz for register access
+constexpr double kRegisterSckMaxHz = 1.0e6;                      // datasheet: 1 MHz for register access
 constexpr double kGyroLsbPerDps[4] = {131.0, 65.5, 32.8, 16.4};  // datasheet sensitivity per FS_SEL
 
 int16_t quantise(double lsb) {
@@ -22,7 +22,7 @@ int16_t quantise(double lsb) {
 }
 }  // namespace
 
-Mpu9250::Mpu9250(const VirtualClock& clock, uint64_t seed, const Mpu9250Params& params)
+Mpu9250::Mpu9250(const VirtualClock &clock, uint64_t seed, const Mpu9250Params &params)
     : clock_(clock), prng_(seed), params_(params) {
   for (int i = 0; i < 3; ++i) {
     accel_bias_g_[i] = prng_.symmetric(params_.accel_bias_g);
@@ -157,7 +157,7 @@ void Mpu9250::write_reg(uint8_t a, uint8_t v) {
   regs_[a] = v;
 }
 
-uint8_t Mpu9250::exchange(uint8_t mosi, const SpiLine& line, uint64_t) {
+uint8_t Mpu9250::exchange(uint8_t mosi, const SpiLine &line, uint64_t) {
   if (!selected_) return 0xFF;
   if (line.mode != 0 && line.mode != 3) {  // the part samples on the rising edge, idle either
     ++mode_errors_;

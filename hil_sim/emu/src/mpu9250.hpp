@@ -28,14 +28,14 @@ struct Mpu9250Params {
   double gyro_bias_tempco_dps_per_c = 0.03;   // +-0.03 dps/degC
   double accel_bias_walk_g_per_rts = 2e-5;    // bias instability as a random walk
   double gyro_bias_walk_dps_per_rts = 0.002;
-  double sample_clock_error = 0.002;          // +-0.2 % internal oscillator deviation
+  double sample_clock_error = 0.002;  // +-0.2 % internal oscillator deviation
   double noise_scale = 1.0;
 };
 
 class Mpu9250 : public SpiSlave {
  public:
-  Mpu9250(const VirtualClock& clock, uint64_t seed, const Mpu9250Params& params = {});
-  void set_truth(const ImuTruth& truth) { truth_ = truth; }
+  Mpu9250(const VirtualClock &clock, uint64_t seed, const Mpu9250Params &params = {});
+  void set_truth(const ImuTruth &truth) { truth_ = truth; }
   void power_on();  // registers to reset values, bias drawn once per part (kept)
 
   void set_wrong_id(int who_am_i) { wrong_id_ = who_am_i; }  // < 0: the real 0x71
@@ -44,7 +44,7 @@ class Mpu9250 : public SpiSlave {
 
   void select(uint64_t now) override;
   void deselect(uint64_t now) override;
-  uint8_t exchange(uint8_t mosi, const SpiLine& line, uint64_t now) override;
+  uint8_t exchange(uint8_t mosi, const SpiLine &line, uint64_t now) override;
 
   uint64_t mode_errors() const { return mode_errors_; }
   uint64_t sck_violations() const { return sck_violations_; }
@@ -61,7 +61,7 @@ class Mpu9250 : public SpiSlave {
   uint8_t read_reg(uint8_t address);
   void write_reg(uint8_t address, uint8_t value);
 
-  const VirtualClock& clock_;
+  const VirtualClock &clock_;
   Prng prng_;
   Mpu9250Params params_;
   ImuTruth truth_;
@@ -70,8 +70,8 @@ class Mpu9250 : public SpiSlave {
   std::array<double, 3> accel_bias_g_{}, gyro_bias_dps_{}, accel_tc_{}, gyro_tc_{};
   std::array<double, 3> accel_lp_g_{}, gyro_lp_dps_{};
   double clock_factor_ = 1.0;
-  uint64_t sample_index_ = 0;     // samples produced since the rate was last set
-  uint64_t rate_anchor_ = 0;      // cycle from which samples are counted
+  uint64_t sample_index_ = 0;  // samples produced since the rate was last set
+  uint64_t rate_anchor_ = 0;   // cycle from which samples are counted
   double rate_hz_ = 0.0;
   bool filter_primed_ = false;
   bool data_ready_ = false;

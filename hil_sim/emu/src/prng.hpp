@@ -10,7 +10,7 @@ namespace sf::emu {
 class Prng {
  public:
   explicit Prng(uint64_t seed) {
-    for (auto& word : state_) {
+    for (auto &word : state_) {
       seed += 0x9E3779B97F4A7C15ull;
       uint64_t z = seed;
       z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;

@@ -16,8 +16,8 @@ void Pwr::reset() {
   boost_late_ = false;
 }
 
-bool Pwr::boost_ok(std::string* why) const {
-  auto fail = [why](const char* text) {
+bool Pwr::boost_ok(std::string *why) const {
+  auto fail = [why](const char *text) {
     if (why) *why = text;
     return false;
   };
@@ -26,7 +26,7 @@ bool Pwr::boost_ok(std::string* why) const {
   return true;
 }
 
-bool Pwr::read_word(uint32_t off, uint32_t& v) {
+bool Pwr::read_word(uint32_t off, uint32_t &v) {
   switch (off) {
     case 0x00: v = cr1_; return true;
     case 0x14: v = clock_.cycles < settled_at_ ? kVosf : 0u; return true;  // SR2

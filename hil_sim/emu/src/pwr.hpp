@@ -20,22 +20,23 @@ constexpr uint32_t kPwrBase = 0x40007000;
 class Pwr : public WordPeripheral {
  public:
   // sysclk_high: true once SYSCLK runs from the 170 MHz PLL (the RCC's switch status).
-  Pwr(VirtualClock& clock, std::function<bool()> sysclk_high)
-      : clock_(clock), sysclk_high_(std::move(sysclk_high)) { reset(); }
-  const char* name() const override { return "PWR"; }
+  Pwr(VirtualClock &clock, std::function<bool()> sysclk_high) : clock_(clock), sysclk_high_(std::move(sysclk_high)) {
+    reset();
+  }
+  const char *name() const override { return "PWR"; }
   void reset() override;
-  bool boost_ok(std::string* why) const;
+  bool boost_ok(std::string *why) const;
 
   // Regulator settling after a range change (no datasheet maximum for the boost step; the
   // firmware polls VOSF, so only the order matters): 10 us.
   static constexpr uint64_t kSettleCycles = kCoreHz / 100000;
 
  protected:
-  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool read_word(uint32_t offset, uint32_t &value) override;
   bool write_word(uint32_t offset, uint32_t value) override;
 
  private:
-  VirtualClock& clock_;
+  VirtualClock &clock_;
   std::function<bool()> sysclk_high_;
   uint32_t cr1_ = 0, cr5_ = 0;
   uint64_t settled_at_ = 0;

@@ -17,8 +17,12 @@ constexpr uint32_t kHsiOn = 1u << 8, kHsiRdy = 1u << 10;
 // APB1R2 0x5C, APB2 0x60; resets 0x20 lower).
 int enr_slot(uint32_t offset) {
   switch (offset) {
-    case 0x48: return 0; case 0x4C: return 1; case 0x50: return 2;
-    case 0x58: return 4; case 0x5C: return 5; case 0x60: return 6;
+    case 0x48: return 0;
+    case 0x4C: return 1;
+    case 0x50: return 2;
+    case 0x58: return 4;
+    case 0x5C: return 5;
+    case 0x60: return 6;
     default: return -1;
   }
 }
@@ -37,8 +41,8 @@ void Rcc::reset() {
   cier_ = 0;
   ccipr_ = ccipr2_ = 0;
   crrcr_ = 0;
-  for (auto& e : enr_) e = 0;
-  for (auto& r : rstr_) r = 0;
+  for (auto &e : enr_) e = 0;
+  for (auto &r : rstr_) r = 0;
   enr_[0] = 0x00000100u;  // FLASHEN
   enr_[4] = 0x00000400u;  // RTCAPBEN
   hse_on_at_ = pll_on_at_ = lsi_on_at_ = 0;
@@ -77,8 +81,8 @@ uint32_t Rcc::read_cfgr() const {
   return (cfgr_ & ~0xCu) | (sws << 2);
 }
 
-bool Rcc::clock_tree_ok(std::string* why) const {
-  auto fail = [why](const char* text) {
+bool Rcc::clock_tree_ok(std::string *why) const {
+  auto fail = [why](const char *text) {
     if (why) *why = text;
     return false;
   };
@@ -107,7 +111,7 @@ uint64_t Rcc::next_ready_cycle() const {
   return next;
 }
 
-bool Rcc::read_word(uint32_t off, uint32_t& v) {
+bool Rcc::read_word(uint32_t off, uint32_t &v) {
   if (off == 0x00) {
     v = read_cr();
     if (v == last_cr_ && next_ready_cycle() != UINT64_MAX) {
@@ -119,9 +123,15 @@ bool Rcc::read_word(uint32_t off, uint32_t& v) {
   }
   last_cr_ = 0xFFFFFFFFu;
   const int slot = enr_slot(off);
-  if (slot >= 0) { v = enr_[slot]; return true; }
+  if (slot >= 0) {
+    v = enr_[slot];
+    return true;
+  }
   const int rslot = off >= 0x20 ? enr_slot(off + 0x20) : -1;
-  if (rslot >= 0 && off >= 0x28 && off <= 0x40) { v = rstr_[rslot]; return true; }
+  if (rslot >= 0 && off >= 0x28 && off <= 0x40) {
+    v = rstr_[rslot];
+    return true;
+  }
   switch (off) {
     case 0x00: v = read_cr(); return true;
     case 0x04: v = icscr_; return true;
@@ -144,9 +154,15 @@ bool Rcc::read_word(uint32_t off, uint32_t& v) {
 
 bool Rcc::write_word(uint32_t off, uint32_t v) {
   const int slot = enr_slot(off);
-  if (slot >= 0) { enr_[slot] = v; return true; }
+  if (slot >= 0) {
+    enr_[slot] = v;
+    return true;
+  }
   const int rslot = off >= 0x20 ? enr_slot(off + 0x20) : -1;
-  if (rslot >= 0 && off >= 0x28 && off <= 0x40) { rstr_[rslot] = v; return true; }
+  if (rslot >= 0 && off >= 0x28 && off <= 0x40) {
+    rstr_[rslot] = v;
+    return true;
+  }
   switch (off) {
     case 0x00: {
       if ((v & kHseOn) && !(cr_ & kHseOn)) hse_on_at_ = clock_.cycles;

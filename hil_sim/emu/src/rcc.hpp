@@ -33,8 +33,8 @@ enum class ResetCause { power_on, pin, software, watchdog };
 
 class Rcc : public WordPeripheral {
  public:
-  explicit Rcc(VirtualClock& clock) : clock_(clock) { power_on(); }
-  const char* name() const override { return "RCC"; }
+  explicit Rcc(VirtualClock &clock) : clock_(clock) { power_on(); }
+  const char *name() const override { return "RCC"; }
   void reset() override;  // system reset: registers to reset values, CSR flags kept
   void power_on();
   void set_reset_cause(ResetCause cause);
@@ -42,13 +42,13 @@ class Rcc : public WordPeripheral {
   bool enabled(ClockGate gate) const;
   // True once SYSCLK is the PLL at 170 MHz from HSE 8 MHz as firmware/BOARD.md specifies,
   // with FDCAN on PLLQ; otherwise `why` says what differs.
-  bool clock_tree_ok(std::string* why) const;
+  bool clock_tree_ok(std::string *why) const;
   uint32_t csr() const { return csr_; }
   // SYSCLK runs from the PLL (CFGR.SWS = 3).
   bool sysclk_is_pll() const { return (read_cfgr() >> 2 & 3u) == 3u; }
 
  protected:
-  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool read_word(uint32_t offset, uint32_t &value) override;
   bool write_word(uint32_t offset, uint32_t value) override;
 
  private:
@@ -58,7 +58,7 @@ class Rcc : public WordPeripheral {
   // Next cycle at which a ready flag the firmware may be polling comes up (UINT64_MAX: none).
   uint64_t next_ready_cycle() const;
 
-  VirtualClock& clock_;
+  VirtualClock &clock_;
   uint32_t last_cr_ = 0xFFFFFFFFu;
   uint32_t cr_ = 0, icscr_ = 0, cfgr_ = 0, pllcfgr_ = 0, cier_ = 0, ccipr_ = 0, ccipr2_ = 0;
   uint32_t bdcr_ = 0, csr_ = 0, crrcr_ = 0;

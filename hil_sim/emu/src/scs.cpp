@@ -32,12 +32,27 @@ bool Scs::enabled_irq_latched() const {
   return false;
 }
 
-bool Scs::read_word(uint32_t off, uint32_t& v) {
-  if (off >= 0x100 && off < 0x140) { v = iser_[(off - 0x100) / 4]; return true; }  // ISER
-  if (off >= 0x180 && off < 0x1C0) { v = iser_[(off - 0x180) / 4]; return true; }  // ICER
-  if (off >= 0x200 && off < 0x240) { v = pending_word((off - 0x200) / 4); return true; }  // ISPR
-  if (off >= 0x280 && off < 0x2C0) { v = pending_word((off - 0x280) / 4); return true; }  // ICPR
-  if (off >= 0x300 && off < 0x340) { v = 0; return true; }                          // IABR
+bool Scs::read_word(uint32_t off, uint32_t &v) {
+  if (off >= 0x100 && off < 0x140) {
+    v = iser_[(off - 0x100) / 4];
+    return true;
+  }  // ISER
+  if (off >= 0x180 && off < 0x1C0) {
+    v = iser_[(off - 0x180) / 4];
+    return true;
+  }  // ICER
+  if (off >= 0x200 && off < 0x240) {
+    v = pending_word((off - 0x200) / 4);
+    return true;
+  }  // ISPR
+  if (off >= 0x280 && off < 0x2C0) {
+    v = pending_word((off - 0x280) / 4);
+    return true;
+  }  // ICPR
+  if (off >= 0x300 && off < 0x340) {
+    v = 0;
+    return true;
+  }  // IABR
   if (off >= 0x400 && off < 0x5F0) {
     const uint32_t i = off - 0x400;
     v = ipr_[i] | ipr_[i + 1] << 8 | ipr_[i + 2] << 16 | static_cast<uint32_t>(ipr_[i + 3]) << 24;
@@ -50,16 +65,22 @@ bool Scs::read_word(uint32_t off, uint32_t& v) {
     case 0x014: v = systick_.rvr(); return true;
     case 0x018: v = systick_.read_cvr(); return true;
     case 0x01C: v = systick_.calib(); return true;
-    case 0xD00: v = 0x410FC241u; return true;  // CPUID: Cortex-M4 r0p1
+    case 0xD00: v = 0x410FC241u; return true;                         // CPUID: Cortex-M4 r0p1
     case 0xD04: v = systick_.pending() ? 1u << 26 : 0u; return true;  // ICSR.PENDSTSET
     case 0xD08: v = vtor_; return true;
     case 0xD0C: v = 0xFA050000u | (aircr_prigroup_ << 8); return true;
     case 0xD10: v = scr_; return true;
     case 0xD14: v = ccr_; return true;
-    case 0xD18: case 0xD1C: case 0xD20: v = shpr_[(off - 0xD18) / 4]; return true;
+    case 0xD18:
+    case 0xD1C:
+    case 0xD20: v = shpr_[(off - 0xD18) / 4]; return true;
     case 0xD24: v = shcsr_; return true;
-    case 0xD28: case 0xD2C: case 0xD30: case 0xD34: case 0xD38: case 0xD3C:
-      v = 0; return true;  // fault status/address: no fault is ever recorded (lockup instead)
+    case 0xD28:
+    case 0xD2C:
+    case 0xD30:
+    case 0xD34:
+    case 0xD38:
+    case 0xD3C: v = 0; return true;  // fault status/address: no fault is ever recorded (lockup instead)
     case 0xD88: v = cpacr_; return true;
     case 0xDF0: v = dhcsr_; return true;  // no debugger attached: C_DEBUGEN = 0
     case 0xDFC: v = demcr_; return true;
@@ -71,9 +92,18 @@ bool Scs::read_word(uint32_t off, uint32_t& v) {
 }
 
 bool Scs::write_word(uint32_t off, uint32_t v) {
-  if (off >= 0x100 && off < 0x140) { iser_[(off - 0x100) / 4] |= v; return true; }
-  if (off >= 0x180 && off < 0x1C0) { iser_[(off - 0x180) / 4] &= ~v; return true; }
-  if (off >= 0x200 && off < 0x240) { ispr_[(off - 0x200) / 4] |= v; return true; }
+  if (off >= 0x100 && off < 0x140) {
+    iser_[(off - 0x100) / 4] |= v;
+    return true;
+  }
+  if (off >= 0x180 && off < 0x1C0) {
+    iser_[(off - 0x180) / 4] &= ~v;
+    return true;
+  }
+  if (off >= 0x200 && off < 0x240) {
+    ispr_[(off - 0x200) / 4] |= v;
+    return true;
+  }
   if (off >= 0x280 && off < 0x2C0) {
     ispr_[(off - 0x280) / 4] &= ~v;
     pending_word((off - 0x280) / 4);  // a line still asserted pends again at once
@@ -99,9 +129,12 @@ bool Scs::write_word(uint32_t off, uint32_t v) {
       return true;
     case 0xD10: scr_ = v & 0x16u; return true;
     case 0xD14: ccr_ = (v & 0x31Bu) | 0x200u; return true;
-    case 0xD18: case 0xD1C: case 0xD20: shpr_[(off - 0xD18) / 4] = v & 0xF0F0F0F0u; return true;
+    case 0xD18:
+    case 0xD1C:
+    case 0xD20: shpr_[(off - 0xD18) / 4] = v & 0xF0F0F0F0u; return true;
     case 0xD24: shcsr_ = v & 0x70000u; return true;
-    case 0xD28: case 0xD2C: return true;  // write-one-to-clear fault status: nothing set
+    case 0xD28:
+    case 0xD2C: return true;                            // write-one-to-clear fault status: nothing set
     case 0xD88: cpacr_ = v & 0x00F00000u; return true;  // CP10/CP11 (Unicorn ignores it)
     case 0xDFC:
       if (((demcr_ ^ v) >> 24) & 1u && trace_change_) trace_change_();
@@ -130,7 +163,7 @@ uint32_t Dwt::cyccnt() const {
   return base_ + static_cast<uint32_t>(clock_.cycles - anchor_);
 }
 
-bool Dwt::read_word(uint32_t off, uint32_t& v) {
+bool Dwt::read_word(uint32_t off, uint32_t &v) {
   switch (off) {
     case 0x000: v = ctrl_; return true;
     case 0x004: v = cyccnt(); return true;

@@ -18,13 +18,13 @@ constexpr uint32_t kDwtBase = 0xE0001000;
 
 class Scs : public WordPeripheral {
  public:
-  Scs(const VirtualClock& clock, std::function<void()> system_reset_request)
+  Scs(const VirtualClock &clock, std::function<void()> system_reset_request)
       : systick_(clock), reset_request_(std::move(system_reset_request)) {}
-  const char* name() const override { return "SCS (SysTick/NVIC/SCB)"; }
+  const char *name() const override { return "SCS (SysTick/NVIC/SCB)"; }
   void reset() override;
 
-  SysTick& systick() { return systick_; }
-  const SysTick& systick_const() const { return systick_; }
+  SysTick &systick() { return systick_; }
+  const SysTick &systick_const() const { return systick_; }
   bool irq_enabled(unsigned irq) const { return (iser_[irq / 32] >> (irq % 32)) & 1u; }
   void set_irq_pending(unsigned irq) { ispr_[irq / 32] |= 1u << (irq % 32); }
   // Level-sensitive interrupt lines (word w: IRQs 32 w .. 32 w + 31 asserted now): an asserted
@@ -40,7 +40,7 @@ class Scs : public WordPeripheral {
   void on_trace_enable_change(std::function<void()> callback) { trace_change_ = std::move(callback); }
 
  protected:
-  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool read_word(uint32_t offset, uint32_t &value) override;
   bool write_word(uint32_t offset, uint32_t value) override;
 
  private:
@@ -59,22 +59,22 @@ class Scs : public WordPeripheral {
 
 class Dwt : public WordPeripheral {
  public:
-  Dwt(const VirtualClock& clock, const Scs& scs) : clock_(clock), scs_(scs) {}
-  const char* name() const override { return "DWT"; }
+  Dwt(const VirtualClock &clock, const Scs &scs) : clock_(clock), scs_(scs) {}
+  const char *name() const override { return "DWT"; }
   void reset() override;
   // DEMCR.TRCENA is about to change: keep the count reached so far.
   void freeze_count();
 
  protected:
-  bool read_word(uint32_t offset, uint32_t& value) override;
+  bool read_word(uint32_t offset, uint32_t &value) override;
   bool write_word(uint32_t offset, uint32_t value) override;
 
  private:
   bool counting() const { return (ctrl_ & 1u) && scs_.trace_enabled(); }
   uint32_t cyccnt() const;
 
-  const VirtualClock& clock_;
-  const Scs& scs_;
+  const VirtualClock &clock_;
+  const Scs &scs_;
   uint32_t ctrl_ = 0x40000000u;  // NUMCOMP = 4, CYCCNTENA = 0
   uint32_t base_ = 0;            // CYCCNT at anchor_
   uint64_t anchor_ = 0;

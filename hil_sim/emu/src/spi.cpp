@@ -4,7 +4,8 @@ namespace sf::emu {
 
 namespace {
 constexpr uint32_t kCr1Mstr = 1u << 2, kCr1Spe = 1u << 6, kCr1Ssi = 1u << 8, kCr1Ssm = 1u << 9;
-constexpr uint32_t kCr1Unsupported = (1u << 7) | (1u << 10) | (1u << 13) | (1u << 15);  // LSBFIRST RXONLY CRCEN BIDIMODE
+constexpr uint32_t kCr1Unsupported =
+    (1u << 7) | (1u << 10) | (1u << 13) | (1u << 15);  // LSBFIRST RXONLY CRCEN BIDIMODE
 constexpr uint32_t kCr2Rxdmaen = 1u << 0, kCr2Txdmaen = 1u << 1, kCr2Ssoe = 1u << 2, kCr2Frxth = 1u << 12;
 constexpr uint32_t kCr2Ldma = 3u << 13;  // LDMA_RX/LDMA_TX: odd counts of 16-bit packed items
 constexpr size_t kFifoBytes = 4;
@@ -34,7 +35,7 @@ void Spi::advance() {
   const uint64_t now = clock_.cycles;
   while (busy_ && done_at_ <= now) {
     uint8_t miso = 0xFF;  // MISO pulled up when nothing drives it
-    SpiSlave* slave = selected_();
+    SpiSlave *slave = selected_();
     if (slave && wired_()) {
       const SpiLine line{((cr1_ >> 1) & 1u) * 2 + (cr1_ & 1u),
                          static_cast<double>(kCoreHz) / static_cast<double>(2u << ((cr1_ >> 3) & 7u))};
@@ -80,13 +81,13 @@ void Spi::serve_dma(uint64_t at) {
 uint32_t Spi::status() {
   const size_t need = (cr2_ & kCr2Frxth) ? 1 : 2;
   uint32_t sr = 0;
-  if (rx_.size() >= need) sr |= 1u;                                  // RXNE
-  if (tx_.size() <= kFifoBytes / 2) sr |= 2u;                        // TXE
+  if (rx_.size() >= need) sr |= 1u;            // RXNE
+  if (tx_.size() <= kFifoBytes / 2) sr |= 2u;  // TXE
   if (modf_) sr |= 1u << 5;
   if (ovr_) sr |= 1u << 6;
-  if (busy_ || (enabled() && !tx_.empty())) sr |= 1u << 7;           // BSY
-  sr |= static_cast<uint32_t>(rx_.size() < 3 ? rx_.size() : 3) << 9;  // FRLVL
-  sr |= static_cast<uint32_t>(tx_.size() < 3 ? tx_.size() : 3) << 11; // FTLVL
+  if (busy_ || (enabled() && !tx_.empty())) sr |= 1u << 7;             // BSY
+  sr |= static_cast<uint32_t>(rx_.size() < 3 ? rx_.size() : 3) << 9;   // FRLVL
+  sr |= static_cast<uint32_t>(tx_.size() < 3 ? tx_.size() : 3) << 11;  // FTLVL
   return sr;
 }
 
@@ -108,7 +109,7 @@ void Spi::write_cr1(uint32_t v) {
   serve_dma(clock_.cycles);
 }
 
-bool Spi::read(uint32_t offset, unsigned size, uint32_t& v) {
+bool Spi::read(uint32_t offset, unsigned size, uint32_t &v) {
   advance();
   if (offset != 0x08) last_sr_ = 0xFFFFFFFFu;
   switch (offset) {
@@ -135,7 +136,8 @@ bool Spi::read(uint32_t offset, unsigned size, uint32_t& v) {
       return true;
     }
     case 0x10: v = crcpr_; return true;
-    case 0x14: case 0x18: v = 0; return true;  // CRC unit unused (CRCEN is reported)
+    case 0x14:
+    case 0x18: v = 0; return true;  // CRC unit unused (CRCEN is reported)
     default: return false;
   }
 }

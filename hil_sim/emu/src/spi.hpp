@@ -37,29 +37,34 @@ class SpiDmaTarget {
   // `dr_address` (it leaves the RX FIFO), false if none is ready (the byte stays).
   virtual bool peripheral_to_memory(unsigned request, uint32_t dr_address, uint8_t byte) = 0;
   // TX request: true with the byte a channel wrote to the DR, false if none is ready.
-  virtual bool memory_to_peripheral(unsigned request, uint32_t dr_address, uint8_t& byte) = 0;
+  virtual bool memory_to_peripheral(unsigned request, uint32_t dr_address, uint8_t &byte) = 0;
 };
 
 class Spi : public Peripheral {
  public:
   // selected: the slave whose chip select is low now (nullptr if none); wired: SCK, MISO and
   // MOSI are routed to this SPI (GPIO alternate function), otherwise MISO reads 0xFF.
-  Spi(const char* name, uint32_t base, VirtualClock& clock, std::function<SpiSlave*()> selected,
-      std::function<bool()> wired, UnmodelledLog& log, const uint32_t& pc)
-      : name_(name), base_(base), clock_(clock), selected_(std::move(selected)), wired_(std::move(wired)),
-        log_(log), pc_(pc) {}
-  const char* name() const override { return name_; }
-  bool read(uint32_t offset, unsigned size, uint32_t& value) override;
+  Spi(const char *name, uint32_t base, VirtualClock &clock, std::function<SpiSlave *()> selected,
+      std::function<bool()> wired, UnmodelledLog &log, const uint32_t &pc)
+      : name_(name),
+        base_(base),
+        clock_(clock),
+        selected_(std::move(selected)),
+        wired_(std::move(wired)),
+        log_(log),
+        pc_(pc) {}
+  const char *name() const override { return name_; }
+  bool read(uint32_t offset, unsigned size, uint32_t &value) override;
   bool write(uint32_t offset, unsigned size, uint32_t value) override;
   void reset() override;
 
   void advance();  // complete the bytes whose time has come
   void set_bit_error_rate(double per_bit) { bit_error_rate_ = per_bit; }
-  void set_noise(Prng* prng) { prng_ = prng; }
+  void set_noise(Prng *prng) { prng_ = prng; }
   uint64_t bytes() const { return bytes_; }
   uint64_t bit_errors() const { return bit_errors_; }
   // DMA requests of this SPI (DMAMUX request IDs) go to `dma`.
-  void set_dma(SpiDmaTarget* dma, unsigned rx_request, unsigned tx_request) {
+  void set_dma(SpiDmaTarget *dma, unsigned rx_request, unsigned tx_request) {
     dma_ = dma;
     rx_request_ = rx_request;
     tx_request_ = tx_request;
@@ -79,13 +84,13 @@ class Spi : public Peripheral {
   void write_cr1(uint32_t value);
   void report(uint32_t offset, unsigned size, uint32_t value, bool write);
 
-  const char* name_;
+  const char *name_;
   uint32_t base_;
-  VirtualClock& clock_;
-  std::function<SpiSlave*()> selected_;
+  VirtualClock &clock_;
+  std::function<SpiSlave *()> selected_;
   std::function<bool()> wired_;
-  UnmodelledLog& log_;
-  const uint32_t& pc_;
+  UnmodelledLog &log_;
+  const uint32_t &pc_;
   uint32_t cr1_ = 0, cr2_ = 0x0700, crcpr_ = 7;
   std::deque<uint8_t> tx_, rx_;
   bool busy_ = false;
@@ -94,9 +99,9 @@ class Spi : public Peripheral {
   bool ovr_ = false, modf_ = false, ovr_seen_in_sr_ = false;
   uint32_t last_sr_ = 0xFFFFFFFFu;
   double bit_error_rate_ = 0.0;
-  Prng* prng_ = nullptr;
+  Prng *prng_ = nullptr;
   uint64_t bytes_ = 0, bit_errors_ = 0;
-  SpiDmaTarget* dma_ = nullptr;
+  SpiDmaTarget *dma_ = nullptr;
   unsigned rx_request_ = 0, tx_request_ = 0;
 };
 

@@ -16,7 +16,7 @@ class SpiSlave {
   virtual void select(uint64_t now_cycles) = 0;    // chip select fell
   virtual void deselect(uint64_t now_cycles) = 0;  // chip select rose
   // One byte while selected: returns the MISO byte shifted out during the MOSI byte.
-  virtual uint8_t exchange(uint8_t mosi, const SpiLine& line, uint64_t now_cycles) = 0;
+  virtual uint8_t exchange(uint8_t mosi, const SpiLine &line, uint64_t now_cycles) = 0;
 };
 
 }  // namespace sf::emu

@@ -10,7 +10,7 @@ void SysTick::reset() {
   flag_cleared_at_ = pend_cleared_at_ = clock_.cycles;
 }
 
-bool SysTick::last_wrap(uint64_t now, uint64_t& wrap) const {
+bool SysTick::last_wrap(uint64_t now, uint64_t &wrap) const {
   if (!running() || now < anchor_ + period()) return false;
   wrap = anchor_ + (now - anchor_) / period() * period();
   return true;

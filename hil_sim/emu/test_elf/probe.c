@@ -37,8 +37,7 @@ extern uint32_t _sdata, _edata, _ldata, _sbss, _ebss, _estack;
 void reset_handler(void);
 int main(void);
 
-__attribute__((section(".vectors"), used)) static const void *vectors[16] = {
-    &_estack, (void *)reset_handler};
+__attribute__((section(".vectors"), used)) static const void *vectors[16] = {&_estack, (void *)reset_handler};
 
 void reset_handler(void) {
   __asm volatile("cpsid i");
@@ -46,7 +45,8 @@ void reset_handler(void) {
   for (uint32_t *dst = &_sdata; dst < &_edata;) *dst++ = *src++;
   for (uint32_t *dst = &_sbss; dst < &_ebss;) *dst++ = 0;
   main();
-  for (;;) {}
+  for (;;) {
+  }
 }
 
 static volatile uint32_t ticks;
@@ -72,30 +72,37 @@ static void gpio_af(uint32_t port, int pin, uint32_t af) {
 static void pin(uint32_t port, int p, int high) { REG(port + 0x18) = high ? (1u << p) : (1u << (p + 16)); }
 
 static uint8_t spi_byte(uint32_t spi, uint8_t out) {
-  while (!(REG(spi + 8) & 2u)) {}
+  while (!(REG(spi + 8) & 2u)) {
+  }
   REG8(spi + 0x0C) = out;
-  while (!(REG(spi + 8) & 1u)) {}
+  while (!(REG(spi + 8) & 1u)) {
+  }
   return REG8(spi + 0x0C);
 }
 static void spi_xfer(uint32_t spi, uint32_t cs_port, int cs, const uint8_t *tx, uint8_t *rx, int n) {
   pin(cs_port, cs, 0);
   for (int i = 0; i < n; ++i) rx[i] = spi_byte(spi, tx[i]);
-  while (REG(spi + 8) & (1u << 7)) {}
+  while (REG(spi + 8) & (1u << 7)) {
+  }
   pin(cs_port, cs, 1);
 }
 
 static void clocks(void) {
   REG(RCC + 0x00) |= 1u << 16;
-  while (!(REG(RCC + 0x00) & (1u << 17))) {}
+  while (!(REG(RCC + 0x00) & (1u << 17))) {
+  }
   REG(RCC + 0x0C) = 0x01105513u;
   REG(RCC + 0x00) |= 1u << 24;
-  while (!(REG(RCC + 0x00) & (1u << 25))) {}
-  REG(RCC + 0x58) |= 1u << 28;              /* PWREN */
-  REG(0x40007080u) &= ~(1u << 8);           /* PWR_CR5.R1MODE = 0: range 1 boost */
-  while (REG(0x40007014u) & (1u << 10)) {}  /* PWR_SR2.VOSF */
+  while (!(REG(RCC + 0x00) & (1u << 25))) {
+  }
+  REG(RCC + 0x58) |= 1u << 28;    /* PWREN */
+  REG(0x40007080u) &= ~(1u << 8); /* PWR_CR5.R1MODE = 0: range 1 boost */
+  while (REG(0x40007014u) & (1u << 10)) {
+  } /* PWR_SR2.VOSF */
   REG(FLASHC + 0x00) = 4u | (1u << 8) | (1u << 9) | (1u << 10);
   REG(RCC + 0x08) = (REG(RCC + 0x08) & ~3u) | 3u;
-  while (((REG(RCC + 0x08) >> 2) & 3u) != 3u) {}
+  while (((REG(RCC + 0x08) >> 2) & 3u) != 3u) {
+  }
   REG(RCC + 0x88) = 1u << 24;
   REG(RCC + 0x4C) |= 7u;
   REG(RCC + 0x58) |= (1u << 14) | (1u << 25);
@@ -104,7 +111,8 @@ static void clocks(void) {
 
 static void can_init(void) {
   REG(FDCAN + 0x18) |= 1u;
-  while (!(REG(FDCAN + 0x18) & 1u)) {}
+  while (!(REG(FDCAN + 0x18) & 1u)) {
+  }
   REG(FDCAN + 0x18) |= 2u;
   REG(FDCAN + 0x18) |= (1u << 8) | (1u << 9);
   REG(FDCAN + 0x1C) = 0x42008621u;
@@ -114,7 +122,8 @@ static void can_init(void) {
   REG(CANRAM + 0) = (2u << 30) | (1u << 27) | (0x120u << 16) | 0x7F0u;
   REG(FDCAN + 0x80) = (1u << 16) | (2u << 4) | (2u << 2) | 3u;
   REG(FDCAN + 0x18) &= ~1u;
-  while (REG(FDCAN + 0x18) & 1u) {}
+  while (REG(FDCAN + 0x18) & 1u) {
+  }
 }
 
 static void can_send(uint32_t id, const uint8_t *data, uint32_t dlc, uint32_t len) {
@@ -137,13 +146,15 @@ static uint32_t flash_test(const uint8_t *d) {
   REG(FLASHC + 0x10) = 0xC3FBu;
   REG(FLASHC + 0x14) = (1u << 1) | (1u << 11); /* PER, BKER, page 0 of bank 2 */
   REG(FLASHC + 0x14) |= 1u << 16;
-  while (REG(FLASHC + 0x10) & (1u << 16)) {}
+  while (REG(FLASHC + 0x10) & (1u << 16)) {
+  }
   REG(FLASHC + 0x14) = 1u; /* PG */
   uint32_t lo = d[1] | d[2] << 8 | d[3] << 16 | (uint32_t)d[4] << 24;
   uint32_t hi = d[5] | d[6] << 8 | d[7] << 16 | (uint32_t)d[8] << 24;
   REG(0x08040000u) = lo;
   REG(0x08040004u) = hi;
-  while (REG(FLASHC + 0x10) & (1u << 16)) {}
+  while (REG(FLASHC + 0x10) & (1u << 16)) {
+  }
   uint32_t sr = REG(FLASHC + 0x10);
   REG(FLASHC + 0x14) = 1u << 31;
   return sr;
@@ -170,11 +181,11 @@ static void dma_test(void) {
   REG(DMA1 + 0x20) = 15u;
   REG(0xE000E100) = 1u << 11; /* ISER: DMA1_Channel1 */
   pin(GPIOA, 4, 0);
-  REG(SPI1 + 4) |= 1u;                             /* RXDMAEN */
-  REG(DMA1 + 0x08) = (1u << 7) | (1u << 1) | 1u;   /* MINC, TCIE, EN */
-  REG(DMA1 + 0x1C) = (1u << 7) | (1u << 4) | 1u;   /* MINC, DIR (memory to SPI), EN */
+  REG(SPI1 + 4) |= 1u;                           /* RXDMAEN */
+  REG(DMA1 + 0x08) = (1u << 7) | (1u << 1) | 1u; /* MINC, TCIE, EN */
+  REG(DMA1 + 0x1C) = (1u << 7) | (1u << 4) | 1u; /* MINC, DIR (memory to SPI), EN */
   const uint32_t t0 = REG(0xE0001004);
-  REG(SPI1 + 4) |= 2u;                             /* TXDMAEN: the transfer starts */
+  REG(SPI1 + 4) |= 2u; /* TXDMAEN: the transfer starts */
   uint32_t sleeps = 0;
   while (!(REG(NVIC_ISPR0) & (1u << 11))) {
     __asm volatile("wfi");
@@ -182,7 +193,8 @@ static void dma_test(void) {
   }
   const uint32_t t1 = REG(0xE0001004);
   const uint32_t isr = REG(DMA1);
-  while (REG(SPI1 + 8) & ((3u << 11) | (1u << 7))) {} /* FTLVL = 0, BSY = 0 */
+  while (REG(SPI1 + 8) & ((3u << 11) | (1u << 7))) {
+  } /* FTLVL = 0, BSY = 0 */
   pin(GPIOA, 4, 1);
   REG(DMA1 + 0x08) &= ~1u;
   REG(DMA1 + 0x1C) &= ~1u;
@@ -193,7 +205,7 @@ static void dma_test(void) {
   REG(NVIC_ICPR0) = 1u << 11;
   const uint32_t cleared = REG(NVIC_ISPR0) & (1u << 11);
   REG(0xE000E180) = 1u << 11; /* ICER */
-  static uint8_t out[64]; /* (static: no memset in this libc-free build) */
+  static uint8_t out[64];     /* (static: no memset in this libc-free build) */
   for (int i = 0; i < 15; ++i) out[i] = dma_rx[i];
   put32(out + 16, t1 - t0);
   put32(out + 20, isr);
@@ -247,8 +259,8 @@ static void cycle_bench(void) {
   static uint8_t out[64];
   uint32_t n[9];
   flush_flash_caches();
-  n[0] = cb_nops256(cyccnt);  /* cold: every line missed */
-  n[1] = cb_nops256(cyccnt);  /* warm: all in the instruction cache */
+  n[0] = cb_nops256(cyccnt); /* cold: every line missed */
+  n[1] = cb_nops256(cyccnt); /* warm: all in the instruction cache */
   flush_flash_caches();
   n[2] = cb_nops1024(cyccnt);
   n[3] = cb_nops1024(cyccnt); /* larger than the cache: missed again */
@@ -256,7 +268,7 @@ static void cycle_bench(void) {
   n[4] = cb_loop(cyccnt, 100);
   n[5] = cb_loop(cyccnt, 100);
   (void)cb_bus(cyccnt, (volatile uint32_t *)(SPI1 + 0x08));
-  n[6] = cb_bus(cyccnt, (volatile uint32_t *)(SPI1 + 0x08)); /* APB2: SPI1_SR */
+  n[6] = cb_bus(cyccnt, (volatile uint32_t *)(SPI1 + 0x08));  /* APB2: SPI1_SR */
   n[7] = cb_bus(cyccnt, (volatile uint32_t *)(GPIOA + 0x10)); /* AHB2: GPIOA_IDR */
   n[8] = REG(FLASHC + 0x00);
   for (int i = 0; i < 9; ++i) put32(out + 4 * i, n[i]);
@@ -302,12 +314,19 @@ int main(void) {
   REG(0xE000EDFC) |= 1u << 24;
   REG(0xE0001004) = 0;
   REG(0xE0001000) |= 1u;
-  pin(GPIOA, 3, 1); pin(GPIOA, 4, 1); pin(GPIOB, 10, 1); pin(GPIOB, 12, 1);
-  gpio_mode(GPIOA, 3, 1); gpio_mode(GPIOA, 4, 1); gpio_mode(GPIOB, 10, 1); gpio_mode(GPIOB, 12, 1);
+  pin(GPIOA, 3, 1);
+  pin(GPIOA, 4, 1);
+  pin(GPIOB, 10, 1);
+  pin(GPIOB, 12, 1);
+  gpio_mode(GPIOA, 3, 1);
+  gpio_mode(GPIOA, 4, 1);
+  gpio_mode(GPIOB, 10, 1);
+  gpio_mode(GPIOB, 12, 1);
   gpio_mode(GPIOB, 11, 0);
   for (int p = 5; p <= 7; ++p) gpio_af(GPIOA, p, 5);
   for (int p = 13; p <= 15; ++p) gpio_af(GPIOB, p, 5);
-  gpio_af(GPIOA, 11, 9); gpio_af(GPIOA, 12, 9);
+  gpio_af(GPIOA, 11, 9);
+  gpio_af(GPIOA, 12, 9);
   REG(SPI1 + 4) = (7u << 8) | (1u << 12);
   REG(SPI1 + 0) = 3u | (1u << 2) | (7u << 3) | (1u << 8) | (1u << 9) | (1u << 6);
   REG(SPI2 + 4) = (7u << 8) | (1u << 12);
@@ -315,8 +334,12 @@ int main(void) {
   REG(0xE000E014) = 169999u;
   REG(0xE000E018) = 0;
   REG(0xE000E010) = 7u;
-  REG(IWDG) = 0xCCCCu; REG(IWDG) = 0x5555u; REG(IWDG + 4) = 3u; REG(IWDG + 8) = 50u;
-  while (REG(IWDG + 0x0C)) {}
+  REG(IWDG) = 0xCCCCu;
+  REG(IWDG) = 0x5555u;
+  REG(IWDG + 4) = 3u;
+  REG(IWDG + 8) = 50u;
+  while (REG(IWDG + 0x0C)) {
+  }
   REG(IWDG) = 0xAAAAu;
   can_init();
   const uint32_t reset_flags = REG(RCC + 0x94) >> 24;
@@ -330,28 +353,41 @@ int main(void) {
   pin(GPIOB, 10, 1);
   for (;;) {
     wait_tick();
-    if (!hang) REG(IWDG) = 0xAAAAu;
-    else for (;;) {}
+    if (!hang)
+      REG(IWDG) = 0xAAAAu;
+    else
+      for (;;) {
+      }
     const uint32_t t0 = REG(0xE0001004);
     uint8_t tx[15] = {0xF5, 0}, rx[15];
-    spi_xfer(SPI1, GPIOA, 4, tx, rx, 2); who[0] = rx[1];
-    spi_xfer(SPI1, GPIOA, 3, tx, rx, 2); who[1] = rx[1];
+    spi_xfer(SPI1, GPIOA, 4, tx, rx, 2);
+    who[0] = rx[1];
+    spi_xfer(SPI1, GPIOA, 3, tx, rx, 2);
+    who[1] = rx[1];
     tx[0] = 0xBB;
     spi_xfer(SPI1, GPIOA, 4, tx, rx, 7);
     for (int i = 0; i < 3; ++i) accel[i] = (int16_t)(rx[1 + 2 * i] << 8 | rx[2 + 2 * i]);
     if (!(REG(GPIOB + 0x10) & (1u << 11)) || ticks == 2) {
       uint8_t atx[24] = {0}, arx[24];
       spi_xfer(SPI2, GPIOB, 12, atx, arx, 24);
-      if (ticks == 2) adc_ack = (uint16_t)(arx[0] << 8 | arx[1]);
-      else adc_frames++;
+      if (ticks == 2)
+        adc_ack = (uint16_t)(arx[0] << 8 | arx[1]);
+      else
+        adc_frames++;
     }
     serve_rx();
     if (ticks % 10 == 0) {
       const uint32_t busy = REG(0xE0001004) - t0;
       uint8_t f[32] = {0};
       for (int i = 0; i < 4; ++i) f[i] = (uint8_t)(ticks >> (8 * i));
-      f[4] = who[0]; f[5] = who[1]; f[6] = (uint8_t)adc_ack; f[7] = (uint8_t)(adc_ack >> 8);
-      for (int i = 0; i < 3; ++i) { f[8 + 2 * i] = (uint8_t)accel[i]; f[9 + 2 * i] = (uint8_t)(accel[i] >> 8); }
+      f[4] = who[0];
+      f[5] = who[1];
+      f[6] = (uint8_t)adc_ack;
+      f[7] = (uint8_t)(adc_ack >> 8);
+      for (int i = 0; i < 3; ++i) {
+        f[8 + 2 * i] = (uint8_t)accel[i];
+        f[9 + 2 * i] = (uint8_t)(accel[i] >> 8);
+      }
       f[14] = (uint8_t)reset_flags;
       for (int i = 0; i < 4; ++i) f[16 + i] = (uint8_t)(adc_frames >> (8 * i));
       for (int i = 0; i < 4; ++i) f[20 + i] = (uint8_t)(busy >> (8 * i));

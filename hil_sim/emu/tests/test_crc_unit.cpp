@@ -13,7 +13,7 @@ using sf::emu::test::wr;
 namespace {
 const uint8_t kCheck[] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
 
-void start(CrcUnit& crc, uint32_t cr, uint32_t pol, uint32_t init) {
+void start(CrcUnit &crc, uint32_t cr, uint32_t pol, uint32_t init) {
   wr(crc, 0x14, pol);
   wr(crc, 0x10, init);
   wr(crc, 0x08, cr | 1u);  // RESET loads INIT
@@ -44,7 +44,7 @@ TEST(CrcUnit, Crc16WordWritesShiftTheMostSignificantByteFirst) {
 TEST(CrcUnit, Crc32WithInputAndOutputReversalAfterReset) {
   VirtualClock clock;
   CrcUnit crc(clock);
-  crc.reset();  // POLYSIZE 32, POL 0x04C11DB7, INIT 0xFFFFFFFF
+  crc.reset();                                // POLYSIZE 32, POL 0x04C11DB7, INIT 0xFFFFFFFF
   wr(crc, 0x08, (1u << 5) | (1u << 7) | 1u);  // REV_IN by byte, REV_OUT, RESET
   for (uint8_t b : kCheck) ASSERT_TRUE(crc.write(0x00, 1, b));
   EXPECT_EQ(rd(crc, 0x00) ^ 0xFFFFFFFFu, 0xCBF43926u);  // CRC-32 (ISO-HDLC)
@@ -84,6 +84,6 @@ TEST(CrcUnit, BackToBackWritesStallTheCoreUntilTheComputationIsDone) {
   rd(crc, 0x00);
   EXPECT_EQ(clock.cycles, 108u);
   uint32_t v = 0;
-  EXPECT_FALSE(crc.read(0x0C, 4, v));  // reserved: reported by the bus
+  EXPECT_FALSE(crc.read(0x0C, 4, v));   // reserved: reported by the bus
   EXPECT_FALSE(crc.write(0x08, 1, 1));  // control registers are 32-bit only
 }

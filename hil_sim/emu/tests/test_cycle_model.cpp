@@ -34,21 +34,21 @@ TEST(CycleModel, IntegerInstructions) {
 TEST(CycleModel, ConditionalBranchesAndLiteralLoads) {
   using sf::emu::thumb_conditional_branch;
   using sf::emu::thumb_literal_load;
-  EXPECT_TRUE(thumb_conditional_branch(0xD0FE, 0));       // beq
-  EXPECT_TRUE(thumb_conditional_branch(0xB108, 0));       // cbz r0
-  EXPECT_TRUE(thumb_conditional_branch(0xF000, 0x8000));  // beq.w
-  EXPECT_FALSE(thumb_conditional_branch(0xE7FE, 0));      // b
-  EXPECT_FALSE(thumb_conditional_branch(0xF000, 0xB800)); // b.w
-  EXPECT_FALSE(thumb_conditional_branch(0xDF00, 0));      // svc
+  EXPECT_TRUE(thumb_conditional_branch(0xD0FE, 0));        // beq
+  EXPECT_TRUE(thumb_conditional_branch(0xB108, 0));        // cbz r0
+  EXPECT_TRUE(thumb_conditional_branch(0xF000, 0x8000));   // beq.w
+  EXPECT_FALSE(thumb_conditional_branch(0xE7FE, 0));       // b
+  EXPECT_FALSE(thumb_conditional_branch(0xF000, 0xB800));  // b.w
+  EXPECT_FALSE(thumb_conditional_branch(0xDF00, 0));       // svc
   uint32_t address = 0;
-  ASSERT_TRUE(thumb_literal_load(0x4802, 0, 0x1C, address));       // ldr r0, [pc, #8]
+  ASSERT_TRUE(thumb_literal_load(0x4802, 0, 0x1C, address));  // ldr r0, [pc, #8]
   EXPECT_EQ(address, 0x28u);
   ASSERT_TRUE(thumb_literal_load(0xF85F, 0x0008, 0x1E, address));  // ldr.w r0, [pc, #-8]
   EXPECT_EQ(address, 0x18u);
   ASSERT_TRUE(thumb_literal_load(0xED9F, 0x0A04, 0x22, address));  // vldr s0, [pc, #16]
   EXPECT_EQ(address, 0x34u);
-  EXPECT_FALSE(thumb_literal_load(0x6808, 0, 0, address));          // ldr r0, [r1]
-  EXPECT_FALSE(thumb_literal_load(0xF8D1, 0x0004, 0, address));     // ldr.w r0, [r1, #4]
+  EXPECT_FALSE(thumb_literal_load(0x6808, 0, 0, address));       // ldr r0, [r1]
+  EXPECT_FALSE(thumb_literal_load(0xF8D1, 0x0004, 0, address));  // ldr.w r0, [r1, #4]
 }
 
 TEST(CycleModel, FloatingPointInstructions) {

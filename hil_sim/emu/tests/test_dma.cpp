@@ -38,7 +38,7 @@ class ScriptedSlave : public SpiSlave {
  public:
   void select(uint64_t) override {}
   void deselect(uint64_t) override {}
-  uint8_t exchange(uint8_t mosi, const SpiLine&, uint64_t now) override {
+  uint8_t exchange(uint8_t mosi, const SpiLine &, uint64_t now) override {
     mosi_seen.push_back(mosi);
     times.push_back(now);
     return static_cast<uint8_t>(0xA0 + times.size());
@@ -61,16 +61,22 @@ struct Rig {
   DmaMux mux{log, pc, [this] { serve(); }};
   Dma dma{clock, mux, log, pc,
           Dma::Hooks{[this] { sync(); }, [this] { serve(); }, [this](unsigned irq) { scs.set_irq_pending(irq); },
-                     [this] { sync(); return std::min(spi1.next_dma_event(), spi2.next_dma_event()); },
+                     [this] {
+                       sync();
+                       return std::min(spi1.next_dma_event(), spi2.next_dma_event());
+                     },
                      [] { return true; }}};
 
   Rig() {
     spi1.set_dma(&dma, kReqSpi1Rx, kReqSpi1Tx);
     spi2.set_dma(&dma, kReqSpi2Rx, kReqSpi2Tx);
     dma.set_memory(&flash, &sram);
-    scs.set_irq_lines([this](unsigned word) { sync(); return dma.lines(word); });
+    scs.set_irq_lines([this](unsigned word) {
+      sync();
+      return dma.lines(word);
+    });
     for (int i = 0; i < 15; ++i) flash[kTxInFlash - kFlashBase + i] = static_cast<uint8_t>(0x10 + i);
-    for (Spi* s : {&spi1, &spi2}) {
+    for (Spi *s : {&spi1, &spi2}) {
       wr(*s, 0x04, kCr2Base);
       wr(*s, 0x00, 3u | (1u << 2) | (3u << 3) | (1u << 8) | (1u << 9) | (1u << 6));  // master, /16, SPE
     }
@@ -275,7 +281,7 @@ TEST(Dma, DmamuxRoutesOnlyTheSelectedRequest) {
   r.clock.cycles += 10 * kByteCycles;
   EXPECT_TRUE(r.slave1.times.empty());
   EXPECT_EQ(rd(r.dma, cndtr(1)), 2u);
-  EXPECT_TRUE(r.slave2.times.empty());  // SPI2 has no DMA requests enabled
+  EXPECT_TRUE(r.slave2.times.empty());         // SPI2 has no DMA requests enabled
   EXPECT_TRUE(r.spi1.write(kSpiDr, 1, 0x33));  // a polled byte on SPI1 stays in its FIFO
   r.clock.cycles += kByteCycles;
   EXPECT_EQ(rd(r.spi1, 0x08) & 1u, 1u);
@@ -301,12 +307,12 @@ TEST(Dma, DmamuxRoutesOnlyTheSelectedRequest) {
 TEST(Dma, CircularModeReloadsTheCount) {
   Rig r;
   const uint64_t t0 = r.start_spi1(3, kCirc);
-  r.clock.cycles = t0 + 5 * kByteCycles;  // TX channel stops after 3, RX wraps after 3
+  r.clock.cycles = t0 + 5 * kByteCycles;       // TX channel stops after 3, RX wraps after 3
   EXPECT_TRUE(r.spi1.write(kSpiDr, 1, 0x66));  // two more bytes, polled (the TX channel is done)
   EXPECT_TRUE(r.spi1.write(kSpiDr, 1, 0x77));
   r.clock.cycles += 2 * kByteCycles;
   EXPECT_NE(r.isr() & tcif(1), 0u);
-  EXPECT_EQ(rd(r.dma, cndtr(1)), 1u);  // 5 items: 3, wrap, 2 more
+  EXPECT_EQ(rd(r.dma, cndtr(1)), 1u);                  // 5 items: 3, wrap, 2 more
   EXPECT_EQ(r.sram[kRxInSram - kSramBase + 1], 0xA5);  // the 5th byte overwrote the 2nd
 }
 
@@ -314,7 +320,8 @@ TEST(Dma, PollingAnUnchangedIsrStallsToTheNextByte) {
   Rig r;
   const uint64_t t0 = r.start_spi1(15, 0);
   rd(r.dma, kIsr);
-  while (!(rd(r.dma, kIsr) & tcif(1))) {}
+  while (!(rd(r.dma, kIsr) & tcif(1))) {
+  }
   EXPECT_EQ(r.clock.cycles, t0 + 15 * kByteCycles);
 }
 
@@ -325,7 +332,7 @@ TEST(Dmamux, OnlyRequestRoutingIsModelled) {
   EXPECT_EQ(rd(r.mux, 0x80), 0u);  // CSR
   EXPECT_EQ(r.log.count(), 0u);
   wr(r.mux, 0x04, kReqSpi1Tx | (1u << 16));  // SE: synchronisation is not modelled
-  wr(r.mux, 0x100, 1u << 16);                 // request generator 0 enabled
+  wr(r.mux, 0x100, 1u << 16);                // request generator 0 enabled
   EXPECT_EQ(r.log.distinct().size(), 2u);
   uint32_t v = 0;
   EXPECT_FALSE(r.mux.read(0x200, 4, v));
@@ -338,7 +345,8 @@ TEST(BoardDma, SleepStopsAtEachByteAndWakesAtTransferComplete) {
   VirtualClock clock;
   std::vector<uint8_t> flash(kFlashSize, 0x5A), sram(kSramSize, 0);
   uint32_t pc = 0;
-  Board board(clock, flash, 1, 0.0, false, pc, [](uint32_t, uint32_t) {}, [] {});
+  Board board(
+      clock, flash, 1, 0.0, false, pc, [](uint32_t, uint32_t) {}, [] {});
   board.dma.set_memory(&flash, &sram);
   wr(board.rcc, 0x60, 1u << 12);  // SPI1EN; DMA1EN/DMAMUX1EN still off
   wr(board.spi1, 0x04, kCr2Base | kRxdmaen | kTxdmaen);
@@ -356,10 +364,10 @@ TEST(BoardDma, SleepStopsAtEachByteAndWakesAtTransferComplete) {
   EXPECT_EQ(board.spi1.bytes(), 0u);  // DMA clock off: no request is served
   EXPECT_EQ(rd(board.dma, cndtr(2)), 15u);
   EXPECT_EQ(board.next_event_cycle(), UINT64_MAX);
-  wr(board.rcc, 0x48, 1u | 4u);  // DMA1EN | DMAMUX1EN
+  wr(board.rcc, 0x48, 1u | 4u);        // DMA1EN | DMAMUX1EN
   wr(board.dmamux, 0x04, kReqSpi1Tx);  // (any DMA access re-raises the pending requests)
   const uint64_t t0 = clock.cycles;
-  EXPECT_EQ(rd(board.dma, cndtr(2)), 11u);  // shift register + 3 bytes in the TX FIFO
+  EXPECT_EQ(rd(board.dma, cndtr(2)), 11u);          // shift register + 3 bytes in the TX FIFO
   EXPECT_EQ(board.next_event_cycle(), UINT64_MAX);  // IRQ 11 not enabled: nothing can wake
   EXPECT_FALSE(board.wake_pending());
   wr(board.scs, 0x100, 1u << 11);  // NVIC ISER: DMA1_Channel1

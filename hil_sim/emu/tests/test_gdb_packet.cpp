@@ -7,7 +7,7 @@
 namespace sf::emu::gdb {
 namespace {
 
-std::vector<PacketReader::Event> feed(PacketReader& r, const std::string& bytes) {
+std::vector<PacketReader::Event> feed(PacketReader &r, const std::string &bytes) {
   std::vector<PacketReader::Event> events;
   for (char c : bytes) {
     const auto e = r.feed(static_cast<uint8_t>(c));
@@ -69,7 +69,9 @@ TEST(GdbPacket, BinaryEscapingRoundTrips) {
   EXPECT_EQ(back, raw);
   EXPECT_FALSE(unescape_binary("abc}", back));  // dangling escape
   // frame() escapes, so a reply with '#' in it cannot end the packet early
-  EXPECT_EQ(frame("a#b").substr(0, 5), "$a}\x03" "b");
+  EXPECT_EQ(frame("a#b").substr(0, 5),
+            "$a}\x03"
+            "b");
 }
 
 TEST(GdbPacket, HexHelpers) {

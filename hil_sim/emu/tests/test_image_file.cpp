@@ -21,7 +21,7 @@ using sf::emu::kFlashSize;
 
 namespace {
 // An image as tools/flash leaves it (the write-back replaces an existing image).
-void put_image(const fs::path& path, uint8_t fill) {
+void put_image(const fs::path &path, uint8_t fill) {
   std::ofstream(path, std::ios::binary) << std::string(kFlashSize, static_cast<char>(fill));
 }
 
@@ -42,7 +42,7 @@ TEST(ImageFile, WritesThroughTheSymlinkAndLeavesNoTemporaryFile) {
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_EQ(sf::emu::read_image_file(real.string())[1234], 0x22);
   int files = 0;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) files += e.is_regular_file() && !e.is_symlink() ? 1 : 0;
+  for (const auto &e : fs::recursive_directory_iterator(dir)) files += e.is_regular_file() && !e.is_symlink() ? 1 : 0;
   EXPECT_EQ(files, 1);  // only real.img
   EXPECT_THROW(sf::emu::write_image_file((dir / "missing" / "x.img").string(), {}), sf::emu::EmuError);
   fs::remove_all(dir);

@@ -16,8 +16,7 @@ namespace {
 const SpiLine kMode3{3, 1.0e6};
 const SpiLine kMode1{1, 10.0e6};
 
-std::vector<uint8_t> transfer(SpiSlave& s, VirtualClock& clock, const std::vector<uint8_t>& tx,
-                              const SpiLine& line) {
+std::vector<uint8_t> transfer(SpiSlave &s, VirtualClock &clock, const std::vector<uint8_t> &tx, const SpiLine &line) {
   std::vector<uint8_t> rx;
   s.select(clock.cycles);
   for (uint8_t b : tx) rx.push_back(s.exchange(b, line, clock.cycles));
@@ -25,8 +24,10 @@ std::vector<uint8_t> transfer(SpiSlave& s, VirtualClock& clock, const std::vecto
   return rx;
 }
 
-uint8_t mpu_read(Mpu9250& m, VirtualClock& c, uint8_t reg) { return transfer(m, c, {uint8_t(reg | 0x80), 0}, kMode3)[1]; }
-void mpu_write(Mpu9250& m, VirtualClock& c, uint8_t reg, uint8_t v) { transfer(m, c, {reg, v}, kMode3); }
+uint8_t mpu_read(Mpu9250 &m, VirtualClock &c, uint8_t reg) {
+  return transfer(m, c, {uint8_t(reg | 0x80), 0}, kMode3)[1];
+}
+void mpu_write(Mpu9250 &m, VirtualClock &c, uint8_t reg, uint8_t v) { transfer(m, c, {reg, v}, kMode3); }
 
 Mpu9250Params exact_mpu() {
   Mpu9250Params p;
@@ -37,7 +38,7 @@ Mpu9250Params exact_mpu() {
   return p;
 }
 
-std::array<int16_t, 7> burst(Mpu9250& m, VirtualClock& c) {
+std::array<int16_t, 7> burst(Mpu9250 &m, VirtualClock &c) {
   std::vector<uint8_t> tx(15, 0);
   tx[0] = 0x3B | 0x80;
   const auto rx = transfer(m, c, tx, kMode3);
@@ -46,7 +47,7 @@ std::array<int16_t, 7> burst(Mpu9250& m, VirtualClock& c) {
   return w;
 }
 
-void configure_fast(Mpu9250& m, VirtualClock& c) {
+void configure_fast(Mpu9250 &m, VirtualClock &c) {
   mpu_write(m, c, 0x1A, 0x01);  // DLPF 184 Hz, 1 kHz
   mpu_write(m, c, 0x1B, 0x18);  // +-2000 dps
   mpu_write(m, c, 0x1C, 0x18);  // +-16 g
@@ -109,8 +110,8 @@ TEST(Mpu9250, ScaleFollowsFullScaleSetting) {
   configure_fast(m, c);
   c.cycles += 170'000 * 5;
   w = burst(m, c);
-  EXPECT_EQ(w[2], 2048);   // +-16 g
-  EXPECT_EQ(w[4], 1640);   // +-2000 dps: 16.4 LSB/dps
+  EXPECT_EQ(w[2], 2048);  // +-16 g
+  EXPECT_EQ(w[4], 1640);  // +-2000 dps: 16.4 LSB/dps
   EXPECT_EQ(w[6], -3280);
 }
 
@@ -178,15 +179,19 @@ TEST(Mpu9250, DataUpdateAtOutputRateAndStuckInjection) {
 namespace {
 std::vector<uint8_t> adc_frame(uint16_t cmd, std::vector<uint16_t> data, bool with_crc) {
   std::vector<uint8_t> f;
-  auto put = [&f](uint16_t v) { f.push_back(uint8_t(v >> 8)); f.push_back(uint8_t(v)); f.push_back(0); };
+  auto put = [&f](uint16_t v) {
+    f.push_back(uint8_t(v >> 8));
+    f.push_back(uint8_t(v));
+    f.push_back(0);
+  };
   put(cmd);
   for (uint16_t d : data) put(d);
   if (with_crc) put(crc16_ccitt(f.data(), f.size()));
   f.resize(24, 0);
   return f;
 }
-uint16_t word16(const std::vector<uint8_t>& rx, size_t word) { return uint16_t(rx[3 * word] << 8 | rx[3 * word + 1]); }
-int32_t code24(const std::vector<uint8_t>& rx, size_t word) {
+uint16_t word16(const std::vector<uint8_t> &rx, size_t word) { return uint16_t(rx[3 * word] << 8 | rx[3 * word + 1]); }
+int32_t code24(const std::vector<uint8_t> &rx, size_t word) {
   const uint32_t u = uint32_t(rx[3 * word]) << 16 | uint32_t(rx[3 * word + 1]) << 8 | rx[3 * word + 2];
   return int32_t(u ^ 0x800000u) - 0x800000;
 }
@@ -212,9 +217,9 @@ TEST(Ads131m06, ResetAcknowledgeAndOutputCrc) {
 TEST(Ads131m06, RegisterWriteReadAndInputCrc) {
   VirtualClock c;
   Ads131m06 a(c, 1);
-  transfer(a, c, adc_frame(0x6000 | (2 << 7), {0x1110}, true), kMode1);  // WREG MODE
+  transfer(a, c, adc_frame(0x6000 | (2 << 7), {0x1110}, true), kMode1);      // WREG MODE
   auto rx = transfer(a, c, adc_frame(0xA000 | (2 << 7), {}, true), kMode1);  // RREG MODE
-  EXPECT_EQ(word16(rx, 0), 0x4000 | (2 << 7));                                // WREG ack
+  EXPECT_EQ(word16(rx, 0), 0x4000 | (2 << 7));                               // WREG ack
   rx = transfer(a, c, adc_frame(0, {}, true), kMode1);
   EXPECT_EQ(word16(rx, 0), 0x1110);  // RESET flag cleared by the write
   // Input CRC is now enabled: a command with a bad CRC is not executed and STATUS says so.

@@ -23,7 +23,7 @@ class EchoSlave : public SpiSlave {
  public:
   void select(uint64_t) override { ++selects; }
   void deselect(uint64_t) override {}
-  uint8_t exchange(uint8_t mosi, const SpiLine& line, uint64_t now) override {
+  uint8_t exchange(uint8_t mosi, const SpiLine &line, uint64_t now) override {
     last_mode = line.mode;
     times.push_back(now);
     return static_cast<uint8_t>(~mosi);
@@ -45,8 +45,8 @@ TEST(SysTick, CountFlagEveryReloadPeriodAndPending) {
   c.cycles += 1;
   EXPECT_TRUE(rd(scs, 0x010) & (1u << 16));
   EXPECT_FALSE(rd(scs, 0x010) & (1u << 16));  // cleared by the read
-  EXPECT_TRUE(rd(scs, 0xD04) & (1u << 26));    // PENDSTSET
-  wr(scs, 0xD04, 1u << 25);                     // PENDSTCLR
+  EXPECT_TRUE(rd(scs, 0xD04) & (1u << 26));   // PENDSTSET
+  wr(scs, 0xD04, 1u << 25);                   // PENDSTCLR
   EXPECT_FALSE(rd(scs, 0xD04) & (1u << 26));
   EXPECT_EQ(scs.systick().next_interrupt_cycle(), 340'000u);
   c.cycles = 200'000;
@@ -91,7 +91,7 @@ TEST(Iwdg, ExpiresAfterReloadTimesPrescalerOnLsi) {
   EXPECT_EQ(dog.expiry_cycle(), UINT64_MAX);
   wr(dog, 0x00, 0xCCCC);
   wr(dog, 0x00, 0x5555);
-  wr(dog, 0x04, 3);   // /32: 1 ms per count
+  wr(dog, 0x04, 3);  // /32: 1 ms per count
   wr(dog, 0x08, 50);
   EXPECT_NE(rd(dog, 0x0C), 0u);  // update in progress
   c.cycles += 170'000;
@@ -142,9 +142,9 @@ struct SpiRig {
 
 TEST(Spi, ByteTimeFromBaudRateAndFifoFlags) {
   SpiRig rig(3);  // /16
-  VirtualClock& c = rig.c;
-  Spi& spi = rig.spi;
-  EchoSlave& slave = rig.slave;
+  VirtualClock &c = rig.c;
+  Spi &spi = rig.spi;
+  EchoSlave &slave = rig.slave;
   EXPECT_TRUE(spi.write(0x0C, 1, 0x5A));
   const uint32_t busy_sr = rd(spi, 0x08);  // (one read: a second one would wait for the byte)
   EXPECT_TRUE(busy_sr & (1u << 7));        // BSY
@@ -155,8 +155,8 @@ TEST(Spi, ByteTimeFromBaudRateAndFifoFlags) {
   EXPECT_TRUE(slave.times.empty());
   c.cycles += 1;  // 8 bits * 16 = 128 cycles
   sr = rd(spi, 0x08);
-  EXPECT_TRUE(sr & 1u);                 // RXNE
-  EXPECT_EQ((sr >> 9) & 3u, 1u);        // FRLVL: one byte
+  EXPECT_TRUE(sr & 1u);           // RXNE
+  EXPECT_EQ((sr >> 9) & 3u, 1u);  // FRLVL: one byte
   uint32_t v = 0;
   EXPECT_TRUE(spi.read(0x0C, 1, v));
   EXPECT_EQ(v, 0xA5u);
@@ -165,8 +165,8 @@ TEST(Spi, ByteTimeFromBaudRateAndFifoFlags) {
 
 TEST(Spi, PollingAnUnchangedStatusStallsToTheNextChange) {
   SpiRig rig(7);  // /256
-  VirtualClock& c = rig.c;
-  Spi& spi = rig.spi;
+  VirtualClock &c = rig.c;
+  Spi &spi = rig.spi;
   EXPECT_TRUE(spi.write(0x0C, 1, 0x01));
   const uint64_t start = c.cycles;
   rd(spi, 0x08);
@@ -245,7 +245,7 @@ TEST(FlashCtrl, PowerCutLeavesTheRunningOperationUndefinedAndTheRestIntact) {
   FlashCtrl f(c, flash, [](uint32_t, uint32_t) {});
   wr(f, 0x08, 0x45670123u);
   wr(f, 0x08, 0xCDEF89ABu);
-  EXPECT_FALSE(f.power_cut(1));  // nothing runs: nothing changes
+  EXPECT_FALSE(f.power_cut(1));                     // nothing runs: nothing changes
   wr(f, 0x14, (1u << 1) | (1u << 11) | (5u << 3));  // erase bank 2 page 5
   wr(f, 0x14, rd(f, 0x14) | (1u << 16));
   c.cycles += 170'000 * 10;  // halfway through the 22 ms
@@ -296,7 +296,7 @@ CanFdFrame frame(uint32_t id, uint8_t len, uint64_t t_ns) {
   f.t_ns = t_ns;
   return f;
 }
-void can_online(FdCan& can, FdCanRam& ram) {
+void can_online(FdCan &can, FdCanRam &ram) {
   wr(can, 0x18, 1);
   wr(can, 0x18, 3);
   wr(can, 0x18, 3 | (1u << 8) | (1u << 9));
@@ -334,8 +334,8 @@ TEST(FdCan, FiltersFifoFillAndMessageLost) {
   EXPECT_EQ(rd(can, 0x90) & 0xFu, 2u);
   EXPECT_EQ(can.rx_rejected, 1u);
   EXPECT_EQ((rd(ram, 0x0B0) >> 18) & 0x7FFu, 0x071u);
-  EXPECT_EQ((rd(ram, 0x0B4) >> 16) & 0xFu, 8u);         // DLC
-  EXPECT_EQ((rd(ram, 0x0B4 + 72) >> 16) & 0xFu, 9u);    // 12 bytes: DLC 9
+  EXPECT_EQ((rd(ram, 0x0B4) >> 16) & 0xFu, 8u);       // DLC
+  EXPECT_EQ((rd(ram, 0x0B4 + 72) >> 16) & 0xFu, 9u);  // 12 bytes: DLC 9
   EXPECT_EQ(rd(ram, 0x0B8) & 0xFFu, 0x71u);
   for (int i = 0; i < 3; ++i) can.push_rx(frame(0x031 + 0x10 * i, 8, 6000 + i));  // id & 0xF == 1
   c.cycles = ns_to_cycles(10000);
@@ -347,7 +347,7 @@ TEST(FdCan, FiltersFifoFillAndMessageLost) {
   EXPECT_EQ(can.rx_lost, 2u);
   wr(can, 0x94, (s >> 8) & 3u);  // acknowledge one element
   EXPECT_EQ(rd(can, 0x90) & 0xFu, 2u);
-  wr(can, 0x50, 1u << 2);        // clear IR.RF0L
+  wr(can, 0x50, 1u << 2);  // clear IR.RF0L
   EXPECT_FALSE(rd(can, 0x90) & (1u << 25));
 }
 
@@ -365,14 +365,14 @@ TEST(FdCan, TransmitFifoLeavesAfterWireTime) {
   EXPECT_EQ(rd(can, 0xC4) & 7u, 2u);  // one buffer pending
   can.advance();
   EXPECT_TRUE(can.tx_out.empty());  // still on the wire
-  c.cycles += 170 * 200;      // 200 us: enough for a 48-byte FD frame at 1/5 Mbit/s
+  c.cycles += 170 * 200;            // 200 us: enough for a 48-byte FD frame at 1/5 Mbit/s
   can.advance();
   ASSERT_EQ(can.tx_out.size(), 1u);
   EXPECT_EQ(can.tx_out[0].id, 0x021u);
   EXPECT_EQ(can.tx_out[0].len, 48);
   EXPECT_EQ(can.tx_out[0].flags, kCanFdFlagFdf | kCanFdFlagBrs);
   EXPECT_EQ(can.tx_out[0].data[5], 5);
-  EXPECT_GT(can.tx_out[0].t_ns, 90'000u);   // ~ 20 bits at 1 Mbit/s + ~430 bits at 5 Mbit/s
+  EXPECT_GT(can.tx_out[0].t_ns, 90'000u);  // ~ 20 bits at 1 Mbit/s + ~430 bits at 5 Mbit/s
   EXPECT_LT(can.tx_out[0].t_ns, 140'000u);
   EXPECT_EQ(rd(can, 0xC4) & 7u, 3u);
   EXPECT_TRUE(rd(can, 0xD4) & (1u << put));  // TXBTO

@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 constexpr uint64_t kMs = 1'000'000;
 
-std::string flash_probe(const std::string& name) {
+std::string flash_probe(const std::string &name) {
   const fs::path dir = fs::temp_directory_path() / "sf_emu_tests";
   fs::create_directories(dir);
   const fs::path image = dir / (name + ".img");
@@ -29,25 +29,25 @@ std::string flash_probe(const std::string& name) {
   return image.string();
 }
 
-std::vector<CanFdFrame> drain(FootMcu& mcu) {
+std::vector<CanFdFrame> drain(FootMcu &mcu) {
   std::vector<CanFdFrame> out;
   CanFdFrame f;
   while (mcu.pop_tx(f)) out.push_back(f);
   return out;
 }
 
-std::vector<CanFdFrame> run(FootMcu& mcu, uint64_t until_ns, uint64_t step_ns = 100'000) {
+std::vector<CanFdFrame> run(FootMcu &mcu, uint64_t until_ns, uint64_t step_ns = 100'000) {
   std::vector<CanFdFrame> out;
   for (uint64_t t = mcu.now_ns() + step_ns; t <= until_ns; t += step_ns) {
     mcu.run_until(t);
-    for (const auto& f : drain(mcu)) out.push_back(f);
+    for (const auto &f : drain(mcu)) out.push_back(f);
   }
   return out;
 }
 
-std::vector<CanFdFrame> with_id(const std::vector<CanFdFrame>& frames, uint32_t id) {
+std::vector<CanFdFrame> with_id(const std::vector<CanFdFrame> &frames, uint32_t id) {
   std::vector<CanFdFrame> out;
-  for (const auto& f : frames) {
+  for (const auto &f : frames) {
     if (f.id == id) out.push_back(f);
   }
   return out;
@@ -66,7 +66,7 @@ CanFdFrame command(uint8_t code, uint64_t t_ns) {
 
 // Boots the probe for 20 ms, sends it one command and returns the frames with reply_id
 // of the next 5 ms.
-std::vector<CanFdFrame> command_reply(FootMcu& mcu, uint8_t code, uint32_t reply_id) {
+std::vector<CanFdFrame> command_reply(FootMcu &mcu, uint8_t code, uint32_t reply_id) {
   run(mcu, 20 * kMs);
   mcu.push_rx(command(code, 20 * kMs));
   return with_id(run(mcu, 25 * kMs), reply_id);
@@ -83,14 +83,14 @@ TEST(ProbeFirmware, BootsIdentifiesSensorsAndStreams) {
   FootMcu mcu(flash_probe("boot"), quiet());
   const auto frames = with_id(run(mcu, 205 * kMs), 0x7A0);
   ASSERT_GE(frames.size(), 19u);
-  const CanFdFrame& f = frames.back();
+  const CanFdFrame &f = frames.back();
   EXPECT_EQ(f.len, 32);
   EXPECT_EQ(f.flags, kCanFdFlagFdf | kCanFdFlagBrs);
-  EXPECT_EQ(f.data[4], 0x71);  // sole WHO_AM_I
-  EXPECT_EQ(f.data[5], 0x71);  // shank WHO_AM_I
+  EXPECT_EQ(f.data[4], 0x71);                     // sole WHO_AM_I
+  EXPECT_EQ(f.data[5], 0x71);                     // shank WHO_AM_I
   EXPECT_EQ(f.data[6] | f.data[7] << 8, 0xFF26);  // ADC reset acknowledge
   const int16_t accel_z = static_cast<int16_t>(f.data[12] | f.data[13] << 8);
-  EXPECT_NEAR(accel_z, 16384, 400);  // 1 g at +-2 g full scale, plus bias and noise
+  EXPECT_NEAR(accel_z, 16384, 400);    // 1 g at +-2 g full scale, plus bias and noise
   EXPECT_EQ(f.data[14] & 0x0C, 0x0C);  // RCC_CSR after power-on: PINRSTF | BORRSTF
   // One status frame per 10 ms of virtual time, and the ADC read at its 1 kHz DRDY.
   EXPECT_EQ((frames[10].t_ns - frames[0].t_ns), 100 * kMs);
@@ -123,7 +123,7 @@ TEST(ProbeFirmware, HungFirmwareIsResetByTheWatchdog) {
   FootMcu mcu(flash_probe("watchdog"), quiet());
   auto all = run(mcu, 50 * kMs);
   mcu.push_rx(command(0xDE, 50 * kMs));  // the probe stops kicking the IWDG
-  for (const auto& f : run(mcu, 200 * kMs)) all.push_back(f);
+  for (const auto &f : run(mcu, 200 * kMs)) all.push_back(f);
   const auto frames = with_id(all, 0x7A0);
   EXPECT_EQ(mcu.counters().watchdog_resets, 1u);
   // Silence from the hang until the reset ~51 ms later (RLR 50 at 1 ms per count), then the
@@ -174,7 +174,7 @@ TEST(ProbeFirmware, SpiDmaTransferWakesWfiAtTransferComplete) {
   FootMcu mcu(flash_probe("dma"), quiet());
   const auto reply = command_reply(mcu, 0xD3, 0x7A3);
   ASSERT_EQ(reply.size(), 1u);
-  const uint8_t* d = reply[0].data.data();
+  const uint8_t *d = reply[0].data.data();
   auto u32 = [d](int at) { return static_cast<uint32_t>(d[at] | d[at + 1] << 8 | d[at + 2] << 16 | d[at + 3] << 24); };
   EXPECT_EQ(d[1], 0x71);  // WHO_AM_I, moved into SRAM by DMA1 channel 1
   // Woken at the last byte's completion: 15 bytes of 8 x 256 cycles, plus the few cycles
@@ -218,7 +218,7 @@ TEST(ProbeFirmware, FetchFromThePeripheralRegionIsAFault) {
 TEST(ProbeFirmware, DmaTransfersAreTheSameWhateverTheQuantum) {
   const std::string image = flash_probe("dma_determinism");
   FootMcu a(image, quiet()), b(image, quiet());
-  for (FootMcu* m : {&a, &b}) {  // bit errors on both buses: their shared generator's order shows
+  for (FootMcu *m : {&a, &b}) {  // bit errors on both buses: their shared generator's order shows
     m->inject_spi_bit_errors(SpiBus::spi1_imus, 0.01);
     m->inject_spi_bit_errors(SpiBus::spi2_adc, 0.01);
   }
@@ -226,8 +226,8 @@ TEST(ProbeFirmware, DmaTransfersAreTheSameWhateverTheQuantum) {
   for (int i = 0; i < 3; ++i) {
     a.push_rx(command(0xD3, a.now_ns()));
     b.push_rx(command(0xD3, b.now_ns()));
-    for (const auto& f : run(a, a.now_ns() + 3 * kMs, 100'000)) fa.push_back(f);
-    for (const auto& f : run(b, b.now_ns() + 3 * kMs, 7'000)) fb.push_back(f);
+    for (const auto &f : run(a, a.now_ns() + 3 * kMs, 100'000)) fa.push_back(f);
+    for (const auto &f : run(b, b.now_ns() + 3 * kMs, 7'000)) fb.push_back(f);
   }
   EXPECT_EQ(with_id(fa, 0x7A3).size(), 3u);
   ASSERT_EQ(fa.size(), fb.size());

@@ -26,7 +26,7 @@ constexpr int kTrial = phase(proto::ImagePhase::kTrial), kConfirmed = phase(prot
               kReverted = phase(proto::ImagePhase::kReverted);
 constexpr uint32_t kChunk = SF_FW_UPDATE_DATA_LENGTH_MAX, kWindow = 2;
 
-uint32_t crc32(const std::vector<uint8_t>& data) {
+uint32_t crc32(const std::vector<uint8_t> &data) {
   uint32_t crc = 0xFFFFFFFFu;
   for (uint8_t b : data) {
     crc ^= b;
@@ -36,7 +36,7 @@ uint32_t crc32(const std::vector<uint8_t>& data) {
 }
 }  // namespace
 
-const char* result_name(Result r) {
+const char *result_name(Result r) {
   switch (r) {
     case Result::ok: return "ok";
     case Result::refused: return "refused";
@@ -46,13 +46,13 @@ const char* result_name(Result r) {
   return "?";
 }
 
-UpdateHost::UpdateHost(FootMcu& mcu) : mcu_(mcu), t_ns_(mcu.now_ns()) {}
+UpdateHost::UpdateHost(FootMcu &mcu) : mcu_(mcu), t_ns_(mcu.now_ns()) {}
 
 void UpdateHost::receive() {
   CanFdFrame f;
   while (mcu_.pop_tx(f)) {
     double v[SF_MSG_MAX_SIGNALS];
-    const sf_msg_info_t* info = nullptr;
+    const sf_msg_info_t *info = nullptr;
     if (sf_frame_decode(&rx_, f.id, f.data.data(), f.len, &info, v, nullptr) != SF_FRAME_OK) continue;
     if (f.id == kHeartbeat) {
       const auto m = proto::Heartbeat::from_values(v);
@@ -86,7 +86,7 @@ void UpdateHost::step_ms(uint32_t ms) {
   }
 }
 
-void UpdateHost::send(uint32_t id, const double* values) {
+void UpdateHost::send(uint32_t id, const double *values) {
   CanFdFrame f;
   f.id = id;
   f.flags = kCanFdFlagFdf | kCanFdFlagBrs;
@@ -96,7 +96,7 @@ void UpdateHost::send(uint32_t id, const double* values) {
   mcu_.push_rx(f);
 }
 
-void UpdateHost::send_chunk(uint32_t offset, const uint8_t* data, uint8_t len) {
+void UpdateHost::send_chunk(uint32_t offset, const uint8_t *data, uint8_t len) {
   proto::FwUpdateData m;
   m.offset = offset;
   m.length = len;
@@ -125,7 +125,7 @@ void UpdateHost::control(proto::FwOp op, uint32_t size, uint32_t crc) {
 
 void UpdateHost::confirm() { control(proto::FwOp::kConfirm); }
 
-bool UpdateHost::wait_status(double timeout_s, const std::function<bool(const Status&)>& pred) {
+bool UpdateHost::wait_status(double timeout_s, const std::function<bool(const Status &)> &pred) {
   const uint64_t seq = st_.seq;
   for (double end = now_s() + timeout_s; now_s() < end; step_ms()) {
     if (st_.seq != seq && pred(st_)) return true;
@@ -133,7 +133,7 @@ bool UpdateHost::wait_status(double timeout_s, const std::function<bool(const St
   return false;
 }
 
-bool UpdateHost::wait_heartbeat(double timeout_s, const std::function<bool(const Heartbeat&)>& pred) {
+bool UpdateHost::wait_heartbeat(double timeout_s, const std::function<bool(const Heartbeat &)> &pred) {
   const uint64_t seq = hb_seq_;
   for (double end = now_s() + timeout_s; now_s() < end; step_ms()) {
     if (hb_seq_ != seq && pred(hb_)) return true;
@@ -141,9 +141,9 @@ bool UpdateHost::wait_heartbeat(double timeout_s, const std::function<bool(const
   return false;
 }
 
-Result UpdateHost::update(const std::vector<uint8_t>& image, uint32_t build_id, bool confirm_new) {
+Result UpdateHost::update(const std::vector<uint8_t> &image, uint32_t build_id, bool confirm_new) {
   stage_ = "heartbeat";
-  if (!wait_heartbeat(2.0, [](const Heartbeat&) { return true; })) return Result::no_answer;
+  if (!wait_heartbeat(2.0, [](const Heartbeat &) { return true; })) return Result::no_answer;
   if (hb_.phase == kTrial) {  // on trial: confirm it first, or begin is refused
     confirm();
     step_ms(20);
@@ -151,7 +151,7 @@ Result UpdateHost::update(const std::vector<uint8_t>& image, uint32_t build_id, 
   const uint32_t size = static_cast<uint32_t>(image.size());
   control(proto::FwOp::kBegin, size, crc32(image));
   stage_ = "begin";
-  if (!wait_status(size / 2048.0 * 0.03 + 1.0, [](const Status& s) { return s.state != kErasing; }))
+  if (!wait_status(size / 2048.0 * 0.03 + 1.0, [](const Status &s) { return s.state != kErasing; }))
     return Result::no_answer;
   if (st_.state != kReceiving) return last_error_ = st_.error, Result::refused;
   stage_ = "transfer";
@@ -169,7 +169,8 @@ Result UpdateHost::update(const std::vector<uint8_t>& image, uint32_t build_id, 
       if (st_.state == kError) return last_error_ = st_.error, Result::refused;
       if (st_.state != kReceiving) return Result::no_answer;
       if (st_.next_offset > acked) acked = st_.next_offset, progress_s = now_s();
-      if (st_.error == static_cast<uint32_t>(proto::FwError::kBadOffset)) sent = acked;  // a chunk was lost: from the foot's NextOffset
+      if (st_.error == static_cast<uint32_t>(proto::FwError::kBadOffset))
+        sent = acked;  // a chunk was lost: from the foot's NextOffset
     }
     if (now_s() - progress_s > 0.2) {
       if (now_s() - progress_s > 1.0) return Result::no_answer;
@@ -178,22 +179,23 @@ Result UpdateHost::update(const std::vector<uint8_t>& image, uint32_t build_id, 
   }
   control(proto::FwOp::kCommit);
   stage_ = "commit";
-  if (!wait_status(2.0, [](const Status& s) { return s.state == kVerified || s.state == kError; }))
+  if (!wait_status(2.0, [](const Status &s) { return s.state == kVerified || s.state == kError; }))
     return Result::no_answer;
   if (st_.state != kVerified) return last_error_ = st_.error, Result::refused;
   control(proto::FwOp::kInstall);
   stage_ = "install";
-  if (!wait_status(1.0, [](const Status& s) { return s.state == kInstalling || s.state == kError; }))
+  if (!wait_status(1.0, [](const Status &s) { return s.state == kInstalling || s.state == kError; }))
     return Result::no_answer;
   if (st_.state != kInstalling) return last_error_ = st_.error, Result::refused;
-  if (!wait_heartbeat(30.0, [](const Heartbeat& h) { return h.phase == kTrial || h.phase == kConfirmed || h.phase == kReverted; }))
+  if (!wait_heartbeat(
+          30.0, [](const Heartbeat &h) { return h.phase == kTrial || h.phase == kConfirmed || h.phase == kReverted; }))
     return Result::no_answer;
   stage_ = "new image";
   if (hb_.build_id != build_id) return Result::not_up;
   if (!confirm_new) return hb_.phase == kTrial ? Result::ok : Result::not_up;
   if (hb_.phase == kTrial) {
     confirm();
-    if (!wait_heartbeat(2.0, [](const Heartbeat& h) { return h.phase == kConfirmed; })) return Result::not_up;
+    if (!wait_heartbeat(2.0, [](const Heartbeat &h) { return h.phase == kConfirmed; })) return Result::not_up;
   }
   return Result::ok;
 }

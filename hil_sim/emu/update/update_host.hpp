@@ -27,25 +27,25 @@ struct Heartbeat {
 };
 
 enum class Result { ok, refused, no_answer, not_up };
-const char* result_name(Result r);
+const char *result_name(Result r);
 
 class UpdateHost {
  public:
-  explicit UpdateHost(FootMcu& mcu);
+  explicit UpdateHost(FootMcu &mcu);
   // Called after every 1 ms step (the sweep restores a cut power there).
-  std::function<void(UpdateHost&)> on_step;
+  std::function<void(UpdateHost &)> on_step;
 
   void step_ms(uint32_t ms = 1);
   double now_s() const { return static_cast<double>(t_ns_) * 1e-9; }
-  const Heartbeat& heartbeat() const { return hb_; }
+  const Heartbeat &heartbeat() const { return hb_; }
   // Waits up to timeout_s for a heartbeat sent after now that satisfies pred.
-  bool wait_heartbeat(double timeout_s, const std::function<bool(const Heartbeat&)>& pred);
+  bool wait_heartbeat(double timeout_s, const std::function<bool(const Heartbeat &)> &pred);
   void confirm();
   // The whole update of image (application bytes from the slot's start, build ID build_id);
   // with confirm false it ends when the new image runs on trial (not confirmed).
-  Result update(const std::vector<uint8_t>& image, uint32_t build_id, bool confirm = true);
+  Result update(const std::vector<uint8_t> &image, uint32_t build_id, bool confirm = true);
   uint32_t last_error() const { return last_error_; }
-  const char* stage() const { return stage_; }  // where the last update() was
+  const char *stage() const { return stage_; }  // where the last update() was
 
  private:
   struct Status {
@@ -53,13 +53,13 @@ class UpdateHost {
     uint32_t next_offset = 0, error = 0;
     uint64_t seq = 0;
   };
-  void send(uint32_t id, const double* values);  // physical values, DBC order
-  void send_chunk(uint32_t offset, const uint8_t* data, uint8_t len);
+  void send(uint32_t id, const double *values);  // physical values, DBC order
+  void send_chunk(uint32_t offset, const uint8_t *data, uint8_t len);
   void control(sf::proto::FwOp op, uint32_t size = 0, uint32_t crc = 0);
-  bool wait_status(double timeout_s, const std::function<bool(const Status&)>& pred);
+  bool wait_status(double timeout_s, const std::function<bool(const Status &)> &pred);
   void receive();
 
-  FootMcu& mcu_;
+  FootMcu &mcu_;
   uint64_t t_ns_ = 0;
   uint8_t counters_[0x800] = {};
   sf_frame_rx_t rx_{};
@@ -67,7 +67,7 @@ class UpdateHost {
   uint64_t hb_seq_ = 0;
   Status st_;
   uint32_t last_error_ = 0;
-  const char* stage_ = "";
+  const char *stage_ = "";
 };
 
 }  // namespace sf::emu::update

@@ -38,7 +38,7 @@ namespace {
 
 constexpr uint32_t kSlot = 0x8000, kDescSize = kSlot + 0x40 + 0x10, kDescBuild = kSlot + 0x40 + 0x18;
 
-uint32_t le32(const std::vector<uint8_t>& b, uint32_t at) {
+uint32_t le32(const std::vector<uint8_t> &b, uint32_t at) {
   return b[at] | (b[at + 1] << 8) | (b[at + 2] << 16) | (static_cast<uint32_t>(b[at + 3]) << 24);
 }
 
@@ -47,7 +47,7 @@ struct Release {
   uint32_t build_id = 0;
 };
 
-Release release_of(const std::string& image_path) {
+Release release_of(const std::string &image_path) {
   std::ifstream in(image_path, std::ios::binary);
   std::vector<uint8_t> img((std::istreambuf_iterator<char>(in)), {});
   if (img.size() != 512 * 1024) throw std::runtime_error(image_path + ": not a 512 KiB flash image");
@@ -74,15 +74,15 @@ struct Marks {
 };
 
 enum class Phase { transfer, install, first_boot, revert, bootloader };
-const char* phase_name(Phase p) {
-  static const char* names[] = {"transfer", "install", "first_boot", "revert", "bootloader"};
+const char *phase_name(Phase p) {
+  static const char *names[] = {"transfer", "install", "first_boot", "revert", "bootloader"};
   return names[static_cast<int>(p)];
 }
 
 struct Cut {
   Phase phase;
-  uint64_t op = 0;   // cut at this flash operation (0: by time)
-  double t_s = 0;    // ... or at this virtual time
+  uint64_t op = 0;  // cut at this flash operation (0: by time)
+  double t_s = 0;   // ... or at this virtual time
 };
 
 struct Outcome {
@@ -90,19 +90,19 @@ struct Outcome {
   Result again = Result::ok;
   uint32_t again_error = 0;
   int phase_after = -1;
-  const char* stage = "";
+  const char *stage = "";
 };
 
 // The revert flow: the new image never confirms (its sole IMU is dead) and is reset every
 // 1.5 s, as a watchdog would; the bootloader swaps the old one back after three trials.
-bool run_revert(UpdateHost& host, FootMcu& mcu, const Release& next, Marks* marks) {
+bool run_revert(UpdateHost &host, FootMcu &mcu, const Release &next, Marks *marks) {
   mcu.inject_imu_wrong_id(sf::emu::Imu::sole, 0x70);
   if (host.update(next.app, next.build_id, false) != Result::ok) return false;
   if (marks) marks->ops_trials = mcu.flash_operations();
   for (int i = 0; i < 8; ++i) {
     host.step_ms(1500);
     mcu.inject_reset();
-    if (host.wait_heartbeat(6.0, [](const Heartbeat& h) { return h.phase == 5; })) {
+    if (host.wait_heartbeat(6.0, [](const Heartbeat &h) { return h.phase == 5; })) {
       if (marks) marks->ops_reverted = mcu.flash_operations();
       return true;
     }
@@ -112,7 +112,7 @@ bool run_revert(UpdateHost& host, FootMcu& mcu, const Release& next, Marks* mark
 
 constexpr int kInBootloader = static_cast<int>(sf::proto::ImagePhase::kBootloader);
 
-Marks reference(const std::string& old_path, const std::string& stuck_path, const Release& next) {
+Marks reference(const std::string &old_path, const std::string &stuck_path, const Release &next) {
   Marks m;
   {
     FootMcu mcu(old_path, options(1));
@@ -138,23 +138,25 @@ Marks reference(const std::string& old_path, const std::string& stuck_path, cons
     FootMcu mcu(stuck_path, options(1));
     UpdateHost host(mcu);
     host.step_ms(300);
-    if (host.heartbeat().phase != kInBootloader) throw std::runtime_error(stuck_path + ": the foot is not in its bootloader");
+    if (host.heartbeat().phase != kInBootloader)
+      throw std::runtime_error(stuck_path + ": the foot is not in its bootloader");
     m.ops_boot_begin = mcu.flash_operations();
     const double begin_s = host.now_s();
-    if (host.update(next.app, next.build_id) != Result::ok) throw std::runtime_error("reference update from the bootloader failed");
+    if (host.update(next.app, next.build_id) != Result::ok)
+      throw std::runtime_error("reference update from the bootloader failed");
     m.ops_boot_confirmed = mcu.flash_operations();
     m.boot_update_s = host.now_s() - begin_s;
   }
   return m;
 }
 
-Outcome run_cut(const std::string& old_path, const std::string& stuck_path, const Release& next, const Cut& cut,
+Outcome run_cut(const std::string &old_path, const std::string &stuck_path, const Release &next, const Cut &cut,
                 uint64_t seed) {
   FootMcu mcu(cut.phase == Phase::bootloader ? stuck_path : old_path, options(seed));
   UpdateHost host(mcu);
   Outcome out;
   double off_since = -1;
-  host.on_step = [&](UpdateHost& h) {
+  host.on_step = [&](UpdateHost &h) {
     if (cut.op == 0 && !out.cut_happened && h.now_s() >= cut.t_s) mcu.set_power(false);
     if (!mcu.powered()) {
       out.cut_happened = true;
@@ -168,13 +170,13 @@ Outcome run_cut(const std::string& old_path, const std::string& stuck_path, cons
     run_revert(host, mcu, next, nullptr);
     for (int i = 0; i < 6 && host.heartbeat().phase == 2; ++i) {  // still trying the new one
       mcu.inject_reset();
-      host.wait_heartbeat(6.0, [](const Heartbeat&) { return true; });
+      host.wait_heartbeat(6.0, [](const Heartbeat &) { return true; });
     }
     mcu.clear_imu_wrong_id(sf::emu::Imu::sole);
   } else {
     (void)host.update(next.app, next.build_id);
   }
-  if (!host.wait_heartbeat(20.0, [](const Heartbeat& h) { return h.phase >= 0; })) {
+  if (!host.wait_heartbeat(20.0, [](const Heartbeat &h) { return h.phase >= 0; })) {
     out.bricked = true;
     return out;
   }
@@ -189,7 +191,7 @@ Outcome run_cut(const std::string& old_path, const std::string& stuck_path, cons
   return out;
 }
 
-std::vector<Cut> plan(const Marks& m, unsigned total) {
+std::vector<Cut> plan(const Marks &m, unsigned total) {
   std::vector<Cut> cuts;
   const unsigned per = std::max(1u, total / 5);
   auto spread = [&](Phase p, uint64_t lo, uint64_t hi, unsigned n) {
@@ -208,25 +210,32 @@ std::vector<Cut> plan(const Marks& m, unsigned total) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   std::string old_path, new_path, stuck_path, json_path;
   unsigned total = 1000;
   bool verbose = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i], v = argv[i + 1];
-    if (a == "--old") old_path = v;
-    else if (a == "--new") new_path = v;
-    else if (a == "--stuck") stuck_path = v;
-    else if (a == "--cuts") total = static_cast<unsigned>(std::stoul(v));
-    else if (a == "--json") json_path = v;
-    else if (a == "--verbose") verbose = v == "1";
+    if (a == "--old")
+      old_path = v;
+    else if (a == "--new")
+      new_path = v;
+    else if (a == "--stuck")
+      stuck_path = v;
+    else if (a == "--cuts")
+      total = static_cast<unsigned>(std::stoul(v));
+    else if (a == "--json")
+      json_path = v;
+    else if (a == "--verbose")
+      verbose = v == "1";
     else {
       std::fprintf(stderr, "sf_update_sweep: unknown option %s\n", a.c_str());
       return 2;
     }
   }
   if (old_path.empty() || new_path.empty() || stuck_path.empty() || total < 5) {
-    std::fprintf(stderr, "usage: sf_update_sweep --old OLD.img --new NEW.img --stuck ERASED.img [--cuts N>=5] [--json FILE]\n");
+    std::fprintf(stderr,
+                 "usage: sf_update_sweep --old OLD.img --new NEW.img --stuck ERASED.img [--cuts N>=5] [--json FILE]\n");
     return 2;
   }
   try {
@@ -235,19 +244,22 @@ int main(int argc, char** argv) {
     std::map<Phase, std::map<std::string, unsigned>> table;
     unsigned bricked = 0, cuts_made = 0, not_updatable = 0;
     uint64_t seed = 100;
-    const char* only = std::getenv("SF_SWEEP_ONLY");  // debugging: run the cut of this index only
+    const char *only = std::getenv("SF_SWEEP_ONLY");  // debugging: run the cut of this index only
     unsigned index = 0;
-    for (const Cut& cut : plan(marks, total)) {
+    for (const Cut &cut : plan(marks, total)) {
       if (only && std::stoul(only) != index++) continue;
       const Outcome o = run_cut(old_path, stuck_path, next, cut, ++seed);
       if (verbose || (o.cut_happened && (o.bricked || !o.updatable))) {
         std::printf("cut %-10s op %llu t %.3f s: %s, then %s (phase %d), update again: %s (error %u, at %s)\n",
                     phase_name(cut.phase), static_cast<unsigned long long>(cut.op), cut.t_s,
                     o.cut_happened ? "cut" : "no cut",
-                    o.bricked ? "bricked" : o.ran_new ? "new" : o.in_bootloader ? "bootloader" : "old",
+                    o.bricked         ? "bricked"
+                    : o.ran_new       ? "new"
+                    : o.in_bootloader ? "bootloader"
+                                      : "old",
                     o.phase_after, sf::emu::update::result_name(o.again), o.again_error, o.stage);
       }
-      auto& row = table[cut.phase];
+      auto &row = table[cut.phase];
       row["cuts"] += o.cut_happened;
       row["bricked"] += o.bricked;
       row["ran_new"] += !o.bricked && o.ran_new;
@@ -263,22 +275,25 @@ int main(int argc, char** argv) {
                        ", \"update_s\": " + std::to_string(marks.update_s) +
                        ", \"boot_update_s\": " + std::to_string(marks.boot_update_s) + ", \"phases\": {";
     bool first = true;
-    for (const auto& [phase, row] : table) {
-      std::printf("sf_update_sweep: %-10s cuts %4u  ran old %4u  ran new %4u  in bootloader %4u  "
-                  "updatable again %4u  bricked %u\n", phase_name(phase), row.at("cuts"), row.at("ran_old"),
-                  row.at("ran_new"), row.at("in_bootloader"), row.at("updatable"), row.at("bricked"));
+    for (const auto &[phase, row] : table) {
+      std::printf(
+          "sf_update_sweep: %-10s cuts %4u  ran old %4u  ran new %4u  in bootloader %4u  "
+          "updatable again %4u  bricked %u\n",
+          phase_name(phase), row.at("cuts"), row.at("ran_old"), row.at("ran_new"), row.at("in_bootloader"),
+          row.at("updatable"), row.at("bricked"));
       json += std::string(first ? "" : ", ") + "\"" + phase_name(phase) + "\": {";
       bool f2 = true;
-      for (const auto& [k, v] : row) json += std::string(f2 ? "" : ", ") + "\"" + k + "\": " + std::to_string(v), f2 = false;
+      for (const auto &[k, v] : row)
+        json += std::string(f2 ? "" : ", ") + "\"" + k + "\": " + std::to_string(v), f2 = false;
       json += "}";
       first = false;
     }
     json += "}}";
-    std::printf("sf_update_sweep: %u cuts, %u bricked, %u not updatable again\n%s\n", cuts_made, bricked,
-                not_updatable, json.c_str());
+    std::printf("sf_update_sweep: %u cuts, %u bricked, %u not updatable again\n%s\n", cuts_made, bricked, not_updatable,
+                json.c_str());
     if (!json_path.empty()) std::ofstream(json_path) << json << "\n";
     return bricked == 0 && not_updatable == 0 ? 0 : 1;
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     std::fprintf(stderr, "sf_update_sweep: error: %s\n", e.what());
     return 2;
   }

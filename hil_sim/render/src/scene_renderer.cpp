@@ -16,12 +16,12 @@ constexpr int kMaxGeoms = 4000;
 
 // Robot in ANYmal's dark grey with black soles, planks in light wood, the ground in grey:
 // the overlays' colours (green, red, blue) stay unambiguous against all of them.
-void colour_model(mjModel* m) {
+void colour_model(mjModel *m) {
   for (int g = 0; g < m->ngeom; ++g) {
-    float* rgba = m->geom_rgba + 4 * g;
-    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    float *rgba = m->geom_rgba + 4 * g;
+    const char *name = mj_id2name(m, mjOBJ_GEOM, g);
     const std::string n = name ? name : "";
-    const float* c;
+    const float *c;
     static const float kGround[4] = {0.55f, 0.56f, 0.58f, 1.0f};
     static const float kTerrain[4] = {0.80f, 0.70f, 0.52f, 1.0f};
     static const float kSole[4] = {0.08f, 0.08f, 0.08f, 1.0f};
@@ -41,7 +41,7 @@ void colour_model(mjModel* m) {
 }
 
 // Rotation matrix (row-major, MuJoCo's) whose z axis is n.
-void frame_from_normal(const std::array<double, 3>& n_in, mjtNum mat[9]) {
+void frame_from_normal(const std::array<double, 3> &n_in, mjtNum mat[9]) {
   mjtNum z[3] = {n_in[0], n_in[1], n_in[2]};
   if (mju_normalize3(z) < 1e-9) z[2] = 1.0;
   mjtNum x[3] = {1.0, 0.0, 0.0};
@@ -60,9 +60,9 @@ void frame_from_normal(const std::array<double, 3>& n_in, mjtNum mat[9]) {
 
 // A sun from above, a little from the front-left, casting shadows (the model has no lights
 // of its own; the headlight alone leaves the planks flat and dark).
-void add_sun(mjvScene& scn) {
+void add_sun(mjvScene &scn) {
   if (scn.nlight >= mjMAXLIGHT) return;
-  mjvLight& l = scn.lights[scn.nlight++];
+  mjvLight &l = scn.lights[scn.nlight++];
   l = mjvLight{};
   const float dir[3] = {0.3f, 0.35f, -1.0f};
   const float len = std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
@@ -83,8 +83,8 @@ void add_sun(mjvScene& scn) {
 
 struct SceneRenderer::Impl {
   std::unique_ptr<sf::world::World> world;
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
+  mjModel *m = nullptr;
+  mjData *d = nullptr;
   int mocap = -1;  // the variable-pitch plank's mocap index, -1 when static
   sf::world::TerrainSpec terrain;
   OSMesaContext gl = nullptr;
@@ -97,13 +97,12 @@ struct SceneRenderer::Impl {
   std::vector<float> depth;
 };
 
-SceneRenderer::SceneRenderer(const sf::bench::Scenario& scenario, const std::string& model_path, int width,
-                             int height)
+SceneRenderer::SceneRenderer(const sf::bench::Scenario &scenario, const std::string &model_path, int width, int height)
     : impl_(std::make_unique<Impl>()), width_(width), height_(height) {
   if (width < 16 || height < 16 || width > 4096 || height > 4096) {
     throw std::runtime_error("image size must be 16..4096 pixels per side");
   }
-  Impl& s = *impl_;
+  Impl &s = *impl_;
   // The bench's own world class builds the model with the scenario's terrain and places the
   // robot as the bench did at t = 0; the renderer poses a copy of that model.
   s.world = std::make_unique<sf::world::World>(model_path, scenario.terrain, scenario.start);
@@ -116,7 +115,7 @@ SceneRenderer::SceneRenderer(const sf::bench::Scenario& scenario, const std::str
   s.m->vis.headlight.ambient[0] = s.m->vis.headlight.ambient[1] = s.m->vis.headlight.ambient[2] = 0.3f;
   s.m->vis.headlight.diffuse[0] = s.m->vis.headlight.diffuse[1] = s.m->vis.headlight.diffuse[2] = 0.4f;
   s.m->vis.quality.shadowsize = 2048;  // software rendering: the shadow map is much of a frame's cost
-  s.m->vis.map.shadowclip = 0.6;  // a tighter shadow frustum: less acne on the robot
+  s.m->vis.map.shadowclip = 0.6;       // a tighter shadow frustum: less acne on the robot
   colour_model(s.m);
   s.d = mj_makeData(s.m);
   mju_copy(s.d->qpos, s.world->data()->qpos, s.m->nq);
@@ -147,7 +146,7 @@ SceneRenderer::SceneRenderer(const sf::bench::Scenario& scenario, const std::str
 }
 
 SceneRenderer::~SceneRenderer() {
-  Impl& s = *impl_;
+  Impl &s = *impl_;
   mjr_freeContext(&s.con);
   mjv_freeScene(&s.scn);
   mj_deleteData(s.d);
@@ -155,16 +154,16 @@ SceneRenderer::~SceneRenderer() {
   OSMesaDestroyContext(s.gl);
 }
 
-void SceneRenderer::set_base(const std::array<double, 3>& pos_m, const std::array<double, 4>& quat_wxyz) {
-  Impl& s = *impl_;
+void SceneRenderer::set_base(const std::array<double, 3> &pos_m, const std::array<double, 4> &quat_wxyz) {
+  Impl &s = *impl_;
   const int adr = s.m->jnt_qposadr[mj_name2id(s.m, mjOBJ_JOINT, "base")];
   for (int k = 0; k < 3; ++k) s.d->qpos[adr + k] = pos_m[static_cast<size_t>(k)];
   for (int k = 0; k < 4; ++k) s.d->qpos[adr + 3 + k] = quat_wxyz[static_cast<size_t>(k)];
   mju_normalize4(s.d->qpos + adr + 3);
 }
 
-bool SceneRenderer::set_joint(const std::string& name, double angle_rad) {
-  Impl& s = *impl_;
+bool SceneRenderer::set_joint(const std::string &name, double angle_rad) {
+  Impl &s = *impl_;
   const int j = mj_name2id(s.m, mjOBJ_JOINT, name.c_str());
   if (j < 0 || s.m->jnt_type[j] != mjJNT_HINGE) return false;
   s.d->qpos[s.m->jnt_qposadr[j]] = angle_rad;
@@ -172,13 +171,13 @@ bool SceneRenderer::set_joint(const std::string& name, double angle_rad) {
 }
 
 void SceneRenderer::set_plank_slope(double slope_deg) {
-  Impl& s = *impl_;
+  Impl &s = *impl_;
   if (s.mocap < 0) return;
   sf::world::variable_plank_pose(s.terrain, slope_deg, s.d->mocap_pos + 3 * s.mocap, s.d->mocap_quat + 4 * s.mocap);
 }
 
-void SceneRenderer::add_arrow(const std::array<double, 3>& from_m, const std::array<double, 3>& to_m,
-                              double radius_m, const Rgba& c) {
+void SceneRenderer::add_arrow(const std::array<double, 3> &from_m, const std::array<double, 3> &to_m, double radius_m,
+                              const Rgba &c) {
   mjvGeom g;
   const float rgba[4] = {c.r, c.g, c.b, c.a};
   mjv_initGeom(&g, mjGEOM_ARROW, nullptr, nullptr, nullptr, rgba);
@@ -189,8 +188,8 @@ void SceneRenderer::add_arrow(const std::array<double, 3>& from_m, const std::ar
   impl_->overlays.push_back(g);
 }
 
-void SceneRenderer::add_plane(const std::array<double, 3>& centre_m, const std::array<double, 3>& normal,
-                              double half_x_m, double half_y_m, const Rgba& c) {
+void SceneRenderer::add_plane(const std::array<double, 3> &centre_m, const std::array<double, 3> &normal,
+                              double half_x_m, double half_y_m, const Rgba &c) {
   mjvGeom g;
   const float rgba[4] = {c.r, c.g, c.b, c.a};
   const mjtNum size[3] = {half_x_m, half_y_m, 0.002};
@@ -204,8 +203,8 @@ void SceneRenderer::add_plane(const std::array<double, 3>& centre_m, const std::
 
 void SceneRenderer::update_kinematics() { mj_kinematics(impl_->m, impl_->d); }
 
-void SceneRenderer::render(std::vector<uint8_t>& rgb) {
-  Impl& s = *impl_;
+void SceneRenderer::render(std::vector<uint8_t> &rgb) {
+  Impl &s = *impl_;
   update_kinematics();
   mj_camlight(s.m, s.d);
   s.cam.type = mjCAMERA_FREE;
@@ -215,7 +214,7 @@ void SceneRenderer::render(std::vector<uint8_t>& rgb) {
   s.cam.elevation = camera_.elevation_deg;
   mjv_updateScene(s.m, s.d, &s.opt, nullptr, &s.cam, mjCAT_ALL, &s.scn);
   add_sun(s.scn);
-  for (const mjvGeom& g : s.overlays) {
+  for (const mjvGeom &g : s.overlays) {
     if (s.scn.ngeom >= s.scn.maxgeom) break;
     s.scn.geoms[s.scn.ngeom++] = g;
   }
@@ -232,7 +231,7 @@ void SceneRenderer::render(std::vector<uint8_t>& rgb) {
     // Sky where nothing was drawn (depth at the far plane): a vertical gradient.
     for (int x = 0; x < width_; ++x) {
       const size_t i = src * static_cast<size_t>(width_) + static_cast<size_t>(x);
-      uint8_t* out = rgb.data() + static_cast<size_t>(y) * row + 3 * static_cast<size_t>(x);
+      uint8_t *out = rgb.data() + static_cast<size_t>(y) * row + 3 * static_cast<size_t>(x);
       if (s.depth[i] >= 1.0f) {
         const double f = static_cast<double>(y) / height_;
         out[0] = static_cast<uint8_t>(200 + 40 * f);
@@ -246,11 +245,11 @@ void SceneRenderer::render(std::vector<uint8_t>& rgb) {
 }
 
 std::vector<SceneRenderer::BodyPose> SceneRenderer::body_poses() {
-  Impl& s = *impl_;
+  Impl &s = *impl_;
   update_kinematics();
   std::vector<BodyPose> out;
   for (int b = 1; b < s.m->nbody; ++b) {
-    const char* name = mj_id2name(s.m, mjOBJ_BODY, b);
+    const char *name = mj_id2name(s.m, mjOBJ_BODY, b);
     BodyPose p;
     p.name = name ? name : "body" + std::to_string(b);
     for (int k = 0; k < 3; ++k) p.pos_m[static_cast<size_t>(k)] = s.d->xpos[3 * b + k];
@@ -261,15 +260,15 @@ std::vector<SceneRenderer::BodyPose> SceneRenderer::body_poses() {
 }
 
 std::vector<SceneRenderer::GeomInfo> SceneRenderer::geoms() const {
-  const mjModel* m = impl_->m;
+  const mjModel *m = impl_->m;
   std::vector<GeomInfo> out;
   for (int g = 0; g < m->ngeom; ++g) {
-    static const char* kTypes[] = {"plane", "hfield", "sphere", "capsule", "ellipsoid", "cylinder", "box", "mesh"};
+    static const char *kTypes[] = {"plane", "hfield", "sphere", "capsule", "ellipsoid", "cylinder", "box", "mesh"};
     const int type = m->geom_type[g];
     GeomInfo info;
-    const char* name = mj_id2name(m, mjOBJ_GEOM, g);
+    const char *name = mj_id2name(m, mjOBJ_GEOM, g);
     const int body = m->geom_bodyid[g];
-    const char* bname = mj_id2name(m, mjOBJ_BODY, body);
+    const char *bname = mj_id2name(m, mjOBJ_BODY, body);
     info.name = name ? name : "geom" + std::to_string(g);
     info.body = body == 0 ? "world" : (bname ? bname : "body" + std::to_string(body));
     info.type = type >= 0 && type < 8 ? kTypes[type] : "unknown";

@@ -30,26 +30,26 @@ class SceneRenderer {
  public:
   // Builds the world of `scenario` from the bench's model file and opens a width x height
   // OSMesa context. Throws std::runtime_error with the cause.
-  SceneRenderer(const sf::bench::Scenario& scenario, const std::string& model_path, int width, int height);
+  SceneRenderer(const sf::bench::Scenario &scenario, const std::string &model_path, int width, int height);
   ~SceneRenderer();
-  SceneRenderer(const SceneRenderer&) = delete;
-  SceneRenderer& operator=(const SceneRenderer&) = delete;
+  SceneRenderer(const SceneRenderer &) = delete;
+  SceneRenderer &operator=(const SceneRenderer &) = delete;
 
   // Pose: base position and orientation (w x y z), then joints by MuJoCo name. Unknown names
   // return false. The variable-pitch plank follows plank_slope().
-  void set_base(const std::array<double, 3>& pos_m, const std::array<double, 4>& quat_wxyz);
-  bool set_joint(const std::string& name, double angle_rad);
+  void set_base(const std::array<double, 3> &pos_m, const std::array<double, 4> &quat_wxyz);
+  bool set_joint(const std::string &name, double angle_rad);
   void set_plank_slope(double slope_deg);
-  void set_camera(const Camera& c) { camera_ = c; }
+  void set_camera(const Camera &c) { camera_ = c; }
 
   // Overlays for the next render (cleared by it).
-  void add_arrow(const std::array<double, 3>& from_m, const std::array<double, 3>& to_m, double radius_m,
-                 const Rgba& c);
-  void add_plane(const std::array<double, 3>& centre_m, const std::array<double, 3>& normal,
-                 double half_x_m, double half_y_m, const Rgba& c);
+  void add_arrow(const std::array<double, 3> &from_m, const std::array<double, 3> &to_m, double radius_m,
+                 const Rgba &c);
+  void add_plane(const std::array<double, 3> &centre_m, const std::array<double, 3> &normal, double half_x_m,
+                 double half_y_m, const Rgba &c);
 
   // Renders; rgb gets width*height*3 bytes, rows top-down.
-  void render(std::vector<uint8_t>& rgb);
+  void render(std::vector<uint8_t> &rgb);
   // World pose of every body (after the last set_*): name, position, quaternion w x y z.
   struct BodyPose {
     std::string name;

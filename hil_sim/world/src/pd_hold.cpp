@@ -4,8 +4,7 @@
 
 namespace sf::world {
 
-JointArray pd_hold_torques(const PdGains& gains, const JointArray& target_rad,
-                           const JointTruth& joints) {
+JointArray pd_hold_torques(const PdGains &gains, const JointArray &target_rad, const JointTruth &joints) {
   JointArray tau{};
   for (int k = 0; k < kJoints; ++k) {
     const double t = gains.kp_nm_per_rad * (target_rad[k] - joints.position_rad[k]) -
@@ -15,7 +14,7 @@ JointArray pd_hold_torques(const PdGains& gains, const JointArray& target_rad,
   return tau;
 }
 
-JointArray stance_joints(const Posture& p) {
+JointArray stance_joints(const Posture &p) {
   JointArray q{};
   for (int l = 0; l < kLegs; ++l) {
     const bool front = l < 2;

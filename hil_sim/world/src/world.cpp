@@ -15,14 +15,14 @@
 
 namespace sf::world {
 
-const std::array<const char*, kLegs> kLegNames = {"LF", "RF", "LH", "RH"};
-const std::array<const char*, kJointsPerLeg> kJointNames = {"HAA", "HFE", "KFE"};
+const std::array<const char *, kLegs> kLegNames = {"LF", "RF", "LH", "RH"};
+const std::array<const char *, kJointsPerLeg> kJointNames = {"HAA", "HFE", "KFE"};
 
 namespace {
 
-constexpr const char* kTerrainMarker = "<!-- SF_TERRAIN -->";
+constexpr const char *kTerrainMarker = "<!-- SF_TERRAIN -->";
 
-std::string read_file(const std::string& path) {
+std::string read_file(const std::string &path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw WorldError("world: cannot read model file " + path);
   std::ostringstream s;
@@ -30,7 +30,7 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-int require_id(const mjModel* m, int type, const std::string& name) {
+int require_id(const mjModel *m, int type, const std::string &name) {
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) throw WorldError("world: model has no element named '" + name + "'");
   return id;
@@ -50,12 +50,11 @@ void rpy_quat(double roll, double pitch, double yaw, double q[4]) {
 }  // namespace
 
 std::string default_model_path() {
-  if (const char* env = std::getenv("SF_WORLD_MODEL")) return env;
+  if (const char *env = std::getenv("SF_WORLD_MODEL")) return env;
   return SF_WORLD_MODEL_XML;  // set by CMake: the generated model in the build tree
 }
 
-World::World(const std::string& model_xml_path, const TerrainSpec& terrain,
-             const StartPose& start)
+World::World(const std::string &model_xml_path, const TerrainSpec &terrain, const StartPose &start)
     : terrain_(terrain), ids_(std::make_unique<Ids>()) {
   const std::string robot_xml = read_file(model_xml_path);
   if (robot_xml.find(kTerrainMarker) == std::string::npos)
@@ -71,8 +70,7 @@ World::World(const std::string& model_xml_path, const TerrainSpec& terrain,
     block_feet_xy = {a.ankle_pos_m[0], a.ankle_pos_m[1], b.ankle_pos_m[0], b.ankle_pos_m[1]};
   }
   std::string xml = robot_xml;
-  xml.replace(xml.find(kTerrainMarker), std::strlen(kTerrainMarker),
-              terrain_mjcf(terrain, block_feet_xy));
+  xml.replace(xml.find(kTerrainMarker), std::strlen(kTerrainMarker), terrain_mjcf(terrain, block_feet_xy));
   load(xml);
   place(start);
 }
@@ -82,10 +80,10 @@ World::~World() {
   if (model_) mj_deleteModel(model_);
 }
 
-void World::load(const std::string& xml) {
+void World::load(const std::string &xml) {
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  const char* name = "sf_world.xml";
+  const char *name = "sf_world.xml";
   if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
     throw WorldError("world: cannot create the MuJoCo VFS file");
   const int file = mj_findFileVFS(vfs.get(), name);
@@ -97,7 +95,7 @@ void World::load(const std::string& xml) {
   data_ = mj_makeData(model_);
   timestep_ns_ = static_cast<uint64_t>(std::llround(model_->opt.timestep * 1e9));
 
-  const mjModel* m = model_;
+  const mjModel *m = model_;
   for (int l = 0; l < kLegs; ++l) {
     const std::string leg = kLegNames[l];
     for (int j = 0; j < kJointsPerLeg; ++j) {
@@ -107,7 +105,7 @@ void World::load(const std::string& xml) {
       ids_->dof[l * 3 + j] = m->jnt_dofadr[jid];
       ids_->actuator[l * 3 + j] = require_id(m, mjOBJ_ACTUATOR, jn);
     }
-    Ids::Leg& g = ids_->legs[l];
+    Ids::Leg &g = ids_->legs[l];
     g.sole_geom = require_id(m, mjOBJ_GEOM, leg + "_sole");
     g.sole_body = require_id(m, mjOBJ_BODY, leg + "_sole");
     g.shank_site = require_id(m, mjOBJ_SITE, leg + "_shank_imu");  // axes of S
@@ -119,9 +117,7 @@ void World::load(const std::string& xml) {
     g.roll_stop_rad = m->jnt_range[2 * roll + 1];
     g.foot_site = require_id(m, mjOBJ_SITE, leg + "_foot_frame");
     g.ft_site = require_id(m, mjOBJ_SITE, leg + "_ft");
-    auto sensor = [&](const std::string& n) {
-      return m->sensor_adr[require_id(m, mjOBJ_SENSOR, leg + n)];
-    };
+    auto sensor = [&](const std::string &n) { return m->sensor_adr[require_id(m, mjOBJ_SENSOR, leg + n)]; };
     g.sole_acc = sensor("_sole_imu_acc");
     g.sole_gyro = sensor("_sole_imu_gyro");
     g.shank_acc = sensor("_shank_imu_acc");
@@ -151,8 +147,8 @@ double World::terrain_height(double x_m, double y_m) const {
   return dist < 0 ? std::numeric_limits<double>::quiet_NaN() : 3.0 - dist;
 }
 
-void World::place(const StartPose& start) {
-  double* qpos = data_->qpos;
+void World::place(const StartPose &start) {
+  double *qpos = data_->qpos;
   for (int k = 0; k < kJoints; ++k) qpos[ids_->qpos[k]] = start.joints_rad[k];
   double roll = 0.0, pitch = 0.0, z = 1.0;
   for (int iteration = 0; iteration < 3; ++iteration) {
@@ -167,9 +163,9 @@ void World::place(const StartPose& start) {
     std::array<double, kLegs> gap{}, tx{}, ty{}, tz{};
     for (int l = 0; l < kLegs; ++l) {
       const int g = ids_->legs[l].sole_geom;
-      const double* c = data_->geom_xpos + 3 * g;
-      const double* r = data_->geom_xmat + 9 * g;
-      const double* h = model_->geom_size + 3 * g;
+      const double *c = data_->geom_xpos + 3 * g;
+      const double *r = data_->geom_xmat + 9 * g;
+      const double *h = model_->geom_size + 3 * g;
       double lowest = 1e9;
       for (int corner = 0; corner < 8; ++corner) {
         const double sx = (corner & 1) ? h[0] : -h[0], sy = (corner & 2) ? h[1] : -h[1];
@@ -179,8 +175,7 @@ void World::place(const StartPose& start) {
       tx[l] = c[0];
       ty[l] = c[1];
       tz[l] = terrain_height(c[0], c[1]);
-      if (std::isnan(tz[l]))
-        throw WorldError(std::string("world: no terrain under foot ") + kLegNames[l]);
+      if (std::isnan(tz[l])) throw WorldError(std::string("world: no terrain under foot ") + kLegNames[l]);
       gap[l] = lowest - tz[l];
     }
     if (start.fit_base_to_terrain && iteration == 0) {
@@ -194,12 +189,18 @@ void World::place(const StartPose& start) {
       for (int l = 0; l < kLegs; ++l) {
         u[l] = cy * tx[l] + sy * ty[l];
         v[l] = -sy * tx[l] + cy * ty[l];
-        mu += u[l] / kLegs; mv += v[l] / kLegs; mg += gap[l] / kLegs;
+        mu += u[l] / kLegs;
+        mv += v[l] / kLegs;
+        mg += gap[l] / kLegs;
       }
       double suu = 0, suv = 0, svv = 0, sug = 0, svg = 0;
       for (int l = 0; l < kLegs; ++l) {
         const double du = u[l] - mu, dv = v[l] - mv, dg = gap[l] - mg;
-        suu += du * du; suv += du * dv; svv += dv * dv; sug += du * dg; svg += dv * dg;
+        suu += du * du;
+        suv += du * dv;
+        svv += dv * dv;
+        sug += du * dg;
+        svg += dv * dg;
       }
       const double det = suu * svv - suv * suv;
       const double b = (sug * svv - svg * suv) / det, c = (svg * suu - sug * suv) / det;
@@ -219,7 +220,7 @@ void World::update_terrain_motion() {
                       data_->mocap_quat + 4 * ids_->variable_plank_mocap);
 }
 
-void World::set_joint_torques(const JointArray& torque_nm) {
+void World::set_joint_torques(const JointArray &torque_nm) {
   for (int k = 0; k < kJoints; ++k) data_->ctrl[ids_->actuator[k]] = torque_nm[k];
 }
 
@@ -256,7 +257,7 @@ ImuTruth World::torso_imu() const {
   return t;
 }
 
-double World::model_numeric(const std::string& name) const {
+double World::model_numeric(const std::string &name) const {
   const int id = mj_name2id(model_, mjOBJ_NUMERIC, name.c_str());
   if (id < 0 || model_->numeric_size[id] < 1)
     throw WorldError("world: the model has no numeric '" + name + "' (rebuild it: build_mjcf.py)");
@@ -265,11 +266,11 @@ double World::model_numeric(const std::string& name) const {
 
 BaseTruth World::base() const {
   BaseTruth b;
-  const double* q = data_->qpos + ids_->base_qpos;
-  const double* v = data_->qvel + ids_->base_dof;
+  const double *q = data_->qpos + ids_->base_qpos;
+  const double *v = data_->qvel + ids_->base_dof;
   for (int i = 0; i < 3; ++i) {
     b.pos_m[i] = q[i];
-    b.linvel_world_mps[i] = v[i];     // free joint: linear velocity in world axes
+    b.linvel_world_mps[i] = v[i];       // free joint: linear velocity in world axes
     b.angvel_body_radps[i] = v[3 + i];  // and angular velocity in body axes
   }
   for (int i = 0; i < 4; ++i) b.quat[i] = q[3 + i];

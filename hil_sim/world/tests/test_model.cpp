@@ -18,10 +18,10 @@ World make_flat() {
 
 TEST(Model, HasTwelveTorqueMotorsOfEightyNewtonMetresMappedByName) {
   World w = make_flat();
-  const mjModel* m = w.model();
+  const mjModel *m = w.model();
   ASSERT_EQ(m->nu, 12);
-  for (const char* leg : kLegNames) {
-    for (const char* joint : kJointNames) {
+  for (const char *leg : kLegNames) {
+    for (const char *joint : kJointNames) {
       const std::string name = std::string(leg) + "_" + joint;
       const int a = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
       ASSERT_GE(a, 0) << name;
@@ -34,13 +34,12 @@ TEST(Model, HasTwelveTorqueMotorsOfEightyNewtonMetresMappedByName) {
 
 TEST(Model, SensorizedFootWeighs314GramsWithTheSpecifiedAnkle) {
   World w = make_flat();
-  const mjModel* m = w.model();
-  for (const char* leg : kLegNames) {
+  const mjModel *m = w.model();
+  for (const char *leg : kLegNames) {
     const std::string l = leg;
     // below the ankle: cross + sole part (the rest of the 314 g is fused into the shank)
     double mass = 0.0;
-    for (const char* part : {"_ankle", "_sole"})
-      mass += m->body_mass[mj_name2id(m, mjOBJ_BODY, (l + part).c_str())];
+    for (const char *part : {"_ankle", "_sole"}) mass += m->body_mass[mj_name2id(m, mjOBJ_BODY, (l + part).c_str())];
     EXPECT_NEAR(mass, 0.030 + 0.184, 1e-9) << leg;
     const int pitch = mj_name2id(m, mjOBJ_JOINT, (l + "_ANKLE_PITCH").c_str());
     const int roll = mj_name2id(m, mjOBJ_JOINT, (l + "_ANKLE_ROLL").c_str());

@@ -12,13 +12,13 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct Case {
-  const char* name;
+  const char *name;
   TerrainType terrain;
   SlopeDirection direction;
   Posture posture;
 };
 
-double tilt_rad(const Quat& q) {  // angle between the base z axis and the world z axis
+double tilt_rad(const Quat &q) {  // angle between the base z axis and the world z axis
   const double zz = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
   return std::acos(std::max(-1.0, std::min(1.0, zz)));
 }
@@ -26,7 +26,7 @@ double tilt_rad(const Quat& q) {  // angle between the base z axis and the world
 class Standing : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Standing, HoldsFiveSecondsOnAllFourSoles) {
-  const Case& c = GetParam();
+  const Case &c = GetParam();
   TerrainSpec terrain;
   terrain.type = c.terrain;
   terrain.direction = c.direction;
@@ -59,15 +59,13 @@ TEST_P(Standing, HoldsFiveSecondsOnAllFourSoles) {
   EXPECT_NEAR(vertical_n, w.total_mass_kg() * 9.80665, 0.005 * w.total_mass_kg() * 9.80665);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Terrains, Standing,
-    ::testing::Values(
-        Case{"flat", TerrainType::flat, SlopeDirection::pitch, Posture{}},
-        Case{"v_planks_pitch", TerrainType::v_planks, SlopeDirection::pitch,
-             Posture{0.6, 0.0, 0.5, 0.0, 0.0}},
-        Case{"v_planks_roll", TerrainType::v_planks, SlopeDirection::roll,
-             Posture{0.6, 0.0, 0.0, 0.2, 0.4}}),
-    [](const ::testing::TestParamInfo<Case>& p) { return std::string(p.param.name); });
+INSTANTIATE_TEST_SUITE_P(Terrains, Standing,
+                         ::testing::Values(Case{"flat", TerrainType::flat, SlopeDirection::pitch, Posture{}},
+                                           Case{"v_planks_pitch", TerrainType::v_planks, SlopeDirection::pitch,
+                                                Posture{0.6, 0.0, 0.5, 0.0, 0.0}},
+                                           Case{"v_planks_roll", TerrainType::v_planks, SlopeDirection::roll,
+                                                Posture{0.6, 0.0, 0.0, 0.2, 0.4}}),
+                         [](const ::testing::TestParamInfo<Case> &p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace sf::world

@@ -21,9 +21,9 @@ uint8_t FootState::fault_mask() const {
                               (fault_config ? 8u : 0u) | (fault_can ? 16u : 0u));
 }
 
-FootDriver::FootDriver(CanLink& link, const FootDriverSettings& settings) : link_(link), settings_(settings) {}
+FootDriver::FootDriver(CanLink &link, const FootDriverSettings &settings) : link_(link), settings_(settings) {}
 
-void FootDriver::handle(const CanFrame& frame, uint64_t now_us) {
+void FootDriver::handle(const CanFrame &frame, uint64_t now_us) {
   const uint32_t type = proto::id_type(frame.id), node = proto::id_node(frame.id);
   if (!proto::is_foot_node(node) || !from_foot_type(type)) {
     ++ignored_;
@@ -31,7 +31,7 @@ void FootDriver::handle(const CanFrame& frame, uint64_t now_us) {
   }
   double v[SF_MSG_MAX_SIGNALS];
   if (decoder_.decode(frame, v) != SF_FRAME_OK) return;  // counted by the decoder
-  FootState& f = feet_[static_cast<size_t>(proto::foot_leg(node))];
+  FootState &f = feet_[static_cast<size_t>(proto::foot_leg(node))];
   if (type == proto::FootState::kType) {
     const auto m = proto::FootState::from_values(v);
     f.received = true;
@@ -102,7 +102,7 @@ int FootDriver::drain(uint64_t now_us) {
 }
 
 void FootDriver::check_validity(uint64_t now_us) {
-  for (FootState& f : feet_) {
+  for (FootState &f : feet_) {
     f.age_us = f.received && now_us >= f.last_rx_us ? now_us - f.last_rx_us : 0;
     const bool stale = !f.received || f.age_us > settings_.stale_after_us;
     if (stale && !f.stale) ++f.stale_events;
@@ -112,13 +112,12 @@ void FootDriver::check_validity(uint64_t now_us) {
   }
 }
 
-bool FootDriver::send(uint32_t id, const double* values) {
+bool FootDriver::send(uint32_t id, const double *values) {
   CanFrame frame;
   return encoder_.encode(id, values, frame) && link_.send(frame);
 }
 
-bool FootDriver::send_command(int leg, proto::Command command, FootMode mode, int state_rate_hz,
-                              int raw_rate_hz) {
+bool FootDriver::send_command(int leg, proto::Command command, FootMode mode, int state_rate_hz, int raw_rate_hz) {
   if (leg < -1 || leg >= kNumLegs) return false;
   proto::FootCommand m;
   m.command = command;
@@ -156,7 +155,7 @@ bool FootDriver::param_set(int leg, uint16_t param_id, float value) {
 }
 bool FootDriver::param_save(int leg) { return send_param(leg, proto::ParamOp::kSave, 0, 0.0f); }
 
-bool FootDriver::contact_hint(const std::array<ContactHintValue, kNumLegs>& hints) {
+bool FootDriver::contact_hint(const std::array<ContactHintValue, kNumLegs> &hints) {
   proto::ContactHint m;
   m.hint_lf = hints[0];
   m.hint_rf = hints[1];

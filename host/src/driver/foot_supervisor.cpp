@@ -6,7 +6,7 @@
 namespace sf::host {
 namespace {
 
-const char* mode_name(FootMode m) {
+const char *mode_name(FootMode m) {
   switch (m) {
     case FootMode::kIdle: return "idle";
     case FootMode::kStream: return "stream";
@@ -15,7 +15,7 @@ const char* mode_name(FootMode m) {
 }
 
 // "Fault_ImuSole+Fault_Can" for a mask of FootState fault bits.
-void fault_names(uint8_t mask, char* out, size_t size) {
+void fault_names(uint8_t mask, char *out, size_t size) {
   size_t n = 0;
   out[0] = '\0';
   for (size_t k = 0; k < kFootFaultNames.size(); ++k) {
@@ -28,7 +28,7 @@ void fault_names(uint8_t mask, char* out, size_t size) {
 
 }  // namespace
 
-const char* foot_event_name(FootEventKind k) {
+const char *foot_event_name(FootEventKind k) {
   switch (k) {
     case FootEventKind::kStale: return "stale";
     case FootEventKind::kRecovered: return "recovered";
@@ -41,12 +41,12 @@ const char* foot_event_name(FootEventKind k) {
   }
 }
 
-FootSupervisor::FootSupervisor(FootDriver& driver, const FootSupervisorSettings& settings, FootEventSink* sink)
+FootSupervisor::FootSupervisor(FootDriver &driver, const FootSupervisorSettings &settings, FootEventSink *sink)
     : driver_(driver), s_(settings), sink_(sink) {}
 
 FootSupervisorCounters FootSupervisor::totals() const {
   FootSupervisorCounters t;
-  for (const FootSupervisorCounters& c : counters_) {
+  for (const FootSupervisorCounters &c : counters_) {
     t.stale += c.stale;
     t.recovered += c.recovered;
     t.faults += c.faults;
@@ -59,8 +59,8 @@ FootSupervisorCounters FootSupervisor::totals() const {
   return t;
 }
 
-void FootSupervisor::emit(int leg, FootEventKind kind, const char* fmt, ...) {
-  FootSupervisorCounters& c = counters_[static_cast<size_t>(leg)];
+void FootSupervisor::emit(int leg, FootEventKind kind, const char *fmt, ...) {
+  FootSupervisorCounters &c = counters_[static_cast<size_t>(leg)];
   switch (kind) {
     case FootEventKind::kStale: ++c.stale; break;
     case FootEventKind::kRecovered: ++c.recovered; break;
@@ -84,13 +84,13 @@ void FootSupervisor::emit(int leg, FootEventKind kind, const char* fmt, ...) {
 
 void FootSupervisor::command_all(uint64_t now_us) {
   driver_.set_mode(-1, s_.mode, s_.state_rate_hz, 0);
-  for (Track& t : track_) {
+  for (Track &t : track_) {
     t.commanded = true;
     t.last_command_us = now_us;
   }
 }
 
-void FootSupervisor::check_heartbeat(int leg, const FootState& f, Track& t) {
+void FootSupervisor::check_heartbeat(int leg, const FootState &f, Track &t) {
   if (f.heartbeats == t.heartbeats) return;
   const bool first = t.heartbeats == 0;
   t.heartbeats = f.heartbeats;
@@ -112,15 +112,15 @@ void FootSupervisor::check_heartbeat(int leg, const FootState& f, Track& t) {
   }
 }
 
-void FootSupervisor::report_counters(int leg, Track& t, uint64_t now_us) {
+void FootSupervisor::report_counters(int leg, Track &t, uint64_t now_us) {
   if (t.last_counters_us != 0 && now_us - t.last_counters_us < s_.counters_period_us) return;
   char text[96];
   size_t n = 0;
   text[0] = '\0';
   for (size_t k = 0; k < t.unreported.size(); ++k) {
     if (t.unreported[k] == 0) continue;
-    const int w = std::snprintf(text + n, sizeof text - n, "%s%s +%u", n ? ", " : "", kFootCounterNames[k],
-                                t.unreported[k]);
+    const int w =
+        std::snprintf(text + n, sizeof text - n, "%s%s +%u", n ? ", " : "", kFootCounterNames[k], t.unreported[k]);
     t.unreported[k] = 0;
     if (w > 0 && static_cast<size_t>(w) < sizeof text - n) n += static_cast<size_t>(w);
   }
@@ -129,7 +129,7 @@ void FootSupervisor::report_counters(int leg, Track& t, uint64_t now_us) {
   emit(leg, FootEventKind::kCounters, "%s", text);
 }
 
-void FootSupervisor::check_faults(int leg, const FootState& f, Track& t, uint64_t now_us) {
+void FootSupervisor::check_faults(int leg, const FootState &f, Track &t, uint64_t now_us) {
   if (!t.brought_up) {
     if (!f.received) return;
     t.brought_up = f.fault_mask() == 0 || now_us - t.first_heard_us >= s_.bring_up_us;
@@ -157,10 +157,9 @@ void FootSupervisor::check_faults(int leg, const FootState& f, Track& t, uint64_
   }
 }
 
-void FootSupervisor::recommand_if_needed(int leg, const FootState& f, Track& t, uint64_t now_us) {
+void FootSupervisor::recommand_if_needed(int leg, const FootState &f, Track &t, uint64_t now_us) {
   char reason[96];
-  if (f.stale && now_us >= s_.recommand_after_stale_us &&
-      (!f.received || f.age_us >= s_.recommand_after_stale_us)) {
+  if (f.stale && now_us >= s_.recommand_after_stale_us && (!f.received || f.age_us >= s_.recommand_after_stale_us)) {
     if (f.received) {
       std::snprintf(reason, sizeof reason, "no FootState for %.0f ms", static_cast<double>(f.age_us) * 1e-3);
     } else {
@@ -181,8 +180,8 @@ void FootSupervisor::recommand_if_needed(int leg, const FootState& f, Track& t, 
 
 void FootSupervisor::update(uint64_t now_us) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const FootState& f = driver_.foot(leg);
-    Track& t = track_[static_cast<size_t>(leg)];
+    const FootState &f = driver_.foot(leg);
+    Track &t = track_[static_cast<size_t>(leg)];
     if (f.received && !t.heard) {
       t.heard = true;
       t.first_heard_us = now_us;

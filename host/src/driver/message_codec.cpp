@@ -4,7 +4,7 @@
 
 namespace sf::host {
 
-bool FrameEncoder::encode(uint32_t id, const double* values, CanFrame& out) {
+bool FrameEncoder::encode(uint32_t id, const double *values, CanFrame &out) {
   if (id >= counter_.size()) return false;
   const int len = sf_frame_encode(id, values, counter_[id], out.data.data(), out.data.size());
   if (len < 0) return false;
@@ -23,8 +23,8 @@ uint64_t DecodeCounters::total_errors() const {
 
 FrameDecoder::FrameDecoder() { std::memset(&rx_, 0, sizeof rx_); }
 
-sf_frame_status_t FrameDecoder::decode(const CanFrame& f, double* values) {
-  const sf_msg_info_t* info = nullptr;
+sf_frame_status_t FrameDecoder::decode(const CanFrame &f, double *values) {
+  const sf_msg_info_t *info = nullptr;
   size_t bad = 0;
   const sf_frame_status_t st = sf_frame_decode(&rx_, f.id, f.data.data(), f.len, &info, values, &bad);
   const size_t idx = static_cast<size_t>(st) < counters_.by_status.size() ? static_cast<size_t>(st) : 0;

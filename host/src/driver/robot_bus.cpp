@@ -14,9 +14,9 @@ bool joint_state_id(uint32_t id) {
 
 }  // namespace
 
-RobotBus::RobotBus(CanLink& link) : link_(link) {}
+RobotBus::RobotBus(CanLink &link) : link_(link) {}
 
-void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
+void RobotBus::handle(const CanFrame &f, LockstepTick *sync, bool *got_sync) {
   const bool known = f.id == proto::LockstepSync::kId || f.id == proto::LockstepEnd::kId ||
                      f.id == proto::BaseStatePose::kId || f.id == proto::BaseStateTwist::kId ||
                      f.id == proto::TorsoImu::kId || joint_state_id(f.id);
@@ -71,7 +71,7 @@ void RobotBus::handle(const CanFrame& f, LockstepTick* sync, bool* got_sync) {
   }
 }
 
-BusWait RobotBus::wait_for_sync(int timeout_ms, LockstepTick& out) {
+BusWait RobotBus::wait_for_sync(int timeout_ms, LockstepTick &out) {
   CanFrame f;
   bool got = false;
   while (!got) {
@@ -109,12 +109,11 @@ bool RobotBus::state_complete(uint32_t tick) const {
 }
 
 namespace {
-constexpr std::array<const char*, 7> kStateFrameNames{"JointState_LF", "JointState_RF", "JointState_LH",
-                                                      "JointState_RH", "BaseStatePose", "BaseStateTwist",
-                                                      "TorsoImu"};
+constexpr std::array<const char *, 7> kStateFrameNames{
+    "JointState_LF", "JointState_RF", "JointState_LH", "JointState_RH", "BaseStatePose", "BaseStateTwist", "TorsoImu"};
 }  // namespace
 
-uint32_t RobotBus::age_ticks(uint32_t tick, size_t first, size_t last, const char** oldest) const {
+uint32_t RobotBus::age_ticks(uint32_t tick, size_t first, size_t last, const char **oldest) const {
   uint32_t age = 0;
   size_t worst = first;
   for (size_t k = first; k < last; ++k) {
@@ -128,15 +127,15 @@ uint32_t RobotBus::age_ticks(uint32_t tick, size_t first, size_t last, const cha
   return age;
 }
 
-uint32_t RobotBus::joint_state_age_ticks(uint32_t tick, const char** oldest) const {
+uint32_t RobotBus::joint_state_age_ticks(uint32_t tick, const char **oldest) const {
   return age_ticks(tick, 0, kNumLegs, oldest);
 }
-uint32_t RobotBus::base_state_age_ticks(uint32_t tick, const char** oldest) const {
+uint32_t RobotBus::base_state_age_ticks(uint32_t tick, const char **oldest) const {
   return age_ticks(tick, kNumLegs, kImuBit, oldest);
 }
 uint32_t RobotBus::torso_imu_age_ticks(uint32_t tick) const { return age_ticks(tick, kImuBit, kImuBit + 1, nullptr); }
 
-bool RobotBus::send_torques(uint32_t tick, const std::array<double, kNumJoints>& torque_nm, bool damping) {
+bool RobotBus::send_torques(uint32_t tick, const std::array<double, kNumJoints> &torque_nm, bool damping) {
   using Cmd = proto::JointTorqueCmd;
   bool ok = true;
   for (int leg = 0; leg < kNumLegs; ++leg) {

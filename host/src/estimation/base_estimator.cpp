@@ -11,13 +11,13 @@ namespace {
 constexpr int kR = 0, kV = 3, kP = 6, kD = 9, kBg = 21, kBa = 24;
 constexpr int d_index(int leg) { return kD + 3 * leg; }
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
+Eigen::Matrix3d skew(const Eigen::Vector3d &w) {
   Eigen::Matrix3d m;
   m << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
   return m;
 }
 
-Eigen::Matrix3d exp_so3(const Eigen::Vector3d& w) {
+Eigen::Matrix3d exp_so3(const Eigen::Vector3d &w) {
   const double th = w.norm();
   const Eigen::Matrix3d k = skew(w);
   if (th < 1e-9) return Eigen::Matrix3d::Identity() + k;
@@ -25,7 +25,7 @@ Eigen::Matrix3d exp_so3(const Eigen::Vector3d& w) {
 }
 
 // Left Jacobian of SO(3): exp of (w, rho) in SE_K(3) has translation parts J_l(w) rho.
-Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& w) {
+Eigen::Matrix3d left_jacobian(const Eigen::Vector3d &w) {
   const double th = w.norm();
   const Eigen::Matrix3d k = skew(w);
   if (th < 1e-6) return Eigen::Matrix3d::Identity() + 0.5 * k;
@@ -33,11 +33,11 @@ Eigen::Matrix3d left_jacobian(const Eigen::Vector3d& w) {
          (th - std::sin(th)) / (th * th * th) * k * k;
 }
 
-bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
+bool finite(const Eigen::Vector3d &v) { return v.allFinite(); }
 
 }  // namespace
 
-const char* imu_reject_name(ImuReject r) {
+const char *imu_reject_name(ImuReject r) {
   switch (r) {
     case ImuReject::kNone: return "none";
     case ImuReject::kNonFinite: return "non_finite";
@@ -49,7 +49,7 @@ const char* imu_reject_name(ImuReject r) {
   return "?";
 }
 
-BaseEstimator::BaseEstimator(const BaseEstimatorSettings& s) : s_(s) { reset(); }
+BaseEstimator::BaseEstimator(const BaseEstimatorSettings &s) : s_(s) { reset(); }
 
 void BaseEstimator::reset() {
   initialised_ = false;
@@ -62,10 +62,10 @@ void BaseEstimator::reset() {
   slipping_.fill(false);
   rejected_run_.fill(0);
   mahal_.fill(0.0);
-  for (auto& d : d_) d.setZero();
+  for (auto &d : d_) d.setZero();
 }
 
-ImuReject BaseEstimator::check(const ImuSample& imu) const {
+ImuReject BaseEstimator::check(const ImuSample &imu) const {
   if (!finite(imu.gyro_radps) || !finite(imu.accel_mps2)) return ImuReject::kNonFinite;
   if (imu.device_error) return ImuReject::kDeviceError;
   if (imu.saturated) return ImuReject::kSaturated;
@@ -74,11 +74,11 @@ ImuReject BaseEstimator::check(const ImuSample& imu) const {
   return ImuReject::kNone;
 }
 
-Eigen::Vector3d BaseEstimator::ankle_in_imu(const LegMeasurement& m) const {
+Eigen::Vector3d BaseEstimator::ankle_in_imu(const LegMeasurement &m) const {
   return s_.r_bi.transpose() * (m.ankle_pos_b - s_.p_bi);
 }
 
-void BaseEstimator::initialise(const std::array<LegMeasurement, kNumLegs>& legs) {
+void BaseEstimator::initialise(const std::array<LegMeasurement, kNumLegs> &legs) {
   const Eigen::Vector3d f = init_f_sum_ / init_n_;
   // Specific force at rest points up in W: R_WI f = |f| e_z. Yaw of the base: zero.
   const Eigen::Vector3d f_b = s_.r_bi * f;
@@ -99,12 +99,12 @@ void BaseEstimator::initialise(const std::array<LegMeasurement, kNumLegs>& legs)
   P_.block<3, 3>(kBa, kBa) = Eigen::Matrix3d::Identity() * s_.init_accel_bias_sd_mps2 * s_.init_accel_bias_sd_mps2;
   initialised_ = true;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const LegMeasurement& m = legs[static_cast<size_t>(leg)];
+    const LegMeasurement &m = legs[static_cast<size_t>(leg)];
     if (m.valid && m.contact) add_contact(leg, ankle_in_imu(m));
   }
 }
 
-bool BaseEstimator::propagate(const ImuSample& imu, double t_s, const std::array<LegMeasurement, kNumLegs>& legs) {
+bool BaseEstimator::propagate(const ImuSample &imu, double t_s, const std::array<LegMeasurement, kNumLegs> &legs) {
   const ImuReject why = check(imu);
   if (why != ImuReject::kNone) {
     ++counters_.imu_rejected[static_cast<size_t>(why)];
@@ -113,7 +113,7 @@ bool BaseEstimator::propagate(const ImuSample& imu, double t_s, const std::array
   if (!initialised_) {
     bool still = std::fabs(imu.accel_mps2.norm() - s_.gravity_mps2) < s_.init_accel_tol_mps2 &&
                  imu.gyro_radps.norm() < s_.init_gyro_tol_radps;
-    for (const LegMeasurement& m : legs) still = still && (!m.valid || m.joints_still);
+    for (const LegMeasurement &m : legs) still = still && (!m.valid || m.joints_still);
     if (!still) {
       init_n_ = 0;
       init_f_sum_.setZero();
@@ -168,12 +168,12 @@ bool BaseEstimator::propagate(const ImuSample& imu, double t_s, const std::array
       F[static_cast<size_t>(nf++)] = {d_index(leg), kBg, -skew(d_[static_cast<size_t>(leg)]) * R_ * dt};
   Phi_.setZero();  // M = F P
   for (int b = 0; b < nf; ++b) {
-    const Block& f = F[static_cast<size_t>(b)];
+    const Block &f = F[static_cast<size_t>(b)];
     Phi_.block<3, kEkfDim>(f.row, 0).noalias() += f.m * P_.block<3, kEkfDim>(f.col, 0);
   }
   A_.setZero();  // M F^T
   for (int b = 0; b < nf; ++b) {
-    const Block& f = F[static_cast<size_t>(b)];
+    const Block &f = F[static_cast<size_t>(b)];
     A_.block<kEkfDim, 3>(0, f.row).noalias() += Phi_.block<kEkfDim, 3>(0, f.col) * f.m.transpose();
   }
   P_ += Phi_ + Phi_.transpose() + A_;
@@ -204,8 +204,8 @@ bool BaseEstimator::propagate(const ImuSample& imu, double t_s, const std::array
   P_.block<3, 3>(kV, kV).diagonal().array() += qa;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (!active_[static_cast<size_t>(leg)]) continue;
-    const double n = slipping_[static_cast<size_t>(leg)] ? s_.slip_contact_noise_mps_per_sqrthz
-                                                         : s_.contact_noise_mps_per_sqrthz;
+    const double n =
+        slipping_[static_cast<size_t>(leg)] ? s_.slip_contact_noise_mps_per_sqrthz : s_.contact_noise_mps_per_sqrthz;
     P_.block<3, 3>(d_index(leg), d_index(leg)).diagonal().array() += n * n * dt;
   }
   P_.block<3, 3>(kBg, kBg).diagonal().array() += s_.gyro_bias_rw_radps_per_sqrts * s_.gyro_bias_rw_radps_per_sqrts * dt;
@@ -221,15 +221,15 @@ bool BaseEstimator::propagate(const ImuSample& imu, double t_s, const std::array
   return true;
 }
 
-void BaseEstimator::add_contact(int leg, const Eigen::Vector3d& y_i) {
+void BaseEstimator::add_contact(int leg, const Eigen::Vector3d &y_i) {
   const size_t i = static_cast<size_t>(leg);
   const int di = d_index(leg);
   d_[i] = p_ + R_ * y_i;
   // xi_d = xi_p (+ R n): copy the position's rows and columns, add the kinematics noise.
   P_.block<3, kEkfDim>(di, 0) = P_.block<3, kEkfDim>(kP, 0);
   P_.block<kEkfDim, 3>(0, di) = P_.block<kEkfDim, 3>(0, kP);
-  P_.block<3, 3>(di, di) = P_.block<3, 3>(kP, kP) +
-                           Eigen::Matrix3d::Identity() * s_.kinematics_noise_m * s_.kinematics_noise_m;
+  P_.block<3, 3>(di, di) =
+      P_.block<3, 3>(kP, kP) + Eigen::Matrix3d::Identity() * s_.kinematics_noise_m * s_.kinematics_noise_m;
   active_[i] = true;
   rejected_run_[i] = 0;
   ++counters_.contacts_added;
@@ -244,7 +244,7 @@ void BaseEstimator::remove_contact(int leg) {
   ++counters_.contacts_removed;
 }
 
-void BaseEstimator::apply_correction(const EkfVector& delta) {
+void BaseEstimator::apply_correction(const EkfVector &delta) {
   // X <- exp(-delta) X (the error is X_hat = exp(xi) X), biases b <- b - delta_b.
   const Eigen::Vector3d phi = -delta.segment<3>(kR);
   const Eigen::Matrix3d dR = exp_so3(phi), jl = left_jacobian(phi);
@@ -262,11 +262,11 @@ void BaseEstimator::apply_correction(const EkfVector& delta) {
   R_ = q.normalized().toRotationMatrix();
 }
 
-void BaseEstimator::correct(const std::array<LegMeasurement, kNumLegs>& legs) {
+void BaseEstimator::correct(const std::array<LegMeasurement, kNumLegs> &legs) {
   if (!initialised_) return;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
-    const LegMeasurement& m = legs[i];
+    const LegMeasurement &m = legs[i];
     const bool want = m.valid && m.contact;
     mahal_[i] = 0.0;
     if (!want) {
@@ -283,8 +283,7 @@ void BaseEstimator::correct(const std::array<LegMeasurement, kNumLegs>& legs) {
     const Eigen::Vector3d z = R_ * y - d_[i] + p_;
     const double kin = s_.kinematics_noise_m * (m.slipping ? s_.slip_kinematics_factor : 1.0);
     const Eigen::Matrix<double, kEkfDim, 3> pht = P_.block<kEkfDim, 3>(0, kP) - P_.block<kEkfDim, 3>(0, di);
-    const Eigen::Matrix3d S = pht.block<3, 3>(kP, 0) - pht.block<3, 3>(di, 0) +
-                              Eigen::Matrix3d::Identity() * kin * kin;
+    const Eigen::Matrix3d S = pht.block<3, 3>(kP, 0) - pht.block<3, 3>(di, 0) + Eigen::Matrix3d::Identity() * kin * kin;
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(S);
     mahal_[i] = z.dot(ldlt.solve(z));
     if (!(mahal_[i] <= s_.chi2_gate)) {
@@ -321,11 +320,7 @@ BaseEstimate BaseEstimator::estimate() const {
 }
 
 double BaseEstimator::yaw_sd_rad() const { return std::sqrt(std::max(0.0, P_(kR + 2, kR + 2))); }
-double BaseEstimator::tilt_sd_rad() const {
-  return std::sqrt(std::max({0.0, P_(kR, kR), P_(kR + 1, kR + 1)}));
-}
-double BaseEstimator::position_sd_m() const {
-  return std::sqrt(std::max(0.0, P_.block<3, 3>(kP, kP).trace()));
-}
+double BaseEstimator::tilt_sd_rad() const { return std::sqrt(std::max({0.0, P_(kR, kR), P_(kR + 1, kR + 1)})); }
+double BaseEstimator::position_sd_m() const { return std::sqrt(std::max(0.0, P_.block<3, 3>(kP, kP).trace())); }
 
 }  // namespace sf::host

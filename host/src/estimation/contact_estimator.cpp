@@ -13,7 +13,7 @@ double gauss(double x, double sd) { return std::exp(-0.5 * x * x / (sd * sd)) / 
 
 }  // namespace
 
-const char* leg_contact_state_name(LegContactState s) {
+const char *leg_contact_state_name(LegContactState s) {
   switch (s) {
     case LegContactState::kSwing: return "swing";
     case LegContactState::kStance: return "stance";
@@ -22,11 +22,11 @@ const char* leg_contact_state_name(LegContactState s) {
   return "?";
 }
 
-const char* contact_variant_name(ContactVariant v) {
+const char *contact_variant_name(ContactVariant v) {
   return v == ContactVariant::kFootSensor ? "foot_sensor" : "kinematics_only";
 }
 
-LegContactEstimator::LegContactEstimator(ContactVariant variant, const ContactEstimatorSettings& s)
+LegContactEstimator::LegContactEstimator(ContactVariant variant, const ContactEstimatorSettings &s)
     : variant_(variant), s_(s) {
   reset();
 }
@@ -37,9 +37,9 @@ void LegContactEstimator::reset() {
   out_ = LegContact{};
 }
 
-const LegContact& LegContactEstimator::update(const ContactEvidence& e) {
+const LegContact &LegContactEstimator::update(const ContactEvidence &e) {
   // Predict: the Markov chain one tick on.
-  const std::array<double, 3>& b = belief_;
+  const std::array<double, 3> &b = belief_;
   std::array<double, 3> prior{
       b[kSw] * (1.0 - s_.p_touchdown) + b[kSt] * s_.p_liftoff + b[kSl] * s_.p_slip_liftoff,
       b[kSw] * s_.p_touchdown + b[kSt] * (1.0 - s_.p_liftoff - s_.p_slip_onset) + b[kSl] * s_.p_slip_end,
@@ -88,17 +88,18 @@ const LegContact& LegContactEstimator::update(const ContactEvidence& e) {
     lik[kSw] *= l_sw;
   }
   double sum = 0.0;
-  for (int k = 0; k < 3; ++k) sum += belief_[static_cast<size_t>(k)] = prior[static_cast<size_t>(k)] * lik[static_cast<size_t>(k)];
+  for (int k = 0; k < 3; ++k)
+    sum += belief_[static_cast<size_t>(k)] = prior[static_cast<size_t>(k)] * lik[static_cast<size_t>(k)];
   if (!(sum > 0.0) || !std::isfinite(sum)) {
     belief_ = prior;  // contradicting evidence (or none usable): keep the prediction
     sum = prior[0] + prior[1] + prior[2];
   }
   double floor_sum = 0.0;
-  for (double& p : belief_) {
+  for (double &p : belief_) {
     p = std::max(p / sum, s_.min_probability);
     floor_sum += p;
   }
-  for (double& p : belief_) p /= floor_sum;
+  for (double &p : belief_) p /= floor_sum;
   out_.p_contact = belief_[kSt] + belief_[kSl];
   out_.p_slip = belief_[kSl];
   const int best = static_cast<int>(std::max_element(belief_.begin(), belief_.end()) - belief_.begin());

@@ -12,9 +12,8 @@ double wrap_pi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
 
-bool solve_ankle_constraint(const Eigen::Matrix3d& r_ws, const Eigen::Matrix3d& r_w1f,
-                            const AnkleLimits& limits, AnkleSolution out[2],
-                            double singular_tol) {
+bool solve_ankle_constraint(const Eigen::Matrix3d &r_ws, const Eigen::Matrix3d &r_w1f, const AnkleLimits &limits,
+                            AnkleSolution out[2], double singular_tol) {
   // s_y · Rz(yaw) f_x = cos(yaw)(sx fx + sy fy) + sin(yaw)(sy fx - sx fy) + sz fz = 0
   const Eigen::Vector3d s = r_ws.col(1);   // shank y axis in W
   const Eigen::Vector3d f = r_w1f.col(0);  // foot x axis in W'
@@ -32,21 +31,20 @@ bool solve_ankle_constraint(const Eigen::Matrix3d& r_ws, const Eigen::Matrix3d& 
   for (int i = 0; i < 2; ++i) {
     // M = Ry(pitch) Rx(roll) = [[cp, sp sr, sp cr], [0, cr, -sr], [-sp, cp sr, cp cr]]
     const Eigen::Matrix3d m = r_ws.transpose() * rot_z(yaws[i]) * r_w1f;
-    AnkleSolution& sol = out[i];
+    AnkleSolution &sol = out[i];
     sol.yaw_rad = yaws[i];
     sol.pitch_rad = std::atan2(-m(2, 0), m(0, 0));
     sol.roll_rad = std::atan2(-m(1, 2), m(1, 1));
-    sol.within_limits = std::abs(sol.pitch_rad) <= limits.pitch_max_rad &&
-                        std::abs(sol.roll_rad) <= limits.roll_max_rad;
+    sol.within_limits =
+        std::abs(sol.pitch_rad) <= limits.pitch_max_rad && std::abs(sol.roll_rad) <= limits.roll_max_rad;
   }
   return true;
 }
 
-DriftResult DriftCorrector::update(const Eigen::Quaterniond& q_ws, const Eigen::Quaterniond& q_w1f) {
+DriftResult DriftCorrector::update(const Eigen::Quaterniond &q_ws, const Eigen::Quaterniond &q_w1f) {
   DriftResult res;
   const Eigen::Matrix3d r_w1f = q_w1f.normalized().toRotationMatrix();
-  if (!solve_ankle_constraint(q_ws.normalized().toRotationMatrix(), r_w1f, limits_,
-                              res.solutions)) {
+  if (!solve_ankle_constraint(q_ws.normalized().toRotationMatrix(), r_w1f, limits_, res.solutions)) {
     res.status = DriftStatus::kSingular;
   } else {
     const bool a = res.solutions[0].within_limits;
@@ -65,7 +63,7 @@ DriftResult DriftCorrector::update(const Eigen::Quaterniond& q_ws, const Eigen::
   return res;
 }
 
-SurfaceFrame surface_frame(const Eigen::Vector3d& normal, const Eigen::Matrix3d& r_wb) {
+SurfaceFrame surface_frame(const Eigen::Vector3d &normal, const Eigen::Matrix3d &r_wb) {
   SurfaceFrame sf;
   sf.n = normal.normalized();
   Eigen::Vector3d heading = r_wb.col(0);

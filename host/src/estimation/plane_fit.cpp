@@ -5,8 +5,7 @@
 
 namespace sf::host {
 
-PlaneFitResult PlaneFit::fit(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
-                             double degenerate_tol_m2) {
+PlaneFitResult PlaneFit::fit(const Eigen::Ref<const Eigen::Matrix3Xd> &points, double degenerate_tol_m2) {
   PlaneFitResult res;
   const Eigen::Index n = points.cols();
   if (n > 0) res.centroid = points.rowwise().sum() / static_cast<double>(n);

@@ -16,9 +16,9 @@ namespace sf::host {
 namespace {
 
 // Splits `text` at spaces into at most `max` tokens (NUL-terminated in place).
-int tokens(char* text, char** tok, int max) {
+int tokens(char *text, char **tok, int max) {
   int n = 0;
-  char* p = text;
+  char *p = text;
   while (*p) {
     while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r') *p++ = '\0';
     if (!*p) break;
@@ -29,8 +29,8 @@ int tokens(char* text, char** tok, int max) {
   return n;
 }
 
-bool number(const char* s, double& out) {
-  char* end = nullptr;
+bool number(const char *s, double &out) {
+  char *end = nullptr;
   errno = 0;
   out = std::strtod(s, &end);
   return end != s && *end == '\0' && errno == 0 && std::isfinite(out);
@@ -38,7 +38,7 @@ bool number(const char* s, double& out) {
 
 }  // namespace
 
-bool parse_command_message(const char* data, size_t size, CommandMessage& out, const char** why) {
+bool parse_command_message(const char *data, size_t size, CommandMessage &out, const char **why) {
   if (size == 0) return *why = "empty message", false;
   if (size > kCommandMessageMax) return *why = "message longer than 128 bytes", false;
   char text[kCommandMessageMax + 1];
@@ -50,11 +50,11 @@ bool parse_command_message(const char* data, size_t size, CommandMessage& out, c
     text[i] = static_cast<char>(c);
   }
   text[size] = '\0';
-  char* tok[5];
+  char *tok[5];
   const int n = tokens(text, tok, 4);
   if (n == 0) return *why = "empty message", false;
   if (n > 4) return *why = "too many fields", false;
-  const auto is = [&](const char* verb) { return std::strcmp(tok[0], verb) == 0; };
+  const auto is = [&](const char *verb) { return std::strcmp(tok[0], verb) == 0; };
   if (is("vel")) {
     if (n != 4) return *why = "'vel' needs three numbers: vx_mps vy_mps wz_radps", false;
     CommandMessage m;
@@ -95,7 +95,7 @@ CommandEndpoint::CommandEndpoint(int port) : port_(port) {
   a.sin_family = AF_INET;
   a.sin_port = htons(static_cast<uint16_t>(port));
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::bind(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+  if (::bind(fd_, reinterpret_cast<sockaddr *>(&a), sizeof a) != 0) {
     const int e = errno;
     ::close(fd_);
     throw std::runtime_error("command endpoint: cannot bind 127.0.0.1:" + std::to_string(port) + ": " +
@@ -108,23 +108,23 @@ CommandEndpoint::~CommandEndpoint() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-int CommandEndpoint::poll(CommandMessage& out, const char** why) {
+int CommandEndpoint::poll(CommandMessage &out, const char **why) {
   char buf[kCommandMessageMax + 2];
   sockaddr_in from{};
   socklen_t len = sizeof from;
-  const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len);
+  const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr *>(&from), &len);
   if (n < 0) return 0;  // EAGAIN: nothing pending (other errors: try again next tick)
   std::memcpy(peer_, &from, sizeof from);
   have_peer_ = true;
   return parse_command_message(buf, static_cast<size_t>(n), out, why) ? 1 : -1;
 }
 
-void CommandEndpoint::reply(const char* text, size_t size) {
+void CommandEndpoint::reply(const char *text, size_t size) {
   if (!have_peer_) return;
-  ::sendto(fd_, text, size, MSG_DONTWAIT, reinterpret_cast<const sockaddr*>(peer_), sizeof(sockaddr_in));
+  ::sendto(fd_, text, size, MSG_DONTWAIT, reinterpret_cast<const sockaddr *>(peer_), sizeof(sockaddr_in));
 }
 
-void LiveCommand::apply(const CommandMessage& m, double t_s) {
+void LiveCommand::apply(const CommandMessage &m, double t_s) {
   active_ = true;
   switch (m.verb) {
     case CommandVerb::kVelocity:

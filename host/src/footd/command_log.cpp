@@ -11,7 +11,7 @@
 namespace sf::host {
 namespace {
 
-const char* plane_status_name(PlaneFitStatus s) {
+const char *plane_status_name(PlaneFitStatus s) {
   switch (s) {
     case PlaneFitStatus::kFitted: return "fitted";
     case PlaneFitStatus::kHeldTooFewPoints: return "held_too_few_points";
@@ -24,11 +24,11 @@ std::string header() {
   std::string h =
       "t_s,tick,phase,solve_ok,mode,gamma,plane_status,plane_nx,plane_ny,plane_nz,"
       "plane_cx_m,plane_cy_m,plane_cz_m";
-  for (const char* l : kLegNames) {
+  for (const char *l : kLegNames) {
     const std::string p = std::string(",") + l + "_";
-    for (const char* c : {"contact", "sensed_valid", "sensed_nx", "sensed_ny", "sensed_nz", "used_nx",
-                          "used_ny", "used_nz", "cmd_fx_n", "cmd_fy_n", "cmd_fz_n", "meas_fx_n",
-                          "meas_fy_n", "meas_fz_n", "px_m", "py_m", "pz_m"}) {
+    for (const char *c :
+         {"contact", "sensed_valid", "sensed_nx", "sensed_ny", "sensed_nz", "used_nx", "used_ny", "used_nz", "cmd_fx_n",
+          "cmd_fy_n", "cmd_fz_n", "meas_fx_n", "meas_fy_n", "meas_fz_n", "px_m", "py_m", "pz_m"}) {
       h += p + c;
     }
   }
@@ -38,11 +38,11 @@ std::string header() {
 
 }  // namespace
 
-CommandLog::CommandLog(const std::string& path) : csv_(path, header(), "command log") {}
+CommandLog::CommandLog(const std::string &path) : csv_(path, header(), "command log") {}
 
 void CommandLog::record(double t_s, uint32_t tick, bool wbc_active, bool solve_ok, ControllerMode mode,
-                        const ContactInput& contacts, const WbcOutput& out, const RobotModel& model,
-                        const FootDriver& feet) {
+                        const ContactInput &contacts, const WbcOutput &out, const RobotModel &model,
+                        const FootDriver &feet) {
   const double nan = std::nan("");
   const bool commanded = wbc_active && solve_ok;
   csv_.num(t_s, 4);
@@ -56,7 +56,7 @@ void CommandLog::record(double t_s, uint32_t tick, bool wbc_active, bool solve_o
   for (int k = 0; k < 3; ++k) csv_.num(wbc_active ? out.plane_centroid_w[k] : nan, 5);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
-    const FootState& f = feet.foot(leg);
+    const FootState &f = feet.foot(leg);
     const bool sensed = wbc_active && contacts.sensed_normal_valid[i];
     csv_.text(contacts.in_contact[i] ? "1" : "0");
     csv_.text(sensed ? "1" : "0");
@@ -66,8 +66,8 @@ void CommandLog::record(double t_s, uint32_t tick, bool wbc_active, bool solve_o
     // The foot's measured force (at the ankle centre, in F) in W through the same corrected
     // sole orientation the sensed normal came from.
     const bool measured = sensed && f.wrench_usable();
-    const Eigen::Vector3d meas_w = measured ? Eigen::Vector3d(contacts.sensed_q_wf[i] * f.force_n)
-                                            : Eigen::Vector3d::Constant(nan);
+    const Eigen::Vector3d meas_w =
+        measured ? Eigen::Vector3d(contacts.sensed_q_wf[i] * f.force_n) : Eigen::Vector3d::Constant(nan);
     for (int k = 0; k < 3; ++k) csv_.num(meas_w[k], 3);
     for (int k = 0; k < 3; ++k) csv_.num(model.leg(leg).ankle_pos_w[k], 5);
   }

@@ -10,7 +10,7 @@
 
 namespace sf::host {
 
-CsvBlockWriter::CsvBlockWriter(const std::string& path, const std::string& header, const char* what)
+CsvBlockWriter::CsvBlockWriter(const std::string &path, const std::string &header, const char *what)
     : path_(path), file_(std::fopen(path.c_str(), "w")) {
   if (file_ == nullptr) {
     throw std::runtime_error(std::string("cannot write the ") + what + " " + path + ": " + std::strerror(errno));
@@ -33,7 +33,7 @@ void CsvBlockWriter::num(double v, int decimals) {
   // std::to_chars on doubles costs ~100 ns a number (the tick budget is 2.5 ms, its
   // compute ~50-200 us; the log must not show in it).
   static constexpr uint64_t kPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000};
-  char* p = buf_.data() + used_;
+  char *p = buf_.data() + used_;
   const int d = std::clamp(decimals, 0, 6);
   const double scaled = v * static_cast<double>(kPow10[d]);
   if (!std::isfinite(scaled) || std::fabs(scaled) > 9e15) {  // NaN, or beyond any force here
@@ -58,7 +58,7 @@ void CsvBlockWriter::num(double v, int decimals) {
   used_ = static_cast<size_t>(p - buf_.data());
 }
 
-void CsvBlockWriter::text(const char* s) {
+void CsvBlockWriter::text(const char *s) {
   const size_t n = std::strlen(s);
   std::memcpy(buf_.data() + used_, s, n);
   buf_[used_ + n] = ',';

@@ -7,9 +7,9 @@ std::string header() {
   std::string h =
       "t_s,tick,initialised,imu_lost,base_x_m,base_y_m,base_z_m,base_qw,base_qx,base_qy,base_qz,"
       "base_vx_mps,base_vy_mps,base_vz_mps,base_wx_radps,base_wy_radps,base_wz_radps,yaw_sd_rad,pos_sd_m";
-  for (const char* l : kLegNames) {
-    for (const char* c : {"fs_p_contact", "fs_p_slip", "fs_state", "ko_p_contact", "ko_p_slip", "ko_state",
-                          "in_filter", "mahalanobis"}) {
+  for (const char *l : kLegNames) {
+    for (const char *c : {"fs_p_contact", "fs_p_slip", "fs_state", "ko_p_contact", "ko_p_slip", "ko_state", "in_filter",
+                          "mahalanobis"}) {
       h += std::string(",") + l + "_" + c;
     }
   }
@@ -18,10 +18,10 @@ std::string header() {
 
 }  // namespace
 
-EstimateLog::EstimateLog(const std::string& path) : csv_(path, header(), "estimate log") {}
+EstimateLog::EstimateLog(const std::string &path) : csv_(path, header(), "estimate log") {}
 
-void EstimateLog::record(double t_s, uint32_t tick, const StateEstimation& est) {
-  const BaseEstimator& f = est.filter();
+void EstimateLog::record(double t_s, uint32_t tick, const StateEstimation &est) {
+  const BaseEstimator &f = est.filter();
   const BaseEstimate e = f.estimate();
   csv_.num(t_s, 4);
   csv_.num(static_cast<double>(tick), 0);
@@ -38,7 +38,7 @@ void EstimateLog::record(double t_s, uint32_t tick, const StateEstimation& est) 
   csv_.num(f.position_sd_m(), 6);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (ContactVariant v : {ContactVariant::kFootSensor, ContactVariant::kKinematicsOnly}) {
-      const LegContact& c = est.contact(v, leg);
+      const LegContact &c = est.contact(v, leg);
       csv_.num(c.p_contact, 4);
       csv_.num(c.p_slip, 4);
       csv_.num(static_cast<double>(c.state), 0);

@@ -10,11 +10,11 @@
 namespace sf::host {
 namespace {
 
-std::unique_ptr<CanLink> open_link(const LinkConfig& l) {
+std::unique_ptr<CanLink> open_link(const LinkConfig &l) {
   return l.type == LinkConfig::Type::kBench ? open_bench(l.socket_path) : open_socketcan(l.interface);
 }
 
-AnkleLimits ankle_limits(const RobotParams& p) {
+AnkleLimits ankle_limits(const RobotParams &p) {
   AnkleLimits a;
   a.pitch_max_rad = p.ankle_pitch_max_rad;
   a.roll_max_rad = p.ankle_roll_max_rad;
@@ -24,7 +24,7 @@ AnkleLimits ankle_limits(const RobotParams& p) {
 constexpr double kContactForce_n = 20.0;
 constexpr double kHandover_s = 0.25;  // joint hold -> WBC blend  // ankle force along the sole normal meaning "loaded"
 
-FootSupervisorSettings supervisor_settings(const FootdConfig& c) {
+FootSupervisorSettings supervisor_settings(const FootdConfig &c) {
   FootSupervisorSettings s;
   s.mode = FootMode::kStream;
   s.state_rate_hz = c.feet_state_rate_hz;
@@ -57,7 +57,7 @@ double FootdHealth::compute_percentile_us(double p) const {
   return 10.0 * kComputeBins;
 }
 
-void Logger::log(const char* level, const char* fmt, ...) {
+void Logger::log(const char *level, const char *fmt, ...) {
   char msg[2048];
   va_list ap;
   va_start(ap, fmt);
@@ -67,7 +67,7 @@ void Logger::log(const char* level, const char* fmt, ...) {
   std::fflush(out_);
 }
 
-Footd::Footd(const FootdConfig& config, Logger& log)
+Footd::Footd(const FootdConfig &config, Logger &log)
     : cfg_(config),
       log_(log),
       foot_link_(open_link(config.foot_bus)),
@@ -89,15 +89,15 @@ Footd::Footd(const FootdConfig& config, Logger& log)
   }
   if (!cfg_.estimate_log_file.empty()) estimate_log_ = std::make_unique<EstimateLog>(cfg_.estimate_log_file);
   const AnkleLimits limits = ankle_limits(model_.params());
-  for (DriftCorrector& d : drift_) d = DriftCorrector(limits);
+  for (DriftCorrector &d : drift_) d = DriftCorrector(limits);
   log_.log("info", "footd: foot bus %s, robot bus %s, %s clock, mode %s, gamma %.2f, solver %s",
            foot_link_->describe().c_str(), robot_link_->describe().c_str(),
-           cfg_.clock == LoopClock::kLockstep ? "lockstep" : "wall", controller_mode_name(wbc_.mode()),
-           cfg_.wbc.gamma, qp_solver_name(cfg_.wbc.solver));
+           cfg_.clock == LoopClock::kLockstep ? "lockstep" : "wall", controller_mode_name(wbc_.mode()), cfg_.wbc.gamma,
+           qp_solver_name(cfg_.wbc.solver));
   log_.log("info", "robot model: %s, %.2f kg", model_.params().urdf_path.c_str(), model_.total_mass_kg());
 }
 
-void Footd::apply_requests(FootdControl& control) {
+void Footd::apply_requests(FootdControl &control) {
   const int req = control.mode_request.exchange(0);
   if (req == 0) return;
   const ControllerMode m = req == 1 ? ControllerMode::kStandard : ControllerMode::kTerrainAware;
@@ -113,12 +113,12 @@ void Footd::request_streaming(uint64_t now_us) {
   streaming_requested_ = true;
 }
 
-void Footd::on_foot_event(const FootEvent& e) {
+void Footd::on_foot_event(const FootEvent &e) {
   // Losing or regaining a foot's data is a warning; the rest is the supervision at work.
-  const bool warn = e.kind == FootEventKind::kStale || e.kind == FootEventKind::kFault ||
-                    e.kind == FootEventKind::kRebooted;
-  log_.log(warn ? "warn" : "info", "foot %s: %s (%s)", kLegNames[static_cast<size_t>(e.leg)],
-           foot_event_name(e.kind), e.reason);
+  const bool warn =
+      e.kind == FootEventKind::kStale || e.kind == FootEventKind::kFault || e.kind == FootEventKind::kRebooted;
+  log_.log(warn ? "warn" : "info", "foot %s: %s (%s)", kLegNames[static_cast<size_t>(e.leg)], foot_event_name(e.kind),
+           e.reason);
 }
 
 void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
@@ -162,7 +162,7 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
       // orientation from leg kinematics (eq. 3-6); its z axis is the surface normal.
       for (int leg = 0; leg < kNumLegs; ++leg) {
         const size_t i = static_cast<size_t>(leg);
-        const FootState& f = feet_.foot(leg);
+        const FootState &f = feet_.foot(leg);
         contacts_.sensed_normal_valid[i] = f.orientation_usable();
         if (!f.orientation_usable()) continue;
         const DriftResult dr = drift_[i].update(Eigen::Quaterniond(model_.leg(leg).r_ws), f.q_w1f);
@@ -187,7 +187,7 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
   } else {
     ++health_.incomplete_state_ticks;
   }
-  const GuardedCommand& cmd = guard_.filter(ok, out_.torque_nm);
+  const GuardedCommand &cmd = guard_.filter(ok, out_.torque_nm);
   if (command_log_) command_log_->record(t_s_, tick, wbc_active_, ok, wbc_.mode(), contacts_, out_, model_, feet_);
   robot_.send_torques(tick, cmd.torque_nm, cmd.damping());
   feet_.contact_hint(hints_);
@@ -212,7 +212,7 @@ void Footd::update_contacts() {
   // data) is not a contact: nothing says it carries load.
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
-    const FootState& f = feet_.foot(leg);
+    const FootState &f = feet_.foot(leg);
     if (f.wrench_usable()) {
       const bool loaded = f.force_n.z() > kContactForce_n;
       if (f.contact == FootContact::kStance || loaded) touched_down_[i] = true;
@@ -221,8 +221,8 @@ void Footd::update_contacts() {
   }
 }
 
-void Footd::settle_torques(std::array<double, kNumJoints>& torque_nm) const {
-  const RobotState& s = robot_.state();
+void Footd::settle_torques(std::array<double, kNumJoints> &torque_nm) const {
+  const RobotState &s = robot_.state();
   const double limit = cfg_.wbc.torque_limit_nm;
   for (size_t k = 0; k < static_cast<size_t>(kNumJoints); ++k) {
     const double t = cfg_.standing.settle_kp_nm_per_rad * (hold_q_[k] - s.joint_pos_rad[k]) -
@@ -231,8 +231,8 @@ void Footd::settle_torques(std::array<double, kNumJoints>& torque_nm) const {
   }
 }
 
-bool Footd::settle(std::array<double, kNumJoints>& torque_nm) {
-  const RobotState& s = robot_.state();
+bool Footd::settle(std::array<double, kNumJoints> &torque_nm) {
+  const RobotState &s = robot_.state();
   if (!settle_started_) {
     settle_started_ = true;
     settle_t0_s_ = t_s_;
@@ -248,15 +248,15 @@ bool Footd::settle(std::array<double, kNumJoints>& torque_nm) {
 }
 
 void Footd::log_health() {
-  const GuardCounters& g = guard_.counters();
+  const GuardCounters &g = guard_.counters();
   const FootSupervisorCounters fs = supervisor_.totals();
   char feet[96], walk[256];
   format_walk_health(walk, sizeof walk);
   int n = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const FootState& f = feet_.foot(leg);
+    const FootState &f = feet_.foot(leg);
     // ok: all data usable; degraded: fresh but a fault spoils some of it; stale: silent.
-    const char* state = !f.valid ? "stale" : (f.faulted ? "degraded" : "ok");
+    const char *state = !f.valid ? "stale" : (f.faulted ? "degraded" : "ok");
     n += std::snprintf(feet + n, sizeof feet - static_cast<size_t>(n), "%s%s:%s", leg ? " " : "",
                        kLegNames[static_cast<size_t>(leg)], state);
   }
@@ -278,17 +278,18 @@ void Footd::log_health() {
            static_cast<unsigned long long>(health_.state_loss_events),
            static_cast<unsigned long long>(feet_.decoder().counters().total_errors() +
                                            robot_.decoder().counters().total_errors()),
-           health_.ticks ? health_.compute_us_sum / static_cast<double>(health_.ticks) : 0.0,
-           health_.compute_us_max, health_.compute_percentile_us(0.5), health_.compute_percentile_us(0.99), feet, static_cast<unsigned long long>(fs.stale),
-           static_cast<unsigned long long>(fs.faults), static_cast<unsigned long long>(fs.reboots),
-           static_cast<unsigned long long>(fs.recommands), static_cast<unsigned long long>(fs.clear_faults),
-           static_cast<unsigned long long>(fs.counter_reports), walk, est);
+           health_.ticks ? health_.compute_us_sum / static_cast<double>(health_.ticks) : 0.0, health_.compute_us_max,
+           health_.compute_percentile_us(0.5), health_.compute_percentile_us(0.99), feet,
+           static_cast<unsigned long long>(fs.stale), static_cast<unsigned long long>(fs.faults),
+           static_cast<unsigned long long>(fs.reboots), static_cast<unsigned long long>(fs.recommands),
+           static_cast<unsigned long long>(fs.clear_faults), static_cast<unsigned long long>(fs.counter_reports), walk,
+           est);
 }
 
-int Footd::format_estimation_health(char* buf, size_t size) const {
-  const StateEstimation& e = estimation_;
-  const BaseEstimator& f = e.filter();
-  const BaseEstimatorCounters& c = f.counters();
+int Footd::format_estimation_health(char *buf, size_t size) const {
+  const StateEstimation &e = estimation_;
+  const BaseEstimator &f = e.filter();
+  const BaseEstimatorCounters &c = f.counters();
   uint64_t rejected = 0;
   for (uint64_t r : c.imu_rejected) rejected += r;
   char legs[160];
@@ -299,26 +300,26 @@ int Footd::format_estimation_health(char* buf, size_t size) const {
                        leg_contact_state_name(e.contact(ContactVariant::kFootSensor, leg).state),
                        leg_contact_state_name(e.contact(ContactVariant::kKinematicsOnly, leg).state));
   }
-  const EstimateError& err = e.error();
+  const EstimateError &err = e.error();
   char vs_bus[200] = "null";
   if (err.known) {
     std::snprintf(vs_bus, sizeof vs_bus,
                   "{\"position_m\": %.4f, \"yaw_deg\": %.3f, \"tilt_deg\": %.3f, \"velocity_mps\": %.4f}",
                   err.position_m, err.yaw_rad * 180.0 / M_PI, err.tilt_rad * 180.0 / M_PI, err.velocity_mps);
   }
-  return std::snprintf(
-      buf, size,
-      "{\"source\": \"%s\", \"initialised\": %s, \"imu_lost\": %s, \"contacts_fs_ko\": \"%s\", "
-      "\"updates\": %llu, \"gated\": %llu, \"reanchored\": %llu, \"imu_rejected\": %llu, "
-      "\"imu_missing\": %llu, \"imu_losses\": %llu, \"encoder_jumps\": %llu, \"yaw_sd_deg\": %.3f, "
-      "\"position_sd_m\": %.4f, \"vs_bus_base_state\": %s}",
-      base_source_name(e.settings().source), f.initialised() ? "true" : "false", e.imu_lost() ? "true" : "false",
-      legs, static_cast<unsigned long long>(c.updates), static_cast<unsigned long long>(c.gated),
-      static_cast<unsigned long long>(c.reanchored), static_cast<unsigned long long>(rejected),
-      static_cast<unsigned long long>(e.counters().imu_missing_ticks),
-      static_cast<unsigned long long>(e.counters().imu_losses),
-      static_cast<unsigned long long>(e.counters().encoder_jumps), f.yaw_sd_rad() * 180.0 / M_PI,
-      f.position_sd_m(), vs_bus);
+  return std::snprintf(buf, size,
+                       "{\"source\": \"%s\", \"initialised\": %s, \"imu_lost\": %s, \"contacts_fs_ko\": \"%s\", "
+                       "\"updates\": %llu, \"gated\": %llu, \"reanchored\": %llu, \"imu_rejected\": %llu, "
+                       "\"imu_missing\": %llu, \"imu_losses\": %llu, \"encoder_jumps\": %llu, \"yaw_sd_deg\": %.3f, "
+                       "\"position_sd_m\": %.4f, \"vs_bus_base_state\": %s}",
+                       base_source_name(e.settings().source), f.initialised() ? "true" : "false",
+                       e.imu_lost() ? "true" : "false", legs, static_cast<unsigned long long>(c.updates),
+                       static_cast<unsigned long long>(c.gated), static_cast<unsigned long long>(c.reanchored),
+                       static_cast<unsigned long long>(rejected),
+                       static_cast<unsigned long long>(e.counters().imu_missing_ticks),
+                       static_cast<unsigned long long>(e.counters().imu_losses),
+                       static_cast<unsigned long long>(e.counters().encoder_jumps), f.yaw_sd_rad() * 180.0 / M_PI,
+                       f.position_sd_m(), vs_bus);
 }
 
 bool Footd::robot_state_usable(uint32_t tick) {
@@ -346,9 +347,10 @@ bool Footd::robot_state_usable(uint32_t tick) {
   if (!usable && had_state_ && !state_lost_) {
     ++health_.state_loss_events;
     if (joints_ok && base_fresh) {
-      log_.log("warn", "robot state lost: base estimate not converged (tilt sd %.2f deg, limit %.2f deg): "
-               "safe mode (hold, then damping)", estimation_.filter().tilt_sd_rad() * 180.0 / M_PI,
-               cfg_.estimation.degraded_tilt_sd_rad * 180.0 / M_PI);
+      log_.log("warn",
+               "robot state lost: base estimate not converged (tilt sd %.2f deg, limit %.2f deg): "
+               "safe mode (hold, then damping)",
+               estimation_.filter().tilt_sd_rad() * 180.0 / M_PI, cfg_.estimation.degraded_tilt_sd_rad * 180.0 / M_PI);
     }
     const uint32_t age = joints_ok ? base_age : joint_age;
     char how[32];
@@ -368,7 +370,7 @@ bool Footd::robot_state_usable(uint32_t tick) {
   return usable;
 }
 
-int Footd::run(FootdControl& control) {
+int Footd::run(FootdControl &control) {
   // On the wall clock the feet are told to stream right away. In lockstep the same command
   // goes out inside the first tick (control_tick), so the bench receives every host frame
   // at a tick boundary and a run does not depend on how fast footd started.
@@ -378,7 +380,7 @@ int Footd::run(FootdControl& control) {
   return rc;
 }
 
-int Footd::run_lockstep(FootdControl& control) {
+int Footd::run_lockstep(FootdControl &control) {
   const int slice_ms = 50;  // wake up this often to notice SIGINT/SIGTERM while waiting
   while (!control.stop.load()) {
     LockstepTick t;
@@ -387,8 +389,8 @@ int Footd::run_lockstep(FootdControl& control) {
     while (!control.stop.load() && (w = robot_.wait_for_sync(slice_ms, t)) == BusWait::kTimeout) {
       waited_s += slice_ms * 1e-3;
       if (cfg_.sync_timeout_s > 0.0 && waited_s >= cfg_.sync_timeout_s) {
-        log_.log("error", "no LockstepSync from the bench for %.1f s (after tick count %llu): giving up",
-                 waited_s, static_cast<unsigned long long>(health_.ticks));
+        log_.log("error", "no LockstepSync from the bench for %.1f s (after tick count %llu): giving up", waited_s,
+                 static_cast<unsigned long long>(health_.ticks));
         return 1;
       }
     }
@@ -412,7 +414,7 @@ int Footd::run_lockstep(FootdControl& control) {
   return 0;
 }
 
-int Footd::run_wall_clock(FootdControl& control) {
+int Footd::run_wall_clock(FootdControl &control) {
   const uint64_t period_ns = static_cast<uint64_t>(1e9 / cfg_.rate_hz);
   timespec next{};
   clock_gettime(CLOCK_MONOTONIC, &next);

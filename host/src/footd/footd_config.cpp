@@ -17,7 +17,7 @@ namespace {
 // refused by name.
 class Section {
  public:
-  Section(const YAML::Node& node, std::string where, const std::string& file)
+  Section(const YAML::Node &node, std::string where, const std::string &file)
       : node_(node), where_(std::move(where)), file_(file) {
     // Absent and empty ("key:" with nothing after it) sections both mean "all defaults".
     if (node_ && !node_.IsNull() && !node_.IsMap()) {
@@ -25,19 +25,19 @@ class Section {
     }
     reject_duplicates();
   }
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+  [[noreturn]] void fail(const std::string &key, const std::string &what) const {
     throw FootdConfigError(file_ + ": '" + key + "' " + what);
   }
-  std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
-  bool has(const std::string& key) {
+  std::string path(const std::string &key) const { return where_.empty() ? key : where_ + "." + key; }
+  bool has(const std::string &key) {
     used_.insert(key);
     return present() && get(key);
   }
-  Section section(const std::string& key) {
+  Section section(const std::string &key) {
     used_.insert(key);
     return Section(present() ? get(key) : YAML::Node(), path(key), file_);
   }
-  std::string str(const std::string& key, const std::string& def, bool required = false) {
+  std::string str(const std::string &key, const std::string &def, bool required = false) {
     if (!has(key)) {
       if (required) fail(path(key), "is required");
       return def;
@@ -46,12 +46,12 @@ class Section {
     if (!n.IsScalar()) fail(path(key), "must be a string");
     return n.as<std::string>();
   }
-  double num(const std::string& key, double def, double lo, double hi) {
+  double num(const std::string &key, double def, double lo, double hi) {
     if (!has(key)) return def;
     double v = 0.0;
     try {
       v = get(key).as<double>();
-    } catch (const YAML::Exception&) {
+    } catch (const YAML::Exception &) {
       fail(path(key), "must be a number, got '" + scalar(get(key)) + "'");
     }
     if (!std::isfinite(v) || v < lo || v > hi) {
@@ -59,16 +59,16 @@ class Section {
     }
     return v;
   }
-  bool boolean(const std::string& key, bool def) {
+  bool boolean(const std::string &key, bool def) {
     if (!has(key)) return def;
     try {
       return get(key).as<bool>();
-    } catch (const YAML::Exception&) {
+    } catch (const YAML::Exception &) {
       fail(path(key), "must be true or false, got '" + scalar(get(key)) + "'");
     }
   }
   // The mappings of a sequence `key` (each named key[i] in errors).
-  std::vector<Section> list(const std::string& key) {
+  std::vector<Section> list(const std::string &key) {
     std::vector<Section> out;
     if (!has(key)) return out;
     const YAML::Node n = get(key);
@@ -76,7 +76,7 @@ class Section {
     for (size_t i = 0; i < n.size(); ++i) out.emplace_back(n[i], path(key) + "[" + std::to_string(i) + "]", file_);
     return out;
   }
-  int integer(const std::string& key, int def, int lo, int hi) {
+  int integer(const std::string &key, int def, int lo, int hi) {
     const double v = num(key, def, lo, hi);
     if (v != std::floor(v)) fail(path(key), "must be an integer, got " + fmt(v));
     return static_cast<int>(v);
@@ -86,7 +86,7 @@ class Section {
   void reject_duplicates() const {
     if (!present()) return;
     std::map<std::string, int> first_line;
-    for (const auto& kv : node_) {
+    for (const auto &kv : node_) {
       if (!kv.first.IsScalar()) continue;
       const int line = kv.first.Mark().line + 1;
       const auto [it, fresh] = first_line.emplace(kv.first.Scalar(), line);
@@ -98,7 +98,7 @@ class Section {
   }
   void reject_unknown() const {
     if (!present()) return;
-    for (const auto& kv : node_) {
+    for (const auto &kv : node_) {
       const std::string k = kv.first.as<std::string>();
       if (!used_.count(k)) fail(path(k), "is not a known key");
     }
@@ -107,11 +107,11 @@ class Section {
  private:
   bool present() const { return node_ && node_.IsMap(); }
   // Const lookup: yaml-cpp's non-const operator[] would insert the key.
-  YAML::Node get(const std::string& key) const {
-    const YAML::Node& n = node_;
+  YAML::Node get(const std::string &key) const {
+    const YAML::Node &n = node_;
     return n[key];
   }
-  static std::string scalar(const YAML::Node& n) { return n.IsScalar() ? n.as<std::string>() : "<not a scalar>"; }
+  static std::string scalar(const YAML::Node &n) { return n.IsScalar() ? n.as<std::string>() : "<not a scalar>"; }
   static std::string fmt(double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%g", v);
@@ -119,16 +119,16 @@ class Section {
   }
   YAML::Node node_;
   std::string where_;
-  const std::string& file_;
+  const std::string &file_;
   std::set<std::string> used_;
 };
 
-std::string resolve(const std::string& base_dir, const std::string& p) {
+std::string resolve(const std::string &base_dir, const std::string &p) {
   if (p.empty() || p[0] == '/') return p;
   return base_dir + "/" + p;
 }
 
-LinkConfig parse_link(Section s, const std::string& base_dir, const std::string& default_socket) {
+LinkConfig parse_link(Section s, const std::string &base_dir, const std::string &default_socket) {
   LinkConfig l;
   const std::string type = s.str("type", "", true);
   if (type == "bench") {
@@ -150,8 +150,8 @@ PdGains parse_gains(Section s, PdGains def) {
   return g;
 }
 
-void parse_locomotion(Section loco, FootdConfig& c) {
-  WalkingSettings& w = c.walking;
+void parse_locomotion(Section loco, FootdConfig &c) {
+  WalkingSettings &w = c.walking;
   w.height_m = c.standing.height_m;
   Section gait = loco.section("gait");
   w.gait.period_s = gait.num("period_s", w.gait.period_s, 0.3, 2.0);
@@ -177,7 +177,7 @@ void parse_locomotion(Section loco, FootdConfig& c) {
   w.slip_damping_per_s = re.num("slip_damping_per_s", w.slip_damping_per_s, 0.0, 400.0);
   re.reject_unknown();
   Section lim = loco.section("limits");
-  VelocityLimits& l = c.velocity_limits;
+  VelocityLimits &l = c.velocity_limits;
   l.vx_mps = lim.num("vx_mps", l.vx_mps, 0.0, 2.0);
   l.vy_mps = lim.num("vy_mps", l.vy_mps, 0.0, 1.0);
   l.wz_radps = lim.num("wz_radps", l.wz_radps, 0.0, 2.0);
@@ -185,7 +185,7 @@ void parse_locomotion(Section loco, FootdConfig& c) {
   l.yaw_acc_radps2 = lim.num("yaw_acc_radps2", l.yaw_acc_radps2, 0.01, 20.0);
   lim.reject_unknown();
   std::vector<VelocitySegment> segments;
-  for (Section& s : loco.list("profile")) {
+  for (Section &s : loco.list("profile")) {
     VelocitySegment v;
     v.t_s = s.num("t_s", 0.0, 0.0, 1e7);
     v.ramp_s = s.num("ramp_s", 0.0, 0.0, 600.0);
@@ -198,7 +198,7 @@ void parse_locomotion(Section loco, FootdConfig& c) {
   }
   try {
     c.profile = VelocityProfile(std::move(segments));
-  } catch (const std::invalid_argument& e) {
+  } catch (const std::invalid_argument &e) {
     loco.fail(loco.path("profile"), e.what());
   }
   loco.reject_unknown();
@@ -206,10 +206,11 @@ void parse_locomotion(Section loco, FootdConfig& c) {
 
 }  // namespace
 
-FootdConfig load_footd_config(const std::string& file) {
+FootdConfig load_footd_config(const std::string &file) {
   std::error_code ec;
   if (std::filesystem::is_directory(file, ec)) {
-    throw FootdConfigError(file + ": is a directory, not a configuration file (give the YAML file, "
+    throw FootdConfigError(file +
+                           ": is a directory, not a configuration file (give the YAML file, "
                            "e.g. host/config/footd.bench.yaml)");
   }
   std::ifstream in(file);
@@ -218,11 +219,11 @@ FootdConfig load_footd_config(const std::string& file) {
   return parse_footd_config(text, file);
 }
 
-FootdConfig parse_footd_config(const std::string& yaml_text, const std::string& file) {
+FootdConfig parse_footd_config(const std::string &yaml_text, const std::string &file) {
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception &e) {
     throw FootdConfigError(file + ": YAML syntax error: " + e.what());
   }
   if (!root || root.IsNull()) throw FootdConfigError(file + ": the configuration file is empty");
@@ -324,12 +325,12 @@ FootdConfig parse_footd_config(const std::string& yaml_text, const std::string& 
     Section fs = top.section("failsafe");
     c.guard.hold_ticks = fs.integer("hold_ticks", 10, 0, 400);
     c.guard.recover_ticks = fs.integer("recover_ticks", 40, 1, 4000);
-    c.joint_state_max_age_ticks = static_cast<uint32_t>(
-        std::lround(fs.num("joint_state_max_age_ms", 20.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
-    c.base_state_max_age_ticks = static_cast<uint32_t>(
-        std::lround(fs.num("base_state_max_age_ms", 60.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
-    c.estimation.imu_max_age_ticks = static_cast<uint32_t>(
-        std::lround(fs.num("torso_imu_max_age_ms", 60.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
+    c.joint_state_max_age_ticks =
+        static_cast<uint32_t>(std::lround(fs.num("joint_state_max_age_ms", 20.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
+    c.base_state_max_age_ticks =
+        static_cast<uint32_t>(std::lround(fs.num("base_state_max_age_ms", 60.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
+    c.estimation.imu_max_age_ticks =
+        static_cast<uint32_t>(std::lround(fs.num("torso_imu_max_age_ms", 60.0, 0.0, 1000.0) * c.rate_hz / 1000.0));
     fs.reject_unknown();
 
     Section est = top.section("estimation");
@@ -339,8 +340,10 @@ FootdConfig parse_footd_config(const std::string& yaml_text, const std::string& 
     } else if (source == "bus") {
       c.estimation.source = BaseSource::kBus;
     } else {
-      est.fail("estimation.base_source", "must be 'estimate' (the robot's own sensors) or 'bus' "
-               "(the bench's diagnostic BaseStatePose/Twist), got '" + source + "'");
+      est.fail("estimation.base_source",
+               "must be 'estimate' (the robot's own sensors) or 'bus' "
+               "(the bench's diagnostic BaseStatePose/Twist), got '" +
+                   source + "'");
     }
     const std::string variant = est.str("contact_variant", "foot_sensor");
     if (variant == "foot_sensor") {
@@ -352,7 +355,8 @@ FootdConfig parse_footd_config(const std::string& yaml_text, const std::string& 
     }
     c.estimation.imu_frame = est.str("imu_frame", c.estimation.imu_frame);
     c.estimation.encoder_jump_rad = est.num("encoder_jump_rad", c.estimation.encoder_jump_rad, 0.001, 10.0);
-    c.estimation.filter.kinematics_noise_m = est.num("kinematics_noise_m", c.estimation.filter.kinematics_noise_m, 1e-5, 0.1);
+    c.estimation.filter.kinematics_noise_m =
+        est.num("kinematics_noise_m", c.estimation.filter.kinematics_noise_m, 1e-5, 0.1);
     c.estimation.filter.chi2_gate = est.num("chi2_gate", c.estimation.filter.chi2_gate, 1.0, 1e6);
     est.reject_unknown();
 
@@ -361,12 +365,13 @@ FootdConfig parse_footd_config(const std::string& yaml_text, const std::string& 
     // On the bench the command log goes into the run folder unless set (or set to "").
     const std::string command_log = log.str("command_file", bench_dir.empty() ? "" : bench_dir + "/host_commands.csv");
     c.command_log_file = command_log.empty() ? "" : resolve(base_dir, command_log);
-    const std::string estimate_log = log.str("estimate_file", bench_dir.empty() ? "" : bench_dir + "/host_estimate.csv");
+    const std::string estimate_log =
+        log.str("estimate_file", bench_dir.empty() ? "" : bench_dir + "/host_estimate.csv");
     c.estimate_log_file = estimate_log.empty() ? "" : resolve(base_dir, estimate_log);
     c.health_period_s = log.num("health_period_s", 1.0, 0.01, 3600.0);
     log.reject_unknown();
     top.reject_unknown();
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception &e) {
     throw FootdConfigError(file + ": " + e.what());
   }
   return c;

@@ -12,14 +12,12 @@ constexpr double kSensedContactForce_n = 20.0;  // along the sole normal: the fo
 
 }  // namespace
 
-VelocityCommand Footd::wanted_command() const {
-  return live_.active() ? live_.at(t_s_) : cfg_.profile.at(t_s_);
-}
+VelocityCommand Footd::wanted_command() const { return live_.active() ? live_.at(t_s_) : cfg_.profile.at(t_s_); }
 
 void Footd::poll_commands() {
   for (int k = 0; k < 8; ++k) {  // at most a few datagrams per tick
     CommandMessage m;
-    const char* why = "";
+    const char *why = "";
     const int r = endpoint_->poll(m, &why);
     if (r == 0) break;
     if (r < 0) {
@@ -31,8 +29,8 @@ void Footd::poll_commands() {
       continue;
     }
     if (m.verb == CommandVerb::kModeStandard || m.verb == CommandVerb::kModeTerrainAware) {
-      const ControllerMode mode = m.verb == CommandVerb::kModeStandard ? ControllerMode::kStandard
-                                                                       : ControllerMode::kTerrainAware;
+      const ControllerMode mode =
+          m.verb == CommandVerb::kModeStandard ? ControllerMode::kStandard : ControllerMode::kTerrainAware;
       if (mode != wbc_.mode()) {
         wbc_.set_mode(mode);
         ++health_.mode_switches;
@@ -54,8 +52,8 @@ void Footd::poll_commands() {
 
 void Footd::reply_status() {
   char text[512];
-  const VelocityCommand& c = shaper_.output();
-  const RobotState& s = robot_state();
+  const VelocityCommand &c = shaper_.output();
+  const RobotState &s = robot_state();
   const Eigen::Vector3d v_b = s.base_quat_wb.conjugate() * s.base_linvel_w;
   const Eigen::Vector3d w_w = s.base_quat_wb * s.base_angvel_b;
   int n = std::snprintf(text, sizeof text,
@@ -63,9 +61,9 @@ void Footd::reply_status() {
                         controller_mode_name(wbc_.mode()), walking_.walking(t_s_) ? "trot" : "stand",
                         wanted_command().walk ? 1 : 0, c.vx_mps, c.vy_mps, c.wz_radps, v_b.x(), v_b.y(), w_w.z());
   for (int leg = 0; leg < kNumLegs && n > 0 && static_cast<size_t>(n) < sizeof text; ++leg) {
-    const FootState& f = feet_.foot(leg);
-    const char* health = !f.valid ? "stale" : (f.faulted ? "degraded" : "ok");
-    const char* phase = walking_.started() ? leg_phase_name(walking_.phase(leg)) : "stance";
+    const FootState &f = feet_.foot(leg);
+    const char *health = !f.valid ? "stale" : (f.faulted ? "degraded" : "ok");
+    const char *phase = walking_.started() ? leg_phase_name(walking_.phase(leg)) : "stance";
     n += std::snprintf(text + n, sizeof text - static_cast<size_t>(n), "%s%s:%s:%s", leg ? "," : "",
                        kLegNames[static_cast<size_t>(leg)], phase, health);
   }
@@ -78,7 +76,7 @@ std::array<bool, kNumLegs> Footd::sensed_contacts() const {
   // senses nothing (it lands by the late touch-down extension, or not at all).
   std::array<bool, kNumLegs> c{};
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    const FootState& f = feet_.foot(leg);
+    const FootState &f = feet_.foot(leg);
     c[static_cast<size_t>(leg)] =
         f.wrench_usable() && (f.contact == FootContact::kStance || f.force_n.z() > kSensedContactForce_n);
   }
@@ -94,12 +92,12 @@ WbcReference Footd::motion_reference() {
   }
   if (!walking_.started()) return standing_.reference(t_s_, model_, contacts_.in_contact);
   const bool was_walking = walking_.walking(t_s_);
-  const VelocityCommand& cmd = shaper_.update(wanted_command(), 1.0 / cfg_.rate_hz);
+  const VelocityCommand &cmd = shaper_.update(wanted_command(), 1.0 / cfg_.rate_hz);
   // Slip evidence: the contact/slip estimator's p_slip of the variant the base filter uses.
   std::array<double, kNumLegs> p_slip{};
   for (int leg = 0; leg < kNumLegs; ++leg)
     p_slip[static_cast<size_t>(leg)] = estimation_.contact(estimation_.settings().variant, leg).p_slip;
-  const WalkingOutput& o = walking_.update(model_, cmd, sensed_contacts(), p_slip, t_s_);
+  const WalkingOutput &o = walking_.update(model_, cmd, sensed_contacts(), p_slip, t_s_);
   if (walking_.walking(t_s_) != was_walking) {
     log_.log("info", "locomotion: %s", walking_.walking(t_s_) ? "trot" : "stand");
   }
@@ -113,13 +111,13 @@ WbcReference Footd::motion_reference() {
   return o.ref;
 }
 
-int Footd::format_walk_health(char* buf, size_t size) const {
+int Footd::format_walk_health(char *buf, size_t size) const {
   if (!cfg_.locomotion) {
     buf[0] = '\0';
     return 0;
   }
-  const WalkingCounters& w = walking_.counters();
-  const VelocityCommand& c = shaper_.output();
+  const WalkingCounters &w = walking_.counters();
+  const VelocityCommand &c = shaper_.output();
   const Eigen::Vector3d v = model_.com_vel_w();
   return std::snprintf(buf, size,
                        ", \"walk\": {\"gait\": \"%s\", \"cmd\": [%.3f, %.3f, %.3f], \"com_vel\": [%.3f, %.3f], "
@@ -128,7 +126,8 @@ int Footd::format_walk_health(char* buf, size_t size) const {
                        walking_.walking(t_s_) ? "trot" : "stand", c.vx_mps, c.vy_mps, c.wz_radps, v.x(), v.y(),
                        static_cast<unsigned long long>(w.steps), static_cast<unsigned long long>(w.early_touchdowns),
                        static_cast<unsigned long long>(w.late_touchdowns), static_cast<unsigned long long>(w.slips),
-                       static_cast<unsigned long long>(commands_refused_), static_cast<unsigned long long>(watchdog_stops_));
+                       static_cast<unsigned long long>(commands_refused_),
+                       static_cast<unsigned long long>(watchdog_stops_));
 }
 
 }  // namespace sf::host

@@ -21,7 +21,7 @@ void on_signal(int sig) {
   }
 }
 
-void usage(std::FILE* out) {
+void usage(std::FILE *out) {
   std::fputs(
       "usage: footd --config FILE [--check]\n"
       "\n"
@@ -40,7 +40,7 @@ void usage(std::FILE* out) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int main(int argc, char **argv) {
   std::string config_path;
   bool check_only = false;
   for (int i = 1; i < argc; ++i) {
@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
     // The robot parameters are part of the configuration: refuse a bad file before anything
     // is opened.
     (void)sf::host::load_robot_params(cfg.robot_params_path, cfg.share_dir);
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     std::fprintf(stderr, "footd: invalid configuration: %s\n", e.what());
     return 2;
   }
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     std::printf("footd: %s is valid\n", config_path.c_str());
     return 0;
   }
-  std::FILE* log_out = stderr;
+  std::FILE *log_out = stderr;
   if (!cfg.log_file.empty()) {
     log_out = std::fopen(cfg.log_file.c_str(), "a");
     if (log_out == nullptr) {
@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   try {
     sf::host::Footd daemon(cfg, log);
     rc = daemon.run(g_control);
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     log.log("error", "%s", e.what());
     rc = 1;
   }

@@ -7,7 +7,7 @@
 namespace sf::host {
 namespace {
 
-BaseEstimatorSettings with_imu_mount(BaseEstimatorSettings f, const RobotModel& model, const std::string& frame) {
+BaseEstimatorSettings with_imu_mount(BaseEstimatorSettings f, const RobotModel &model, const std::string &frame) {
   const Eigen::Isometry3d t = model.frame_in_base(frame);
   f.r_bi = t.linear();
   f.p_bi = t.translation();
@@ -15,26 +15,26 @@ BaseEstimatorSettings with_imu_mount(BaseEstimatorSettings f, const RobotModel& 
   return f;
 }
 
-double yaw_of(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+double yaw_of(const Eigen::Matrix3d &r) { return std::atan2(r(1, 0), r(0, 0)); }
 
 }  // namespace
 
-const char* base_source_name(BaseSource s) { return s == BaseSource::kEstimate ? "estimate" : "bus"; }
+const char *base_source_name(BaseSource s) { return s == BaseSource::kEstimate ? "estimate" : "bus"; }
 
-StateEstimation::StateEstimation(const EstimationSettings& s, RobotModel& model, Logger& log)
+StateEstimation::StateEstimation(const EstimationSettings &s, RobotModel &model, Logger &log)
     : s_(s), model_(model), log_(log), filter_(with_imu_mount(s.filter, model, s.imu_frame)) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     sensor_contact_[static_cast<size_t>(leg)] = LegContactEstimator(ContactVariant::kFootSensor, s.contact);
     kinematic_contact_[static_cast<size_t>(leg)] = LegContactEstimator(ContactVariant::kKinematicsOnly, s.contact);
   }
   last_reject_log_s_.fill(-1e9);
-  const BaseEstimatorSettings& f = filter_.settings();
+  const BaseEstimatorSettings &f = filter_.settings();
   log_.log("info", "state estimation: base from %s, contacts from %s; torso IMU at %s (%.4f %.4f %.4f m in B)",
-           base_source_name(s_.source), contact_variant_name(s_.variant), s_.imu_frame.c_str(), f.p_bi.x(),
-           f.p_bi.y(), f.p_bi.z());
+           base_source_name(s_.source), contact_variant_name(s_.variant), s_.imu_frame.c_str(), f.p_bi.x(), f.p_bi.y(),
+           f.p_bi.z());
 }
 
-const LegContact& StateEstimation::contact(ContactVariant v, int leg) const {
+const LegContact &StateEstimation::contact(ContactVariant v, int leg) const {
   const size_t i = static_cast<size_t>(leg);
   return v == ContactVariant::kFootSensor ? sensor_contact_[i].output() : kinematic_contact_[i].output();
 }
@@ -54,7 +54,7 @@ bool StateEstimation::base_degraded() const {
   return !base_usable() || filter_.tilt_sd_rad() > s_.degraded_tilt_sd_rad;
 }
 
-void StateEstimation::check_encoders(const RobotState& joints, std::array<bool, kNumLegs>& leg_ok) {
+void StateEstimation::check_encoders(const RobotState &joints, std::array<bool, kNumLegs> &leg_ok) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     bool ok = true;
     for (int j = 0; j < kJointsPerLeg; ++j) {
@@ -76,7 +76,7 @@ void StateEstimation::check_encoders(const RobotState& joints, std::array<bool, 
 }
 
 void StateEstimation::log_imu_reject(ImuReject why, double t_s) {
-  double& last = last_reject_log_s_[static_cast<size_t>(why)];
+  double &last = last_reject_log_s_[static_cast<size_t>(why)];
   if (t_s - last < 1.0) return;  // at most once a second per reason; the counters have all
   last = t_s;
   log_.log("warn", "torso IMU: sample rejected (%s), %llu so far; the estimate runs on kinematics and older samples",
@@ -84,8 +84,8 @@ void StateEstimation::log_imu_reject(ImuReject why, double t_s) {
            static_cast<unsigned long long>(filter_.counters().imu_rejected[static_cast<size_t>(why)]));
 }
 
-void StateEstimation::update_contacts(const FootDriver& feet, const std::array<bool, kNumLegs>& expected,
-                                      const std::array<bool, kNumLegs>& leg_ok, const RobotState& joints) {
+void StateEstimation::update_contacts(const FootDriver &feet, const std::array<bool, kNumLegs> &expected,
+                                      const std::array<bool, kNumLegs> &leg_ok, const RobotState &joints) {
   const BaseEstimate e = filter_.estimate();
   const Eigen::Matrix3d r_wb = e.quat_wb.toRotationMatrix();
   std::array<Eigen::Vector3d, kNumLegs> foot_vel_w;
@@ -95,7 +95,7 @@ void StateEstimation::update_contacts(const FootDriver& feet, const std::array<b
   }
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
-    const FootState& f = feet.foot(leg);
+    const FootState &f = feet.foot(leg);
     ContactEvidence ev;
     ev.expected_valid = true;
     ev.expected_stance = expected[i];
@@ -129,7 +129,7 @@ void StateEstimation::update_contacts(const FootDriver& feet, const std::array<b
     // Kinematics/dynamics only: the normal force the joint torques imply, J_leg^T lambda =
     // h_leg - tau_leg (the model's terms of the last tick; leg accelerations neglected).
     ContactEvidence kin = ev;
-    const LegKinematics& lk = model_.leg(leg);
+    const LegKinematics &lk = model_.leg(leg);
     Eigen::Matrix3d jt;
     Eigen::Vector3d rhs;
     for (int j = 0; j < kJointsPerLeg; ++j) {
@@ -145,8 +145,8 @@ void StateEstimation::update_contacts(const FootDriver& feet, const std::array<b
     }
     sensor_contact_[i].update(sensed);
     kinematic_contact_[i].update(kin);
-    const LegContact& c = contact(s_.variant, leg);
-    LegMeasurement& m = legs_[i];
+    const LegContact &c = contact(s_.variant, leg);
+    LegMeasurement &m = legs_[i];
     m.ankle_pos_b = body_.ankle_pos_b[i];
     m.valid = leg_ok[i];
     m.contact = c.state != LegContactState::kSwing;
@@ -154,8 +154,8 @@ void StateEstimation::update_contacts(const FootDriver& feet, const std::array<b
   }
 }
 
-void StateEstimation::compare_with_bus(const RobotBus& bus) {
-  const RobotState& b = bus.state();
+void StateEstimation::compare_with_bus(const RobotBus &bus) {
+  const RobotState &b = bus.state();
   const BaseEstimate e = filter_.estimate();
   const Eigen::Matrix3d r_est = e.quat_wb.toRotationMatrix(), r_bus = b.base_quat_wb.toRotationMatrix();
   if (!aligned_) {
@@ -168,14 +168,15 @@ void StateEstimation::compare_with_bus(const RobotBus& bus) {
   error_.known = true;
   error_.position_m = (align_r_ * e.pos_w + align_p_ - b.base_pos_w).norm();
   error_.yaw_rad = std::remainder(yaw_of(r) - yaw_of(r_bus), 2.0 * M_PI);
-  const Eigen::Vector3d z_est = r.transpose() * Eigen::Vector3d::UnitZ(), z_bus = r_bus.transpose() * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d z_est = r.transpose() * Eigen::Vector3d::UnitZ(),
+                        z_bus = r_bus.transpose() * Eigen::Vector3d::UnitZ();
   error_.tilt_rad = std::acos(std::clamp(z_est.dot(z_bus), -1.0, 1.0));
   error_.velocity_mps = (align_r_ * e.linvel_w - b.base_linvel_w).norm();
 }
 
-void StateEstimation::update(uint32_t tick, double t_s, RobotBus& bus, const FootDriver& feet,
-                             const std::array<bool, kNumLegs>& expected_stance) {
-  const RobotState& joints = bus.state();
+void StateEstimation::update(uint32_t tick, double t_s, RobotBus &bus, const FootDriver &feet,
+                             const std::array<bool, kNumLegs> &expected_stance) {
+  const RobotState &joints = bus.state();
   std::array<bool, kNumLegs> leg_ok{};
   check_encoders(joints, leg_ok);
   model_.body_kinematics(joints, body_);
@@ -193,7 +194,7 @@ void StateEstimation::update(uint32_t tick, double t_s, RobotBus& bus, const Foo
   const bool fresh = bus.take_imu_count() > 0;
   const uint32_t age = bus.torso_imu_age_ticks(tick);
   if (fresh) {
-    const TorsoImuReading& r = bus.torso_imu();
+    const TorsoImuReading &r = bus.torso_imu();
     ImuSample s;
     s.gyro_radps = r.gyro_radps;
     s.accel_mps2 = r.accel_mps2;

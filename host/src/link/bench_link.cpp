@@ -20,7 +20,7 @@ static_assert(sizeof(canfd_frame) == 72, "bench packets are struct canfd_frame")
 
 class BenchLink final : public CanLink {
  public:
-  explicit BenchLink(const std::string& path) : path_(path) {
+  explicit BenchLink(const std::string &path) : path_(path) {
     sockaddr_un addr{};
     if (path.empty() || path.size() >= sizeof addr.sun_path) {
       throw LinkError("bench:" + path + ": socket path is empty or longer than " +
@@ -30,7 +30,7 @@ class BenchLink final : public CanLink {
     if (fd_ < 0) fail("socket(AF_UNIX, SOCK_SEQPACKET)", errno);
     addr.sun_family = AF_UNIX;
     std::memcpy(addr.sun_path, path.c_str(), path.size());
-    if (::connect(fd_, reinterpret_cast<sockaddr*>(&addr), sizeof addr) < 0) {
+    if (::connect(fd_, reinterpret_cast<sockaddr *>(&addr), sizeof addr) < 0) {
       fail("connect", errno);
     }
   }
@@ -38,7 +38,7 @@ class BenchLink final : public CanLink {
     if (fd_ >= 0) ::close(fd_);
   }
 
-  bool send(const CanFrame& frame) override {
+  bool send(const CanFrame &frame) override {
     canfd_frame k;
     if (!to_canfd_frame(frame, k)) {
       ++stats_.tx_failures;
@@ -55,7 +55,7 @@ class BenchLink final : public CanLink {
     return true;
   }
 
-  RecvStatus receive(CanFrame& out, int timeout_ms) override {
+  RecvStatus receive(CanFrame &out, int timeout_ms) override {
     const RecvStatus ready = wait_readable(fd_, timeout_ms);
     if (ready != RecvStatus::kFrame) return ready;
     canfd_frame k{};
@@ -75,15 +75,14 @@ class BenchLink final : public CanLink {
     return RecvStatus::kFrame;
   }
 
-  const LinkStats& stats() const override { return stats_; }
+  const LinkStats &stats() const override { return stats_; }
   std::string describe() const override { return "bench:" + path_; }
 
  private:
-  [[noreturn]] void fail(const char* what, int err) {
+  [[noreturn]] void fail(const char *what, int err) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
-    throw LinkError("bench:" + path_ + ": " + what + " failed: " + errno_name(err) + " (" +
-                    std::strerror(err) + ")" +
+    throw LinkError("bench:" + path_ + ": " + what + " failed: " + errno_name(err) + " (" + std::strerror(err) + ")" +
                     (err == ENOENT || err == ECONNREFUSED ? " (is the bench running?)" : ""));
   }
 
@@ -94,8 +93,6 @@ class BenchLink final : public CanLink {
 
 }  // namespace
 
-std::unique_ptr<CanLink> open_bench(const std::string& socket_path) {
-  return std::make_unique<BenchLink>(socket_path);
-}
+std::unique_ptr<CanLink> open_bench(const std::string &socket_path) { return std::make_unique<BenchLink>(socket_path); }
 
 }  // namespace sf::host

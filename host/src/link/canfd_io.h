@@ -14,7 +14,7 @@ namespace sf::host {
 
 // Packs `frame` into the kernel layout; false for a length beyond CAN FD or an ID that is
 // not an 11-bit standard identifier (the protocol uses only those).
-inline bool to_canfd_frame(const CanFrame& frame, canfd_frame& k) {
+inline bool to_canfd_frame(const CanFrame &frame, canfd_frame &k) {
   if (frame.len > CANFD_MAX_DLEN || frame.id > CAN_SFF_MASK) return false;
   k = canfd_frame{};
   k.can_id = frame.id;

@@ -13,7 +13,7 @@ double frac(double x) { return x - std::floor(x); }
 
 }  // namespace
 
-TrotGait::TrotGait(const GaitSettings& s) : s_(s) {
+TrotGait::TrotGait(const GaitSettings &s) : s_(s) {
   if (!(s.period_s > 0.1 && s.period_s <= 5.0)) throw std::invalid_argument("gait period must be in (0.1, 5] s");
   if (!(s.duty > 0.5 && s.duty <= 0.9)) throw std::invalid_argument("gait duty must be in (0.5, 0.9]");
 }

@@ -7,7 +7,7 @@ namespace sf::host {
 namespace {
 
 // Cubic Hermite on u in [0, 1]: value, d/du, d2/du2 from end values and end slopes (per u).
-void hermite(double u, double y0, double m0, double y1, double m1, double& y, double& dy, double& ddy) {
+void hermite(double u, double y0, double m0, double y1, double m1, double &y, double &dy, double &ddy) {
   const double u2 = u * u, u3 = u2 * u;
   y = (2 * u3 - 3 * u2 + 1) * y0 + (u3 - 2 * u2 + u) * m0 + (-2 * u3 + 3 * u2) * y1 + (u3 - u2) * m1;
   dy = (6 * u2 - 6 * u) * y0 + (3 * u2 - 4 * u + 1) * m0 + (-6 * u2 + 6 * u) * y1 + (3 * u2 - 2 * u) * m1;
@@ -16,9 +16,9 @@ void hermite(double u, double y0, double m0, double y1, double m1, double& y, do
 
 }  // namespace
 
-Eigen::Vector3d raibert_foothold(const Eigen::Vector3d& p_hip_w, const Eigen::Vector2d& v_cmd_w,
-                                 const Eigen::Vector2d& v_meas_w, double stance_duration_s,
-                                 double com_height_m, double gravity_mps2, const FootholdSettings& s) {
+Eigen::Vector3d raibert_foothold(const Eigen::Vector3d &p_hip_w, const Eigen::Vector2d &v_cmd_w,
+                                 const Eigen::Vector2d &v_meas_w, double stance_duration_s, double com_height_m,
+                                 double gravity_mps2, const FootholdSettings &s) {
   Eigen::Vector2d feedback = std::sqrt(std::max(com_height_m, 0.0) / gravity_mps2) * (v_meas_w - v_cmd_w);
   if (feedback.norm() > s.feedback_max_m) feedback *= s.feedback_max_m / feedback.norm();
   Eigen::Vector2d step = 0.5 * stance_duration_s * v_cmd_w + feedback;
@@ -26,8 +26,8 @@ Eigen::Vector3d raibert_foothold(const Eigen::Vector3d& p_hip_w, const Eigen::Ve
   return {p_hip_w.x() + step.x(), p_hip_w.y() + step.y(), p_hip_w.z()};
 }
 
-SwingSample swing_sample(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double s,
-                         double duration_s, const SwingSettings& st) {
+SwingSample swing_sample(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double s, double duration_s,
+                         const SwingSettings &st) {
   s = std::clamp(s, 0.0, 1.0);
   const double T = std::max(duration_s, 1e-3);
   SwingSample out;

@@ -17,7 +17,7 @@ double step_towards(double from, double to, double max_step) {
 
 VelocityProfile::VelocityProfile(std::vector<VelocitySegment> segments) : segments_(std::move(segments)) {
   for (size_t i = 0; i < segments_.size(); ++i) {
-    const VelocitySegment& s = segments_[i];
+    const VelocitySegment &s = segments_[i];
     const std::string name = "segment " + std::to_string(i);
     if (!std::isfinite(s.t_s) || s.t_s < 0.0) throw std::invalid_argument(name + ": t_s must be >= 0");
     if (!std::isfinite(s.ramp_s) || s.ramp_s < 0.0) throw std::invalid_argument(name + ": ramp_s must be >= 0");
@@ -37,7 +37,7 @@ VelocityCommand VelocityProfile::at(double t_s) const {
   size_t active = segments_.size();
   for (size_t i = 0; i < segments_.size() && t_s >= segments_[i].t_s; ++i) active = i;
   if (active == segments_.size()) return VelocityCommand{};  // standing before the first
-  const VelocitySegment& s = segments_[active];
+  const VelocitySegment &s = segments_[active];
   const VelocityCommand from = active > 0 ? segments_[active - 1].target : VelocityCommand{};
   const double ramp = s.ramp_s > 0.0 ? std::clamp((t_s - s.t_s) / s.ramp_s, 0.0, 1.0) : 1.0;
   VelocityCommand now;
@@ -48,7 +48,7 @@ VelocityCommand VelocityProfile::at(double t_s) const {
   return now;
 }
 
-const VelocityCommand& CommandShaper::update(const VelocityCommand& wanted, double dt_s) {
+const VelocityCommand &CommandShaper::update(const VelocityCommand &wanted, double dt_s) {
   const double vx = std::clamp(wanted.vx_mps, -limits_.vx_mps, limits_.vx_mps);
   const double vy = std::clamp(wanted.vy_mps, -limits_.vy_mps, limits_.vy_mps);
   const double wz = std::clamp(wanted.wz_radps, -limits_.wz_radps, limits_.wz_radps);

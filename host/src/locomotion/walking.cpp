@@ -14,11 +14,11 @@ Eigen::Matrix2d rot2(double yaw) {
 
 double wrap_pi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
-double yaw_of(const Eigen::Matrix3d& r) { return std::atan2(r(1, 0), r(0, 0)); }
+double yaw_of(const Eigen::Matrix3d &r) { return std::atan2(r(1, 0), r(0, 0)); }
 
 }  // namespace
 
-const char* leg_phase_name(LegPhase p) {
+const char *leg_phase_name(LegPhase p) {
   switch (p) {
     case LegPhase::kStance: return "stance";
     case LegPhase::kSwing: return "swing";
@@ -27,10 +27,10 @@ const char* leg_phase_name(LegPhase p) {
   return "?";
 }
 
-WalkingController::WalkingController(const WalkingSettings& s, double lambda_min_n, double gravity_mps2)
+WalkingController::WalkingController(const WalkingSettings &s, double lambda_min_n, double gravity_mps2)
     : s_(s), lambda_min_n_(lambda_min_n), gravity_(gravity_mps2), gait_(s.gait) {}
 
-void WalkingController::start(const RobotModel& model, const WbcReference& stand, double t_s) {
+void WalkingController::start(const RobotModel &model, const WbcReference &stand, double t_s) {
   const Eigen::Matrix3d r = stand.base_quat_wb.toRotationMatrix();
   yaw_ = yaw_of(r);
   const Eigen::Matrix3d no_yaw = Eigen::AngleAxisd(-yaw_, Eigen::Vector3d::UnitZ()).toRotationMatrix() * r;
@@ -39,20 +39,20 @@ void WalkingController::start(const RobotModel& model, const WbcReference& stand
   com_xy_ = stand.com_pos_w.head<2>();
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    Leg& l = legs_[static_cast<size_t>(leg)];
+    Leg &l = legs_[static_cast<size_t>(leg)];
     l = Leg{};
     l.foothold = model.leg(leg).ankle_pos_w;
     centre += l.foothold.head<2>() / kNumLegs;
   }
   const Eigen::Matrix2d r_yaw_t = rot2(yaw_).transpose();
   stand_offset_b_ = r_yaw_t * (com_xy_ - centre);
-  for (Leg& l : legs_) l.nominal_b = r_yaw_t * (l.foothold.head<2>() - com_xy_);
+  for (Leg &l : legs_) l.nominal_b = r_yaw_t * (l.foothold.head<2>() - com_xy_);
   fit_terrain();
   last_t_s_ = t_s;
   started_ = true;
 }
 
-void WalkingController::start(const RobotModel& model, double t_s) {
+void WalkingController::start(const RobotModel &model, double t_s) {
   WbcReference here;
   here.com_pos_w = model.com_w();
   here.base_quat_wb = Eigen::Quaterniond(model.r_wb());
@@ -65,7 +65,7 @@ void WalkingController::fit_terrain() {
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
   Eigen::Vector3d atb = Eigen::Vector3d::Zero();
   double mean_z = 0.0;
-  for (const Leg& l : legs_) {
+  for (const Leg &l : legs_) {
     const Eigen::Vector3d a(l.foothold.x(), l.foothold.y(), 1.0);
     ata += a * a.transpose();
     atb += a * l.foothold.z();
@@ -79,11 +79,11 @@ void WalkingController::fit_terrain() {
   }
 }
 
-double WalkingController::terrain_z(const Eigen::Vector2d& xy) const {
+double WalkingController::terrain_z(const Eigen::Vector2d &xy) const {
   return terrain_.x() * xy.x() + terrain_.y() * xy.y() + terrain_.z();
 }
 
-void WalkingController::integrate_base(const RobotModel& model, const VelocityCommand& cmd, double dt_s) {
+void WalkingController::integrate_base(const RobotModel &model, const VelocityCommand &cmd, double dt_s) {
   const Eigen::Vector2d com_meas = model.com_w().head<2>();
   if (gait_.walking(last_t_s_)) {
     wz_cmd_ = cmd.wz_radps;
@@ -95,7 +95,7 @@ void WalkingController::integrate_base(const RobotModel& model, const VelocityCo
     wz_cmd_ = 0.0;
     v_cmd_w_.setZero();
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    for (const Leg& l : legs_) centre += l.foothold.head<2>() / kNumLegs;
+    for (const Leg &l : legs_) centre += l.foothold.head<2>() / kNumLegs;
     const Eigen::Vector2d goal = centre + rot2(yaw_) * stand_offset_b_;
     const Eigen::Vector2d d = goal - com_xy_;
     const double max_step = 0.05 * dt_s;  // m per tick at 0.05 m/s
@@ -117,8 +117,8 @@ void WalkingController::integrate_base(const RobotModel& model, const VelocityCo
   roll_ += a * (roll_target - roll_);
 }
 
-Eigen::Vector3d WalkingController::plan_foothold(int leg, const RobotModel& model, double remaining_s) const {
-  const Leg& l = legs_[static_cast<size_t>(leg)];
+Eigen::Vector3d WalkingController::plan_foothold(int leg, const RobotModel &model, double remaining_s) const {
+  const Leg &l = legs_[static_cast<size_t>(leg)];
   // Where the hip's nominal stance point will be at touch-down.
   const double yaw_td = yaw_ + wz_cmd_ * remaining_s;
   const Eigen::Vector2d com_td = com_xy_ + v_cmd_w_ * remaining_s;
@@ -135,7 +135,7 @@ Eigen::Vector3d WalkingController::plan_foothold(int leg, const RobotModel& mode
 
 bool WalkingController::others_loaded(int leg, double t_s) const {
   for (int other = 0; other < kNumLegs; ++other) {
-    const Leg& o = legs_[static_cast<size_t>(other)];
+    const Leg &o = legs_[static_cast<size_t>(other)];
     if (other != leg && TrotGait::offset(other) != TrotGait::offset(leg) &&
         (o.phase != LegPhase::kStance || t_s - o.touchdown_t_s < s_.load_s)) {
       return false;
@@ -144,12 +144,12 @@ bool WalkingController::others_loaded(int leg, double t_s) const {
   return true;
 }
 
-void WalkingController::update_leg(int leg, const RobotModel& model, bool sensed, double p_slip, double t_s) {
+void WalkingController::update_leg(int leg, const RobotModel &model, bool sensed, double p_slip, double t_s) {
   const size_t i = static_cast<size_t>(leg);
-  Leg& l = legs_[i];
+  Leg &l = legs_[i];
   const LegSchedule sch = gait_.leg(leg, t_s);
-  const LegKinematics& k = model.leg(leg);
-  WbcReference& r = out_.ref;
+  const LegKinematics &k = model.leg(leg);
+  WbcReference &r = out_.ref;
   const auto land = [&](bool early) {
     l.phase = LegPhase::kStance;
     l.foothold = k.ankle_pos_w;
@@ -202,7 +202,8 @@ void WalkingController::update_leg(int leg, const RobotModel& model, bool sensed
   if (l.phase == LegPhase::kStance) {
     const double span = s_.full_load_n - lambda_min_n_;
     double bound = s_.full_load_n;
-    if (s_.load_s > 0.0) bound = std::min(bound, lambda_min_n_ + span * std::clamp((t_s - l.touchdown_t_s) / s_.load_s, 0.0, 1.0));
+    if (s_.load_s > 0.0)
+      bound = std::min(bound, lambda_min_n_ + span * std::clamp((t_s - l.touchdown_t_s) / s_.load_s, 0.0, 1.0));
     if (l.unload_t0_s >= 0.0 && s_.unload_s > 0.0) {
       bound = std::min(bound, lambda_min_n_ + span * std::clamp(1.0 - (t_s - l.unload_t0_s) / s_.unload_s, 0.0, 1.0));
     }
@@ -237,19 +238,20 @@ void WalkingController::update_leg(int leg, const RobotModel& model, bool sensed
   }
 }
 
-const WalkingOutput& WalkingController::update(const RobotModel& model, const VelocityCommand& cmd,
-                                               const std::array<bool, kNumLegs>& sensed_contact,
-                                               const std::array<double, kNumLegs>& p_slip, double t_s) {
+const WalkingOutput &WalkingController::update(const RobotModel &model, const VelocityCommand &cmd,
+                                               const std::array<bool, kNumLegs> &sensed_contact,
+                                               const std::array<double, kNumLegs> &p_slip, double t_s) {
   const double dt = std::clamp(t_s - last_t_s_, 0.0, 0.1);
   if (cmd.walk && !gait_.walking(t_s)) gait_.start(t_s);
   if (!cmd.walk && gait_.walking(t_s)) gait_.request_stop(t_s);
   last_t_s_ = t_s;
   integrate_base(model, cmd, dt);
-  WbcReference& r = out_.ref;
+  WbcReference &r = out_.ref;
   r.com_pos_w = Eigen::Vector3d(com_xy_.x(), com_xy_.y(), terrain_z(com_xy_) + s_.height_m);
   r.com_vel_w = Eigen::Vector3d(v_cmd_w_.x(), v_cmd_w_.y(), terrain_.x() * v_cmd_w_.x() + terrain_.y() * v_cmd_w_.y());
   r.com_acc_w.setZero();
-  r.base_quat_wb = Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch_, Eigen::Vector3d::UnitY()) *
+  r.base_quat_wb = Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(pitch_, Eigen::Vector3d::UnitY()) *
                    Eigen::AngleAxisd(roll_, Eigen::Vector3d::UnitX());
   r.base_angvel_w = Eigen::Vector3d(0.0, 0.0, wz_cmd_);
   r.base_angacc_w.setZero();

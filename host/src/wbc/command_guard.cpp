@@ -2,7 +2,7 @@
 
 namespace sf::host {
 
-const char* command_mode_name(CommandMode m) {
+const char *command_mode_name(CommandMode m) {
   switch (m) {
     case CommandMode::kTorque: return "torque";
     case CommandMode::kHold: return "hold";
@@ -10,7 +10,7 @@ const char* command_mode_name(CommandMode m) {
   }
 }
 
-const GuardedCommand& CommandGuard::filter(bool solve_ok, const std::array<double, kNumJoints>& torque_nm) {
+const GuardedCommand &CommandGuard::filter(bool solve_ok, const std::array<double, kNumJoints> &torque_nm) {
   if (solve_ok) {
     fail_streak_ = 0;
     ++good_streak_;
@@ -18,8 +18,7 @@ const GuardedCommand& CommandGuard::filter(bool solve_ok, const std::array<doubl
     have_good_ = true;
     // Leaving damping needs a run of good solves, so a controller that fails every other
     // tick does not toggle the drives between damping and torque.
-    if (out_.mode != CommandMode::kDamping || good_streak_ >= s_.recover_ticks ||
-        counters_.damping_entries == 0) {
+    if (out_.mode != CommandMode::kDamping || good_streak_ >= s_.recover_ticks || counters_.damping_entries == 0) {
       out_.mode = CommandMode::kTorque;
       out_.torque_nm = torque_nm;
       return out_;

@@ -9,8 +9,7 @@
 
 namespace sf::host {
 
-using HqpMatrixT = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
-                                 kHqpMaxVars, kHqpMaxRows>;
+using HqpMatrixT = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kHqpMaxVars, kHqpMaxRows>;
 
 void HqpTask::set_rows(int eq_rows, int ineq_rows, int n_vars) {
   a.setZero(eq_rows, n_vars);
@@ -64,9 +63,9 @@ namespace {
 // above p, D_p x <= f_p for level p. Rows past a level's own count are padding that is
 // never active (0 z + 1 >= 0).
 template <typename Levels, typename Basis, typename Point>
-void fill_inequalities(const Levels& levels, int p, const Basis& basis, const Point& x0, QpSlot& s) {
+void fill_inequalities(const Levels &levels, int p, const Basis &basis, const Point &x0, QpSlot &s) {
   for (int j = 0; j <= p; ++j) {
-    const auto& lj = *levels[static_cast<size_t>(j)];
+    const auto &lj = *levels[static_cast<size_t>(j)];
     const int rows = lj.task.ineq_rows();
     auto c_blk = s.c.middleRows(lj.ineq_offset, lj.cap.ineq_rows);
     auto cv_blk = s.cv.segment(lj.ineq_offset, lj.cap.ineq_rows);
@@ -79,19 +78,16 @@ void fill_inequalities(const Levels& levels, int p, const Basis& basis, const Po
 }
 }  // namespace
 
-HierarchicalQp::HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity>& levels,
-                               QpSolverKind solver)
+HierarchicalQp::HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity> &levels, QpSolverKind solver)
     : n_(n_vars), x_(Eigen::VectorXd::Zero(n_vars)), x_p_(Eigen::VectorXd::Zero(n_vars)) {
   if (n_vars <= 0 || n_vars > kHqpMaxVars) {
-    throw std::invalid_argument("HierarchicalQp: n_vars " + std::to_string(n_vars) +
-                                " outside 1.." + std::to_string(kHqpMaxVars));
+    throw std::invalid_argument("HierarchicalQp: n_vars " + std::to_string(n_vars) + " outside 1.." +
+                                std::to_string(kHqpMaxVars));
   }
   int offset = 0;
-  for (const HqpLevelCapacity& cap : levels) {
-    if (cap.eq_rows < 0 || cap.eq_rows > kHqpMaxRows || cap.ineq_rows < 0 ||
-        cap.ineq_rows > kHqpMaxRows) {
-      throw std::invalid_argument("HierarchicalQp: level capacity outside 0.." +
-                                  std::to_string(kHqpMaxRows) + " rows");
+  for (const HqpLevelCapacity &cap : levels) {
+    if (cap.eq_rows < 0 || cap.eq_rows > kHqpMaxRows || cap.ineq_rows < 0 || cap.ineq_rows > kHqpMaxRows) {
+      throw std::invalid_argument("HierarchicalQp: level capacity outside 0.." + std::to_string(kHqpMaxRows) + " rows");
     }
     auto l = std::make_unique<Level>(n_vars);
     l->cap = cap;
@@ -115,30 +111,24 @@ HierarchicalQp::HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity>& 
 
 HierarchicalQp::~HierarchicalQp() = default;
 
-HqpTask& HierarchicalQp::task(int level) { return levels_.at(static_cast<size_t>(level))->task; }
-const HqpTask& HierarchicalQp::task(int level) const {
-  return levels_.at(static_cast<size_t>(level))->task;
-}
-const HqpLevelReport& HierarchicalQp::report(int level) const {
-  return levels_.at(static_cast<size_t>(level))->report;
-}
-const Eigen::VectorXd& HierarchicalQp::slack(int level) const {
-  return levels_.at(static_cast<size_t>(level))->slack;
-}
+HqpTask &HierarchicalQp::task(int level) { return levels_.at(static_cast<size_t>(level))->task; }
+const HqpTask &HierarchicalQp::task(int level) const { return levels_.at(static_cast<size_t>(level))->task; }
+const HqpLevelReport &HierarchicalQp::report(int level) const { return levels_.at(static_cast<size_t>(level))->report; }
+const Eigen::VectorXd &HierarchicalQp::slack(int level) const { return levels_.at(static_cast<size_t>(level))->slack; }
 
 bool HierarchicalQp::solve() { return solve_levels(num_levels()); }
 
 bool HierarchicalQp::solve_levels(int n_levels) {
   x_.setZero();
   basis_.setIdentity(n_, n_);
-  for (auto& l : levels_) {
+  for (auto &l : levels_) {
     l->report = HqpLevelReport{};
     l->slack.setZero();
   }
   for (int p = 0; p < n_levels && p < num_levels(); ++p) {
-    const Level& l = *levels_[static_cast<size_t>(p)];
-    if (l.task.eq_rows() > l.cap.eq_rows || l.task.ineq_rows() > l.cap.ineq_rows ||
-        l.task.a.cols() != n_ || l.task.d.cols() != n_) {
+    const Level &l = *levels_[static_cast<size_t>(p)];
+    if (l.task.eq_rows() > l.cap.eq_rows || l.task.ineq_rows() > l.cap.ineq_rows || l.task.a.cols() != n_ ||
+        l.task.d.cols() != n_) {
       return false;  // task resized beyond its capacity: a programming error upstream
     }
     if (!solve_level(p)) return false;
@@ -147,8 +137,8 @@ bool HierarchicalQp::solve_levels(int n_levels) {
 }
 
 bool HierarchicalQp::solve_level(int p) {
-  Level& lv = *levels_[static_cast<size_t>(p)];
-  const HqpTask& t = lv.task;
+  Level &lv = *levels_[static_cast<size_t>(p)];
+  const HqpTask &t = lv.task;
   const int m_eq = t.eq_rows();
   const int m_in = t.ineq_rows();
   const int r = static_cast<int>(basis_.cols());
@@ -196,15 +186,15 @@ bool HierarchicalQp::solve_level(int p) {
   } else if (r_next == 0) {
     exact_ok = true;  // no freedom left: x_p must satisfy the inequalities as it is
     for (int j = 0; j <= p && exact_ok; ++j) {
-      const Level& lj = *levels_[static_cast<size_t>(j)];
+      const Level &lj = *levels_[static_cast<size_t>(j)];
       const int rows = lj.task.ineq_rows();
       if (rows == 0) continue;
-      const double worst = j < p ? (lj.task.d * x_p_ - lj.held.head(rows)).maxCoeff()
-                                 : (lj.task.d * x_p_ - lj.task.f).maxCoeff();
+      const double worst =
+          j < p ? (lj.task.d * x_p_ - lj.held.head(rows)).maxCoeff() : (lj.task.d * x_p_ - lj.task.f).maxCoeff();
       exact_ok = worst <= feas_tol_ * (1.0 + lj.task.f.cwiseAbs().maxCoeff());
     }
   } else {
-    QpSlot& s = lv.exact[static_cast<size_t>(r_next)];
+    QpSlot &s = lv.exact[static_cast<size_t>(r_next)];
     fill_inequalities(levels_, p, basis_next, x_p_, s);
     lv.report.qp_status = s.qp->solve(s.h, s.g, s.c, s.cv, s.y);
     exact_ok = lv.report.qp_status == QpStatus::kOptimal;
@@ -218,7 +208,7 @@ bool HierarchicalQp::solve_level(int p) {
   } else {
     // Phase B: (z, w) with x = x* + Z z:
     //   min ||M z - rhs||^2 + ||w||^2  s.t.  D_p x - f_p <= w,  D_j x <= f_j + w*_j (j < p).
-    QpSlot& s = lv.slack_phase[static_cast<size_t>(r)];
+    QpSlot &s = lv.slack_phase[static_cast<size_t>(r)];
     const int cap_in = lv.cap.ineq_rows;
     s.h.setZero();
     s.h.topLeftCorner(r, r).noalias() = m.transpose() * m;
@@ -247,11 +237,11 @@ bool HierarchicalQp::solve_level(int p) {
   basis_ = basis_next;
   lv.held.head(m_in) = t.f + lv.slack.head(m_in);
   for (int j = 0; j <= p; ++j) {
-    Level& lj = *levels_[static_cast<size_t>(j)];
+    Level &lj = *levels_[static_cast<size_t>(j)];
     const int rows = lj.task.ineq_rows();
     if (rows == 0) continue;
-    lj.held.head(rows) = lj.held.head(rows).cwiseMax(
-        lj.task.d * x_ + feas_tol_ * (1.0 + lj.task.f.cwiseAbs().array()).matrix());
+    lj.held.head(rows) =
+        lj.held.head(rows).cwiseMax(lj.task.d * x_ + feas_tol_ * (1.0 + lj.task.f.cwiseAbs().array()).matrix());
   }
   lv.report.ok = true;
   lv.report.eq_residual_sq = m_eq > 0 ? (t.a * x_ - t.b).squaredNorm() : 0.0;

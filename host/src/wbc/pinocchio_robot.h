@@ -14,7 +14,7 @@ namespace sf::host {
 // URDF + free-flyer root, gravity from params, and per leg the foot module as a point-like
 // body at the ankle centre with an operational frame "<LEG>_ANKLE" there (the contact
 // point). Throws ConfigError on a missing URDF, frame or a wrong joint count.
-pinocchio::Model build_pinocchio_robot(const RobotParams& params);
+pinocchio::Model build_pinocchio_robot(const RobotParams &params);
 
 // "<LEG>_ANKLE" for leg 0..3 in canonical order.
 std::string ankle_frame_name(int leg);

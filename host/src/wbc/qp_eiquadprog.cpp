@@ -11,13 +11,12 @@ namespace eq = eiquadprog::solvers;
 
 class EiquadprogBackend final : public QpBackend {
  public:
-  EiquadprogBackend(int n_vars, int n_ineq)
-      : ce_(0, n_vars), ce0_(0) {
+  EiquadprogBackend(int n_vars, int n_ineq) : ce_(0, n_vars), ce0_(0) {
     solver_.reset(static_cast<size_t>(n_vars), 0, static_cast<size_t>(n_ineq));
   }
 
-  QpStatus solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& g, const Eigen::MatrixXd& c_mat,
-                 const Eigen::VectorXd& c_vec, Eigen::VectorXd& y) override {
+  QpStatus solve(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, const Eigen::MatrixXd &c_mat,
+                 const Eigen::VectorXd &c_vec, Eigen::VectorXd &y) override {
     // eiquadprog could take the inverse Cholesky factor (I for the H = I of phase A), but that
     // code path evaluates J (J' g) through a heap temporary; factoring is allocation-free.
     solver_.is_inverse_provided_ = false;

@@ -23,8 +23,8 @@ class ProxsuiteBackend final : public QpBackend {
     qp_.settings.initial_guess = pq::InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT;
   }
 
-  QpStatus solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& g, const Eigen::MatrixXd& c_mat,
-                 const Eigen::VectorXd& c_vec, Eigen::VectorXd& y) override {
+  QpStatus solve(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, const Eigen::MatrixXd &c_mat,
+                 const Eigen::VectorXd &c_vec, Eigen::VectorXd &y) override {
     lower_ = -c_vec;
     if (!initialised_) {
       qp_.init(h, g, std::nullopt, std::nullopt, c_mat, lower_, upper_);

@@ -27,23 +27,23 @@ struct RobotModel::Impl {
 
 std::string ankle_frame_name(int leg) { return std::string(kLegNames[static_cast<size_t>(leg)]) + "_ANKLE"; }
 
-pinocchio::Model build_pinocchio_robot(const RobotParams& params) {
+pinocchio::Model build_pinocchio_robot(const RobotParams &params) {
   pinocchio::Model m;
   try {
     pinocchio::urdf::buildModel(params.urdf_path, pinocchio::JointModelFreeFlyer(), m);
-  } catch (const std::exception& e) {
+  } catch (const std::exception &e) {
     throw ConfigError("robot model: cannot load URDF '" + params.urdf_path + "': " + e.what());
   }
   if (m.nq != kNq || m.nv != kNv) {
-    throw ConfigError("robot model: URDF '" + params.urdf_path + "' has nq=" +
-                      std::to_string(m.nq) + " nv=" + std::to_string(m.nv) + ", expected 19/18");
+    throw ConfigError("robot model: URDF '" + params.urdf_path + "' has nq=" + std::to_string(m.nq) +
+                      " nv=" + std::to_string(m.nv) + ", expected 19/18");
   }
   m.gravity.linear(Eigen::Vector3d(0.0, 0.0, -params.gravity_mps2));
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const std::string foot = std::string(kLegNames[leg]) + "_" + params.foot_frame;
     if (!m.existFrame(foot)) throw ConfigError("robot model: URDF lacks frame " + foot);
     const pinocchio::FrameIndex fid = m.getFrameId(foot);
-    const pinocchio::Frame& ff = m.frames[fid];
+    const pinocchio::Frame &ff = m.frames[fid];
     const pinocchio::SE3 ankle_in_joint =
         ff.placement * pinocchio::SE3(Eigen::Matrix3d::Identity(), params.ankle_center_in_foot_frame_m);
     // The foot module as a point-like body at the ankle centre (small isotropic inertia of a
@@ -58,14 +58,14 @@ pinocchio::Model build_pinocchio_robot(const RobotParams& params) {
   return m;
 }
 
-RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>()), params_(params) {
-  pinocchio::Model& m = impl_->model;
+RobotModel::RobotModel(const RobotParams &params) : impl_(std::make_unique<Impl>()), params_(params) {
+  pinocchio::Model &m = impl_->model;
   m = build_pinocchio_robot(params);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const std::string name = std::string(kLegNames[leg]) + "_" + kJointNames[j];
       if (!m.existJointName(name)) throw ConfigError("robot model: URDF lacks joint " + name);
-      const auto& joint = m.joints[m.getJointId(name)];
+      const auto &joint = m.joints[m.getJointId(name)];
       joint_v_index_[leg][j] = joint.idx_v();
       const size_t k = static_cast<size_t>(leg * kJointsPerLeg + j);
       limits_.lower_rad[k] = m.lowerPositionLimit(joint.idx_q());
@@ -74,11 +74,11 @@ RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>
       limits_.effort_nm[k] = m.upperEffortLimit(joint.idx_v());
       if (!(limits_.lower_rad[k] < limits_.upper_rad[k]) || !(limits_.velocity_radps[k] > 0.0) ||
           !(limits_.effort_nm[k] > 0.0)) {
-        throw ConfigError("robot model: URDF joint " + name + " has no usable <limit> (lower < upper, velocity > 0, effort > 0)");
+        throw ConfigError("robot model: URDF joint " + name +
+                          " has no usable <limit> (lower < upper, velocity > 0, effort > 0)");
       }
     }
-    impl_->shank_frame[static_cast<size_t>(leg)] =
-        m.getFrameId(std::string(kLegNames[leg]) + "_" + params.foot_frame);
+    impl_->shank_frame[static_cast<size_t>(leg)] = m.getFrameId(std::string(kLegNames[leg]) + "_" + params.foot_frame);
     impl_->ankle_frame[static_cast<size_t>(leg)] = m.getFrameId(ankle_frame_name(leg));
   }
   impl_->data = std::make_unique<pinocchio::Data>(m);
@@ -92,7 +92,7 @@ RobotModel::RobotModel(const RobotParams& params) : impl_(std::make_unique<Impl>
 
 RobotModel::~RobotModel() = default;
 
-void RobotModel::state_to_qv(const RobotState& s, VectorQ& q, VectorV& v) const {
+void RobotModel::state_to_qv(const RobotState &s, VectorQ &q, VectorV &v) const {
   const Eigen::Quaterniond quat = s.base_quat_wb.normalized();
   q.head<3>() = s.base_pos_w;
   q.segment<4>(3) = quat.coeffs();  // Eigen and Pinocchio both store x, y, z, w
@@ -107,15 +107,15 @@ void RobotModel::state_to_qv(const RobotState& s, VectorQ& q, VectorV& v) const 
   }
 }
 
-void RobotModel::body_kinematics(const RobotState& s, BodyLegKinematics& out) {
+void RobotModel::body_kinematics(const RobotState &s, BodyLegKinematics &out) {
   RobotState joints_only = s;
   joints_only.base_pos_w.setZero();
   joints_only.base_quat_wb.setIdentity();
   joints_only.base_linvel_w.setZero();
   joints_only.base_angvel_b.setZero();
   state_to_qv(joints_only, impl_->body_q, impl_->body_v);
-  const pinocchio::Model& m = impl_->model;
-  pinocchio::Data& d = *impl_->body_data;
+  const pinocchio::Model &m = impl_->model;
+  pinocchio::Data &d = *impl_->body_data;
   pinocchio::forwardKinematics(m, d, impl_->body_q, impl_->body_v);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
@@ -125,21 +125,21 @@ void RobotModel::body_kinematics(const RobotState& s, BodyLegKinematics& out) {
   }
 }
 
-Eigen::Isometry3d RobotModel::frame_in_base(const std::string& name) const {
-  const pinocchio::Model& m = impl_->model;
+Eigen::Isometry3d RobotModel::frame_in_base(const std::string &name) const {
+  const pinocchio::Model &m = impl_->model;
   if (!m.existFrame(name)) throw ConfigError("robot model: URDF lacks frame " + name);
   pinocchio::Data d(m);
   pinocchio::framesForwardKinematics(m, d, pinocchio::neutral(m));
-  const pinocchio::SE3& x = d.oMf[m.getFrameId(name)];
+  const pinocchio::SE3 &x = d.oMf[m.getFrameId(name)];
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = x.rotation();
   t.translation() = x.translation();
   return t;
 }
 
-void RobotModel::update(const VectorQ& q, const VectorV& v) {
-  const pinocchio::Model& m = impl_->model;
-  pinocchio::Data& d = *impl_->data;
+void RobotModel::update(const VectorQ &q, const VectorV &v) {
+  const pinocchio::Model &m = impl_->model;
+  pinocchio::Data &d = *impl_->data;
   q_ = q;
   v_ = v;
   // Mass matrix and C v + g first: their passes overwrite the kinematic quantities, which
@@ -160,20 +160,19 @@ void RobotModel::update(const VectorQ& q, const VectorV& v) {
   r_wb_ = d.oMi[1].rotation();
   base_angvel_w_ = r_wb_ * v.segment<3>(3);
   for (int leg = 0; leg < kNumLegs; ++leg) {
-    LegKinematics& lk = legs_[static_cast<size_t>(leg)];
+    LegKinematics &lk = legs_[static_cast<size_t>(leg)];
     const pinocchio::FrameIndex fid = impl_->ankle_frame[static_cast<size_t>(leg)];
     impl_->frame_jac.setZero();
     pinocchio::getFrameJacobian(m, d, fid, pinocchio::LOCAL_WORLD_ALIGNED, impl_->frame_jac);
     lk.jac_w = impl_->frame_jac.topRows<3>();
     lk.ankle_pos_w = d.oMf[fid].translation();
     lk.ankle_vel_w = pinocchio::getFrameVelocity(m, d, fid, pinocchio::LOCAL_WORLD_ALIGNED).linear();
-    lk.drift_w =
-        pinocchio::getFrameClassicalAcceleration(m, d, fid, pinocchio::LOCAL_WORLD_ALIGNED).linear();
+    lk.drift_w = pinocchio::getFrameClassicalAcceleration(m, d, fid, pinocchio::LOCAL_WORLD_ALIGNED).linear();
     lk.r_ws = d.oMf[impl_->shank_frame[static_cast<size_t>(leg)]].rotation();
   }
 }
 
-VectorV RobotModel::rnea(const VectorQ& q, const VectorV& v, const VectorV& a) {
+VectorV RobotModel::rnea(const VectorQ &q, const VectorV &v, const VectorV &a) {
   return pinocchio::rnea(impl_->model, *impl_->data, q, v, a);
 }
 

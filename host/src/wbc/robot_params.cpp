@@ -8,46 +8,43 @@
 namespace sf::host {
 namespace {
 
-YAML::Node require(const YAML::Node& parent, const std::string& key, const std::string& where,
-                   const std::string& file) {
+YAML::Node require(const YAML::Node &parent, const std::string &key, const std::string &where,
+                   const std::string &file) {
   const YAML::Node n = parent[key];
   if (!n) throw ConfigError(file + ": missing key '" + where + key + "'");
   return n;
 }
 
-double positive(const YAML::Node& parent, const std::string& key, const std::string& where,
-                const std::string& file) {
+double positive(const YAML::Node &parent, const std::string &key, const std::string &where, const std::string &file) {
   const double v = require(parent, key, where, file).as<double>();
   if (!(v > 0.0) || !std::isfinite(v)) {
-    throw ConfigError(file + ": '" + where + key + "' must be a positive number, got " +
-                      std::to_string(v));
+    throw ConfigError(file + ": '" + where + key + "' must be a positive number, got " + std::to_string(v));
   }
   return v;
 }
 
-double symmetric_range_rad(const YAML::Node& parent, const std::string& key,
-                           const std::string& where, const std::string& file) {
+double symmetric_range_rad(const YAML::Node &parent, const std::string &key, const std::string &where,
+                           const std::string &file) {
   const YAML::Node n = require(parent, key, where, file);
   if (!n.IsSequence() || n.size() != 2) {
     throw ConfigError(file + ": '" + where + key + "' must be [min, max] in degrees");
   }
   const double lo = n[0].as<double>(), hi = n[1].as<double>();
   if (!(lo < 0.0 && hi > 0.0) || std::abs(lo + hi) > 1e-9) {
-    throw ConfigError(file + ": '" + where + key +
-                      "' must be symmetric about 0 (the drift correction assumes it)");
+    throw ConfigError(file + ": '" + where + key + "' must be symmetric about 0 (the drift correction assumes it)");
   }
   return hi * M_PI / 180.0;
 }
 
 }  // namespace
 
-RobotParams load_robot_params(const std::string& yaml_path, const std::string& share_dir) {
+RobotParams load_robot_params(const std::string &yaml_path, const std::string &share_dir) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
+  } catch (const YAML::BadFile &) {
     throw ConfigError(yaml_path + ": cannot read the robot parameter file");
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception &e) {
     throw ConfigError(yaml_path + ": YAML error: " + e.what());
   }
   RobotParams p;
@@ -66,8 +63,7 @@ RobotParams load_robot_params(const std::string& yaml_path, const std::string& s
         throw ConfigError(yaml_path + ": 'urdf.legs' must be [LF, RF, LH, RH]");
       }
     }
-    p.torque_limit_nm =
-        positive(require(root, "actuators", "", yaml_path), "torque_limit_nm", "actuators.", yaml_path);
+    p.torque_limit_nm = positive(require(root, "actuators", "", yaml_path), "torque_limit_nm", "actuators.", yaml_path);
     const YAML::Node foot = require(root, "foot", "", yaml_path);
     p.foot_mass_kg = positive(foot, "mass_kg", "foot.", yaml_path);
     const YAML::Node ankle_c = require(foot, "ankle_center_in_foot_frame_m", "foot.", yaml_path);
@@ -88,7 +84,7 @@ RobotParams load_robot_params(const std::string& yaml_path, const std::string& s
     if (const YAML::Node sim = root["simulation"]; sim && sim["gravity_mps2"]) {
       p.gravity_mps2 = positive(sim, "gravity_mps2", "simulation.", yaml_path);
     }
-  } catch (const YAML::Exception& e) {
+  } catch (const YAML::Exception &e) {
     throw ConfigError(yaml_path + ": wrong value type: " + e.what());
   }
   return p;

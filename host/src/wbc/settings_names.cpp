@@ -5,11 +5,11 @@
 
 namespace sf::host {
 
-const char* controller_mode_name(ControllerMode m) {
+const char *controller_mode_name(ControllerMode m) {
   return m == ControllerMode::kStandard ? "standard" : "terrain_aware";
 }
 
-bool parse_controller_mode(const std::string& s, ControllerMode& out) {
+bool parse_controller_mode(const std::string &s, ControllerMode &out) {
   if (s == "standard") {
     out = ControllerMode::kStandard;
   } else if (s == "terrain_aware") {
@@ -20,11 +20,9 @@ bool parse_controller_mode(const std::string& s, ControllerMode& out) {
   return true;
 }
 
-const char* qp_solver_name(QpSolverKind kind) {
-  return kind == QpSolverKind::kEiquadprog ? "eiquadprog" : "proxsuite";
-}
+const char *qp_solver_name(QpSolverKind kind) { return kind == QpSolverKind::kEiquadprog ? "eiquadprog" : "proxsuite"; }
 
-bool parse_qp_solver(const std::string& name, QpSolverKind& out) {
+bool parse_qp_solver(const std::string &name, QpSolverKind &out) {
   if (name == "eiquadprog") {
     out = QpSolverKind::kEiquadprog;
   } else if (name == "proxsuite") {

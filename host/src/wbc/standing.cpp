@@ -7,7 +7,7 @@ namespace sf::host {
 namespace {
 
 // Minimum-jerk profile s(tau) on [0, 1] and its first two derivatives in tau.
-void min_jerk(double tau, double& s, double& ds, double& dds) {
+void min_jerk(double tau, double &s, double &ds, double &dds) {
   tau = std::clamp(tau, 0.0, 1.0);
   const double t2 = tau * tau, t3 = t2 * tau;
   s = t3 * (10.0 - 15.0 * tau + 6.0 * t2);
@@ -17,9 +17,9 @@ void min_jerk(double tau, double& s, double& ds, double& dds) {
 
 }  // namespace
 
-StandingController::StandingController(const StandingSettings& s) : s_(s) {}
+StandingController::StandingController(const StandingSettings &s) : s_(s) {}
 
-StandingController::Pose StandingController::target_of(const BasePoseCommand& c) const {
+StandingController::Pose StandingController::target_of(const BasePoseCommand &c) const {
   Pose p;
   p.com = foothold_centre_ + Eigen::Vector3d(c.com_offset_xy_m.x(), c.com_offset_xy_m.y(), c.height_m);
   p.quat = Eigen::AngleAxisd(start_yaw_ + c.yaw_offset_rad, Eigen::Vector3d::UnitZ()) *
@@ -28,7 +28,7 @@ StandingController::Pose StandingController::target_of(const BasePoseCommand& c)
   return p;
 }
 
-void StandingController::start(const RobotModel& model, double t_s) {
+void StandingController::start(const RobotModel &model, double t_s) {
   foothold_centre_.setZero();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     footholds_[static_cast<size_t>(leg)] = model.leg(leg).ankle_pos_w;
@@ -52,7 +52,7 @@ void StandingController::start(const RobotModel& model, double t_s) {
   started_ = true;
 }
 
-void StandingController::command(const BasePoseCommand& pose, double t_s) {
+void StandingController::command(const BasePoseCommand &pose, double t_s) {
   from_ = {reference(t_s).com_pos_w, reference(t_s).base_quat_wb};
   to_ = target_of(pose);
   t0_ = t_s;
@@ -79,8 +79,7 @@ WbcReference StandingController::reference(double t_s) const {
   return r;
 }
 
-WbcReference StandingController::reference(double t_s, const RobotModel& model,
-                                           const ContactMask& in_contact) {
+WbcReference StandingController::reference(double t_s, const RobotModel &model, const ContactMask &in_contact) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
     if (in_contact[i] && !last_contact_[i]) footholds_[i] = model.leg(leg).ankle_pos_w;  // landed

@@ -7,25 +7,24 @@ std::vector<HqpLevelCapacity> table_ii_capacity() {
   return {
       // priority 0: torque limits, pyramid + load bound, joint limits
       {6 + 3 * kNumLegs, 2 * kNumJoints + 6 * kNumLegs + 2 * kNumJoints},
-      {6 + 3 * kNumLegs, 0},                              // priority 1
-      {3 * kNumLegs, 0},                                  // priority 2
+      {6 + 3 * kNumLegs, 0},  // priority 1
+      {3 * kNumLegs, 0},      // priority 2
   };
 }
 
-Eigen::Vector3d pd(const PdGains& g, const Eigen::Vector3d& pos_err, const Eigen::Vector3d& vel_err,
-                   const Eigen::Vector3d& ff) {
+Eigen::Vector3d pd(const PdGains &g, const Eigen::Vector3d &pos_err, const Eigen::Vector3d &vel_err,
+                   const Eigen::Vector3d &ff) {
   return ff + g.kp * pos_err + g.kd * vel_err;
 }
 
 }  // namespace
 
-WholeBodyController::WholeBodyController(RobotModel& model, const WbcSettings& settings)
+WholeBodyController::WholeBodyController(RobotModel &model, const WbcSettings &settings)
     : model_(model), settings_(settings), hqp_(kNx, table_ii_capacity(), settings.solver) {}
 
-void WholeBodyController::build_tasks(const ContactInput& contacts, const WbcReference& ref,
-                                      WbcOutput& out) {
-  const RobotModel& m = model_;
-  const ContactMask& c = contacts.in_contact;
+void WholeBodyController::build_tasks(const ContactInput &contacts, const WbcReference &ref, WbcOutput &out) {
+  const RobotModel &m = model_;
+  const ContactMask &c = contacts.in_contact;
   const int nc = count_contacts(c);
 
   // Normals: the plane through the contact points (standard controller) and, in the
@@ -62,8 +61,10 @@ void WholeBodyController::build_tasks(const ContactInput& contacts, const WbcRef
     TaskWriter w(hqp_.task(1), 6 + 3 * (kNumLegs - nc), 0);
     com_motion(m, pd(settings_.com, ref.com_pos_w - m.com_w(), ref.com_vel_w - m.com_vel_w(), ref.com_acc_w), w);
     const Eigen::AngleAxisd err(ref.base_quat_wb.toRotationMatrix() * m.r_wb().transpose());
-    base_angular_motion(m, pd(settings_.base_angular, err.angle() * err.axis(),
-                              ref.base_angvel_w - m.base_angvel_w(), ref.base_angacc_w), w);
+    base_angular_motion(
+        m,
+        pd(settings_.base_angular, err.angle() * err.axis(), ref.base_angvel_w - m.base_angvel_w(), ref.base_angacc_w),
+        w);
     std::array<Eigen::Vector3d, kNumLegs> foot_acc;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const size_t i = static_cast<size_t>(leg);
@@ -78,13 +79,13 @@ void WholeBodyController::build_tasks(const ContactInput& contacts, const WbcRef
   }
 }
 
-bool WholeBodyController::update(const VectorQ& q, const VectorV& v, const ContactInput& contacts,
-                                 const WbcReference& ref, WbcOutput& out) {
+bool WholeBodyController::update(const VectorQ &q, const VectorV &v, const ContactInput &contacts,
+                                 const WbcReference &ref, WbcOutput &out) {
   update_model(q, v);
   return solve(contacts, ref, out);
 }
 
-bool WholeBodyController::solve(const ContactInput& contacts, const WbcReference& ref, WbcOutput& out) {
+bool WholeBodyController::solve(const ContactInput &contacts, const WbcReference &ref, WbcOutput &out) {
   build_tasks(contacts, ref, out);
   out.ok = hqp_.solve();
   if (out.ok) {

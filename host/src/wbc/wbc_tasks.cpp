@@ -5,22 +5,20 @@
 
 namespace sf::host {
 
-int count_contacts(const ContactMask& c) {
+int count_contacts(const ContactMask &c) {
   int n = 0;
   for (bool b : c) n += b ? 1 : 0;
   return n;
 }
 
-TaskWriter::TaskWriter(HqpTask& task, int eq_rows, int ineq_rows) : t_(task) {
-  t_.set_rows(eq_rows, ineq_rows, kNx);
-}
+TaskWriter::TaskWriter(HqpTask &task, int eq_rows, int ineq_rows) : t_(task) { t_.set_rows(eq_rows, ineq_rows, kNx); }
 Eigen::Block<HqpMatrix> TaskWriter::eq_a(int rows) { return t_.a.block(eq_row_, 0, rows, kNx); }
 Eigen::VectorBlock<HqpVector> TaskWriter::eq_b(int rows) { return t_.b.segment(eq_row_, rows); }
 Eigen::Block<HqpMatrix> TaskWriter::in_d(int rows) { return t_.d.block(in_row_, 0, rows, kNx); }
 Eigen::VectorBlock<HqpVector> TaskWriter::in_f(int rows) { return t_.f.segment(in_row_, rows); }
 bool TaskWriter::complete() const { return eq_row_ == t_.eq_rows() && in_row_ == t_.ineq_rows(); }
 
-void floating_base_eom(const RobotModel& m, TaskWriter& w) {
+void floating_base_eom(const RobotModel &m, TaskWriter &w) {
   auto a = w.eq_a(6);
   a.leftCols(kNv) = m.mass_matrix().topRows<6>();
   for (int leg = 0; leg < kNumLegs; ++leg) {
@@ -30,8 +28,8 @@ void floating_base_eom(const RobotModel& m, TaskWriter& w) {
   w.next_eq(6);
 }
 
-void contact_constraints(const RobotModel& m, const ContactMask& c, TaskWriter& w,
-                         const std::array<double, kNumLegs>* damping_per_s) {
+void contact_constraints(const RobotModel &m, const ContactMask &c, TaskWriter &w,
+                         const std::array<double, kNumLegs> *damping_per_s) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     auto a = w.eq_a(3);
     if (c[static_cast<size_t>(leg)]) {
@@ -46,7 +44,7 @@ void contact_constraints(const RobotModel& m, const ContactMask& c, TaskWriter& 
   }
 }
 
-void torque_limits(const RobotModel& m, double limit_nm, TaskWriter& w) {
+void torque_limits(const RobotModel &m, double limit_nm, TaskWriter &w) {
   // tau = S (M qdd + h) - S J' lambda, S selecting the 12 joint rows (v indices 6..17).
   auto up = w.in_d(kNumJoints);
   up.leftCols(kNv) = m.mass_matrix().bottomRows<kNumJoints>();
@@ -63,11 +61,11 @@ void torque_limits(const RobotModel& m, double limit_nm, TaskWriter& w) {
   w.next_in(kNumJoints);
 }
 
-void friction_pyramid(const ContactMask& c, const std::array<SurfaceFrame, kNumLegs>& frames,
-                      double mu, double lambda_min_n, TaskWriter& w) {
+void friction_pyramid(const ContactMask &c, const std::array<SurfaceFrame, kNumLegs> &frames, double mu,
+                      double lambda_min_n, TaskWriter &w) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (!c[static_cast<size_t>(leg)]) continue;
-    const SurfaceFrame& f = frames[static_cast<size_t>(leg)];
+    const SurfaceFrame &f = frames[static_cast<size_t>(leg)];
     auto d = w.in_d(5).middleCols(lambda_index(leg), 3);
     d.row(0) = (f.t_h - mu * f.n).transpose();   // eq. 7, +t_h
     d.row(1) = (-f.t_h - mu * f.n).transpose();  // eq. 7, -t_h
@@ -81,7 +79,7 @@ void friction_pyramid(const ContactMask& c, const std::array<SurfaceFrame, kNumL
   }
 }
 
-int finite_bounds(const ContactMask& c, const std::array<double, kNumLegs>& max_normal_force_n) {
+int finite_bounds(const ContactMask &c, const std::array<double, kNumLegs> &max_normal_force_n) {
   int n = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
@@ -90,8 +88,8 @@ int finite_bounds(const ContactMask& c, const std::array<double, kNumLegs>& max_
   return n;
 }
 
-void normal_force_bounds(const ContactMask& c, const std::array<SurfaceFrame, kNumLegs>& frames,
-                         const std::array<double, kNumLegs>& max_normal_force_n, TaskWriter& w) {
+void normal_force_bounds(const ContactMask &c, const std::array<SurfaceFrame, kNumLegs> &frames,
+                         const std::array<double, kNumLegs> &max_normal_force_n, TaskWriter &w) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
     if (!c[i] || !std::isfinite(max_normal_force_n[i])) continue;
@@ -101,8 +99,8 @@ void normal_force_bounds(const ContactMask& c, const std::array<SurfaceFrame, kN
   }
 }
 
-void joint_acceleration_bounds(const RobotModel& m, const JointLimitSettings& s, JointAccelerationBounds& out) {
-  const JointLimits& l = m.joint_limits();
+void joint_acceleration_bounds(const RobotModel &m, const JointLimitSettings &s, JointAccelerationBounds &out) {
+  const JointLimits &l = m.joint_limits();
   const double hp = s.position_horizon_s, hv = s.velocity_horizon_s;
   for (int k = 0; k < kNumJoints; ++k) {
     const size_t i = static_cast<size_t>(k);
@@ -116,7 +114,7 @@ void joint_acceleration_bounds(const RobotModel& m, const JointLimitSettings& s,
   }
 }
 
-int joint_limit_rows(const JointAccelerationBounds& b, const JointLimitSettings& s) {
+int joint_limit_rows(const JointAccelerationBounds &b, const JointLimitSettings &s) {
   if (!s.enabled) return 0;
   int n = 0;
   for (int k = 0; k < kNumJoints; ++k) {
@@ -126,8 +124,7 @@ int joint_limit_rows(const JointAccelerationBounds& b, const JointLimitSettings&
   return n;
 }
 
-void joint_limits(const RobotModel& m, const JointAccelerationBounds& b, const JointLimitSettings& s,
-                  TaskWriter& w) {
+void joint_limits(const RobotModel &m, const JointAccelerationBounds &b, const JointLimitSettings &s, TaskWriter &w) {
   if (!s.enabled) return;
   for (int k = 0; k < kNumJoints; ++k) {
     const size_t i = static_cast<size_t>(k);
@@ -145,21 +142,21 @@ void joint_limits(const RobotModel& m, const JointAccelerationBounds& b, const J
   }
 }
 
-void com_motion(const RobotModel& m, const Eigen::Vector3d& com_acc_des_w, TaskWriter& w) {
+void com_motion(const RobotModel &m, const Eigen::Vector3d &com_acc_des_w, TaskWriter &w) {
   w.eq_a(3).leftCols(kNv) = m.com_jacobian();
   w.eq_b(3) = com_acc_des_w - m.com_drift_w();
   w.next_eq(3);
 }
 
-void base_angular_motion(const RobotModel& m, const Eigen::Vector3d& angacc_des_w, TaskWriter& w) {
+void base_angular_motion(const RobotModel &m, const Eigen::Vector3d &angacc_des_w, TaskWriter &w) {
   // World angular acceleration of the base = R_WB * d/dt(omega_B) (omega x omega = 0).
   w.eq_a(3).middleCols(3, 3) = m.r_wb();
   w.eq_b(3) = angacc_des_w;
   w.next_eq(3);
 }
 
-void swing_leg_motion(const RobotModel& m, const ContactMask& c,
-                      const std::array<Eigen::Vector3d, kNumLegs>& foot_acc_des_w, TaskWriter& w) {
+void swing_leg_motion(const RobotModel &m, const ContactMask &c,
+                      const std::array<Eigen::Vector3d, kNumLegs> &foot_acc_des_w, TaskWriter &w) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (c[static_cast<size_t>(leg)]) continue;
     w.eq_a(3).leftCols(kNv) = m.leg(leg).jac_w;
@@ -168,12 +165,11 @@ void swing_leg_motion(const RobotModel& m, const ContactMask& c,
   }
 }
 
-void contact_force_optimization(const ContactMask& c,
-                                const std::array<SurfaceFrame, kNumLegs>& frames, double gamma,
-                                TaskWriter& w) {
+void contact_force_optimization(const ContactMask &c, const std::array<SurfaceFrame, kNumLegs> &frames, double gamma,
+                                TaskWriter &w) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (!c[static_cast<size_t>(leg)]) continue;
-    const SurfaceFrame& f = frames[static_cast<size_t>(leg)];
+    const SurfaceFrame &f = frames[static_cast<size_t>(leg)];
     auto a = w.eq_a(3).middleCols(lambda_index(leg), 3);
     a.row(0) = f.t_h.transpose();
     a.row(1) = f.t_l.transpose();
@@ -183,8 +179,7 @@ void contact_force_optimization(const ContactMask& c,
   }
 }
 
-void joint_torques(const RobotModel& m, const Eigen::VectorXd& x,
-                   std::array<double, kNumJoints>& tau_nm) {
+void joint_torques(const RobotModel &m, const Eigen::VectorXd &x, std::array<double, kNumJoints> &tau_nm) {
   Eigen::Matrix<double, kNumJoints, 1> tau =
       m.mass_matrix().bottomRows<kNumJoints>() * x.head<kNv>() + m.nonlinear_effects().tail<kNumJoints>();
   for (int leg = 0; leg < kNumLegs; ++leg) {

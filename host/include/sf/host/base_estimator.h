@@ -48,11 +48,11 @@ struct ImuSample {
 
 // Why an IMU sample was not used (counted per reason).
 enum class ImuReject { kNone, kNonFinite, kSaturated, kDeviceError, kImplausible, kCount };
-const char* imu_reject_name(ImuReject r);
+const char *imu_reject_name(ImuReject r);
 
 struct BaseEstimatorSettings {
   // Continuous-time noise densities (the IMU's datasheet, hil_sim/world/robot/anymal_sf.yaml)
-  double gyro_noise_radps_per_sqrthz = 1.745e-4 * 2.0;   // x2: tick averaging, lever-arm model
+  double gyro_noise_radps_per_sqrthz = 1.745e-4 * 2.0;  // x2: tick averaging, lever-arm model
   // The trunk's vibration on compliant contacts (0.1-0.2 m/s^2 standing, measured on the
   // bench) is far above the sensor's own noise: the filter's accelerometer noise covers it.
   double accel_noise_mps2_per_sqrthz = 0.01;
@@ -66,15 +66,15 @@ struct BaseEstimatorSettings {
   double chi2_gate = 16.27;  // 3 dof, p = 0.999
   int reanchor_after = 40;   // ticks of rejected updates before a contact is re-anchored
   // Initialisation
-  int init_samples = 40;  // 0.1 s at 400 Hz
+  int init_samples = 40;             // 0.1 s at 400 Hz
   double init_accel_tol_mps2 = 0.3;  // the trunk vibrates a little even standing
   double init_gyro_tol_radps = 0.05;
   double init_joint_rate_tol_radps = 0.1;
   // A robot that is still enough to start is not perfectly still: the tilt from the mean
   // specific force is uncertain by a degree or two; the accelerometer bias is known to its
   // datasheet's turn-on figure, which makes the tilt observable again at rest.
-  double init_tilt_sd_rad = 0.03, init_yaw_sd_rad = 1e-4, init_velocity_sd_mps = 0.05,
-         init_position_sd_m = 1e-4, init_gyro_bias_sd_radps = 5e-3, init_accel_bias_sd_mps2 = 0.02;
+  double init_tilt_sd_rad = 0.03, init_yaw_sd_rad = 1e-4, init_velocity_sd_mps = 0.05, init_position_sd_m = 1e-4,
+         init_gyro_bias_sd_radps = 5e-3, init_accel_bias_sd_mps2 = 0.02;
   double gravity_mps2 = 9.80665;
   double max_dt_s = 0.02;  // a longer gap between samples is not integrated (counted); the
   // attitude and velocity then grow as uncertain as a standing robot may move in the gap
@@ -110,38 +110,38 @@ struct BaseEstimatorCounters {
 
 class BaseEstimator {
  public:
-  explicit BaseEstimator(const BaseEstimatorSettings& s = BaseEstimatorSettings());
+  explicit BaseEstimator(const BaseEstimatorSettings &s = BaseEstimatorSettings());
 
   // Checks a sample; kNone when it may be used.
-  ImuReject check(const ImuSample& imu) const;
+  ImuReject check(const ImuSample &imu) const;
   // One IMU sample at t_s (seconds, monotonic). Before initialisation it is collected for
   // the initial state; `legs` give the initial contact points. Returns false when the
   // sample was rejected (counted) or the filter is not initialised yet.
-  bool propagate(const ImuSample& imu, double t_s, const std::array<LegMeasurement, kNumLegs>& legs);
+  bool propagate(const ImuSample &imu, double t_s, const std::array<LegMeasurement, kNumLegs> &legs);
   // Contact bookkeeping and the kinematic corrections. No-op before initialisation.
-  void correct(const std::array<LegMeasurement, kNumLegs>& legs);
+  void correct(const std::array<LegMeasurement, kNumLegs> &legs);
 
   bool initialised() const { return initialised_; }
   void reset();
   BaseEstimate estimate() const;
-  const EkfMatrix& covariance() const { return P_; }
+  const EkfMatrix &covariance() const { return P_; }
   // Standard deviations for the health line: tilt (roll/pitch), yaw, position, velocity.
   double yaw_sd_rad() const;
   double tilt_sd_rad() const;  // the larger of roll and pitch (W axes)
   double position_sd_m() const;
   bool contact_active(int leg) const { return active_[static_cast<size_t>(leg)]; }
-  const Eigen::Vector3d& contact_point_w(int leg) const { return d_[static_cast<size_t>(leg)]; }
-  const BaseEstimatorCounters& counters() const { return counters_; }
+  const Eigen::Vector3d &contact_point_w(int leg) const { return d_[static_cast<size_t>(leg)]; }
+  const BaseEstimatorCounters &counters() const { return counters_; }
   // Mahalanobis distance of each leg's last innovation (0 when none).
   double last_mahalanobis(int leg) const { return mahal_[static_cast<size_t>(leg)]; }
-  const BaseEstimatorSettings& settings() const { return s_; }
+  const BaseEstimatorSettings &settings() const { return s_; }
 
  private:
-  void initialise(const std::array<LegMeasurement, kNumLegs>& legs);
-  void add_contact(int leg, const Eigen::Vector3d& y_i);
+  void initialise(const std::array<LegMeasurement, kNumLegs> &legs);
+  void add_contact(int leg, const Eigen::Vector3d &y_i);
   void remove_contact(int leg);
-  void apply_correction(const EkfVector& delta);
-  Eigen::Vector3d ankle_in_imu(const LegMeasurement& m) const;
+  void apply_correction(const EkfVector &delta);
+  Eigen::Vector3d ankle_in_imu(const LegMeasurement &m) const;
 
   BaseEstimatorSettings s_;
   bool initialised_ = false;

@@ -37,9 +37,9 @@ enum class RecvStatus {
 struct LinkStats {
   uint64_t tx_frames = 0;
   uint64_t rx_frames = 0;
-  uint64_t rx_error_frames = 0;   // SocketCAN error frames (CAN_ERR_FLAG)
-  uint64_t rx_malformed = 0;      // packets of the wrong size / invalid length
-  uint64_t tx_failures = 0;       // send() that did not put the frame on the link
+  uint64_t rx_error_frames = 0;  // SocketCAN error frames (CAN_ERR_FLAG)
+  uint64_t rx_malformed = 0;     // packets of the wrong size / invalid length
+  uint64_t tx_failures = 0;      // send() that did not put the frame on the link
   uint64_t bus_off_events = 0;
   uint64_t error_passive_events = 0;
 };
@@ -55,21 +55,20 @@ class CanLink {
   virtual ~CanLink() = default;
   // Returns false (and counts a tx failure) when the frame could not be queued; never blocks
   // longer than the kernel's socket send path.
-  virtual bool send(const CanFrame& frame) = 0;
+  virtual bool send(const CanFrame &frame) = 0;
   // Waits up to timeout_ms (0 = poll, <0 = forever) for one frame.
-  virtual RecvStatus receive(CanFrame& out, int timeout_ms) = 0;
-  virtual const LinkStats& stats() const = 0;
+  virtual RecvStatus receive(CanFrame &out, int timeout_ms) = 0;
+  virtual const LinkStats &stats() const = 0;
   virtual std::string describe() const = 0;  // e.g. "socketcan:can0", "bench:/run/x/foot_bus.sock"
 };
 
 // SocketCAN raw CAN FD socket on a network interface (e.g. "can0"). Filters empty = accept
 // every standard-ID frame. Throws LinkError (EAFNOSUPPORT when the kernel lacks AF_CAN,
 // ENODEV for an unknown interface, ...).
-std::unique_ptr<CanLink> open_socketcan(const std::string& interface_name,
-                                        const std::vector<CanFilter>& filters = {});
+std::unique_ptr<CanLink> open_socketcan(const std::string &interface_name, const std::vector<CanFilter> &filters = {});
 
 // The HIL bench's bus: a Unix SOCK_SEQPACKET socket, one `struct canfd_frame` per packet.
 // Throws LinkError when the socket cannot be reached.
-std::unique_ptr<CanLink> open_bench(const std::string& socket_path);
+std::unique_ptr<CanLink> open_bench(const std::string &socket_path);
 
 }  // namespace sf::host

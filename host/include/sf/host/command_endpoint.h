@@ -32,20 +32,20 @@ struct CommandMessage {
 constexpr size_t kCommandMessageMax = 128;
 
 // Parses one datagram; false with `why` (a static string) when it is malformed.
-bool parse_command_message(const char* data, size_t size, CommandMessage& out, const char** why);
+bool parse_command_message(const char *data, size_t size, CommandMessage &out, const char **why);
 
 class CommandEndpoint {
  public:
   // Binds 127.0.0.1:port (UDP, non-blocking); throws std::runtime_error naming the port.
   explicit CommandEndpoint(int port);
   ~CommandEndpoint();
-  CommandEndpoint(const CommandEndpoint&) = delete;
-  CommandEndpoint& operator=(const CommandEndpoint&) = delete;
+  CommandEndpoint(const CommandEndpoint &) = delete;
+  CommandEndpoint &operator=(const CommandEndpoint &) = delete;
 
   // Reads one pending datagram, if any. Returns 1 with a message, -1 with a refused one
   // (`why` set; the sender is answered by reply_error), 0 when none is pending.
-  int poll(CommandMessage& out, const char** why);
-  void reply(const char* text, size_t size);  // to the last sender
+  int poll(CommandMessage &out, const char **why);
+  void reply(const char *text, size_t size);  // to the last sender
   int port() const { return port_; }
 
  private:
@@ -59,7 +59,7 @@ class CommandEndpoint {
 class LiveCommand {
  public:
   static constexpr double kWatchdog_s = 0.5;
-  void apply(const CommandMessage& m, double t_s);
+  void apply(const CommandMessage &m, double t_s);
   bool active() const { return active_; }  // any message received (it overrides the profile)
   // The command now; the velocity is zero once the last one is older than the watchdog.
   VelocityCommand at(double t_s) const;

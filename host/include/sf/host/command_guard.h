@@ -11,7 +11,7 @@
 namespace sf::host {
 
 enum class CommandMode { kTorque, kHold, kDamping };
-const char* command_mode_name(CommandMode m);
+const char *command_mode_name(CommandMode m);
 
 struct GuardSettings {
   int hold_ticks = 10;     // 25 ms at 400 Hz
@@ -33,9 +33,9 @@ struct GuardCounters {
 
 class CommandGuard {
  public:
-  explicit CommandGuard(const GuardSettings& s) : s_(s) {}
-  const GuardedCommand& filter(bool solve_ok, const std::array<double, kNumJoints>& torque_nm);
-  const GuardCounters& counters() const { return counters_; }
+  explicit CommandGuard(const GuardSettings &s) : s_(s) {}
+  const GuardedCommand &filter(bool solve_ok, const std::array<double, kNumJoints> &torque_nm);
+  const GuardCounters &counters() const { return counters_; }
   CommandMode mode() const { return out_.mode; }
 
  private:

@@ -23,17 +23,16 @@ class CommandLog {
  public:
   // Creates (truncates) the file and writes the header; throws std::runtime_error naming the
   // file when it cannot be written.
-  explicit CommandLog(const std::string& path);
-  CommandLog(const CommandLog&) = delete;
-  CommandLog& operator=(const CommandLog&) = delete;
+  explicit CommandLog(const std::string &path);
+  CommandLog(const CommandLog &) = delete;
+  CommandLog &operator=(const CommandLog &) = delete;
 
   // One row. wbc_active: the WBC ran this tick (false while the joints are held at start);
   // commanded forces are NaN when it did not run or its solve failed.
   void record(double t_s, uint32_t tick, bool wbc_active, bool solve_ok, ControllerMode mode,
-              const ContactInput& contacts, const WbcOutput& out, const RobotModel& model,
-              const FootDriver& feet);
+              const ContactInput &contacts, const WbcOutput &out, const RobotModel &model, const FootDriver &feet);
   void flush() { csv_.flush(); }
-  const std::string& path() const { return csv_.path(); }
+  const std::string &path() const { return csv_.path(); }
 
  private:
   CsvBlockWriter csv_;

@@ -24,29 +24,29 @@
 namespace sf::host {
 
 enum class LegContactState : uint8_t { kSwing = 0, kStance = 1, kSlip = 2 };
-const char* leg_contact_state_name(LegContactState s);
+const char *leg_contact_state_name(LegContactState s);
 
 enum class ContactVariant : uint8_t { kFootSensor, kKinematicsOnly };
-const char* contact_variant_name(ContactVariant v);
+const char *contact_variant_name(ContactVariant v);
 
 struct ContactEstimatorSettings {
   // Per-tick transition probabilities (400 Hz).
-  double p_touchdown = 0.02;     // swing -> stance
-  double p_liftoff = 0.01;       // stance -> swing
-  double p_slip_onset = 0.005;   // stance -> slip
-  double p_slip_end = 0.1;       // slip -> stance
-  double p_slip_liftoff = 0.02;  // slip -> swing
-  double force_threshold_n = 20.0, force_scale_n = 6.0;  // logistic step, foot sensor
+  double p_touchdown = 0.02;                                      // swing -> stance
+  double p_liftoff = 0.01;                                        // stance -> swing
+  double p_slip_onset = 0.005;                                    // stance -> slip
+  double p_slip_end = 0.1;                                        // slip -> stance
+  double p_slip_liftoff = 0.02;                                   // slip -> swing
+  double force_threshold_n = 20.0, force_scale_n = 6.0;           // logistic step, foot sensor
   double dyn_force_threshold_n = 30.0, dyn_force_scale_n = 12.0;  // from joint torques
-  double flag_trust = 0.9;        // P(flag says stance | stance)
-  double expected_trust = 0.7;    // P(expected stance | stance)
-  double height_sd_m = 0.01;      // stance: foot height over its last stance height
+  double flag_trust = 0.9;                                        // P(flag says stance | stance)
+  double expected_trust = 0.7;                                    // P(expected stance | stance)
+  double height_sd_m = 0.01;                                      // stance: foot height over its last stance height
   double height_swing_range_m = 0.2;
   double stance_speed_sd_mps = 0.02;  // foot speed in W while standing still
   double slip_speed_mps = 0.06;       // typical speed of a slipping foot
   double swing_speed_sd_mps = 0.5;
   double kinematic_outlier_ratio = 0.02;  // floor of a kinematic likelihood, x the swing one
-  double min_probability = 1e-6;      // floor: no state is ever ruled out for good
+  double min_probability = 1e-6;          // floor: no state is ever ruled out for good
 };
 
 struct ContactEvidence {
@@ -69,9 +69,9 @@ struct LegContact {
 class LegContactEstimator {
  public:
   explicit LegContactEstimator(ContactVariant variant = ContactVariant::kFootSensor,
-                               const ContactEstimatorSettings& s = ContactEstimatorSettings());
-  const LegContact& update(const ContactEvidence& e);
-  const LegContact& output() const { return out_; }
+                               const ContactEstimatorSettings &s = ContactEstimatorSettings());
+  const LegContact &update(const ContactEvidence &e);
+  const LegContact &output() const { return out_; }
   ContactVariant variant() const { return variant_; }
   void reset();
 

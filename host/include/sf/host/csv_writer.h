@@ -13,22 +13,22 @@ class CsvBlockWriter {
  public:
   // Creates (truncates) the file and writes `header` (ending in a newline); throws
   // std::runtime_error naming the file (`what` says which log) when it cannot be written.
-  CsvBlockWriter(const std::string& path, const std::string& header, const char* what);
+  CsvBlockWriter(const std::string &path, const std::string &header, const char *what);
   ~CsvBlockWriter();  // writes what is buffered
-  CsvBlockWriter(const CsvBlockWriter&) = delete;
-  CsvBlockWriter& operator=(const CsvBlockWriter&) = delete;
+  CsvBlockWriter(const CsvBlockWriter &) = delete;
+  CsvBlockWriter &operator=(const CsvBlockWriter &) = delete;
 
   void num(double v, int decimals);  // "nan" for a non-finite value
-  void text(const char* s);
+  void text(const char *s);
   void end_row();
   void flush();
-  const std::string& path() const { return path_; }
+  const std::string &path() const { return path_; }
 
  private:
   static constexpr size_t kBlock = 64 * 1024;
   static constexpr size_t kMaxRow = 4096;
   std::string path_;
-  std::FILE* file_ = nullptr;
+  std::FILE *file_ = nullptr;
   std::array<char, kBlock + kMaxRow> buf_{};
   size_t used_ = 0;
 };

@@ -30,30 +30,29 @@ struct AnkleSolution {
 };
 
 enum class DriftStatus {
-  kCorrected,        // exactly one solution inside the ankle limits: its yaw was adopted
-  kAmbiguous,        // both solutions inside the limits: the drift is not corrected
-  kNoneWithinLimits, // neither solution is an ankle configuration: not corrected
-  kSingular,         // foot x axis (near) vertical: yaw is unobservable, not corrected
+  kCorrected,         // exactly one solution inside the ankle limits: its yaw was adopted
+  kAmbiguous,         // both solutions inside the limits: the drift is not corrected
+  kNoneWithinLimits,  // neither solution is an ankle configuration: not corrected
+  kSingular,          // foot x axis (near) vertical: yaw is unobservable, not corrected
 };
 
 struct DriftResult {
   DriftStatus status = DriftStatus::kSingular;
   AnkleSolution solutions[2];
-  double yaw_drift_rad = 0.0;   // the W'->W yaw in use after this update
-  Eigen::Quaterniond q_wf;      // corrected foot orientation R_WF
+  double yaw_drift_rad = 0.0;  // the W'->W yaw in use after this update
+  Eigen::Quaterniond q_wf;     // corrected foot orientation R_WF
 };
 
 // Both solutions of eq. 6 for a shank orientation R_WS (leg kinematics) and the filter's
 // R_W'F. Returns false when the problem is singular (|(P, Q)| below singular_tol).
-bool solve_ankle_constraint(const Eigen::Matrix3d& r_ws, const Eigen::Matrix3d& r_w1f,
-                            const AnkleLimits& limits, AnkleSolution out[2],
-                            double singular_tol = 1e-6);
+bool solve_ankle_constraint(const Eigen::Matrix3d &r_ws, const Eigen::Matrix3d &r_w1f, const AnkleLimits &limits,
+                            AnkleSolution out[2], double singular_tol = 1e-6);
 
 // Per-foot drift state: keeps the last adopted yaw so an ambiguous update holds it.
 class DriftCorrector {
  public:
   explicit DriftCorrector(AnkleLimits limits = {}) : limits_(limits) {}
-  DriftResult update(const Eigen::Quaterniond& q_ws, const Eigen::Quaterniond& q_w1f);
+  DriftResult update(const Eigen::Quaterniond &q_ws, const Eigen::Quaterniond &q_w1f);
   double yaw_drift_rad() const { return yaw_drift_rad_; }
   void reset() { yaw_drift_rad_ = 0.0; }
 
@@ -70,6 +69,6 @@ struct SurfaceFrame {
   Eigen::Vector3d t_l = Eigen::Vector3d::UnitY();
 };
 
-SurfaceFrame surface_frame(const Eigen::Vector3d& normal, const Eigen::Matrix3d& r_wb);
+SurfaceFrame surface_frame(const Eigen::Vector3d &normal, const Eigen::Matrix3d &r_wb);
 
 }  // namespace sf::host

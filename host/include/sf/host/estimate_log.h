@@ -18,8 +18,8 @@ namespace sf::host {
 
 class EstimateLog {
  public:
-  explicit EstimateLog(const std::string& path);
-  void record(double t_s, uint32_t tick, const StateEstimation& est);
+  explicit EstimateLog(const std::string &path);
+  void record(double t_s, uint32_t tick, const StateEstimation &est);
   void flush() { csv_.flush(); }
 
  private:

@@ -27,9 +27,9 @@ static_assert(kNumLegs == proto::kNumFeet, "one foot per leg, node = leg + 1");
 struct FootState {
   // From the last accepted FootState frame.
   bool received = false;
-  uint64_t last_rx_us = 0;          // host time of reception
-  uint64_t last_rx_kernel_ns = 0;   // kernel timestamp when the link has one
-  uint32_t sample_time_us = 0;      // the foot's sample time on the host time base
+  uint64_t last_rx_us = 0;                                    // host time of reception
+  uint64_t last_rx_kernel_ns = 0;                             // kernel timestamp when the link has one
+  uint32_t sample_time_us = 0;                                // the foot's sample time on the host time base
   Eigen::Quaterniond q_w1f = Eigen::Quaterniond::Identity();  // sole: F -> W' (drifting)
   Eigen::Quaterniond q_w1s = Eigen::Quaterniond::Identity();  // shank IMU filter: S -> W'
   Eigen::Vector3d force_n = Eigen::Vector3d::Zero();          // at the ankle centre, in F
@@ -39,8 +39,7 @@ struct FootState {
   bool orientation_valid = false, shank_valid = false, wrench_valid = false;
   bool accel_accepted = false;
   bool saturated_fxy = false, saturated_fz = false, saturated_torque = false;
-  bool fault_imu_sole = false, fault_imu_shank = false, fault_adc = false, fault_config = false,
-       fault_can = false;
+  bool fault_imu_sole = false, fault_imu_shank = false, fault_adc = false, fault_config = false, fault_can = false;
   // Derived at every check_validity().
   bool stale = true;     // silent longer than stale_after_us (or never heard)
   bool faulted = false;  // any Fault_* bit (each says which data it spoils, see *_usable())
@@ -78,12 +77,12 @@ struct FootState {
 };
 
 // Heartbeat counter signals, in FootState::counters order.
-inline constexpr std::array<const char*, 7> kFootCounterNames{
+inline constexpr std::array<const char *, 7> kFootCounterNames{
     "ImuSoleFaults", "ImuShankFaults", "AdcCrcErrors", "AdcStatusErrors", "CanRxLost", "CanTxDropped", "Reinits"};
 
 // Names of the FootState fault bits, in fault_mask() bit order.
-inline constexpr std::array<const char*, 5> kFootFaultNames{"Fault_ImuSole", "Fault_ImuShank",
-                                                            "Fault_Adc", "Fault_Config", "Fault_Can"};
+inline constexpr std::array<const char *, 5> kFootFaultNames{"Fault_ImuSole", "Fault_ImuShank", "Fault_Adc",
+                                                             "Fault_Config", "Fault_Can"};
 
 struct FootDriverSettings {
   // Three missed 400 Hz frames (the feet's 1 kHz ticks space them 2 or 3 ms apart): a silent
@@ -93,17 +92,17 @@ struct FootDriverSettings {
 
 class FootDriver {
  public:
-  FootDriver(CanLink& link, const FootDriverSettings& settings);
+  FootDriver(CanLink &link, const FootDriverSettings &settings);
 
   // Feeds one received frame; frames of other buses/IDs are ignored (counted).
-  void handle(const CanFrame& frame, uint64_t now_us);
+  void handle(const CanFrame &frame, uint64_t now_us);
   // Receives and handles every frame waiting on the link (non-blocking).
   int drain(uint64_t now_us);
   // Recomputes stale / faulted / valid / age for every foot.
   void check_validity(uint64_t now_us);
 
-  const FootState& foot(int leg) const { return feet_[static_cast<size_t>(leg)]; }
-  const FrameDecoder& decoder() const { return decoder_; }
+  const FootState &foot(int leg) const { return feet_[static_cast<size_t>(leg)]; }
+  const FrameDecoder &decoder() const { return decoder_; }
   uint64_t ignored_frames() const { return ignored_; }
 
   // Commands. leg = 0..3 (canonical order) or -1 for all feet (FootCommand_ALL).
@@ -114,15 +113,15 @@ class FootDriver {
   bool param_get(int leg, uint16_t param_id);
   bool param_set(int leg, uint16_t param_id, float value);
   bool param_save(int leg);
-  bool contact_hint(const std::array<ContactHintValue, kNumLegs>& hints);
+  bool contact_hint(const std::array<ContactHintValue, kNumLegs> &hints);
   bool time_sync(uint64_t host_time_us);
 
  private:
   bool send_command(int leg, proto::Command command, FootMode mode, int state_rate_hz, int raw_rate_hz);
   bool send_param(int leg, proto::ParamOp op, uint16_t id, float value);
-  bool send(uint32_t id, const double* values);
+  bool send(uint32_t id, const double *values);
 
-  CanLink& link_;
+  CanLink &link_;
   FootDriverSettings settings_;
   FrameDecoder decoder_;
   FrameEncoder encoder_;

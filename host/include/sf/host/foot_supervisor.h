@@ -15,10 +15,16 @@
 namespace sf::host {
 
 enum class FootEventKind {
-  kStale, kRecovered, kFault, kFaultCleared, kRebooted, kRecommanded, kClearFaults,
+  kStale,
+  kRecovered,
+  kFault,
+  kFaultCleared,
+  kRebooted,
+  kRecommanded,
+  kClearFaults,
   kCounters,  // the foot's own error counters (Heartbeat) went up
 };
-const char* foot_event_name(FootEventKind k);
+const char *foot_event_name(FootEventKind k);
 
 struct FootEvent {
   int leg = 0;
@@ -30,7 +36,7 @@ struct FootEvent {
 class FootEventSink {
  public:
   virtual ~FootEventSink() = default;
-  virtual void on_foot_event(const FootEvent& e) = 0;
+  virtual void on_foot_event(const FootEvent &e) = 0;
 };
 
 struct FootSupervisorSettings {
@@ -47,20 +53,20 @@ struct FootSupervisorSettings {
 };
 
 struct FootSupervisorCounters {
-  uint64_t stale = 0, recovered = 0, faults = 0, faults_cleared = 0, reboots = 0, recommands = 0,
-           clear_faults = 0, counter_reports = 0;
+  uint64_t stale = 0, recovered = 0, faults = 0, faults_cleared = 0, reboots = 0, recommands = 0, clear_faults = 0,
+           counter_reports = 0;
 };
 
 class FootSupervisor {
  public:
-  FootSupervisor(FootDriver& driver, const FootSupervisorSettings& settings, FootEventSink* sink);
+  FootSupervisor(FootDriver &driver, const FootSupervisorSettings &settings, FootEventSink *sink);
 
   // Once per control tick, after the driver has drained the link.
   void update(uint64_t now_us);
   // The commands of the first tick: every foot to the wanted mode and rate.
   void command_all(uint64_t now_us);
 
-  const FootSupervisorCounters& counters(int leg) const { return counters_[static_cast<size_t>(leg)]; }
+  const FootSupervisorCounters &counters(int leg) const { return counters_[static_cast<size_t>(leg)]; }
   FootSupervisorCounters totals() const;
 
  private:
@@ -73,22 +79,22 @@ class FootSupervisor {
     uint64_t heartbeats = 0;
     uint32_t uptime_ms = 0;
     bool mode_wrong = false;
-    std::array<uint16_t, 7> counters{};      // at the last Heartbeat
-    std::array<uint32_t, 7> unreported{};   // increases not yet reported
+    std::array<uint16_t, 7> counters{};    // at the last Heartbeat
+    std::array<uint32_t, 7> unreported{};  // increases not yet reported
     uint64_t last_counters_us = 0;
     char mode_reason[64] = {};
     bool commanded = false;
     uint64_t last_command_us = 0, last_clear_us = 0;
   };
-  void emit(int leg, FootEventKind kind, const char* fmt, ...) __attribute__((format(printf, 4, 5)));
-  void check_heartbeat(int leg, const FootState& f, Track& t);
-  void report_counters(int leg, Track& t, uint64_t now_us);
-  void check_faults(int leg, const FootState& f, Track& t, uint64_t now_us);
-  void recommand_if_needed(int leg, const FootState& f, Track& t, uint64_t now_us);
+  void emit(int leg, FootEventKind kind, const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+  void check_heartbeat(int leg, const FootState &f, Track &t);
+  void report_counters(int leg, Track &t, uint64_t now_us);
+  void check_faults(int leg, const FootState &f, Track &t, uint64_t now_us);
+  void recommand_if_needed(int leg, const FootState &f, Track &t, uint64_t now_us);
 
-  FootDriver& driver_;
+  FootDriver &driver_;
   FootSupervisorSettings s_;
-  FootEventSink* sink_;
+  FootEventSink *sink_;
   std::array<Track, kNumLegs> track_{};
   std::array<FootSupervisorCounters, kNumLegs> counters_{};
 };

@@ -30,12 +30,12 @@ namespace sf::host {
 // Line logger: "<time> <level> <message>", formatted into a stack buffer (no heap).
 class Logger {
  public:
-  explicit Logger(std::FILE* out) : out_(out) {}
+  explicit Logger(std::FILE *out) : out_(out) {}
   void set_time_s(double t) { t_ = t; }
-  void log(const char* level, const char* fmt, ...) __attribute__((format(printf, 3, 4)));
+  void log(const char *level, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 
  private:
-  std::FILE* out_;
+  std::FILE *out_;
   double t_ = 0.0;
 };
 
@@ -65,48 +65,48 @@ struct FootdControl {
 class Footd : private FootEventSink {
  public:
   // Opens both links and loads the robot model; throws LinkError / ConfigError.
-  Footd(const FootdConfig& config, Logger& log);
+  Footd(const FootdConfig &config, Logger &log);
   // Runs until stopped, the bench ends the run, or run_for_s; returns the exit status
   // (0 clean: stopped, run_for_s, or LockstepEnd "complete"; 1 bench hung / link failure;
   // 3 the bench died: the robot bus closed without LockstepEnd, or it ended "aborted").
-  int run(FootdControl& control);
+  int run(FootdControl &control);
 
-  const FootdHealth& health() const { return health_; }
-  const CommandGuard& guard() const { return guard_; }
-  const FootDriver& feet() const { return feet_; }
-  const FootSupervisor& supervisor() const { return supervisor_; }
-  const StateEstimation& estimation() const { return estimation_; }
+  const FootdHealth &health() const { return health_; }
+  const CommandGuard &guard() const { return guard_; }
+  const FootDriver &feet() const { return feet_; }
+  const FootSupervisor &supervisor() const { return supervisor_; }
+  const StateEstimation &estimation() const { return estimation_; }
   ControllerMode mode() const { return wbc_.mode(); }
 
  private:
-  int run_lockstep(FootdControl& control);
-  int run_wall_clock(FootdControl& control);
+  int run_lockstep(FootdControl &control);
+  int run_wall_clock(FootdControl &control);
   void request_streaming(uint64_t now_us);
-  void on_foot_event(const FootEvent& e) override;
+  void on_foot_event(const FootEvent &e) override;
   void control_tick(uint32_t tick, uint64_t now_us, bool state_ok);
   void update_contacts();
-  bool settle(std::array<double, kNumJoints>& torque_nm);  // true when the WBC may take over
-  void settle_torques(std::array<double, kNumJoints>& torque_nm) const;
-  void apply_requests(FootdControl& control);
+  bool settle(std::array<double, kNumJoints> &torque_nm);  // true when the WBC may take over
+  void settle_torques(std::array<double, kNumJoints> &torque_nm) const;
+  void apply_requests(FootdControl &control);
   void log_health();
-  int format_estimation_health(char* buf, size_t size) const;
+  int format_estimation_health(char *buf, size_t size) const;
   bool robot_state_usable(uint32_t tick);
   // The robot state the controller runs on: the one switch point of its source. Today the
   // robot bus's JointState + BaseStatePose/Twist (the bench's stand-in for the torso IMU and
   // a state estimator); the base state estimator (issue 11) takes its place here.
   // The one source of the controller's robot state: the estimate (estimation.base_source).
-  const RobotState& robot_state() const { return estimation_.control_state(); }
+  const RobotState &robot_state() const { return estimation_.control_state(); }
   // Locomotion (footd_locomotion.cpp): the motion reference of this tick, standing or
   // walking; while walking it also sets the contact set, load bounds and contact hints.
   WbcReference motion_reference();
   VelocityCommand wanted_command() const;
   std::array<bool, kNumLegs> sensed_contacts() const;
-  int format_walk_health(char* buf, size_t size) const;
+  int format_walk_health(char *buf, size_t size) const;
   void poll_commands();  // the live command endpoint, every tick
   void reply_status();
 
   FootdConfig cfg_;
-  Logger& log_;
+  Logger &log_;
   std::unique_ptr<CanLink> foot_link_, robot_link_;
   FootDriver feet_;
   FootSupervisor supervisor_;
@@ -134,7 +134,7 @@ class Footd : private FootEventSink {
   double settle_t0_s_ = 0.0;
   std::array<double, kNumJoints> hold_q_{};
   WbcOutput out_;
-  std::unique_ptr<CommandLog> command_log_;  // log.command_file; null when off
+  std::unique_ptr<CommandLog> command_log_;    // log.command_file; null when off
   std::unique_ptr<EstimateLog> estimate_log_;  // log.estimate_file; null when off
   FootdHealth health_;
   double next_health_s_ = 0.0;

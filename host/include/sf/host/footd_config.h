@@ -36,15 +36,15 @@ struct FootdConfig {
   LinkConfig foot_bus, robot_bus;
   LoopClock clock = LoopClock::kLockstep;
   double rate_hz = 400.0;
-  double sync_timeout_s = 10.0;     // lockstep: no LockstepSync for this long = bench hung (0: never)
-  double run_for_s = 0.0;           // 0 = until SIGINT/SIGTERM or the bench closes the bus
+  double sync_timeout_s = 10.0;  // lockstep: no LockstepSync for this long = bench hung (0: never)
+  double run_for_s = 0.0;        // 0 = until SIGINT/SIGTERM or the bench closes the bus
   WbcSettings wbc;
   StandingSettings standing;
   // Locomotion (the `locomotion` section; absent: footd only stands, as before).
   bool locomotion = false;
   WalkingSettings walking;
   VelocityLimits velocity_limits;
-  VelocityProfile profile;  // scripted commands (host time)
+  VelocityProfile profile;   // scripted commands (host time)
   int command_udp_port = 0;  // live command endpoint on 127.0.0.1 (0: none); see command_endpoint.h
   FootDriverSettings feet;
   int feet_state_rate_hz = 400;
@@ -59,15 +59,15 @@ struct FootdConfig {
   // The base state (estimation.*): its source, the contact variant feeding the filter, and
   // how long a silent torso IMU is bridged (failsafe.torso_imu_max_age_ms).
   EstimationSettings estimation;
-  std::string log_file;             // empty = stderr
-  std::string command_log_file;     // per-tick command log (CSV); empty = none
-  std::string estimate_log_file;    // per-tick estimate log (CSV); empty = none
+  std::string log_file;           // empty = stderr
+  std::string command_log_file;   // per-tick command log (CSV); empty = none
+  std::string estimate_log_file;  // per-tick estimate log (CSV); empty = none
   double health_period_s = 1.0;
 };
 
 // Reads, parses and validates; relative paths are relative to the config file's folder.
-FootdConfig load_footd_config(const std::string& path);
+FootdConfig load_footd_config(const std::string &path);
 // The same on YAML text already read; `file` names it in errors and anchors relative paths.
-FootdConfig parse_footd_config(const std::string& yaml_text, const std::string& file);
+FootdConfig parse_footd_config(const std::string &yaml_text, const std::string &file);
 
 }  // namespace sf::host

@@ -28,7 +28,7 @@ struct LegSchedule {
 
 class TrotGait {
  public:
-  explicit TrotGait(const GaitSettings& s = {});
+  explicit TrotGait(const GaitSettings &s = {});
   void start(double t_s);
   void request_stop(double t_s);
   // True from start() until the stop point (the swings have ended) has passed.
@@ -36,7 +36,7 @@ class TrotGait {
   LegSchedule leg(int leg, double t_s) const;
   double swing_duration_s() const { return (1.0 - s_.duty) * s_.period_s; }
   double stance_duration_s() const { return s_.duty * s_.period_s; }
-  const GaitSettings& settings() const { return s_; }
+  const GaitSettings &settings() const { return s_; }
   // Phase offset of a leg in the cycle (0 for LF, RH; 0.5 for RF, LH).
   static double offset(int leg);
 

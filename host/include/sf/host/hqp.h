@@ -32,11 +32,9 @@ namespace sf::host {
 constexpr int kHqpMaxVars = 32;
 constexpr int kHqpMaxRows = 72;
 
-using HqpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
-                                kHqpMaxRows, kHqpMaxVars>;
+using HqpMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kHqpMaxRows, kHqpMaxVars>;
 using HqpVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kHqpMaxRows, 1>;
-using HqpSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor,
-                                kHqpMaxVars, kHqpMaxVars>;
+using HqpSquare = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kHqpMaxVars, kHqpMaxVars>;
 using HqpVarVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kHqpMaxVars, 1>;
 
 struct HqpLevelCapacity {
@@ -70,16 +68,16 @@ struct HqpLevelReport {
 
 class HierarchicalQp {
  public:
-  HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity>& levels,
+  HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity> &levels,
                  QpSolverKind solver = QpSolverKind::kEiquadprog);
   ~HierarchicalQp();
-  HierarchicalQp(const HierarchicalQp&) = delete;
-  HierarchicalQp& operator=(const HierarchicalQp&) = delete;
+  HierarchicalQp(const HierarchicalQp &) = delete;
+  HierarchicalQp &operator=(const HierarchicalQp &) = delete;
 
   int n_vars() const { return n_; }
   int num_levels() const { return static_cast<int>(levels_.size()); }
-  HqpTask& task(int level);
-  const HqpTask& task(int level) const;
+  HqpTask &task(int level);
+  const HqpTask &task(int level) const;
 
   // Solves all levels in order. Returns false when a QP failed numerically; the report of
   // that level says so and x() holds the solution of the levels above it.
@@ -87,9 +85,9 @@ class HierarchicalQp {
   // Solves only the first `n_levels` levels (for studying lexicographic optimality).
   bool solve_levels(int n_levels);
 
-  const Eigen::VectorXd& x() const { return x_; }
-  const HqpLevelReport& report(int level) const;
-  const Eigen::VectorXd& slack(int level) const;
+  const Eigen::VectorXd &x() const { return x_; }
+  const HqpLevelReport &report(int level) const;
+  const Eigen::VectorXd &slack(int level) const;
   void set_rank_tolerance(double tol) { rank_tol_ = tol; }
 
  private:

@@ -18,7 +18,7 @@ class FrameEncoder {
  public:
   // Packs `values` (DBC order) into `out` with the next counter of that ID; false for an ID
   // the DBC does not know.
-  bool encode(uint32_t id, const double* values, CanFrame& out);
+  bool encode(uint32_t id, const double *values, CanFrame &out);
 
  private:
   std::array<uint8_t, 0x800> counter_{};
@@ -33,8 +33,8 @@ struct DecodeCounters {
 class FrameDecoder {
  public:
   FrameDecoder();
-  sf_frame_status_t decode(const CanFrame& f, double* values);
-  const DecodeCounters& counters() const { return counters_; }
+  sf_frame_status_t decode(const CanFrame &f, double *values);
+  const DecodeCounters &counters() const { return counters_; }
   uint32_t lost_frames(uint32_t id) const;
 
  private:

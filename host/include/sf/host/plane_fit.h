@@ -23,9 +23,8 @@ class PlaneFit {
  public:
   // points: 3 x n (columns = contact positions in W), n <= 4 for a quadruped but any n works.
   // Degenerate when the second smallest eigenvalue is below degenerate_tol_m2 (points on a line).
-  PlaneFitResult fit(const Eigen::Ref<const Eigen::Matrix3Xd>& points,
-                     double degenerate_tol_m2 = 1e-6);
-  const Eigen::Vector3d& last_normal() const { return last_normal_; }
+  PlaneFitResult fit(const Eigen::Ref<const Eigen::Matrix3Xd> &points, double degenerate_tol_m2 = 1e-6);
+  const Eigen::Vector3d &last_normal() const { return last_normal_; }
 
  private:
   Eigen::Vector3d last_normal_ = Eigen::Vector3d::UnitZ();

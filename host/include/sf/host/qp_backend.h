@@ -12,9 +12,9 @@ namespace sf::host {
 
 enum class QpSolverKind { kEiquadprog, kProxsuite };
 
-const char* qp_solver_name(QpSolverKind kind);
+const char *qp_solver_name(QpSolverKind kind);
 // Parses "eiquadprog" / "proxsuite"; returns false for anything else.
-bool parse_qp_solver(const std::string& name, QpSolverKind& out);
+bool parse_qp_solver(const std::string &name, QpSolverKind &out);
 
 enum class QpStatus { kOptimal, kInfeasible, kFailed };
 
@@ -23,9 +23,8 @@ class QpBackend {
   virtual ~QpBackend() = default;
   // H must be symmetric positive definite for eiquadprog (the caller regularises). Sizes
   // must equal the construction sizes.
-  virtual QpStatus solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& g,
-                         const Eigen::MatrixXd& c_mat, const Eigen::VectorXd& c_vec,
-                         Eigen::VectorXd& y) = 0;
+  virtual QpStatus solve(const Eigen::MatrixXd &h, const Eigen::VectorXd &g, const Eigen::MatrixXd &c_mat,
+                         const Eigen::VectorXd &c_vec, Eigen::VectorXd &y) = 0;
   virtual int last_iterations() const = 0;
 };
 

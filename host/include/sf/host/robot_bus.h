@@ -31,24 +31,24 @@ enum class BusWait { kSync, kTimeout, kEnded, kClosed };
 
 class RobotBus {
  public:
-  explicit RobotBus(CanLink& link);
+  explicit RobotBus(CanLink &link);
 
   // Receives state frames until LockstepSync arrives (kSync, `out` filled), the timeout
   // passes or the link closes.
-  BusWait wait_for_sync(int timeout_ms, LockstepTick& out);
+  BusWait wait_for_sync(int timeout_ms, LockstepTick &out);
   // Receives whatever is waiting (hardware: no lockstep); returns the frames handled.
   int drain();
 
   // Joints (and, when the bench sends it, the diagnostic base state).
-  const RobotState& state() const { return state_; }
-  const TorsoImuReading& torso_imu() const { return imu_; }
+  const RobotState &state() const { return state_; }
+  const TorsoImuReading &torso_imu() const { return imu_; }
   // True when every state frame (4 joints, torso IMU, and pose + twist once any was seen)
   // of `tick` has arrived.
   bool state_complete(uint32_t tick) const;
   // Ticks since the oldest JointState (joints) or base-state frame (base) was new at `tick`
   // (0: all of this tick; UINT32_MAX: one never arrived); `oldest` names that frame.
-  uint32_t joint_state_age_ticks(uint32_t tick, const char** oldest = nullptr) const;
-  uint32_t base_state_age_ticks(uint32_t tick, const char** oldest = nullptr) const;
+  uint32_t joint_state_age_ticks(uint32_t tick, const char **oldest = nullptr) const;
+  uint32_t base_state_age_ticks(uint32_t tick, const char **oldest = nullptr) const;
   uint32_t torso_imu_age_ticks(uint32_t tick) const;
   // The diagnostic BaseStatePose/Twist frames have been seen at least once.
   bool base_state_seen() const { return (seen_mask_ & kBaseMask) != 0; }
@@ -64,16 +64,16 @@ class RobotBus {
   uint32_t end_tick() const { return end_tick_; }
   bool end_complete() const { return end_complete_; }
 
-  bool send_torques(uint32_t tick, const std::array<double, kNumJoints>& torque_nm, bool damping);
+  bool send_torques(uint32_t tick, const std::array<double, kNumJoints> &torque_nm, bool damping);
   bool send_done(uint32_t tick);
 
-  const FrameDecoder& decoder() const { return decoder_; }
+  const FrameDecoder &decoder() const { return decoder_; }
 
  private:
-  void handle(const CanFrame& f, LockstepTick* sync, bool* got_sync);
-  uint32_t age_ticks(uint32_t tick, size_t first, size_t last, const char** oldest) const;
+  void handle(const CanFrame &f, LockstepTick *sync, bool *got_sync);
+  uint32_t age_ticks(uint32_t tick, size_t first, size_t last, const char **oldest) const;
 
-  CanLink& link_;
+  CanLink &link_;
   FrameDecoder decoder_;
   FrameEncoder encoder_;
   RobotState state_;

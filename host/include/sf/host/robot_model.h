@@ -46,9 +46,9 @@ struct JointLimits {
 struct LegKinematics {
   Eigen::Vector3d ankle_pos_w;  // contact point
   Eigen::Vector3d ankle_vel_w;
-  Jacobian3 jac_w;              // d(ankle_vel_w)/dv
-  Eigen::Vector3d drift_w;      // ankle acceleration at qdd = 0 (J̇ v, classical)
-  Eigen::Matrix3d r_ws;         // shank orientation (URDF <LEG>_FOOT axes) S -> W
+  Jacobian3 jac_w;          // d(ankle_vel_w)/dv
+  Eigen::Vector3d drift_w;  // ankle acceleration at qdd = 0 (J̇ v, classical)
+  Eigen::Matrix3d r_ws;     // shank orientation (URDF <LEG>_FOOT axes) S -> W
 };
 
 // Leg kinematics in the base frame B from the joints alone (base at the origin, at rest):
@@ -60,43 +60,43 @@ struct BodyLegKinematics {
 
 class RobotModel {
  public:
-  explicit RobotModel(const RobotParams& params);  // throws ConfigError on a bad URDF
+  explicit RobotModel(const RobotParams &params);  // throws ConfigError on a bad URDF
   ~RobotModel();
-  RobotModel(const RobotModel&) = delete;
-  RobotModel& operator=(const RobotModel&) = delete;
+  RobotModel(const RobotModel &) = delete;
+  RobotModel &operator=(const RobotModel &) = delete;
 
-  const RobotParams& params() const { return params_; }
-  const JointLimits& joint_limits() const { return limits_; }
+  const RobotParams &params() const { return params_; }
+  const JointLimits &joint_limits() const { return limits_; }
   double total_mass_kg() const { return total_mass_kg_; }
   // v index of joint `joint` (0 HAA, 1 HFE, 2 KFE) of canonical leg `leg`; q index is +1.
   int joint_v_index(int leg, int joint) const { return joint_v_index_[leg][joint]; }
 
-  void state_to_qv(const RobotState& s, VectorQ& q, VectorV& v) const;
+  void state_to_qv(const RobotState &s, VectorQ &q, VectorV &v) const;
 
   // Forward kinematics of the legs in B (own Pinocchio data: the terms below stay). No heap.
-  void body_kinematics(const RobotState& s, BodyLegKinematics& out);
+  void body_kinematics(const RobotState &s, BodyLegKinematics &out);
   // Placement of a URDF frame (e.g. imu_link) in B; throws ConfigError when there is none.
-  Eigen::Isometry3d frame_in_base(const std::string& name) const;
+  Eigen::Isometry3d frame_in_base(const std::string &name) const;
 
   // Computes every term below for (q, v). No heap allocation.
-  void update(const VectorQ& q, const VectorV& v);
+  void update(const VectorQ &q, const VectorV &v);
 
-  const MatrixV& mass_matrix() const { return mass_; }
-  const VectorV& nonlinear_effects() const { return nle_; }  // C(q,v) v + g(q)
-  const LegKinematics& leg(int i) const { return legs_[static_cast<size_t>(i)]; }
-  const Eigen::Vector3d& com_w() const { return com_; }
-  const Eigen::Vector3d& com_vel_w() const { return com_vel_; }
-  const Jacobian3& com_jacobian() const { return jac_com_; }
-  const Eigen::Vector3d& com_drift_w() const { return com_drift_; }
-  const Eigen::Matrix3d& r_wb() const { return r_wb_; }
-  const Eigen::Vector3d& base_angvel_w() const { return base_angvel_w_; }
+  const MatrixV &mass_matrix() const { return mass_; }
+  const VectorV &nonlinear_effects() const { return nle_; }  // C(q,v) v + g(q)
+  const LegKinematics &leg(int i) const { return legs_[static_cast<size_t>(i)]; }
+  const Eigen::Vector3d &com_w() const { return com_; }
+  const Eigen::Vector3d &com_vel_w() const { return com_vel_; }
+  const Jacobian3 &com_jacobian() const { return jac_com_; }
+  const Eigen::Vector3d &com_drift_w() const { return com_drift_; }
+  const Eigen::Matrix3d &r_wb() const { return r_wb_; }
+  const Eigen::Vector3d &base_angvel_w() const { return base_angvel_w_; }
   // Joint position and rate at the last update(), canonical order [leg * 3 + joint].
   double joint_pos_rad(int k) const { return q_(joint_v_index_[k / kJointsPerLeg][k % kJointsPerLeg] + 1); }
   double joint_vel_radps(int k) const { return v_(joint_v_index_[k / kJointsPerLeg][k % kJointsPerLeg]); }
 
   // Inverse dynamics by RNEA (an algorithm independent of the CRBA + NLE path above):
   // tau = M(q) a + C(q,v) v + g(q) (rows 0..5: the generalised force on the floating base).
-  VectorV rnea(const VectorQ& q, const VectorV& v, const VectorV& a);
+  VectorV rnea(const VectorQ &q, const VectorV &v, const VectorV &a);
 
   // A standing configuration: the joint angles given per leg (HAA, HFE, KFE; front legs,
   // hind legs mirror HFE/KFE), the base at height_m above the lowest ankle.

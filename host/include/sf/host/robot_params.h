@@ -14,8 +14,8 @@ constexpr int kNumLegs = 4;
 constexpr int kJointsPerLeg = 3;
 constexpr int kNumJoints = kNumLegs * kJointsPerLeg;
 // Canonical leg order everywhere in the host: the protocol's node order.
-constexpr std::array<const char*, kNumLegs> kLegNames = {"LF", "RF", "LH", "RH"};
-constexpr std::array<const char*, kJointsPerLeg> kJointNames = {"HAA", "HFE", "KFE"};
+constexpr std::array<const char *, kNumLegs> kLegNames = {"LF", "RF", "LH", "RH"};
+constexpr std::array<const char *, kJointsPerLeg> kJointNames = {"HAA", "HFE", "KFE"};
 
 struct RobotParams {
   std::string urdf_path;  // resolved absolute path
@@ -37,7 +37,7 @@ class ConfigError : public std::runtime_error {
 
 // Reads the robot parameter file; package paths resolve under <share_dir>/<package>/.
 // Throws ConfigError naming the file and the key on a missing or invalid entry.
-RobotParams load_robot_params(const std::string& yaml_path, const std::string& share_dir);
+RobotParams load_robot_params(const std::string &yaml_path, const std::string &share_dir);
 
 // Build-time defaults (CMake): the shared parameter file and the cmeel prefix's share/.
 std::string default_robot_params_path();

@@ -18,7 +18,7 @@
 namespace sf::host {
 
 struct StandingSettings {
-  double height_m = 0.46;        // CoM above the mean foothold (ankle centre) height
+  double height_m = 0.46;  // CoM above the mean foothold (ankle centre) height
   double stand_up_duration_s = 2.0;
   // Settle phase before the WBC takes over (footd): the joints are held at their initial
   // angles by a joint PD until every foot has touched down and settle_min_s has passed.
@@ -37,17 +37,17 @@ struct BasePoseCommand {
 
 class StandingController {
  public:
-  explicit StandingController(const StandingSettings& s);
+  explicit StandingController(const StandingSettings &s);
 
   // Captures the footholds, CoM and base orientation of the model's current state.
-  void start(const RobotModel& model, double t_s);
+  void start(const RobotModel &model, double t_s);
   bool started() const { return started_; }
   // A new pose to move to (minimum jerk over stand_up_duration_s from the current target).
-  void command(const BasePoseCommand& pose, double t_s);
+  void command(const BasePoseCommand &pose, double t_s);
   WbcReference reference(double t_s) const;
   // The same, with touchdown references for the feet not in contact; re-captures the
   // footholds of feet that have just landed.
-  WbcReference reference(double t_s, const RobotModel& model, const ContactMask& in_contact);
+  WbcReference reference(double t_s, const RobotModel &model, const ContactMask &in_contact);
   ContactMask desired_contacts() const { return {true, true, true, true}; }
   bool settled(double t_s) const { return started_ && t_s >= t0_ + s_.stand_up_duration_s; }
 
@@ -56,7 +56,7 @@ class StandingController {
     Eigen::Vector3d com;
     Eigen::Quaterniond quat;
   };
-  Pose target_of(const BasePoseCommand& c) const;
+  Pose target_of(const BasePoseCommand &c) const;
 
   StandingSettings s_;
   bool started_ = false;

@@ -31,14 +31,14 @@ namespace sf::host {
 class Logger;
 
 enum class BaseSource { kEstimate, kBus };
-const char* base_source_name(BaseSource s);
+const char *base_source_name(BaseSource s);
 
 struct EstimationSettings {
   BaseSource source = BaseSource::kEstimate;
   ContactVariant variant = ContactVariant::kFootSensor;  // which contact estimate feeds the filter
   std::string imu_frame = "imu_link";
-  uint32_t imu_max_age_ticks = 24;     // 60 ms at 400 Hz (kinematics bridge it), then safe mode
-  double encoder_jump_rad = 0.2;       // a joint moving more in one tick (80 rad/s) is a glitch
+  uint32_t imu_max_age_ticks = 24;  // 60 ms at 400 Hz (kinematics bridge it), then safe mode
+  double encoder_jump_rad = 0.2;    // a joint moving more in one tick (80 rad/s) is a glitch
   // The controller takes over from the joint hold only once the tilt is known this well: a
   // robot still enough to initialise may still be settling, and the standing controller
   // keeps the roll and pitch it starts from.
@@ -46,7 +46,7 @@ struct EstimationSettings {
   // Once it was ready, the estimate is degraded (footd's safe mode) only above this (a
   // hysteresis: a short IMU gap of a standing robot does not stop the controller).
   double degraded_tilt_sd_rad = 0.01;
-  BaseEstimatorSettings filter;        // r_bi, p_bi are set from the model's imu_frame
+  BaseEstimatorSettings filter;  // r_bi, p_bi are set from the model's imu_frame
   ContactEstimatorSettings contact;
 };
 
@@ -66,11 +66,11 @@ struct EstimateError {
 
 class StateEstimation {
  public:
-  StateEstimation(const EstimationSettings& s, RobotModel& model, Logger& log);
+  StateEstimation(const EstimationSettings &s, RobotModel &model, Logger &log);
 
   // One control tick. `expected_stance`: the controller's contact plan. No heap.
-  void update(uint32_t tick, double t_s, RobotBus& bus, const FootDriver& feet,
-              const std::array<bool, kNumLegs>& expected_stance);
+  void update(uint32_t tick, double t_s, RobotBus &bus, const FootDriver &feet,
+              const std::array<bool, kNumLegs> &expected_stance);
 
   // The base is known (filter initialised, IMU not lost), or the bus provides it (source bus).
   bool base_usable() const;
@@ -80,24 +80,24 @@ class StateEstimation {
   // this as a lost robot state (safe mode) until the estimate has converged again.
   bool base_degraded() const;
   bool imu_lost() const { return imu_lost_; }
-  const RobotState& control_state() const { return control_; }
-  const BaseEstimator& filter() const { return filter_; }
-  const LegContact& contact(ContactVariant v, int leg) const;
-  const BodyLegKinematics& body_kinematics() const { return body_; }
-  const EstimationCounters& counters() const { return counters_; }
-  const EstimateError& error() const { return error_; }
-  const EstimationSettings& settings() const { return s_; }
+  const RobotState &control_state() const { return control_; }
+  const BaseEstimator &filter() const { return filter_; }
+  const LegContact &contact(ContactVariant v, int leg) const;
+  const BodyLegKinematics &body_kinematics() const { return body_; }
+  const EstimationCounters &counters() const { return counters_; }
+  const EstimateError &error() const { return error_; }
+  const EstimationSettings &settings() const { return s_; }
 
  private:
-  void check_encoders(const RobotState& joints, std::array<bool, kNumLegs>& leg_ok);
-  void update_contacts(const FootDriver& feet, const std::array<bool, kNumLegs>& expected,
-                       const std::array<bool, kNumLegs>& leg_ok, const RobotState& joints);
-  void compare_with_bus(const RobotBus& bus);
+  void check_encoders(const RobotState &joints, std::array<bool, kNumLegs> &leg_ok);
+  void update_contacts(const FootDriver &feet, const std::array<bool, kNumLegs> &expected,
+                       const std::array<bool, kNumLegs> &leg_ok, const RobotState &joints);
+  void compare_with_bus(const RobotBus &bus);
   void log_imu_reject(ImuReject why, double t_s);
 
   EstimationSettings s_;
-  RobotModel& model_;
-  Logger& log_;
+  RobotModel &model_;
+  Logger &log_;
   BaseEstimator filter_;
   std::array<LegContactEstimator, kNumLegs> sensor_contact_, kinematic_contact_;
   BodyLegKinematics body_;

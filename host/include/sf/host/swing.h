@@ -18,14 +18,14 @@
 namespace sf::host {
 
 struct FootholdSettings {
-  double feedback_max_m = 0.12;   // clamp of the capture-point feedback term
-  double reach_max_m = 0.22;      // workspace: horizontal distance from the nominal point
+  double feedback_max_m = 0.12;  // clamp of the capture-point feedback term
+  double reach_max_m = 0.22;     // workspace: horizontal distance from the nominal point
 };
 
 // The foothold of one leg (z left as p_hip's; the caller sets the terrain height).
-Eigen::Vector3d raibert_foothold(const Eigen::Vector3d& p_hip_w, const Eigen::Vector2d& v_cmd_w,
-                                 const Eigen::Vector2d& v_meas_w, double stance_duration_s,
-                                 double com_height_m, double gravity_mps2, const FootholdSettings& s);
+Eigen::Vector3d raibert_foothold(const Eigen::Vector3d &p_hip_w, const Eigen::Vector2d &v_cmd_w,
+                                 const Eigen::Vector2d &v_meas_w, double stance_duration_s, double com_height_m,
+                                 double gravity_mps2, const FootholdSettings &s);
 
 struct SwingSettings {
   double apex_m = 0.10;
@@ -38,7 +38,7 @@ struct SwingSample {
 };
 
 // Sample at phase s in [0, 1] of a swing from p0 to p1 lasting duration_s.
-SwingSample swing_sample(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, double s,
-                         double duration_s, const SwingSettings& st);
+SwingSample swing_sample(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double s, double duration_s,
+                         const SwingSettings &st);
 
 }  // namespace sf::host

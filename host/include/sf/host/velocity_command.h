@@ -14,23 +14,23 @@
 namespace sf::host {
 
 struct VelocityCommand {
-  double vx_mps = 0.0;     // forward, in the yaw frame of the base
-  double vy_mps = 0.0;     // left
-  double wz_radps = 0.0;   // yaw rate
-  bool walk = false;       // trot (true) or stand (false)
+  double vx_mps = 0.0;    // forward, in the yaw frame of the base
+  double vy_mps = 0.0;    // left
+  double wz_radps = 0.0;  // yaw rate
+  bool walk = false;      // trot (true) or stand (false)
 };
 
 struct VelocityLimits {
   double vx_mps = 0.8;
   double vy_mps = 0.4;
   double wz_radps = 0.8;
-  double lin_acc_mps2 = 1.0;      // rate limit of vx, vy
-  double yaw_acc_radps2 = 2.0;    // rate limit of wz
+  double lin_acc_mps2 = 1.0;    // rate limit of vx, vy
+  double yaw_acc_radps2 = 2.0;  // rate limit of wz
 };
 
 struct VelocitySegment {
-  double t_s = 0.0;       // start time (host time, s)
-  double ramp_s = 0.0;    // linear ramp from the value at t_s to the target
+  double t_s = 0.0;     // start time (host time, s)
+  double ramp_s = 0.0;  // linear ramp from the value at t_s to the target
   VelocityCommand target;
 };
 
@@ -43,7 +43,7 @@ class VelocityProfile {
   bool empty() const { return segments_.empty(); }
   // The scripted command at t_s (walk flag: the current segment's, from its start time).
   VelocityCommand at(double t_s) const;
-  const std::vector<VelocitySegment>& segments() const { return segments_; }
+  const std::vector<VelocitySegment> &segments() const { return segments_; }
 
  private:
   std::vector<VelocitySegment> segments_;
@@ -51,15 +51,15 @@ class VelocityProfile {
 
 class CommandShaper {
  public:
-  explicit CommandShaper(const VelocityLimits& limits = {}) : limits_(limits) {}
+  explicit CommandShaper(const VelocityLimits &limits = {}) : limits_(limits) {}
   // Clamps `wanted` to the limits and moves the output towards it by at most the rate
   // limits over dt_s. The walk flag passes through unchanged.
-  const VelocityCommand& update(const VelocityCommand& wanted, double dt_s);
-  const VelocityCommand& output() const { return out_; }
+  const VelocityCommand &update(const VelocityCommand &wanted, double dt_s);
+  const VelocityCommand &output() const { return out_; }
   // True when the last update had to clamp (out of the limits) a component.
   bool clamped() const { return clamped_; }
   void reset() { out_ = VelocityCommand{}; }
-  const VelocityLimits& limits() const { return limits_; }
+  const VelocityLimits &limits() const { return limits_; }
 
  private:
   VelocityLimits limits_;

@@ -31,27 +31,27 @@ struct WalkingSettings {
   GaitSettings gait;
   FootholdSettings foothold;
   SwingSettings swing;
-  double height_m = 0.46;        // CoM above the terrain plane
-  double load_s = 0.03;          // touch-down: normal-force bound ramps up over this
-  double unload_s = 0.03;        // lift-off: ... ramps down over this before the swing
-  double full_load_n = 1000.0;   // bound of a fully loaded foot (not limiting)
-  double late_max_m = 0.12;      // late touch-down: reach this far below the planned foothold
-  double late_speed_mps = 0.4;   // ... at this speed
+  double height_m = 0.46;           // CoM above the terrain plane
+  double load_s = 0.03;             // touch-down: normal-force bound ramps up over this
+  double unload_s = 0.03;           // lift-off: ... ramps down over this before the swing
+  double full_load_n = 1000.0;      // bound of a fully loaded foot (not limiting)
+  double late_max_m = 0.12;         // late touch-down: reach this far below the planned foothold
+  double late_speed_mps = 0.4;      // ... at this speed
   double min_swing_fraction = 0.7;  // a postponed step's swing lasts at least this much of the nominal
-  double late_after_s = 0.04;    // a touch-down this late counts as a late touch-down event
-  double touchdown_lead_m = 0.01;  // swing aims this far below the terrain estimate
-  double slip_probability = 0.5;  // the estimator's p_slip above which a stance foot slips
-  double slip_confirm_s = 0.02;   // ... for this long (its single-tick spikes are not slips)
+  double late_after_s = 0.04;       // a touch-down this late counts as a late touch-down event
+  double touchdown_lead_m = 0.01;   // swing aims this far below the terrain estimate
+  double slip_probability = 0.5;    // the estimator's p_slip above which a stance foot slips
+  double slip_confirm_s = 0.02;     // ... for this long (its single-tick spikes are not slips)
   double slip_damping_per_s = 40.0;
   double slip_hold_s = 0.3;
-  double attitude_tau_s = 0.3;   // roll/pitch reference low-pass
-  double max_tilt_rad = 0.35;    // |roll|, |pitch| reference limit
-  double leash_m = 0.15;         // reference CoM xy at most this far from the measured CoM
+  double attitude_tau_s = 0.3;  // roll/pitch reference low-pass
+  double max_tilt_rad = 0.35;   // |roll|, |pitch| reference limit
+  double leash_m = 0.15;        // reference CoM xy at most this far from the measured CoM
   double yaw_leash_rad = 0.3;
 };
 
 enum class LegPhase { kStance, kSwing, kLate };
-const char* leg_phase_name(LegPhase p);
+const char *leg_phase_name(LegPhase p);
 
 struct WalkingCounters {
   uint64_t steps = 0;
@@ -70,28 +70,28 @@ struct WalkingOutput {
 
 class WalkingController {
  public:
-  WalkingController(const WalkingSettings& s, double lambda_min_n, double gravity_mps2);
+  WalkingController(const WalkingSettings &s, double lambda_min_n, double gravity_mps2);
 
   // Takes over from the standing reference `stand` with the model's current state.
-  void start(const RobotModel& model, const WbcReference& stand, double t_s);
+  void start(const RobotModel &model, const WbcReference &stand, double t_s);
   // The same from the model's current CoM and base orientation (tests, benchmarks).
-  void start(const RobotModel& model, double t_s);
+  void start(const RobotModel &model, double t_s);
   bool started() const { return started_; }
   // One tick. sensed_contact: the feet's own contact estimate (fresh, not latched); p_slip:
   // the contact/slip estimator's slip probability per leg.
-  const WalkingOutput& update(const RobotModel& model, const VelocityCommand& cmd,
-                              const std::array<bool, kNumLegs>& sensed_contact,
-                              const std::array<double, kNumLegs>& p_slip, double t_s);
+  const WalkingOutput &update(const RobotModel &model, const VelocityCommand &cmd,
+                              const std::array<bool, kNumLegs> &sensed_contact,
+                              const std::array<double, kNumLegs> &p_slip, double t_s);
   // The same without slip evidence (no slip events).
-  const WalkingOutput& update(const RobotModel& model, const VelocityCommand& cmd,
-                              const std::array<bool, kNumLegs>& sensed_contact, double t_s) {
+  const WalkingOutput &update(const RobotModel &model, const VelocityCommand &cmd,
+                              const std::array<bool, kNumLegs> &sensed_contact, double t_s) {
     return update(model, cmd, sensed_contact, std::array<double, kNumLegs>{}, t_s);
   }
-  const WalkingCounters& counters() const { return counters_; }
+  const WalkingCounters &counters() const { return counters_; }
   bool walking(double t_s) const { return gait_.walking(t_s); }
   double yaw_ref_rad() const { return yaw_; }
   LegPhase phase(int leg) const { return legs_[static_cast<size_t>(leg)].phase; }
-  const Eigen::Vector2d& com_xy_ref() const { return com_xy_; }
+  const Eigen::Vector2d &com_xy_ref() const { return com_xy_; }
 
  private:
   struct Leg {
@@ -102,19 +102,19 @@ class WalkingController {
     double touchdown_t_s = -1e9;
     double planned_end_s = 0.0;  // scheduled end of the swing
     double liftoff_t_s = 0.0;
-    double unload_t0_s = -1.0;   // unloading for lift-off since (-1: not unloading)
+    double unload_t0_s = -1.0;  // unloading for lift-off since (-1: not unloading)
     bool late_counted = false;
     double slip_until_s = -1e9;
     double slip_since_s = -1.0;  // p_slip above the threshold since (-1: not)
     bool slipping = false;
     Eigen::Vector2d nominal_b = Eigen::Vector2d::Zero();  // stance point from the CoM, yaw frame
   };
-  void integrate_base(const RobotModel& model, const VelocityCommand& cmd, double dt_s);
+  void integrate_base(const RobotModel &model, const VelocityCommand &cmd, double dt_s);
   void fit_terrain();
-  double terrain_z(const Eigen::Vector2d& xy) const;
+  double terrain_z(const Eigen::Vector2d &xy) const;
   bool others_loaded(int leg, double t_s) const;  // the other diagonal pair stands, loaded
-  void update_leg(int leg, const RobotModel& model, bool sensed, double p_slip, double t_s);
-  Eigen::Vector3d plan_foothold(int leg, const RobotModel& model, double remaining_s) const;
+  void update_leg(int leg, const RobotModel &model, bool sensed, double p_slip, double t_s);
+  Eigen::Vector3d plan_foothold(int leg, const RobotModel &model, double remaining_s) const;
 
   WalkingSettings s_;
   double lambda_min_n_, gravity_;

@@ -24,8 +24,8 @@
 namespace sf::host {
 
 enum class ControllerMode { kStandard, kTerrainAware };
-const char* controller_mode_name(ControllerMode m);
-bool parse_controller_mode(const std::string& s, ControllerMode& out);
+const char *controller_mode_name(ControllerMode m);
+bool parse_controller_mode(const std::string &s, ControllerMode &out);
 
 struct PdGains {
   double kp = 0.0;  // 1/s^2
@@ -48,7 +48,7 @@ struct WbcSettings {
 // One value per leg, every element set: `std::array<Eigen::Vector3d, N> a{}` leaves Eigen's
 // elements uninitialised (their default constructor does nothing).
 template <typename T>
-std::array<T, kNumLegs> per_leg(const T& value) {
+std::array<T, kNumLegs> per_leg(const T &value) {
   std::array<T, kNumLegs> a;
   a.fill(value);
   return a;
@@ -94,30 +94,30 @@ struct WbcOutput {
 
 class WholeBodyController {
  public:
-  WholeBodyController(RobotModel& model, const WbcSettings& settings);
+  WholeBodyController(RobotModel &model, const WbcSettings &settings);
 
   // One control tick: model terms at (q, v), tasks, HQP, torques. Returns out.ok. No heap
   // allocation.
-  bool update(const VectorQ& q, const VectorV& v, const ContactInput& contacts,
-              const WbcReference& ref, WbcOutput& out);
+  bool update(const VectorQ &q, const VectorV &v, const ContactInput &contacts, const WbcReference &ref,
+              WbcOutput &out);
   // The same in two steps, for callers that need the kinematics in between (the daemon's
   // drift correction needs the shank orientations before the normals are known).
-  void update_model(const VectorQ& q, const VectorV& v) { model_.update(q, v); }
-  bool solve(const ContactInput& contacts, const WbcReference& ref, WbcOutput& out);
+  void update_model(const VectorQ &q, const VectorV &v) { model_.update(q, v); }
+  bool solve(const ContactInput &contacts, const WbcReference &ref, WbcOutput &out);
 
   void set_mode(ControllerMode m) { settings_.mode = m; }
   ControllerMode mode() const { return settings_.mode; }
   void set_gamma(double g) { settings_.gamma = g; }
-  const WbcSettings& settings() const { return settings_; }
-  const HierarchicalQp& hqp() const { return hqp_; }
+  const WbcSettings &settings() const { return settings_; }
+  const HierarchicalQp &hqp() const { return hqp_; }
   // The joint-acceleration bounds of the last tick (joint ranges, drive velocity limits).
-  const JointAccelerationBounds& joint_bounds() const { return joint_bounds_; }
-  RobotModel& model() { return model_; }
+  const JointAccelerationBounds &joint_bounds() const { return joint_bounds_; }
+  RobotModel &model() { return model_; }
 
  private:
-  void build_tasks(const ContactInput& contacts, const WbcReference& ref, WbcOutput& out);
+  void build_tasks(const ContactInput &contacts, const WbcReference &ref, WbcOutput &out);
 
-  RobotModel& model_;
+  RobotModel &model_;
   WbcSettings settings_;
   HierarchicalQp hqp_;
   PlaneFit plane_fit_;

@@ -18,12 +18,12 @@ constexpr int kNx = kNv + 3 * kNumLegs;
 constexpr int lambda_index(int leg) { return kNv + 3 * leg; }
 
 using ContactMask = std::array<bool, kNumLegs>;
-int count_contacts(const ContactMask& c);
+int count_contacts(const ContactMask &c);
 
 // Row-by-row writer into one HqpTask, sized up front from the row counts.
 class TaskWriter {
  public:
-  TaskWriter(HqpTask& task, int eq_rows, int ineq_rows);
+  TaskWriter(HqpTask &task, int eq_rows, int ineq_rows);
   // Returns the block of `rows` equality rows (A) and their right-hand side (b).
   Eigen::Block<HqpMatrix> eq_a(int rows);
   Eigen::VectorBlock<HqpVector> eq_b(int rows);
@@ -34,28 +34,28 @@ class TaskWriter {
   bool complete() const;  // every announced row written
 
  private:
-  HqpTask& t_;
+  HqpTask &t_;
   int eq_row_ = 0, in_row_ = 0;
 };
 
 // Priority 0 -------------------------------------------------------------------------------
 // Floating-base rows of M qdd + h = S' tau + sum J_i' lambda_i (6 equality rows).
-void floating_base_eom(const RobotModel& m, TaskWriter& w);
+void floating_base_eom(const RobotModel &m, TaskWriter &w);
 // J_i qdd + J̇_i v = -d_i J_i v for a contact (d_i: contact damping, 0 = no contact motion;
 // a slipping foot gets d_i > 0, which brakes its sliding); lambda_i = 0 for a swing leg
 // (3 rows per leg).
-void contact_constraints(const RobotModel& m, const ContactMask& c, TaskWriter& w,
-                         const std::array<double, kNumLegs>* damping_per_s = nullptr);
+void contact_constraints(const RobotModel &m, const ContactMask &c, TaskWriter &w,
+                         const std::array<double, kNumLegs> *damping_per_s = nullptr);
 // |M_j qdd + h_j - J_j' lambda| <= limit on the 12 joints (24 inequality rows).
-void torque_limits(const RobotModel& m, double limit_nm, TaskWriter& w);
+void torque_limits(const RobotModel &m, double limit_nm, TaskWriter &w);
 // Friction pyramid eq. 7-9 on every contact (5 inequality rows each).
-void friction_pyramid(const ContactMask& c, const std::array<SurfaceFrame, kNumLegs>& frames,
-                      double mu, double lambda_min_n, TaskWriter& w);
+void friction_pyramid(const ContactMask &c, const std::array<SurfaceFrame, kNumLegs> &frames, double mu,
+                      double lambda_min_n, TaskWriter &w);
 // n_i' lambda_i <= bound_i on every contact with a finite bound (1 inequality row each): a
 // foot about to lift is unloaded, one touching down loaded, gradually (walking).
-int finite_bounds(const ContactMask& c, const std::array<double, kNumLegs>& max_normal_force_n);
-void normal_force_bounds(const ContactMask& c, const std::array<SurfaceFrame, kNumLegs>& frames,
-                         const std::array<double, kNumLegs>& max_normal_force_n, TaskWriter& w);
+int finite_bounds(const ContactMask &c, const std::array<double, kNumLegs> &max_normal_force_n);
+void normal_force_bounds(const ContactMask &c, const std::array<SurfaceFrame, kNumLegs> &frames,
+                         const std::array<double, kNumLegs> &max_normal_force_n, TaskWriter &w);
 // Joint ranges and the drives' velocity limits as bounds on the joint accelerations:
 //   position: qdd <= (upper - q - 2 h v) / h^2 (and the mirror for lower), h =
 //             position_horizon_s: a critically damped approach (kp = 1/h^2, kd = 2/h), so a
@@ -74,23 +74,20 @@ struct JointLimitSettings {
 struct JointAccelerationBounds {
   std::array<double, kNumJoints> lower{}, upper{};  // rad/s^2, canonical order
 };
-void joint_acceleration_bounds(const RobotModel& m, const JointLimitSettings& s, JointAccelerationBounds& out);
-int joint_limit_rows(const JointAccelerationBounds& b, const JointLimitSettings& s);
-void joint_limits(const RobotModel& m, const JointAccelerationBounds& b, const JointLimitSettings& s,
-                  TaskWriter& w);
+void joint_acceleration_bounds(const RobotModel &m, const JointLimitSettings &s, JointAccelerationBounds &out);
+int joint_limit_rows(const JointAccelerationBounds &b, const JointLimitSettings &s);
+void joint_limits(const RobotModel &m, const JointAccelerationBounds &b, const JointLimitSettings &s, TaskWriter &w);
 // Priority 1 -------------------------------------------------------------------------------
-void com_motion(const RobotModel& m, const Eigen::Vector3d& com_acc_des_w, TaskWriter& w);
-void base_angular_motion(const RobotModel& m, const Eigen::Vector3d& angacc_des_w, TaskWriter& w);
-void swing_leg_motion(const RobotModel& m, const ContactMask& c,
-                      const std::array<Eigen::Vector3d, kNumLegs>& foot_acc_des_w, TaskWriter& w);
+void com_motion(const RobotModel &m, const Eigen::Vector3d &com_acc_des_w, TaskWriter &w);
+void base_angular_motion(const RobotModel &m, const Eigen::Vector3d &angacc_des_w, TaskWriter &w);
+void swing_leg_motion(const RobotModel &m, const ContactMask &c,
+                      const std::array<Eigen::Vector3d, kNumLegs> &foot_acc_des_w, TaskWriter &w);
 // Priority 2 -------------------------------------------------------------------------------
 // Eq. 10-11: [T_i' ; gamma n_i'] lambda_i = 0 per contact (3 rows each).
-void contact_force_optimization(const ContactMask& c,
-                                const std::array<SurfaceFrame, kNumLegs>& frames, double gamma,
-                                TaskWriter& w);
+void contact_force_optimization(const ContactMask &c, const std::array<SurfaceFrame, kNumLegs> &frames, double gamma,
+                                TaskWriter &w);
 
 // Joint torques of a solution: tau = M_j qdd + h_j - J_j' lambda, canonical leg order.
-void joint_torques(const RobotModel& m, const Eigen::VectorXd& x,
-                   std::array<double, kNumJoints>& tau_nm);
+void joint_torques(const RobotModel &m, const Eigen::VectorXd &x, std::array<double, kNumJoints> &tau_nm);
 
 }  // namespace sf::host

@@ -35,29 +35,28 @@ void sf_e2e_protect(uint32_t can_id, uint8_t *frame, size_t len, uint8_t counter
  * ones above with that engine; the layout stays defined here only. */
 typedef uint16_t (*sf_crc16_fn_t)(uint16_t crc, const uint8_t *data, size_t len);
 uint16_t sf_e2e_crc_with(sf_crc16_fn_t crc16, uint32_t can_id, const uint8_t *frame, size_t len);
-void sf_e2e_protect_with(sf_crc16_fn_t crc16, uint32_t can_id, uint8_t *frame, size_t len,
-                         uint8_t counter);
+void sf_e2e_protect_with(sf_crc16_fn_t crc16, uint32_t can_id, uint8_t *frame, size_t len, uint8_t counter);
 
 typedef enum {
-    SF_E2E_OK = 0,
-    SF_E2E_ERR_SHORT = 1,           /* shorter than the E2E header */
-    SF_E2E_ERR_CRC = 2,             /* CRC mismatch: corrupted or wrong ID */
-    SF_E2E_ERR_REPEATED = 3,        /* same counter as the last accepted frame */
-    SF_E2E_ERR_COUNTER_JUMP = 4     /* counter moved by more than SF_E2E_MAX_COUNTER_STEP */
+  SF_E2E_OK = 0,
+  SF_E2E_ERR_SHORT = 1,       /* shorter than the E2E header */
+  SF_E2E_ERR_CRC = 2,         /* CRC mismatch: corrupted or wrong ID */
+  SF_E2E_ERR_REPEATED = 3,    /* same counter as the last accepted frame */
+  SF_E2E_ERR_COUNTER_JUMP = 4 /* counter moved by more than SF_E2E_MAX_COUNTER_STEP */
 } sf_e2e_status_t;
 
 /* Receiver state of one CAN ID. Zero-initialise; the first frame is always accepted. */
 typedef struct {
-    uint8_t last_counter;
-    bool synced;
-    uint32_t lost_frames; /* frames missing in accepted counter steps (step - 1 summed) */
+  uint8_t last_counter;
+  bool synced;
+  uint32_t lost_frames; /* frames missing in accepted counter steps (step - 1 summed) */
 } sf_e2e_rx_t;
 
 /* Checks CRC and counter. On a counter jump the state re-synchronises to the new counter, so
  * the next in-order frame is accepted again; on CRC error the state is left unchanged. */
 sf_e2e_status_t sf_e2e_check(sf_e2e_rx_t *rx, uint32_t can_id, const uint8_t *frame, size_t len);
-sf_e2e_status_t sf_e2e_check_with(sf_crc16_fn_t crc16, sf_e2e_rx_t *rx, uint32_t can_id,
-                                  const uint8_t *frame, size_t len);
+sf_e2e_status_t sf_e2e_check_with(sf_crc16_fn_t crc16, sf_e2e_rx_t *rx, uint32_t can_id, const uint8_t *frame,
+                                  size_t len);
 
 #ifdef __cplusplus
 }

@@ -14,12 +14,12 @@ inline constexpr uint8_t kFlagEsi = 0x02;  // error state indicator (the sender 
 inline constexpr uint8_t kFlagFdf = 0x04;  // an FD frame (the emulated FDCAN's FDF bit)
 
 struct Frame {
-  uint32_t id = 0;       // 11-bit standard identifier (no EFF/RTR/ERR flag bits)
-  uint8_t len = 0;       // payload bytes, a CAN FD length (0..8, 12, 16, 20, 24, 32, 48, 64)
+  uint32_t id = 0;           // 11-bit standard identifier (no EFF/RTR/ERR flag bits)
+  uint8_t len = 0;           // payload bytes, a CAN FD length (0..8, 12, 16, 20, 24, 32, 48, 64)
   uint8_t flags = kFlagBrs;  // kFlag* bits; every frame of the protocol has BRS
   std::array<uint8_t, 64> data{};
-  uint64_t t_ns = 0;     // bus: submit = earliest start, delivered = end of frame; SocketCAN:
-                         // kernel receive time (0 when the link has none)
+  uint64_t t_ns = 0;  // bus: submit = earliest start, delivered = end of frame; SocketCAN:
+                      // kernel receive time (0 when the link has none)
 };
 
 }  // namespace sf::can

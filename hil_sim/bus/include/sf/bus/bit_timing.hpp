@@ -25,6 +25,6 @@ struct FrameTiming {
   uint64_t duration_ns = 0;   // incl. 3 bits intermission
 };
 
-FrameTiming frame_timing(const Frame& frame, const BitRates& rates);
+FrameTiming frame_timing(const Frame &frame, const BitRates &rates);
 
 }  // namespace sf::bus

@@ -14,21 +14,21 @@
 namespace sf::bus {
 
 // One log line (with its newline). fd: an FD frame ("##"); a classic frame otherwise ("#").
-std::string candump_line(const Frame& frame, const std::string& iface, bool fd = true);
+std::string candump_line(const Frame &frame, const std::string &iface, bool fd = true);
 // Parses "(t) iface ID#..." or, without the time and interface, "ID#..." (t_ns then 0); an FD
 // line sets kFlagFdf. Returns nothing and sets `error`, naming what is wrong, on bad input.
-std::optional<Frame> parse_candump(const std::string& line, std::string& error);
+std::optional<Frame> parse_candump(const std::string &line, std::string &error);
 
 class CandumpWriter {
  public:
-  CandumpWriter(const std::string& path, std::string iface);
+  CandumpWriter(const std::string &path, std::string iface);
   ~CandumpWriter();
-  CandumpWriter(const CandumpWriter&) = delete;
-  CandumpWriter& operator=(const CandumpWriter&) = delete;
-  void write(const Frame& frame);
+  CandumpWriter(const CandumpWriter &) = delete;
+  CandumpWriter &operator=(const CandumpWriter &) = delete;
+  void write(const Frame &frame);
 
  private:
-  std::FILE* file_ = nullptr;
+  std::FILE *file_ = nullptr;
   std::string iface_;
 };
 

@@ -34,7 +34,7 @@ struct Fault {
   double probability = 1.0;
   uint32_t id = 0, id_mask = 0;
   uint64_t start_ns = 0, end_ns = UINT64_MAX;
-  uint64_t delay_ns = 0;  // delay only
+  uint64_t delay_ns = 0;             // delay only
   uint64_t max_frames = UINT64_MAX;  // faults at most this many frames, then stops
   uint64_t hits = 0;                 // frames faulted so far
 };
@@ -49,32 +49,32 @@ struct BusStats {
 
 class SimBus {
  public:
-  using Tap = std::function<void(const Frame&)>;  // every frame that reached the receivers
+  using Tap = std::function<void(const Frame &)>;  // every frame that reached the receivers
 
   SimBus(std::string name, BitRates rates, uint64_t seed);
 
-  int attach(const std::string& port_name);  // returns the port id
-  const std::string& port_name(int port) const { return ports_.at(port).name; }
-  void add_fault(const Fault& fault) { faults_.push_back(fault); }
+  int attach(const std::string &port_name);  // returns the port id
+  const std::string &port_name(int port) const { return ports_.at(port).name; }
+  void add_fault(const Fault &fault) { faults_.push_back(fault); }
   // Frames of this ID are never faulted (the bench's own lockstep handshake: it is the
   // bench's clock, not traffic of the robot).
   void exempt_from_faults(uint32_t id) { exempt_.push_back(id); }
   void set_tap(Tap tap) { tap_ = std::move(tap); }
 
   // Queues a frame; it may start at frame.t_ns at the earliest. Throws on a bad length.
-  void submit(int port, const Frame& frame);
+  void submit(int port, const Frame &frame);
   // Runs the bus until now_ns: every frame whose transmission ends at or before now_ns is
   // delivered to the other ports' receive queues.
   void advance_to(uint64_t now_ns);
   // Oldest delivered frame for a port; false when none.
-  bool receive(int port, Frame& frame);
+  bool receive(int port, Frame &frame);
   bool idle() const { return pending_.empty() && !on_wire_ && delayed_.empty(); }
   uint64_t now_ns() const { return now_ns_; }
 
-  const std::string& name() const { return name_; }
-  const BusStats& stats() const { return stats_; }
+  const std::string &name() const { return name_; }
+  const BusStats &stats() const { return stats_; }
   double load(uint64_t over_ns) const;  // busy fraction of [0, over_ns]
-  const BitRates& rates() const { return rates_; }
+  const BitRates &rates() const { return rates_; }
 
   static constexpr uint64_t kLoadWindowNs = 100'000'000;
 
@@ -96,8 +96,8 @@ class SimBus {
   double uniform();
   bool exempt(uint32_t id) const;
   bool bus_off_at(uint64_t t_ns) const;
-  void finish(const Pending& p, uint64_t start_ns, uint64_t end_ns, unsigned stuff_bits);
-  void deliver(const Frame& f, int from_port);
+  void finish(const Pending &p, uint64_t start_ns, uint64_t end_ns, unsigned stuff_bits);
+  void deliver(const Frame &f, int from_port);
   void release_delayed(uint64_t now_ns);
   void account_busy(uint64_t start_ns, uint64_t end_ns);
 
@@ -112,7 +112,7 @@ class SimBus {
   Tap tap_;
   uint64_t seq_ = 0;
   uint64_t now_ns_ = 0;
-  uint64_t wire_free_ns_ = 0;  // end of the last frame on the wire
+  uint64_t wire_free_ns_ = 0;       // end of the last frame on the wire
   std::optional<Pending> on_wire_;  // won arbitration, transmitting
   uint64_t on_wire_start_ns_ = 0, on_wire_end_ns_ = 0;
   unsigned on_wire_stuff_bits_ = 0;

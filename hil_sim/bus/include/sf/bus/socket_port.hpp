@@ -16,18 +16,18 @@ namespace sf::bus {
 
 class SocketPort {
  public:
-  SocketPort(SimBus& bus, const std::string& path);
+  SocketPort(SimBus &bus, const std::string &path);
   ~SocketPort();
-  SocketPort(const SocketPort&) = delete;
-  SocketPort& operator=(const SocketPort&) = delete;
+  SocketPort(const SocketPort &) = delete;
+  SocketPort &operator=(const SocketPort &) = delete;
 
   // Accepts pending connections, reads every frame the clients sent and puts it on the bus
   // with t_ns as its earliest start. Never blocks. Returns the number of frames read.
-  size_t poll(uint64_t t_ns, const std::function<void(const Frame&)>& on_frame = {});
+  size_t poll(uint64_t t_ns, const std::function<void(const Frame &)> &on_frame = {});
   // Like poll, but waits (wall clock, up to timeout_ms) until `until` returns true for a
   // frame read. Returns false on timeout. The timeout never paces the simulation: it only
   // ends a run whose peer hangs.
-  bool wait_for(uint64_t t_ns, int timeout_ms, const std::function<bool(const Frame&)>& until);
+  bool wait_for(uint64_t t_ns, int timeout_ms, const std::function<bool(const Frame &)> &until);
   // Waits (wall clock) until at least one client is connected; false on timeout.
   bool wait_for_client(int timeout_ms);
   // Sends the frames the bus delivered to each client since the last call.
@@ -42,7 +42,7 @@ class SocketPort {
   uint64_t rejected_frames() const { return rejected_; }  // not a canfd_frame (size, ID, length)
   uint64_t overflow_frames() const { return overflow_; }  // a client did not read them in time
   uint64_t foreign_frames() const { return foreign_; }
-  const std::string& path() const { return path_; }
+  const std::string &path() const { return path_; }
 
  private:
   struct Client {
@@ -51,10 +51,9 @@ class SocketPort {
     bool open;
   };
   void accept_new();
-  bool read_client(Client& c, uint64_t t_ns, const std::function<bool(const Frame&)>& until,
-                   size_t& count);
+  bool read_client(Client &c, uint64_t t_ns, const std::function<bool(const Frame &)> &until, size_t &count);
 
-  SimBus& bus_;
+  SimBus &bus_;
   std::string path_;
   int listen_fd_ = -1;
   std::vector<Client> clients_;

@@ -53,9 +53,9 @@ struct GdbEndpoint {
   int node = 0;  // 1 LF, 2 RF, 3 LH, 4 RH
   uint16_t port = 0;
 };
-GdbEndpoint parse_gdb_endpoint(const std::string& text);
+GdbEndpoint parse_gdb_endpoint(const std::string &text);
 // Node of a foot's name: LF 1, RF 2, LH 3, RH 4; 0 for anything else.
-int node_from_name(const std::string& name);
+int node_from_name(const std::string &name);
 enum class SpiBus { spi1_imus = 0, spi2_adc = 1 };
 
 // Bad image file, bad ELF content, or a Unicorn failure.
@@ -71,30 +71,30 @@ struct UnmodelledAccess {
   uint32_t value = 0;  // written value (writes only)
   uint8_t size = 0;    // bytes
   bool write = false;
-  const char* peripheral = "";  // the model whose window holds the address, or "no peripheral"
+  const char *peripheral = "";  // the model whose window holds the address, or "no peripheral"
 };
 
 struct Counters {
-  uint64_t cycles = 0;            // virtual core cycles since power-on
-  uint64_t wfi_sleeps = 0;        // wfi executed
-  uint64_t resets = 0;            // every reset: power-on, watchdog, software, injected
-  uint64_t watchdog_resets = 0;   // IWDG expiries
-  uint64_t software_resets = 0;   // SCB AIRCR.SYSRESETREQ
-  uint64_t power_losses = 0;      // set_power(false) while powered
-  uint64_t lockups = 0;           // bus faults / invalid instructions that stopped the core
+  uint64_t cycles = 0;           // virtual core cycles since power-on
+  uint64_t wfi_sleeps = 0;       // wfi executed
+  uint64_t resets = 0;           // every reset: power-on, watchdog, software, injected
+  uint64_t watchdog_resets = 0;  // IWDG expiries
+  uint64_t software_resets = 0;  // SCB AIRCR.SYSRESETREQ
+  uint64_t power_losses = 0;     // set_power(false) while powered
+  uint64_t lockups = 0;          // bus faults / invalid instructions that stopped the core
   uint64_t unmodelled_accesses = 0;
   uint64_t can_tx_frames = 0;
-  uint64_t can_rx_frames = 0;     // delivered into RX FIFO 0
-  uint64_t can_rx_lost = 0;       // arrived with FIFO 0 full (message lost, RF0L)
-  uint64_t can_rx_filtered = 0;   // rejected by the ID filters
+  uint64_t can_rx_frames = 0;    // delivered into RX FIFO 0
+  uint64_t can_rx_lost = 0;      // arrived with FIFO 0 full (message lost, RF0L)
+  uint64_t can_rx_filtered = 0;  // rejected by the ID filters
   uint64_t spi_bytes[2] = {0, 0};
-  uint64_t spi_bit_errors = 0;    // injected MISO bit flips
+  uint64_t spi_bit_errors = 0;  // injected MISO bit flips
   // Bus use outside the parts' specifications: wrong SPI mode for a sensor, MPU-9250
   // register access above its 1 MHz SCK limit, both IMU chip selects low at once.
   uint64_t spi_protocol_errors = 0;
-  uint64_t adc_crc_errors = 0;    // injected output CRC corruptions
-  uint64_t flash_erases = 0;      // pages erased by the firmware through the FLASH controller
-  uint64_t flash_programs = 0;    // double words programmed
+  uint64_t adc_crc_errors = 0;  // injected output CRC corruptions
+  uint64_t flash_erases = 0;    // pages erased by the firmware through the FLASH controller
+  uint64_t flash_programs = 0;  // double words programmed
   // Awake time from a wake-up to the next wfi (one loop pass), in cycles, since power-on or
   // clear_awake_stats(); the start-up until the first wfi after a reset is not counted.
   uint64_t awake_periods = 0;
@@ -119,9 +119,9 @@ struct BlockProfile {
 class FootMcu {
  public:
   struct Options {
-    uint64_t seed = 1;              // sensor noise PRNG; equal seeds give equal runs
-    bool persist_flash = true;      // write flash changes the firmware makes back to the image
-    bool report_unmodelled = true;  // print each distinct unmodelled access to stderr once
+    uint64_t seed = 1;                // sensor noise PRNG; equal seeds give equal runs
+    bool persist_flash = true;        // write flash changes the firmware makes back to the image
+    bool report_unmodelled = true;    // print each distinct unmodelled access to stderr once
     double sensor_noise_scale = 1.0;  // scales every noise and bias-walk term (1 = datasheet)
     // false: every instruction costs one cycle (the simpler model, for comparisons).
     bool m4_cycle_model = true;
@@ -135,14 +135,14 @@ class FootMcu {
 
   // Loads the target image (512 KiB flash image incl. config page, as tools/flash writes it)
   // and powers on: the core boots from the vector table at 0x0800_0000.
-  explicit FootMcu(const std::string& image_path);
-  FootMcu(const std::string& image_path, const Options& options);
+  explicit FootMcu(const std::string &image_path);
+  FootMcu(const std::string &image_path, const Options &options);
   ~FootMcu();
-  FootMcu(const FootMcu&) = delete;
-  FootMcu& operator=(const FootMcu&) = delete;
+  FootMcu(const FootMcu &) = delete;
+  FootMcu &operator=(const FootMcu &) = delete;
 
   // Sensor inputs from now on (held constant until the next call).
-  void set_truth(const SensorTruth& truth);
+  void set_truth(const SensorTruth &truth);
 
   // Runs the firmware until virtual time t_ns (no-op if already there). Advancing several
   // MCUs in lockstep: call each with the same t_ns in steps of at most kMaxQuantumNs.
@@ -150,20 +150,20 @@ class FootMcu {
   uint64_t now_ns() const;
 
   // Frames the firmware transmitted, oldest first; false when none is left.
-  bool pop_tx(CanFdFrame& frame);
+  bool pop_tx(CanFdFrame &frame);
   // A frame on the bus for this MCU; it reaches FDCAN1 (filters, RX FIFO 0) at
   // max(frame.t_ns, now_ns()).
-  void push_rx(const CanFdFrame& frame);
+  void push_rx(const CanFdFrame &frame);
 
   // Fault injection (all off at power-on; they survive MCU resets).
-  void inject_imu_wrong_id(Imu imu, uint8_t who_am_i);   // WHO_AM_I reads this value
+  void inject_imu_wrong_id(Imu imu, uint8_t who_am_i);  // WHO_AM_I reads this value
   void clear_imu_wrong_id(Imu imu);
-  void inject_imu_stuck(Imu imu, bool stuck);            // data registers freeze
-  void inject_imu_saturation(Imu imu, bool saturated);   // accel and gyro at + full scale
-  void inject_adc_stuck(bool stuck);                     // conversions repeat the last codes
-  void inject_adc_saturation(bool saturated);            // all channels at + full scale
+  void inject_imu_stuck(Imu imu, bool stuck);                          // data registers freeze
+  void inject_imu_saturation(Imu imu, bool saturated);                 // accel and gyro at + full scale
+  void inject_adc_stuck(bool stuck);                                   // conversions repeat the last codes
+  void inject_adc_saturation(bool saturated);                          // all channels at + full scale
   void inject_spi_bit_errors(SpiBus bus, double per_bit_probability);  // MISO bit flips
-  void inject_adc_crc_errors(double per_frame_probability);  // corrupts the output CRC word
+  void inject_adc_crc_errors(double per_frame_probability);            // corrupts the output CRC word
   void inject_reset();  // pulls nRST: the MCU reboots from flash at the current time
   // Foot power: off, the MCU and its sensors are dead (no instruction runs, frames to it are
   // lost, frames it had queued are lost, SRAM is lost); back on, it powers up from flash.
@@ -176,7 +176,7 @@ class FootMcu {
   void cut_power_at_flash_operation(uint64_t n);
   uint64_t flash_operations() const;  // erases + double-word programs since the image was loaded
 
-  const Counters& counters() const;
+  const Counters &counters() const;
   // Starts a new window for the awake-cycle statistics (e.g. once the firmware has booted).
   void clear_awake_stats();
   // From the config page in the image (what tools/flash wrote): node 1..4, or 1 if invalid.
@@ -184,13 +184,13 @@ class FootMcu {
   bool config_valid() const;
   // The clock tree the firmware set up matches firmware/BOARD.md (170 MHz from the PLL),
   // with the regulator in range 1 boost mode (PWR_CR5.R1MODE = 0) set before the switch.
-  bool clock_tree_ok(std::string* why = nullptr) const;
-  const std::vector<UnmodelledAccess>& unmodelled_accesses() const;  // first 256 distinct
-  const LockupInfo& lockup() const;
+  bool clock_tree_ok(std::string *why = nullptr) const;
+  const std::vector<UnmodelledAccess> &unmodelled_accesses() const;  // first 256 distinct
+  const LockupInfo &lockup() const;
   // Blocks executed since power-on, sorted by pc (empty unless Options::profile).
   std::vector<BlockProfile> profile() const;
   // Bytes of the emulated flash (what a reboot would boot), 512 KiB from 0x0800_0000.
-  const std::vector<uint8_t>& flash() const;
+  const std::vector<uint8_t> &flash() const;
 
   // GDB remote serial protocol server for this MCU on 127.0.0.1:port (0: any free port);
   // "Debugging with GDB" in hil_sim/emu/README.md. wait_for_client: the core halts before
@@ -199,7 +199,7 @@ class FootMcu {
   // run_until() does not return: virtual time stands still, and whatever waits for this MCU
   // (the other feet, the bench) waits with it. name: how the messages on stderr call it.
   // Throws EmuError if the port cannot be bound. Without it, nothing of this costs time.
-  void serve_gdb(uint16_t port, const std::string& name, bool wait_for_client = true);
+  void serve_gdb(uint16_t port, const std::string &name, bool wait_for_client = true);
   uint16_t gdb_port() const;  // the port bound by serve_gdb (0: not serving)
 
   static constexpr uint64_t kCoreClockHz = 170'000'000;

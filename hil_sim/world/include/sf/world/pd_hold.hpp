@@ -13,8 +13,7 @@ struct PdGains {
   double torque_limit_nm = 80.0;
 };
 
-JointArray pd_hold_torques(const PdGains& gains, const JointArray& target_rad,
-                           const JointTruth& joints);
+JointArray pd_hold_torques(const PdGains &gains, const JointArray &target_rad, const JointTruth &joints);
 
 // A standing posture with the knees bent inwards (front HFE > 0, hind HFE < 0) by bend_rad
 // at the hips. shank_tilt_*_rad = 0 keeps the shanks vertical (the feet's neutral angle);
@@ -28,6 +27,6 @@ struct Posture {
   double haa_left_rad = 0.0;
   double haa_right_rad = 0.0;
 };
-JointArray stance_joints(const Posture& posture);
+JointArray stance_joints(const Posture &posture);
 
 }  // namespace sf::world

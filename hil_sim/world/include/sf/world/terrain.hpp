@@ -45,21 +45,20 @@ struct TerrainSpec {
   uint64_t seed = 1;
 };
 
-const char* terrain_name(TerrainType type);
+const char *terrain_name(TerrainType type);
 // Parses "flat", "blocks", ...; false if unknown.
-bool parse_terrain_type(const std::string& name, TerrainType& out);
+bool parse_terrain_type(const std::string &name, TerrainType &out);
 
 // MJCF elements (geoms, and the mocap body of variable_pitch) to put into <worldbody>.
 // block_feet_xy: nominal footholds (x, y, x, y) of the two feet on the blocks (for blocks).
-std::string terrain_mjcf(const TerrainSpec& spec, const std::array<double, 4>& block_feet_xy);
+std::string terrain_mjcf(const TerrainSpec &spec, const std::array<double, 4> &block_feet_xy);
 
 // variable_pitch: slope of plank a at time t, and the mocap pose of that plank (the plank
 // rotates about the valley line).
-double variable_slope_deg(const TerrainSpec& spec, double t_s);
-void variable_plank_pose(const TerrainSpec& spec, double slope_deg, double pos[3],
-                         double quat[4]);
+double variable_slope_deg(const TerrainSpec &spec, double t_s);
+void variable_plank_pose(const TerrainSpec &spec, double slope_deg, double pos[3], double quat[4]);
 
-constexpr const char* kVariablePlankBody = "terrain_variable_plank";
+constexpr const char *kVariablePlankBody = "terrain_variable_plank";
 constexpr int kTerrainGeomGroup = 1;
 
 }  // namespace sf::world

@@ -20,8 +20,8 @@ namespace sf::world {
 constexpr int kLegs = 4;
 constexpr int kJointsPerLeg = 3;
 constexpr int kJoints = kLegs * kJointsPerLeg;
-extern const std::array<const char*, kLegs> kLegNames;     // LF RF LH RH
-extern const std::array<const char*, kJointsPerLeg> kJointNames;  // HAA HFE KFE
+extern const std::array<const char *, kLegs> kLegNames;            // LF RF LH RH
+extern const std::array<const char *, kJointsPerLeg> kJointNames;  // HAA HFE KFE
 
 using Vec3 = std::array<double, 3>;
 using Quat = std::array<double, 4>;  // w x y z
@@ -82,13 +82,13 @@ struct JointTruth {
 
 class World {
  public:
-  World(const std::string& model_xml_path, const TerrainSpec& terrain, const StartPose& start);
+  World(const std::string &model_xml_path, const TerrainSpec &terrain, const StartPose &start);
   ~World();
-  World(const World&) = delete;
-  World& operator=(const World&) = delete;
+  World(const World &) = delete;
+  World &operator=(const World &) = delete;
 
   // Commanded drive torques, held until the next call; the motors clamp them to +-80 Nm.
-  void set_joint_torques(const JointArray& torque_nm);
+  void set_joint_torques(const JointArray &torque_nm);
   // One physics step of timestep_ns().
   void step();
 
@@ -102,24 +102,24 @@ class World {
   ImuTruth torso_imu() const;
   // A <numeric> field of the model (sensor parameters, build_mjcf.py); throws WorldError
   // naming it when the model has none.
-  double model_numeric(const std::string& name) const;
+  double model_numeric(const std::string &name) const;
   // Terrain height under (x, y): a ray cast down onto the terrain geoms; NaN if none.
   double terrain_height(double x_m, double y_m) const;
   double total_mass_kg() const;
-  const TerrainSpec& terrain() const { return terrain_; }
+  const TerrainSpec &terrain() const { return terrain_; }
 
-  const mjModel_* model() const { return model_; }
-  mjData_* data() { return data_; }
+  const mjModel_ *model() const { return model_; }
+  mjData_ *data() { return data_; }
 
  private:
   struct Ids;
-  void load(const std::string& xml);
-  void place(const StartPose& start);
+  void load(const std::string &xml);
+  void place(const StartPose &start);
   void update_terrain_motion();
 
   TerrainSpec terrain_;
-  mjModel_* model_ = nullptr;
-  mjData_* data_ = nullptr;
+  mjModel_ *model_ = nullptr;
+  mjData_ *data_ = nullptr;
   std::unique_ptr<Ids> ids_;
   uint64_t timestep_ns_ = 0;
   uint64_t steps_ = 0;
