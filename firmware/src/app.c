@@ -35,8 +35,8 @@ bool foot_app_loaded(const foot_app *app, uint64_t now_us) {
 }
 
 bool foot_app_flash_busy(const foot_app *app) {
-  return app->save.active || app->fw.erase_active || app->fw.state == FOOT_FW_ERASING ||
-         app->fw.state == FOOT_FW_INSTALLING || app->fw.verifying;
+  return app->save.active || app->fw.erase_active || app->fw.state == SF_FW_STATE_ERASING ||
+         app->fw.state == SF_FW_STATE_INSTALLING || app->fw.verifying;
 }
 
 /* A new image on trial confirms itself once it has run FOOT_FW_CONFIRM_HEALTHY_MS with its

@@ -8,9 +8,9 @@ static bool control(foot_fw_update *u, const struct foot_rx_fw_control *c) {
     case SF_FW_OP_COMMIT: foot_fw_commit(u); return !u->verifying; /* the status goes out when verification ends */
     case SF_FW_OP_INSTALL:
       foot_fw_install(u);
-      return u->state != FOOT_FW_INSTALLING; /* answered when the request is written */
+      return u->state != SF_FW_STATE_INSTALLING; /* answered when the request is written */
     case SF_FW_OP_CONFIRM:
-      u->error = foot_fw_confirm(u) == FOOT_HAL_OK ? FOOT_FW_ERR_NONE : FOOT_FW_ERR_FLASH;
+      u->error = foot_fw_confirm(u) == FOOT_HAL_OK ? SF_FW_ERROR_NONE : SF_FW_ERROR_FLASH;
       return true;
     default: foot_fw_abort(u); return true;
   }

@@ -60,7 +60,7 @@ static void restart(foot_fw_update *u) {
 }
 
 static void fail(foot_fw_update *u, foot_fw_error e) {
-  u->state = FOOT_FW_ERROR;
+  u->state = SF_FW_STATE_ERROR;
   u->error = e;
   u->verifying = false;
 }
@@ -72,14 +72,14 @@ static bool on_trial(const foot_fw_update *u) {
 void foot_fw_begin(foot_fw_update *u, uint32_t image_size, uint32_t image_crc32, bool allow_downgrade) {
   restart(u);
   /* The staging area holds the previous image of a trial: it is the way back. */
-  if (on_trial(u)) return fail(u, FOOT_FW_ERR_UNCONFIRMED);
-  if (image_size == 0u || image_size > FOOT_FW_STAGING_BYTES) return fail(u, FOOT_FW_ERR_TOO_LARGE);
+  if (on_trial(u)) return fail(u, SF_FW_ERROR_UNCONFIRMED);
+  if (image_size == 0u || image_size > FOOT_FW_STAGING_BYTES) return fail(u, SF_FW_ERROR_TOO_LARGE);
   u->image_size = image_size;
   u->image_crc32 = image_crc32;
   u->allow_downgrade = allow_downgrade;
   u->erase_base = FOOT_FW_STAGING_ADDR;
   u->erase_bytes = image_size;
-  u->state = FOOT_FW_ERASING; /* foot_fw_tick erases the pages, one at a time */
+  u->state = SF_FW_STATE_ERASING; /* foot_fw_tick erases the pages, one at a time */
 }
 
 /* Pages swapped by the install: the larger of the slot's image and the new one (a slot
@@ -96,7 +96,7 @@ static void request_install(foot_fw_update *u) {
   foot_journal j;
   foot_journal_scan(&j);
   if (j.next_free != 0u || foot_journal_append(&j, FOOT_JREC_REQUEST, 0, install_pages(u)) != FOOT_HAL_OK) {
-    fail(u, FOOT_FW_ERR_FLASH);
+    fail(u, SF_FW_ERROR_FLASH);
   } else {
     u->reboot_due = true;
   }
@@ -105,7 +105,7 @@ static void request_install(foot_fw_update *u) {
 
 /* One step of the background erase: poll the running page, start the next one. */
 static void erase_step(foot_fw_update *u, bool flash_free) {
-  bool erasing = u->state == FOOT_FW_ERASING || (u->state == FOOT_FW_INSTALLING && !u->reboot_due);
+  bool erasing = u->state == SF_FW_STATE_ERASING || (u->state == SF_FW_STATE_INSTALLING && !u->reboot_due);
   if (u->erase_active) {
     foot_hal_status st = foot_hal_flash_poll();
     if (st == FOOT_HAL_BUSY) return;
@@ -114,7 +114,7 @@ static void erase_step(foot_fw_update *u, bool flash_free) {
     u->erase_stale = false;
     if (!stale && erasing) {
       if (st != FOOT_HAL_OK) {
-        fail(u, FOOT_FW_ERR_FLASH);
+        fail(u, SF_FW_ERROR_FLASH);
         u->status_due = true;
         return;
       }
@@ -124,13 +124,13 @@ static void erase_step(foot_fw_update *u, bool flash_free) {
   if (!erasing) return;
   if (!flash_free) return; /* another erase (a config save) runs: wait for it */
   if (u->erase_offset >= u->erase_bytes) {
-    if (u->state == FOOT_FW_INSTALLING) return request_install(u);
-    u->state = FOOT_FW_RECEIVING;
+    if (u->state == SF_FW_STATE_INSTALLING) return request_install(u);
+    u->state = SF_FW_STATE_RECEIVING;
     u->status_due = true;
     return;
   }
   if (foot_hal_flash_erase_start(u->erase_base + u->erase_offset) != FOOT_HAL_OK) {
-    fail(u, FOOT_FW_ERR_FLASH);
+    fail(u, SF_FW_ERROR_FLASH);
     u->status_due = true;
     return;
   }
@@ -138,40 +138,40 @@ static void erase_step(foot_fw_update *u, bool flash_free) {
 }
 
 void foot_fw_data(foot_fw_update *u, uint32_t offset, const uint8_t *data, uint8_t length) {
-  if (u->state != FOOT_FW_RECEIVING) {
-    u->error = FOOT_FW_ERR_NOT_STARTED;
+  if (u->state != SF_FW_STATE_RECEIVING) {
+    u->error = SF_FW_ERROR_NOT_STARTED;
     return;
   }
   /* Out-of-order or repeated chunks are refused without changing state: the status reply
    * carries NextOffset, so the host resends from there. */
   if (offset < u->next_offset) {
-    u->error = FOOT_FW_ERR_REPEATED;
+    u->error = SF_FW_ERROR_REPEATED;
     return;
   }
   if (offset != u->next_offset || length == 0u || length > FOOT_FW_CHUNK_MAX) {
-    u->error = FOOT_FW_ERR_BAD_OFFSET;
+    u->error = SF_FW_ERROR_BAD_OFFSET;
     return;
   }
-  if (offset + length > u->image_size) return fail(u, FOOT_FW_ERR_TOO_LARGE);
+  if (offset + length > u->image_size) return fail(u, SF_FW_ERROR_TOO_LARGE);
   bool last = offset + length == u->image_size;
   if (!last && length % 8u != 0u) { /* the next chunk would not be double-word aligned */
-    u->error = FOOT_FW_ERR_BAD_OFFSET;
+    u->error = SF_FW_ERROR_BAD_OFFSET;
     return;
   }
   if (foot_hal_flash_program(FOOT_FW_STAGING_ADDR + offset, data, length) != FOOT_HAL_OK) {
-    return fail(u, FOOT_FW_ERR_FLASH);
+    return fail(u, SF_FW_ERROR_FLASH);
   }
-  u->error = FOOT_FW_ERR_NONE;
+  u->error = SF_FW_ERROR_NONE;
   u->next_offset += length;
 }
 
 void foot_fw_commit(foot_fw_update *u) {
-  if (u->state != FOOT_FW_RECEIVING) {
-    u->error = FOOT_FW_ERR_NOT_STARTED;
+  if (u->state != SF_FW_STATE_RECEIVING) {
+    u->error = SF_FW_ERROR_NOT_STARTED;
     return;
   }
   if (u->next_offset != u->image_size) {
-    u->error = FOOT_FW_ERR_BAD_OFFSET;
+    u->error = SF_FW_ERROR_BAD_OFFSET;
     return;
   }
   u->verifying = true;
@@ -182,15 +182,15 @@ void foot_fw_commit(foot_fw_update *u) {
 
 void foot_fw_abort(foot_fw_update *u) {
   restart(u);
-  u->state = FOOT_FW_ABORTED;
+  u->state = SF_FW_STATE_ABORTED;
 }
 
 void foot_fw_install(foot_fw_update *u) {
-  if (u->state != FOOT_FW_VERIFIED) {
-    u->error = FOOT_FW_ERR_NOT_STARTED;
+  if (u->state != SF_FW_STATE_VERIFIED) {
+    u->error = SF_FW_ERROR_NOT_STARTED;
     return;
   }
-  u->state = FOOT_FW_INSTALLING; /* page 0 first: a cut erase leaves no session behind */
+  u->state = SF_FW_STATE_INSTALLING; /* page 0 first: a cut erase leaves no session behind */
   u->erase_base = FOOT_JOURNAL_ADDR;
   u->erase_bytes = FOOT_JOURNAL_PAGES * FOOT_FLASH_PAGE_BYTES;
   u->erase_offset = 0;
@@ -208,26 +208,26 @@ foot_hal_status foot_fw_confirm(foot_fw_update *u) {
 /* The staged, CRC-checked image as the bootloader will see it, and the downgrade policy. */
 static foot_fw_error check_staged(const foot_fw_update *u) {
   uint8_t head[FOOT_IMAGE_DESC_OFFSET + FOOT_IMAGE_DESC_BYTES];
-  if (u->image_size < sizeof head) return FOOT_FW_ERR_NOT_APPLICATION;
+  if (u->image_size < sizeof head) return SF_FW_ERROR_NOT_APPLICATION;
   foot_hal_flash_read(FOOT_FW_STAGING_ADDR, head, sizeof head);
   foot_image_desc d;
   uint32_t sp, reset;
   foot_image_parse(head, &d, &sp, &reset);
   switch (foot_image_check_header(&d, sp, reset, u->image_size, FOOT_APP_ADDR)) {
     case FOOT_IMAGE_OK: break;
-    case FOOT_IMAGE_WRONG_BOARD: return FOOT_FW_ERR_WRONG_BOARD;
-    case FOOT_IMAGE_TRUNCATED: return FOOT_FW_ERR_TRUNCATED;
-    default: return FOOT_FW_ERR_NOT_APPLICATION;
+    case FOOT_IMAGE_WRONG_BOARD: return SF_FW_ERROR_WRONG_BOARD;
+    case FOOT_IMAGE_TRUNCATED: return SF_FW_ERROR_TRUNCATED;
+    default: return SF_FW_ERROR_NOT_APPLICATION;
   }
-  if (d.image_size != u->image_size) return FOOT_FW_ERR_NOT_APPLICATION; /* bytes behind it */
-  if (foot_crc32_final(u->image_state) != d.image_crc32) return FOOT_FW_ERR_IMAGE_CRC;
-  if (d.version < u->running_version && !u->allow_downgrade) return FOOT_FW_ERR_DOWNGRADE;
-  return FOOT_FW_ERR_NONE;
+  if (d.image_size != u->image_size) return SF_FW_ERROR_NOT_APPLICATION; /* bytes behind it */
+  if (foot_crc32_final(u->image_state) != d.image_crc32) return SF_FW_ERROR_IMAGE_CRC;
+  if (d.version < u->running_version && !u->allow_downgrade) return SF_FW_ERROR_DOWNGRADE;
+  return SF_FW_ERROR_NONE;
 }
 
 void foot_fw_tick(foot_fw_update *u, bool flash_free) {
-  if (u->state == FOOT_FW_ERASING) u->erase_ticks++;
-  if (u->erase_active || u->state == FOOT_FW_ERASING || u->state == FOOT_FW_INSTALLING) {
+  if (u->state == SF_FW_STATE_ERASING) u->erase_ticks++;
+  if (u->erase_active || u->state == SF_FW_STATE_ERASING || u->state == SF_FW_STATE_INSTALLING) {
     erase_step(u, flash_free);
   }
   if (!u->verifying || !flash_free) return; /* no bank-2 reads while a save erases */
@@ -245,9 +245,9 @@ void foot_fw_tick(foot_fw_update *u, bool flash_free) {
   if (u->verify_offset < u->image_size) return;
   u->verifying = false;
   u->status_due = true;
-  if (foot_crc32_final(u->crc_state) != u->image_crc32) return fail(u, FOOT_FW_ERR_CRC_MISMATCH);
+  if (foot_crc32_final(u->crc_state) != u->image_crc32) return fail(u, SF_FW_ERROR_CRC_MISMATCH);
   foot_fw_error e = check_staged(u);
-  if (e != FOOT_FW_ERR_NONE) return fail(u, e);
-  u->state = FOOT_FW_VERIFIED;
-  u->error = FOOT_FW_ERR_NONE;
+  if (e != SF_FW_ERROR_NONE) return fail(u, e);
+  u->state = SF_FW_STATE_VERIFIED;
+  u->error = SF_FW_ERROR_NONE;
 }

@@ -199,7 +199,7 @@ static uint32_t longest_state_gap(uint32_t ticks, uint32_t *ran) {
     } else if (++gap > longest) {
       longest = gap;
     }
-    if (R.app.fw.state != FOOT_FW_ERASING) break;
+    if (R.app.fw.state != SF_FW_STATE_ERASING) break;
   }
   return longest + 1u; /* ticks from one frame to the next */
 }
@@ -220,7 +220,7 @@ static void test_update_begin_erases_in_the_background(void **state) {
   uint32_t gap = longest_state_gap(5000, &ran);
   print_message("update begin of %u KiB: erased in %u ticks, longest FootState gap %u ticks\n",
                 FOOT_FW_STAGING_BYTES / 1024u, ran + 1u, gap);
-  assert_int_equal(R.app.fw.state, FOOT_FW_RECEIVING);
+  assert_int_equal(R.app.fw.state, SF_FW_STATE_RECEIVING);
   assert_near(rig_value(FW_STATUS_LH, "State"), 1, 0); /* the status frame said so */
   assert_int_equal(foot_native_flash_erases() - erases, FOOT_FW_STAGING_BYTES / FOOT_FLASH_PAGE_BYTES);
   assert_true(gap <= 3u); /* 400 Hz on the 1 ms loop: 2 or 3 ticks */
@@ -250,7 +250,7 @@ static void test_abort_during_erase_then_begin_again(void **state) {
   memset(foot_native_flash(FOOT_FW_STAGING_ADDR), 0x00, 3 * FOOT_FLASH_PAGE_BYTES);
   assert_true(rig_send(FW_CONTROL_LH, names, begin, 3));
   rig_run(200);
-  assert_int_equal(R.app.fw.state, FOOT_FW_RECEIVING);
+  assert_int_equal(R.app.fw.state, SF_FW_STATE_RECEIVING);
   for (uint32_t i = 0; i < 3 * FOOT_FLASH_PAGE_BYTES; ++i) {
     if (foot_native_flash(FOOT_FW_STAGING_ADDR)[i] != 0xFFu) fail_msg("staging byte %u not erased", i);
   }
@@ -309,7 +309,7 @@ static void test_one_flash_job_at_a_time(void **state) {
   param(2, 0, 0, &st);
   assert_near(st, 6, 0); /* busy: the update is erasing */
   rig_run(60);
-  assert_int_equal(R.app.fw.state, FOOT_FW_RECEIVING);
+  assert_int_equal(R.app.fw.state, SF_FW_STATE_RECEIVING);
   /* An update begin during a save waits for the save's erase, then erases its own pages. */
   const char *pnames[] = {"Op", "ParamId", "Value"};
   const double save[] = {2, 0, 0};
@@ -321,7 +321,7 @@ static void test_one_flash_job_at_a_time(void **state) {
   rig_run(100);
   assert_false(R.app.save.active);
   assert_near(rig_value(PARAM_REPLY_LH, "Status"), 0, 0);
-  assert_int_equal(R.app.fw.state, FOOT_FW_RECEIVING);
+  assert_int_equal(R.app.fw.state, SF_FW_STATE_RECEIVING);
   for (uint32_t i = 0; i < 2 * FOOT_FLASH_PAGE_BYTES; ++i) {
     if (foot_native_flash(FOOT_FW_STAGING_ADDR)[i] != 0xFFu) fail_msg("staging byte %u not erased", i);
   }

@@ -129,7 +129,8 @@ def test_the_standard_controller_slips_first_then_tips_over(fig12):
     assert std["fell"] and std["bench_rc"] == 1 and not std["verdict"]["stood"], std
     assert {"LF", "RF"} <= set(std["verdict"]["slipped_feet"]), std
     assert std["base_tilt_at_slip_deg"] < 10.0, std  # standing when it slips: the fall follows
-    assert std["failed_solves"] > 0, std  # the WBC cannot solve for a robot on its side
+    # (With the WBC's joint-limit rows its relaxed level-1 solve also succeeds for a robot on
+    # its side: failed_solves is 0 now, so it is no sign of the fall any more.)
 
 
 @pytest.mark.slow

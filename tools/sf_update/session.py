@@ -4,24 +4,28 @@ sender after a loss), commit (the foot verifies the CRC-32 and the image descrip
 install (the foot journals the request and reboots into its bootloader, which swaps the
 image in), then the check that the new image comes up, and its confirmation.
 Protocol: protocol/README.md "FwUpdateControl / FwUpdateData / FwUpdateStatus"."""
+import dataclasses
 import struct
 import time
 import zlib
 
 import can
 
-from sf_protocol import Codec, FrameError
+from sf_protocol import NODE_IDS, Codec, FrameError
+from sf_protocol.generated import FwOp, FwState, FwUpdateData, ImagePhase
 
 from .outcome import EXIT_BUS, EXIT_NO_ANSWER, EXIT_NOT_UP, UpdateError, refused
 
-NODES = {"LF": 1, "RF": 2, "LH": 3, "RH": 4}
-CHUNK = 48
+NODES = NODE_IDS
+CHUNK = 8 * sum(1 for f in dataclasses.fields(FwUpdateData) if f.name.startswith("data"))  # 6 x u64
 # Chunks in flight. The foot acknowledges once per 1 ms tick (the latest NextOffset); each
 # chunk costs it ~0.5 ms of programming (6 double words), and its RX FIFO holds 3 frames.
 WINDOW = 2
-ST_RECEIVING, ST_VERIFIED, ST_ERROR, ST_ERASING, ST_INSTALLING = 1, 2, 3, 5, 6
-OP_BEGIN, OP_COMMIT, OP_ABORT, OP_INSTALL, OP_CONFIRM = 0, 1, 2, 3, 4
-PHASES = ("idle", "installing", "trial", "confirmed", "reverting", "reverted", "bootloader")
+ST_RECEIVING, ST_VERIFIED, ST_ERROR, ST_ERASING, ST_INSTALLING = (
+    FwState.RECEIVING, FwState.VERIFIED, FwState.ERROR, FwState.ERASING, FwState.INSTALLING)
+OP_BEGIN, OP_COMMIT, OP_ABORT, OP_INSTALL, OP_CONFIRM = (
+    FwOp.BEGIN, FwOp.COMMIT, FwOp.ABORT, FwOp.INSTALL, FwOp.CONFIRM)
+PHASES = tuple(phase.name.lower() for phase in ImagePhase)
 
 
 def version_text(major, minor, patch):

@@ -19,37 +19,23 @@
 
 #include "foot/boot_journal.h"
 #include "foot/image.h"
+#include "sf/protocol.h"
 
 #define FOOT_FW_STAGING_ADDR FOOT_STAGING_ADDR
 #define FOOT_FW_STAGING_BYTES FOOT_APP_SLOT_BYTES
 #define FOOT_FW_CHUNK_MAX 48u
 #define FOOT_FW_VERIFY_BYTES_PER_TICK 4096u
 
-typedef enum {
-  FOOT_FW_IDLE = 0,
-  FOOT_FW_RECEIVING = 1,
-  FOOT_FW_VERIFIED = 2,
-  FOOT_FW_ERROR = 3,
-  FOOT_FW_ABORTED = 4,
-  FOOT_FW_ERASING = 5,
-  FOOT_FW_INSTALLING = 6, /* journal erased and the request written; the reboot follows */
-} foot_fw_state;
-
-typedef enum {
-  FOOT_FW_ERR_NONE = 0,
-  FOOT_FW_ERR_BAD_OFFSET = 1,
-  FOOT_FW_ERR_TOO_LARGE = 2,
-  FOOT_FW_ERR_FLASH = 3,
-  FOOT_FW_ERR_CRC_MISMATCH = 4,
-  FOOT_FW_ERR_NOT_STARTED = 5,
-  FOOT_FW_ERR_REPEATED = 6,        /* a chunk below NextOffset (already written) */
-  FOOT_FW_ERR_WRONG_BOARD = 7,     /* the image's descriptor names another board */
-  FOOT_FW_ERR_TRUNCATED = 8,       /* fewer bytes than the image's descriptor says */
-  FOOT_FW_ERR_NOT_APPLICATION = 9, /* no descriptor, impossible size, or no vector table */
-  FOOT_FW_ERR_DOWNGRADE = 10,      /* older than the running version, not allowed in begin */
-  FOOT_FW_ERR_IMAGE_CRC = 11,      /* the image's own CRC-32 does not match its descriptor */
-  FOOT_FW_ERR_UNCONFIRMED = 12,    /* the running image is on trial: confirm it first */
-} foot_fw_error;
+/* The receiver's state and error codes are the protocol's (FwUpdateStatus State / Error in
+ * protocol/sf_protocol.yaml). Here: INSTALLING = the journal erased and the install request
+ * written, the reboot follows; REPEATED = a chunk below NextOffset (already written);
+ * WRONG_BOARD = the image's descriptor names another board; TRUNCATED = fewer bytes than the
+ * descriptor says; NOT_APPLICATION = no descriptor, an impossible size or no vector table;
+ * DOWNGRADE = older than the running version, not allowed in begin; IMAGE_CRC = the image's
+ * own CRC-32 does not match its descriptor; UNCONFIRMED = the running image is on trial:
+ * confirm it first. */
+typedef sf_fw_state_t foot_fw_state;
+typedef sf_fw_error_t foot_fw_error;
 
 /* A new image confirms itself after this long with its sensors healthy. */
 #define FOOT_FW_CONFIRM_HEALTHY_MS 5000u
