@@ -26,9 +26,11 @@ SEEDS = tuple(int(s) for s in os.environ.get("SF_PAPER_SEEDS", "1").split(","))
 WALK = "v_planks"
 TROT_S = WALKS[WALK].trot_start_s
 # The aim: terrain-aware <= 0.5 x standard. Measured on the common window (trot start to
-# the standard's fall at 4.68 / 4.94 / 4.92 s, seeds 1 / 2 / 3): median 0.030 / 0.031 / 0.030
-# against 0.427 / 0.411 / 0.446 (0.07x), upper quartile 0.114 / 0.188 / 0.193 against 0.568 /
-# 0.569 / 0.569 (0.20-0.34x). Over its whole walk (3-14 s) terrain-aware: median 0.22, p75 0.31.
+# the standard's fall): with the WBC's joint-limit rows the standard falls at 9.45 s (seed 1),
+# median 0.164 against 0.440 (0.37x), upper quartile 0.266 against 0.570 (0.47x: a thin margin,
+# not yet re-measured on seeds 2 and 3). Before those rows it fell at 4.68 / 4.94 / 4.92 s
+# (seeds 1 / 2 / 3): median 0.030 / 0.031 / 0.030 against 0.427 / 0.411 / 0.446 (0.07x), upper
+# quartile 0.114 / 0.188 / 0.193 against 0.568 / 0.569 / 0.569 (0.20-0.34x).
 RATIO_FACTOR_BOUND = 0.5
 
 

@@ -18,12 +18,14 @@ from sf_paper.walk_plots import COLORS, label
 from sf_paper.walking import WALKS, foot_tracks, walk_numbers
 
 TROT_S = WALKS["tube"].trot_start_s
-# Measured (seed 1): the standard controller's estimator drift at the end of the walk 3.4 cm,
-# LF's estimated position 3.3 cm off (the common drift of the base estimate); terrain-aware
-# 3.9 cm at its fall (15.75 s). Over the window both walked (3-15.75 s) terrain-aware slips
-# more (131 events over 1 cm, 2.7 m slid over all events, against 69 and 1.6 m; to 14 s: 108
-# against 58) and drifts alike (3.3 against 3.1 cm at 14 s): the paper's direction (fewer,
-# smaller slips, less drift) is not seen; measured and plotted, not asserted.
+# Measured (seed 1, with the WBC's joint-limit rows): the standard controller's estimator drift
+# at the end of the walk 4.7 cm (the bound below: a thin margin); terrain-aware falls at 7.84 s.
+# Before those rows: standard 3.4 cm, LF's estimated position 3.3 cm off (the common drift of
+# the base estimate); terrain-aware 3.9 cm at its fall (15.75 s). Over the window both walked
+# (3-15.75 s) terrain-aware slipped more (131 events over 1 cm, 2.7 m slid over all events,
+# against 69 and 1.6 m; to 14 s: 108 against 58) and drifted alike (3.3 against 3.1 cm at
+# 14 s): the paper's direction (fewer, smaller slips, less drift) is not seen; measured and
+# plotted, not asserted.
 DRIFT_BOUND_M = 0.05
 ZOOM_S = (7.0, 9.0)  # the short-period panel: 2 s of steady trotting
 
