@@ -69,6 +69,7 @@ sf_host_target(sf_host_hqp)
 
 sf_host_gtest(host_test_hqp tests/test_hqp.cpp)
 target_link_libraries(host_test_hqp PRIVATE sf_host_hqp proxsuite::proxsuite)
+target_compile_definitions(host_test_hqp PRIVATE SF_HOST_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
 
 # --- robot model (the one Pinocchio translation unit) and the whole-body controller --------
 find_package(pinocchio REQUIRED)

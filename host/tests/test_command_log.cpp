@@ -59,16 +59,27 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
     contacts.sensed_normal_w[static_cast<size_t>(leg)] = Eigen::Vector3d(0.0, -0.5, 0.866025);
     contacts.sensed_q_wf[static_cast<size_t>(leg)] = Eigen::Quaterniond::Identity();
   }
+  // A real solve for the HQP's columns: standing, the reference where the robot is.
+  WholeBodyController wbc(model, WbcSettings{});
+  WbcReference ref;
+  ref.com_pos_w = model.com_w() + Eigen::Vector3d(0.0, 0.0, 0.01);
+  ref.base_quat_wb = Eigen::Quaterniond(model.r_wb());
+  WbcOutput solved;
+  ASSERT_TRUE(wbc.solve(ContactInput{}, ref, solved));
+  std::array<double, kNumJoints> torque_nm{};
+  torque_nm[4] = -33.333;
   const std::string path = temp_path("commands.csv");
   {
     CommandLog log(path);
-    log.record(0.0025, 1, false, true, ControllerMode::kStandard, contacts, out, model, feet);
-    log.record(2.5, 1000, true, true, ControllerMode::kTerrainAware, contacts, out, model, feet);
+    log.record(0.0025, 1, false, true, ControllerMode::kStandard, contacts, ref, out, wbc.hqp(), torque_nm, model,
+               feet);
+    log.record(2.5, 1000, true, true, ControllerMode::kTerrainAware, contacts, ref, out, wbc.hqp(), torque_nm, model,
+               feet);
   }
   const auto rows = read_csv(path);
   ASSERT_EQ(rows.size(), 3u);
   const auto &h = rows[0];
-  ASSERT_EQ(h.size(), 13u + 4u * 17u);
+  ASSERT_EQ(h.size(), 13u + 4u * 17u + 12u + 3u * 4u + 4u * 4u);
   for (const auto &r : rows) EXPECT_EQ(r.size(), h.size());
   auto col = [&](const std::string &name) {
     for (size_t k = 0; k < h.size(); ++k) {
@@ -83,6 +94,8 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   EXPECT_EQ(rows[1][col("LF_cmd_fz_n")], "nan");
   EXPECT_EQ(rows[1][col("plane_status")], "none");
   EXPECT_EQ(rows[1][col("t_s")], "0.0025");
+  EXPECT_EQ(rows[1][col("hqp1_phase")], "none");
+  EXPECT_EQ(rows[1][col("com_ref_z_m")], "nan");
   // WBC tick: forces at 3 decimals (correctly rounded, sign kept), unit vectors at 5.
   const auto &r = rows[2];
   EXPECT_EQ(r[col("tick")], "1000");
@@ -100,6 +113,14 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   EXPECT_EQ(r[col("LF_meas_fz_n")], "nan");  // the (null-link) foot never sent a wrench
   const double ankle_z = std::stod(r[col("LF_pz_m")]);
   EXPECT_NEAR(ankle_z, model.leg(0).ankle_pos_w.z(), 1e-5);
+  // The WBC's view: reference 1 cm above the CoM, the level reports, the torques sent.
+  EXPECT_NEAR(std::stod(r[col("com_ref_z_m")]) - std::stod(r[col("com_z_m")]), 0.01, 1e-5);
+  EXPECT_EQ(r[col("att_err_y_rad")], "0.00000");
+  EXPECT_EQ(r[col("hqp0_phase")], "exact");
+  EXPECT_EQ(r[col("hqp1_rank")], "6");          // CoM and base angular rows, four contacts
+  EXPECT_EQ(r[col("LF_load_bound_n")], "nan");  // standing: no bound (inf)
+  EXPECT_EQ(r[col("RF_HFE_tau_nm")], "-33.33");
+  EXPECT_EQ(r[col("RF_HAA_tau_nm")], "0.00");
   std::remove(path.c_str());
 }
 

@@ -4,7 +4,9 @@
 // ||A_p x - b_p||^2 + ||w_p||^2 are unique, so they must agree.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
+#include <cstdio>
 #include <algorithm>
 #include <limits>
 #include <proxsuite/proxqp/dense/dense.hpp>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "sf/host/hqp.h"
+#include "sf/host/qp_backend.h"
 
 namespace sf::host {
 namespace {
@@ -252,6 +255,44 @@ TEST(Hqp, ProxsuiteBackendAgreesWithEiquadprog) {
           << trial << " " << p;
     }
   }
+}
+
+// A slack-phase QP captured from footd on the V planks (level 1, four contacts: M'M of rank
+// 6 of 12, largest eigenvalue 0.11; the file holds H with the former absolute 1e-12 ridge).
+// With that ridge eiquadprog never returned and the daemon hung in its tick; with the ridge
+// relative to the Hessian's scale it solves in a few iterations.
+TEST(Hqp, SlackPhaseRidgeKeepsARankDeficientSmallScaleLevelSolvable) {
+  std::FILE *f = std::fopen(SF_HOST_TEST_DATA "/hqp_hung_slack_phase.bin", "rb");
+  ASSERT_NE(f, nullptr);
+  long n = 0, m = 0;
+  ASSERT_EQ(std::fread(&n, sizeof n, 1, f), 1u);
+  ASSERT_EQ(std::fread(&m, sizeof m, 1, f), 1u);
+  ASSERT_EQ(n, 12);
+  MatrixXd h(n, n), c(m, n);
+  VectorXd g(n), cv(m), y(n);
+  ASSERT_EQ(std::fread(h.data(), sizeof(double), static_cast<size_t>(n * n), f), static_cast<size_t>(n * n));
+  ASSERT_EQ(std::fread(g.data(), sizeof(double), static_cast<size_t>(n), f), static_cast<size_t>(n));
+  ASSERT_EQ(std::fread(c.data(), sizeof(double), static_cast<size_t>(m * n), f), static_cast<size_t>(m * n));
+  ASSERT_EQ(std::fread(cv.data(), sizeof(double), static_cast<size_t>(m), f), static_cast<size_t>(m));
+  std::fclose(f);
+  h.diagonal().array() -= 1e-12;  // back to M'M
+  Eigen::SelfAdjointEigenSolver<MatrixXd> eig(h);
+  EXPECT_LT(eig.eigenvalues()(0), 1e-9);     // rank deficient...
+  EXPECT_LT(eig.eigenvalues()(n - 1), 0.2);  // ... and small-scaled
+  h.diagonal().array() += hqp_slack_ridge(h.diagonal().maxCoeff());
+  auto qp = make_eiquadprog_backend(static_cast<int>(n), static_cast<int>(m));
+  ASSERT_EQ(qp->solve(h, g, c, cv, y), QpStatus::kOptimal);
+  EXPECT_LT(qp->last_iterations(), 100);
+  EXPECT_GT((c * y + cv).minCoeff(), -1e-6);
+  // The same optimum as a reference solver on M'M with no ridge at all.
+  pq::dense::QP<double> ref(static_cast<int>(n), 0, static_cast<int>(m));
+  ref.settings.eps_abs = 1e-10;
+  h.diagonal().array() -= hqp_slack_ridge(h.diagonal().maxCoeff());
+  ref.init(h, g, std::nullopt, std::nullopt, -c, std::nullopt, cv);
+  ref.solve();
+  const double obj = 0.5 * y.dot(h * y) + g.dot(y);
+  const VectorXd &yr = ref.results.x;
+  EXPECT_NEAR(obj, 0.5 * yr.dot(h * yr) + g.dot(yr), 1e-4 * std::abs(obj));
 }
 
 TEST(Hqp, RejectsBadDimensions) {

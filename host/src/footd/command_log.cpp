@@ -11,6 +11,8 @@
 namespace sf::host {
 namespace {
 
+constexpr int kLoggedLevels = 3;  // Table II's priorities
+
 const char *plane_status_name(PlaneFitStatus s) {
   switch (s) {
     case PlaneFitStatus::kFitted: return "fitted";
@@ -32,6 +34,18 @@ std::string header() {
       h += p + c;
     }
   }
+  // The WBC's view of the base and its solve (for diagnosing the controller offline).
+  for (const char *c : {"com_ref_x_m", "com_ref_y_m", "com_ref_z_m", "com_x_m", "com_y_m", "com_z_m", "com_vel_x_mps",
+                        "com_vel_y_mps", "com_vel_z_mps", "att_err_x_rad", "att_err_y_rad", "att_err_z_rad"}) {
+    h += std::string(",") + c;
+  }
+  for (int p = 0; p < kLoggedLevels; ++p) {
+    for (const char *c : {"phase", "rank", "residual_sq", "slack_sq"}) h += ",hqp" + std::to_string(p) + "_" + c;
+  }
+  for (const char *l : kLegNames) {
+    h += std::string(",") + l + "_load_bound_n";
+    for (const char *j : kJointNames) h += std::string(",") + l + "_" + j + "_tau_nm";
+  }
   h += "\n";
   return h;
 }
@@ -41,8 +55,9 @@ std::string header() {
 CommandLog::CommandLog(const std::string &path) : csv_(path, header(), "command log") {}
 
 void CommandLog::record(double t_s, uint32_t tick, bool wbc_active, bool solve_ok, ControllerMode mode,
-                        const ContactInput &contacts, const WbcOutput &out, const RobotModel &model,
-                        const FootDriver &feet) {
+                        const ContactInput &contacts, const WbcReference &ref, const WbcOutput &out,
+                        const HierarchicalQp &hqp, const std::array<double, kNumJoints> &torque_nm,
+                        const RobotModel &model, const FootDriver &feet) {
   const double nan = std::nan("");
   const bool commanded = wbc_active && solve_ok;
   csv_.num(t_s, 4);
@@ -70,6 +85,24 @@ void CommandLog::record(double t_s, uint32_t tick, bool wbc_active, bool solve_o
         measured ? Eigen::Vector3d(contacts.sensed_q_wf[i] * f.force_n) : Eigen::Vector3d::Constant(nan);
     for (int k = 0; k < 3; ++k) csv_.num(meas_w[k], 3);
     for (int k = 0; k < 3; ++k) csv_.num(model.leg(leg).ankle_pos_w[k], 5);
+  }
+  for (int k = 0; k < 3; ++k) csv_.num(wbc_active ? ref.com_pos_w[k] : nan, 5);
+  for (int k = 0; k < 3; ++k) csv_.num(model.com_w()[k], 5);
+  for (int k = 0; k < 3; ++k) csv_.num(model.com_vel_w()[k], 4);
+  const Eigen::AngleAxisd err(ref.base_quat_wb.toRotationMatrix() * model.r_wb().transpose());
+  for (int k = 0; k < 3; ++k) csv_.num(wbc_active ? err.angle() * err.axis()[k] : nan, 5);
+  for (int p = 0; p < kLoggedLevels; ++p) {
+    const bool solved = wbc_active && p < hqp.num_levels() && hqp.report(p).ok;
+    const HqpLevelReport &r = hqp.report(std::min(p, hqp.num_levels() - 1));
+    csv_.text(!solved ? "none" : (r.phase == HqpPhase::kExact ? "exact" : "slack"));
+    csv_.num(solved ? r.rank : nan, 0);
+    csv_.num(solved ? r.eq_residual_sq : nan, 4);
+    csv_.num(solved ? r.slack_sq : nan, 4);
+  }
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const size_t i = static_cast<size_t>(leg);
+    csv_.num(wbc_active && contacts.in_contact[i] ? contacts.max_normal_force_n[i] : nan, 1);
+    for (int j = 0; j < kJointsPerLeg; ++j) csv_.num(torque_nm[static_cast<size_t>(leg * kJointsPerLeg + j)], 2);
   }
   csv_.end_row();
 }

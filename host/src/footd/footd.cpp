@@ -170,7 +170,8 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
         contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
         contacts_.sensed_q_wf[i] = dr.q_wf;
       }
-      ok = wbc_.solve(contacts_, motion_reference(), out_);
+      ref_ = motion_reference();
+      ok = wbc_.solve(contacts_, ref_, out_);
       // Hand over from the joint hold to the WBC gradually, so the contact forces are not
       // redistributed in one step (which the feet answer with a slip).
       const double alpha = std::clamp((t_s_ - health_.wbc_start_s) / kHandover_s, 0.0, 1.0);
@@ -188,7 +189,9 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
     ++health_.incomplete_state_ticks;
   }
   const GuardedCommand &cmd = guard_.filter(ok, out_.torque_nm);
-  if (command_log_) command_log_->record(t_s_, tick, wbc_active_, ok, wbc_.mode(), contacts_, out_, model_, feet_);
+  if (command_log_)
+    command_log_->record(t_s_, tick, wbc_active_, ok, wbc_.mode(), contacts_, ref_, out_, wbc_.hqp(), cmd.torque_nm,
+                         model_, feet_);
   robot_.send_torques(tick, cmd.torque_nm, cmd.damping());
   feet_.contact_hint(hints_);
   if (tick % 4 == 0) feet_.time_sync(now_us);  // 100 Hz

@@ -57,6 +57,15 @@ struct HierarchicalQp::Level {
   Eigen::HouseholderQR<HqpMatrix> qr_b;         // least squares in the row space
 };
 
+double hqp_slack_ridge(double max_diagonal) {
+  // Relative to the Hessian's own scale: in the space left by the levels above, a unit step
+  // is mostly a contact force change of 1 N, so M'M is ~0.01-0.1 and an absolute ridge would
+  // leave it ill-conditioned (1e11, measured on a walking tick where eiquadprog then never
+  // returned: hqp_hung_slack_phase.bin).
+  constexpr double kRelative = 1e-8, kFloor = 1e-12;
+  return std::max(kRelative * max_diagonal, kFloor);
+}
+
 namespace {
 // The inequality rows of levels 0..p for a QP over z with x = x0 + basis z, in eiquadprog's
 // form C z + cv >= 0 over C's first basis.cols() columns: D_j x <= held_j for the levels
@@ -212,9 +221,7 @@ bool HierarchicalQp::solve_level(int p) {
     const int cap_in = lv.cap.ineq_rows;
     s.h.setZero();
     s.h.topLeftCorner(r, r).noalias() = m.transpose() * m;
-    // eiquadprog needs H > 0: a relative ridge far below the solve tolerance.
-    const double reg = 1e-12 * std::max(1.0, r > 0 ? s.h.diagonal().head(r).maxCoeff() : 0.0);
-    s.h.topLeftCorner(r, r).diagonal().array() += reg;
+    s.h.topLeftCorner(r, r).diagonal().array() += hqp_slack_ridge(r > 0 ? s.h.diagonal().head(r).maxCoeff() : 0.0);
     s.h.bottomRightCorner(cap_in, cap_in).setIdentity();
     s.g.setZero();
     s.g.head(r).noalias() = -m.transpose() * rhs;

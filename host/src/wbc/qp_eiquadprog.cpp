@@ -20,6 +20,8 @@ class EiquadprogBackend final : public QpBackend {
     // eiquadprog could take the inverse Cholesky factor (I for the H = I of phase A), but that
     // code path evaluates J (J' g) through a heap temporary; factoring is allocation-free.
     solver_.is_inverse_provided_ = false;
+    // Goldfarb-Idnani's inner loops do not count iterations: a NaN would never leave them.
+    if (!h.allFinite() || !g.allFinite() || !c_mat.allFinite() || !c_vec.allFinite()) return QpStatus::kFailed;
     const eq::EiquadprogFast_status st = solver_.solve_quadprog(h, g, ce_, ce0_, c_mat, c_vec, y);
     switch (st) {
       case eq::EIQUADPROG_FAST_OPTIMAL: return QpStatus::kOptimal;

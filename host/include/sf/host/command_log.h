@@ -28,9 +28,11 @@ class CommandLog {
   CommandLog &operator=(const CommandLog &) = delete;
 
   // One row. wbc_active: the WBC ran this tick (false while the joints are held at start);
-  // commanded forces are NaN when it did not run or its solve failed.
+  // commanded forces are NaN when it did not run or its solve failed. torque_nm: what was sent
+  // to the drives (after the command guard).
   void record(double t_s, uint32_t tick, bool wbc_active, bool solve_ok, ControllerMode mode,
-              const ContactInput &contacts, const WbcOutput &out, const RobotModel &model, const FootDriver &feet);
+              const ContactInput &contacts, const WbcReference &ref, const WbcOutput &out, const HierarchicalQp &hqp,
+              const std::array<double, kNumJoints> &torque_nm, const RobotModel &model, const FootDriver &feet);
   void flush() { csv_.flush(); }
   const std::string &path() const { return csv_.path(); }
 

@@ -133,6 +133,7 @@ class Footd : private FootEventSink {
   bool settle_started_ = false;
   double settle_t0_s_ = 0.0;
   std::array<double, kNumJoints> hold_q_{};
+  WbcReference ref_;  // the motion reference of the last WBC tick
   WbcOutput out_;
   std::unique_ptr<CommandLog> command_log_;    // log.command_file; null when off
   std::unique_ptr<EstimateLog> estimate_log_;  // log.estimate_file; null when off

@@ -66,6 +66,11 @@ struct HqpLevelReport {
   QpStatus qp_status = QpStatus::kOptimal;  // of the last QP of this level
 };
 
+// The ridge added to the slack phase's Hessian M'M (whose null space, the freedom left to the
+// levels below, has no curvature; eiquadprog needs H > 0 and a condition number it can work
+// with). max_diagonal: the largest diagonal entry of M'M.
+double hqp_slack_ridge(double max_diagonal);
+
 class HierarchicalQp {
  public:
   HierarchicalQp(int n_vars, const std::vector<HqpLevelCapacity> &levels,
