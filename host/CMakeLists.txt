@@ -38,7 +38,7 @@ target_link_libraries(host_test_link PRIVATE sf_host_link)
 add_library(sf_host_estimation STATIC src/estimation/drift_correction.cpp src/estimation/plane_fit.cpp
             src/estimation/contact_estimator.cpp src/estimation/base_estimator.cpp)
 target_include_directories(sf_host_estimation PUBLIC include)
-target_link_libraries(sf_host_estimation PUBLIC Eigen3::Eigen)
+target_link_libraries(sf_host_estimation PUBLIC Eigen3::Eigen sf_protocol_consts)
 sf_host_target(sf_host_estimation)
 
 sf_host_gtest(host_test_estimation tests/test_estimation.cpp)
@@ -53,7 +53,7 @@ find_package(yaml-cpp REQUIRED)
 list(GET CMAKE_PREFIX_PATH 0 SF_CMEEL_PREFIX)
 add_library(sf_host_settings STATIC src/wbc/robot_params.cpp src/wbc/settings_names.cpp)
 target_include_directories(sf_host_settings PUBLIC include)
-target_link_libraries(sf_host_settings PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(sf_host_settings PUBLIC Eigen3::Eigen sf_protocol_consts PRIVATE yaml-cpp)
 target_compile_definitions(sf_host_settings PRIVATE
   SF_DEFAULT_ROBOT_PARAMS="${CMAKE_CURRENT_SOURCE_DIR}/../hil_sim/world/robot/anymal_sf.yaml"
   SF_DEFAULT_SHARE_DIR="${SF_CMEEL_PREFIX}/share")

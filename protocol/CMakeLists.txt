@@ -26,9 +26,16 @@ set_target_properties(sf_protocol_gen PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(sf_can_frame INTERFACE)
 target_include_directories(sf_can_frame INTERFACE cpp/include)
 
+# The generated constants for C++ (sf/protocol.hpp: leg order, nodes, IDs, names, scales, the
+# typed messages), header only: for code that needs the protocol's facts but not the codec
+# (the host's robot parameters and estimation, the bench's world).
+add_library(sf_protocol_consts INTERFACE)
+target_include_directories(sf_protocol_consts INTERFACE cpp/include)
+target_link_libraries(sf_protocol_consts INTERFACE sf_can_frame)
+
 add_library(sf_protocol STATIC c/e2e.c c/frame.c)
-target_include_directories(sf_protocol PUBLIC c/include cpp/include)
-target_link_libraries(sf_protocol PUBLIC sf_protocol_gen m)
+target_include_directories(sf_protocol PUBLIC c/include)
+target_link_libraries(sf_protocol PUBLIC sf_protocol_consts sf_protocol_gen m)
 set_target_properties(sf_protocol PROPERTIES POSITION_INDEPENDENT_CODE ON)
 sf_project_warnings(sf_protocol)
 

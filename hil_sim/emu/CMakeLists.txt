@@ -17,7 +17,7 @@ add_library(sf_emu STATIC
   src/config_page.cpp src/board.cpp src/image_file.cpp src/foot_mcu.cpp src/mcu_fault.cpp src/mcu_fault_apply.cpp
   src/core_debug.cpp src/gdb_packet.cpp src/gdb_server.cpp src/gdb_target.cpp)
 target_include_directories(sf_emu PUBLIC include PRIVATE src)
-target_link_libraries(sf_emu PUBLIC sf_unicorn sf_can_frame)
+target_link_libraries(sf_emu PUBLIC sf_unicorn sf_can_frame sf_protocol_consts)
 sf_project_warnings(sf_emu)
 
 add_library(sf_emu_runner STATIC runner/scenario.cpp runner/faults.cpp)

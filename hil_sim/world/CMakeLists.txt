@@ -29,7 +29,7 @@ add_custom_target(sf_world_model DEPENDS ${SF_WORLD_MODEL_XML})
 add_library(sf_world STATIC src/world.cpp src/foot_truth.cpp src/terrain.cpp src/pd_hold.cpp)
 target_include_directories(sf_world PUBLIC include)
 target_compile_definitions(sf_world PRIVATE SF_WORLD_MODEL_XML="${SF_WORLD_MODEL_XML}")
-target_link_libraries(sf_world PUBLIC sf_mujoco)
+target_link_libraries(sf_world PUBLIC sf_mujoco sf_protocol_consts)
 add_dependencies(sf_world sf_world_model)
 sf_project_warnings(sf_world)
 

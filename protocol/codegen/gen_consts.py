@@ -1,6 +1,7 @@
 """C, C++ and Python constants of the protocol description: message types, nodes, the ID
-layout, IDs, lengths, rates, choices as enums, scales and limits of the scaled signals, and
-(C++ and Python) one typed message per type over the generic DBC-order value array."""
+layout, IDs, lengths, rates, names (of each type, its per-foot DBC instances and its signals),
+choices as enums, scales and limits of the scaled signals, and (C++ and Python) one typed
+message per type over the generic DBC-order value array."""
 import re
 
 HEADER = "Generated from protocol/sf_protocol.yaml by protocol/codegen/gen_protocol.py. Do not edit."
@@ -39,6 +40,12 @@ def member(sig):
 
 def rate(m):
     return m.rate_hz or 0
+
+
+def foot_instances(m, p):
+    """A per-foot type's instance of each foot, in leg order (without the all-feet one)."""
+    by_node = {i.node: i for i in m.instances}
+    return [by_node[p.nodes[f]] for f in p.feet]
 
 
 # ------------------------------------------------------------------------------------ C
@@ -84,6 +91,15 @@ def c_header(p):
             o.append(f"#define SF_{u}_ID 0x{m.instances[0].frame_id:03X}u")
         o.append(f"#define SF_{u}_BYTES {m.length}u")
         o.append(f"#define SF_{u}_RATE_HZ {rate(m)}u")
+    o += ["", "/* Names: a type's DBC name (a per-foot type's instances append _<foot>) and its signal",
+          " * names in DBC order, the value array of sf_frame_decode() (with the two E2E signals), as an",
+          " * initializer: static const char *const names[] = SF_<TYPE>_SIGNAL_NAMES; */"]
+    for m in p.messages:
+        u = upper(m.name)
+        o.append(f'#define SF_{u}_NAME "{m.name}"')
+        if m.per_foot:
+            o.append(f"#define SF_{u}_FOOT_NAMES {{" + ", ".join(f'"{i.name}"' for i in foot_instances(m, p)) + "}")
+        o.append(f"#define SF_{u}_SIGNAL_NAMES {{" + ", ".join(f'"{s.name}"' for s in m.signals) + "}")
     o += ["", "/* Choices (the DBC's value tables). */"]
     for name, values in p.choices.items():
         o.append(f"typedef enum {{")
@@ -136,7 +152,7 @@ def cpp_header(p):
          "// The protocol for C++ (host, bench): constants, enums, and one typed message per type.",
          "// A message converts to and from the DBC-order value array of sf_frame_decode() and",
          "// sf_frame_encode() (sf/frame.h), which do the E2E, range and rounding work.",
-         "#pragma once", "", "#include <array>", "#include <cstddef>", "#include <cstdint>", "#include <limits>", "",
+         "#pragma once", "", "#include <array>", "#include <cstddef>", "#include <cstdint>", "#include <limits>", "#include <tuple>", "",
          "#include \"sf/can_frame.hpp\"", "",
          "namespace sf::proto {", "",
          f"inline constexpr uint32_t kNodeBits = {p.node_bits};",
@@ -186,13 +202,43 @@ def cpp_header(p):
     o.append("")
     for m in p.messages:
         o += cpp_message(m, p)
-    o += ["}  // namespace sf::proto", ""]
+    o += ["// Every message type, in the description's order (generic code, tests).",
+          "using Messages = std::tuple<" + ", ".join(m.name for m in p.messages) + ">;", "",
+          "namespace detail {",
+          "constexpr bool same_name(const char* a, const char* b) {",
+          "  while (*a != '\\0' && *a == *b) ++a, ++b;",
+          "  return *a == *b;",
+          "}",
+          "}  // namespace detail", "",
+          "// The index of a signal in M::kSignalNames (the value array), or -1: a name the code refers",
+          "// to is checked at compile time (static_assert(signal_index<M>(\"X\") >= 0)).",
+          "template <typename M>",
+          "constexpr int signal_index(const char* name) {",
+          "  for (int i = 0; i < M::kSignals; ++i)",
+          "    if (detail::same_name(M::kSignalNames[static_cast<std::size_t>(i)], name)) return i;",
+          "  return -1;",
+          "}", "",
+          "// The names of the signals First .. Last - 1 of M (a run of signals, in DBC order).",
+          "template <typename M, int First, int Last>",
+          "constexpr std::array<const char*, static_cast<std::size_t>(Last - First)> signal_names() {",
+          "  static_assert(0 <= First && First < Last && Last <= M::kSignals, \"a run of M's signals\");",
+          "  std::array<const char*, static_cast<std::size_t>(Last - First)> out{};",
+          "  for (int i = First; i < Last; ++i)",
+          "    out[static_cast<std::size_t>(i - First)] = M::kSignalNames[static_cast<std::size_t>(i)];",
+          "  return out;",
+          "}", "",
+          "}  // namespace sf::proto", ""]
     return "\n".join(o)
 
 
 def cpp_message(m, p):
     o = [f"// {m.name}: {m.comment.replace('{foot}', '<foot>')}"]
     o.append(f"struct {m.name} {{")
+    o.append(f'  static constexpr const char* kName = "{m.name}";')
+    if m.per_foot:
+        o.append("  // The DBC name of each foot's instance, in leg order.")
+        o.append(f"  static constexpr std::array<const char*, kNumFeet> kFootNames = {{"
+                 + ", ".join(f'"{i.name}"' for i in foot_instances(m, p)) + "};")
     if m.per_foot:
         o.append(f"  static constexpr uint32_t kType = 0x{m.type:02X};")
         o.append("  static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }")
@@ -203,6 +249,9 @@ def cpp_message(m, p):
     o.append(f"  static constexpr int kBytes = {m.length};")
     o.append(f"  static constexpr int kRateHz = {rate(m)};")
     o.append(f"  static constexpr int kSignals = {len(m.signals)};  // with the two E2E signals")
+    o.append("  // The signal names in DBC order: the index into the value array.")
+    o.append("  static constexpr std::array<const char*, kSignals> kSignalNames = {"
+             + ", ".join(f'"{s.name}"' for s in m.signals) + "};")
     fields = [(i, s) for i, s in enumerate(m.signals) if not s.e2e]
     for i, s in fields:
         if s.is_scaled:
@@ -302,7 +351,9 @@ def py_module(p):
             default = f"{t}.{p.choices[s.choices][min(p.choices[s.choices])].upper()}" if s.choices else \
                 {"float": "0.0", "bool": "False", "int": "0"}[t]
             o.append(f"    {member(s)}: {t} = {default}")
+        o.append(f"    NAME = {m.name!r}")
         if m.per_foot:
+            o.append("    FOOT_NAMES = (" + " ".join(f"{i.name!r}," for i in foot_instances(m, p)) + ")  # leg order")
             o.append(f"    TYPE = MsgType.{m.name}")
         else:
             o.append(f"    ID = 0x{m.instances[0].frame_id:03X}")

@@ -42,3 +42,9 @@ set_source_files_properties(${SF_GEN_DIR}/sf_protocol_codec.c ${SF_GEN_DIR}/sf_p
   PROPERTIES GENERATED TRUE)
 add_dependencies(protocol_robustness_test sf_protocol_gen)
 sf_add_test(protocol_robustness_test LABEL unit KIND cmocka)
+
+# The generated names (kName, kFootNames, kSignalNames, the C initializers) against the table.
+add_executable(protocol_names_test test_names.cpp)
+target_link_libraries(protocol_names_test PRIVATE sf_protocol GTest::gtest_main)
+sf_project_warnings(protocol_names_test)
+sf_add_test(protocol_names_test LABEL unit KIND gtest)

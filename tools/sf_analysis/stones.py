@@ -14,7 +14,8 @@ import sys
 
 import numpy as np
 
-LEGS = ("LF", "RF", "LH", "RH")
+from sf_protocol import FEET as LEGS  # leg order of the protocol
+
 ON_STONE_ABOVE_GROUND_M = 0.01
 
 

@@ -35,6 +35,7 @@ import time
 import can
 
 from sf_protocol import Codec, FrameError
+from sf_protocol.generated import LockstepEnd
 
 CANFD_FRAME = struct.Struct("<IBBBB64s")  # Linux struct canfd_frame, 72 bytes
 CANFD_BRS = 0x01
@@ -114,7 +115,7 @@ class SfBenchBus(can.BusABC):
         self.channel_info = f"HIL bench bus {channel}"
         self._can_protocol = can.CanProtocol.CAN_FD
         self._robot_bus = pathlib.Path(self.channel).name == ROBOT_BUS_SOCKET
-        self._lockstep_end_id = _codec().message("LockstepEnd").frame_id if self._robot_bus else None
+        self._lockstep_end_id = LockstepEnd.ID if self._robot_bus else None
         self._lockstep_end = None  # data of the LockstepEnd frame, once received
         self._end = None  # (reason, last_tick) once the bench has ended the run
         super().__init__(channel=channel, can_filters=can_filters, **kwargs)

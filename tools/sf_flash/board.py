@@ -1,4 +1,6 @@
 """Memory map and config page of the foot controller board (firmware/BOARD.md)."""
+from sf_protocol import NODE_IDS
+
 FLASH_BASE = 0x0800_0000
 FLASH_SIZE = 512 * 1024
 PAGE_SIZE = 2048
@@ -22,7 +24,7 @@ CONFIG_MAGIC = 0x4643_5346       # "FSCF" in memory order F,S,C,F
 CONFIG_VERSION = 1
 CONFIG_PAYLOAD_BYTES = 180
 FLOAT32_MAX = 3.4028234663852886e38  # every calibration value is stored as an IEEE 754 float32
-NODES = {"LF": 1, "RF": 2, "LH": 3, "RH": 4}
+NODES = dict(NODE_IDS)            # foot name -> node ID, the protocol's (leg order)
 # Built-in calibration of the firmware (firmware/src/config.c): N and Nm per normalised unit.
 NOMINAL_DIAGONAL = (800.0, 800.0, 2000.0, 20.0, 20.0, 20.0)
 NOMINAL_CONTACT_ON_N = 40.0

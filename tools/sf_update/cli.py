@@ -26,6 +26,7 @@ import time
 import can
 
 from sf_protocol import Codec
+from sf_protocol.generated import Heartbeat
 
 from sf_flash.descriptor import DescriptorError, check, parse, version_text
 from sf_flash.firmware import FirmwareError, load
@@ -89,7 +90,7 @@ def progress_printer(mode, node):
 
 def update_foot(bus, node, image, desc, args, codec):
     link = FootLink(bus, node, args.timeout_s, codec)
-    hb = link.expect("Heartbeat", "a heartbeat (is the foot on this bus?)")
+    hb = link.expect(Heartbeat, "a heartbeat (is the foot on this bus?)")
     print(f"{node}: running {heartbeat_text(hb)}")
     up = Update(link, image, desc, args.allow_downgrade, progress_printer(args.progress, node))
     start = up.begin(args.resume)

@@ -12,7 +12,8 @@ import zlib
 import can
 
 from sf_protocol import NODE_IDS, Codec, FrameError
-from sf_protocol.generated import FwOp, FwState, FwUpdateData, ImagePhase
+from sf_protocol.generated import (FwOp, FwState, FwUpdateControl, FwUpdateData, FwUpdateStatus, Heartbeat,
+                                   ImagePhase, Node)
 
 from .outcome import EXIT_BUS, EXIT_NO_ANSWER, EXIT_NOT_UP, UpdateError, refused
 
@@ -39,15 +40,14 @@ class FootLink:
         self.bus, self.node, self.timeout_s = bus, node_name, timeout_s
         self.codec = codec or Codec()
         self.counters = {}
-        self.ids = {self.codec.message(f"{m}_{node_name}").frame_id: m
-                    for m in ("Heartbeat", "FwUpdateStatus")}
+        self.ids = {m.id(Node[node_name]): m for m in (Heartbeat, FwUpdateStatus)}
 
     def send(self, message, values):
-        name = f"{message}_{self.node}"
-        frame_id = self.codec.message(name).frame_id
+        """Sends `values` (a cantools signal dict) as this foot's `message` (a generated type)."""
+        frame_id = message.id(Node[self.node])
         counter = self.counters.get(frame_id, 0)
         self.counters[frame_id] = (counter + 1) & 0xFF
-        data = self.codec.encode(name, values, counter)
+        data = self.codec.encode(frame_id, values, counter)
         try:
             self.bus.send(can.Message(arbitration_id=frame_id, data=data, is_extended_id=False,
                                       is_fd=True, bitrate_switch=True))
@@ -55,7 +55,8 @@ class FootLink:
             raise UpdateError(f"{self.node}: cannot send on the bus: {e}", EXIT_BUS) from e
 
     def receive(self, wanted, deadline, accept=lambda v: True):
-        """The next `wanted` message (Heartbeat or FwUpdateStatus) of this foot that `accept`s."""
+        """The next `wanted` message (Heartbeat or FwUpdateStatus, the generated types) of this
+        foot that `accept`s, as a cantools signal dict."""
         while True:
             left = deadline - time.monotonic()
             if left <= 0:
@@ -82,14 +83,14 @@ class FootLink:
         return values
 
     def control(self, op, size=0, crc=0, allow_downgrade=False):
-        self.send("FwUpdateControl", {"Op": op, "ImageSize": size, "ImageCrc32": crc,
+        self.send(FwUpdateControl, {"Op": op, "ImageSize": size, "ImageCrc32": crc,
                                       "AllowDowngrade": int(allow_downgrade)})
 
     def chunk(self, offset, data):
         words = struct.unpack("<6Q", data.ljust(CHUNK, b"\0"))
         values = {"Offset": offset, "Length": len(data)}
         values.update({f"Data{i}": w for i, w in enumerate(words)})
-        self.send("FwUpdateData", values)
+        self.send(FwUpdateData, values)
 
 
 def heartbeat_text(hb):
@@ -106,7 +107,7 @@ class Update:
         self.crc = 0
 
     def status(self, what, accept=lambda v: True, timeout_s=None):
-        return self.link.expect("FwUpdateStatus", what, accept, timeout_s)
+        return self.link.expect(FwUpdateStatus, what, accept, timeout_s)
 
     def begin(self, resume):
         self.crc = zlib.crc32(self.image)
@@ -114,7 +115,7 @@ class Update:
             st = None
             for _attempt in range(3):  # a probe: refused, the answer carries NextOffset
                 self.link.chunk(0xFFFFFFF8, b"")
-                st = self.link.receive("FwUpdateStatus", time.monotonic() + 1.0)
+                st = self.link.receive(FwUpdateStatus, time.monotonic() + 1.0)
                 if st is not None:
                     break
             if st is None:
@@ -127,7 +128,7 @@ class Update:
         st = None
         for _attempt in range(3):
             self.link.control(OP_BEGIN, len(self.image), self.crc, self.allow_downgrade)
-            st = self.link.receive("FwUpdateStatus", time.monotonic() + min(1.0, self.link.timeout_s))
+            st = self.link.receive(FwUpdateStatus, time.monotonic() + min(1.0, self.link.timeout_s))
             if st is not None:
                 break
         if st is None:
@@ -138,7 +139,7 @@ class Update:
         # again: the answer to a probe chunk carries the state.
         deadline = time.monotonic() + (len(self.image) // 2048 + 1) * 0.022 * 4 + self.link.timeout_s
         while int(st["State"]) == ST_ERASING:
-            got = self.link.receive("FwUpdateStatus", min(deadline, time.monotonic() + 1.0))
+            got = self.link.receive(FwUpdateStatus, min(deadline, time.monotonic() + 1.0))
             if got is not None:
                 st = got
             elif time.monotonic() >= deadline:
@@ -157,7 +158,7 @@ class Update:
             while sent < size and sent - acked < WINDOW * CHUNK:
                 self.link.chunk(sent, self.image[sent:sent + CHUNK])
                 sent = min(sent + CHUNK, size)
-            st = self.link.receive("FwUpdateStatus", time.monotonic() + 1.0)
+            st = self.link.receive(FwUpdateStatus, time.monotonic() + 1.0)
             if st is None:
                 stalls += 1
                 if stalls > 5:
@@ -181,7 +182,7 @@ class Update:
         st = None
         for _attempt in range(3):  # a missed answer: commit again (the foot verifies again)
             self.link.control(OP_COMMIT)
-            st = self.link.receive("FwUpdateStatus", time.monotonic() + max(self.link.timeout_s / 2, 3.0),
+            st = self.link.receive(FwUpdateStatus, time.monotonic() + max(self.link.timeout_s / 2, 3.0),
                                    lambda v: int(v["State"]) in (ST_VERIFIED, ST_ERROR))
             if st is not None:
                 break
@@ -194,11 +195,11 @@ class Update:
         """Install, wait for the new image's heartbeat, confirm it; returns that heartbeat."""
         self.link.control(OP_INSTALL)
         deadline = time.monotonic() + min(self.link.timeout_s, 5.0)
-        st = self.link.receive("FwUpdateStatus", deadline, lambda v: int(v["State"]) in (ST_INSTALLING, ST_ERROR))
+        st = self.link.receive(FwUpdateStatus, deadline, lambda v: int(v["State"]) in (ST_INSTALLING, ST_ERROR))
         if st is not None and int(st["State"]) == ST_ERROR:
             raise refused(st["Error"], self.link.node)
         # (a missed `installing` status: the foot has rebooted; its new heartbeat tells)
-        hb = self.link.expect("Heartbeat", "the new image's heartbeat after the install",
+        hb = self.link.expect(Heartbeat, "the new image's heartbeat after the install",
                               lambda v: int(v["ImagePhase"]) in (2, 3, 5) and v["Uptime_ms"] < 60000,
                               boot_timeout_s)
         if int(hb["BuildId"]) != self.desc["build_id"] or int(hb["ImagePhase"]) == 5:
@@ -206,6 +207,6 @@ class Update:
                               f"(expected build 0x{self.desc['build_id']:08X})", EXIT_NOT_UP)
         if int(hb["ImagePhase"]) == 2:
             self.link.control(OP_CONFIRM)
-            hb = self.link.expect("Heartbeat", "the confirmation of the new image",
+            hb = self.link.expect(Heartbeat, "the confirmation of the new image",
                                   lambda v: int(v["ImagePhase"]) == 3, 10.0)
         return hb

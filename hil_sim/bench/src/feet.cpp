@@ -72,14 +72,15 @@ Feet::~Feet() = default;
 
 void Feet::serve_gdb(const sf::emu::GdbEndpoint &e) {
   for (size_t i = 0; i < mcus_.size(); ++i) {
-    if (e.node == 0 || legs_[i] == e.node - 1) {
+    if (e.node == 0 || legs_[i] == proto::foot_leg(static_cast<uint32_t>(e.node))) {
       mcus_[i]->serve_gdb(e.port, std::string("foot ") + leg_name(legs_[i]));
       return;
     }
   }
-  throw std::invalid_argument("--gdb: no foot flashed as node " + (proto::is_foot_node(static_cast<uint32_t>(e.node))
-                                                                       ? std::string(leg_name(e.node - 1))
-                                                                       : std::to_string(e.node)));
+  throw std::invalid_argument("--gdb: no foot flashed as node " +
+                              (proto::is_foot_node(static_cast<uint32_t>(e.node))
+                                   ? std::string(leg_name(proto::foot_leg(static_cast<uint32_t>(e.node))))
+                                   : std::to_string(e.node)));
 }
 
 void Feet::run_foot(size_t i, uint64_t t_ns) {

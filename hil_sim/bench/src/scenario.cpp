@@ -230,7 +230,9 @@ void parse_bus_fault(const Node &f, Scenario &sc, uint64_t start_ns, uint64_t en
 void parse_foot_fault(const Node &f, Scenario &sc, uint64_t start_ns, uint64_t end_ns) {
   f.only({"foot", "kind", "value", "start_s", "end_s"});
   FootFault ff;
-  const std::string foot = f.require("foot").choice({"LF", "RF", "LH", "RH", "all"});
+  std::set<std::string> feet(sf::proto::kFeetNames.begin(), sf::proto::kFeetNames.end());
+  feet.insert("all");
+  const std::string foot = f.require("foot").choice(feet);
   for (int l = 0; l < sf::proto::kNumFeet; ++l)
     if (foot == sf::proto::kFeetNames[static_cast<size_t>(l)]) ff.leg = l;
   const Node k = f.require("kind");

@@ -20,8 +20,8 @@ sf::bench::FootFault parse_fault(const std::string &text) {
   const size_t colon = s.find(':');
   if (colon != std::string::npos) {
     const int node = node_from_name(s.substr(0, colon));
-    if (node == 0) throw std::invalid_argument("fault '" + text + "': node must be LF, RF, LH or RH");
-    f.leg = node - 1;
+    if (node == 0) throw std::invalid_argument("fault '" + text + "': node must be " + foot_names_text());
+    f.leg = sf::proto::foot_leg(static_cast<uint32_t>(node));
     s = s.substr(colon + 1);
   }
   const size_t eq = s.find('=');

@@ -265,13 +265,21 @@ int node_from_name(const std::string &name) {
   return 0;
 }
 
+std::string foot_names_text() {
+  const auto &names = sf::proto::kFeetNames;
+  std::string text = names[0];
+  for (size_t leg = 1; leg < names.size(); ++leg)
+    text += (leg + 1 == names.size() ? " or " : ", ") + std::string(names[leg]);
+  return text;
+}
+
 GdbEndpoint parse_gdb_endpoint(const std::string &text) {
   GdbEndpoint e;
   std::string port = text;
   const size_t eq = text.find('=');
   if (eq != std::string::npos) {
     e.node = node_from_name(text.substr(0, eq));
-    if (e.node == 0) throw std::invalid_argument("--gdb '" + text + "': foot must be LF, RF, LH or RH");
+    if (e.node == 0) throw std::invalid_argument("--gdb '" + text + "': foot must be " + foot_names_text());
     port = text.substr(eq + 1);
   }
   char *end = nullptr;

@@ -15,7 +15,6 @@
 
 namespace sf::world {
 
-const std::array<const char *, kLegs> kLegNames = {"LF", "RF", "LH", "RH"};
 const std::array<const char *, kJointsPerLeg> kJointNames = {"HAA", "HFE", "KFE"};
 
 namespace {

@@ -16,6 +16,10 @@ uint16_t sat_u16(int v) { return static_cast<uint16_t>(v < 0 ? 0 : v > 0xFFFF ? 
 
 }  // namespace
 
+// handle() and fault_mask() list the seven counters and five fault bits by field, in signal
+// order: a counter or fault bit added to the description must be added there too.
+static_assert(kFootCounters == 7 && kFootFaultNames.size() == 5, "the Heartbeat's counters / FootState's fault bits");
+
 uint8_t FootState::fault_mask() const {
   return static_cast<uint8_t>((fault_imu_sole ? 1u : 0u) | (fault_imu_shank ? 2u : 0u) | (fault_adc ? 4u : 0u) |
                               (fault_config ? 8u : 0u) | (fault_can ? 16u : 0u));

@@ -37,8 +37,8 @@ void RobotBus::handle(const CanFrame &f, LockstepTick *sync, bool *got_sync) {
     const auto m = proto::BaseStatePose::from_values(v);
     state_.base_pos_w = Eigen::Vector3d(m.position_x, m.position_y, m.position_z);
     state_.base_quat_wb = Eigen::Quaterniond(m.quat_w, m.quat_x, m.quat_y, m.quat_z).normalized();
-    tick_of_[4] = m.tick;
-    seen_mask_ |= 1u << 4;
+    tick_of_[kPoseBit] = m.tick;
+    seen_mask_ |= 1u << kPoseBit;
   } else if (f.id == proto::TorsoImu::kId) {
     const auto m = proto::TorsoImu::from_values(v);
     imu_.gyro_radps = Eigen::Vector3d(m.ang_rate_x, m.ang_rate_y, m.ang_rate_z);
@@ -53,8 +53,8 @@ void RobotBus::handle(const CanFrame &f, LockstepTick *sync, bool *got_sync) {
     const auto m = proto::BaseStateTwist::from_values(v);
     state_.base_linvel_w = Eigen::Vector3d(m.lin_vel_x, m.lin_vel_y, m.lin_vel_z);
     state_.base_angvel_b = Eigen::Vector3d(m.ang_vel_x, m.ang_vel_y, m.ang_vel_z);
-    tick_of_[5] = m.tick;
-    seen_mask_ |= 1u << 5;
+    tick_of_[kTwistBit] = m.tick;
+    seen_mask_ |= 1u << kTwistBit;
   } else {
     const auto m = proto::JointState::from_values(v);
     const size_t leg = static_cast<size_t>(proto::foot_leg(proto::id_node(f.id)));
@@ -101,17 +101,18 @@ int RobotBus::drain() {
 }
 
 bool RobotBus::state_complete(uint32_t tick) const {
-  const uint32_t need = 0x0Fu | (1u << kImuBit) | (base_state_seen() ? kBaseMask : 0u);
+  const uint32_t need = kJointMask | (1u << kImuBit) | (base_state_seen() ? kBaseMask : 0u);
   if ((seen_mask_ & need) != need) return false;
   for (size_t k = 0; k < tick_of_.size(); ++k)
     if ((need & (1u << k)) && tick_of_[k] != tick) return false;
   return true;
 }
 
-namespace {
-constexpr std::array<const char *, 7> kStateFrameNames{
-    "JointState_LF", "JointState_RF", "JointState_LH", "JointState_RH", "BaseStatePose", "BaseStateTwist", "TorsoImu"};
-}  // namespace
+const char *RobotBus::state_frame_name(size_t slot) {
+  if (slot < static_cast<size_t>(kNumLegs)) return proto::JointState::kFootNames[slot];
+  if (slot == kPoseBit) return proto::BaseStatePose::kName;
+  return slot == kTwistBit ? proto::BaseStateTwist::kName : proto::TorsoImu::kName;
+}
 
 uint32_t RobotBus::age_ticks(uint32_t tick, size_t first, size_t last, const char **oldest) const {
   uint32_t age = 0;
@@ -123,7 +124,7 @@ uint32_t RobotBus::age_ticks(uint32_t tick, size_t first, size_t last, const cha
       worst = k;
     }
   }
-  if (oldest) *oldest = kStateFrameNames[worst];
+  if (oldest) *oldest = state_frame_name(worst);
   return age;
 }
 

@@ -332,7 +332,7 @@ bool Footd::robot_state_usable(uint32_t tick) {
     base_age = robot_.base_state_age_ticks(tick, &base_oldest);
   } else {
     base_age = robot_.torso_imu_age_ticks(tick);
-    base_oldest = "TorsoImu";
+    base_oldest = proto::TorsoImu::kName;
   }
   const uint32_t base_limit = from_bus ? cfg_.base_state_max_age_ticks : cfg_.estimation.imu_max_age_ticks;
   if (joint_age > 0 || base_age > 0) ++health_.incomplete_state_ticks;

@@ -247,6 +247,7 @@ class Message:
 class TimeSync(Message):
     """Host time base, broadcast; feet stamp samples with it."""
     host_time_us: int = 0
+    NAME = 'TimeSync'
     ID = 0x01F
     BYTES = 16
     RATE_HZ = 100  # nominal; 0 = on event
@@ -288,6 +289,8 @@ class FootState(Message):
     fault_config: bool = False
     fault_can: bool = False
     adc_samples: int = 0
+    NAME = 'FootState'
+    FOOT_NAMES = ('FootState_LF', 'FootState_RF', 'FootState_LH', 'FootState_RH',)  # leg order
     TYPE = MsgType.FootState
     BYTES = 48
     RATE_HZ = 400  # nominal; 0 = on event
@@ -307,6 +310,7 @@ class ContactHint(Message):
     hint_rf: Hint = Hint.NONE
     hint_lh: Hint = Hint.NONE
     hint_rh: Hint = Hint.NONE
+    NAME = 'ContactHint'
     ID = 0x03F
     BYTES = 8
     RATE_HZ = 400  # nominal; 0 = on event
@@ -333,6 +337,8 @@ class RawImu(Message):
     shank_gyro_z: float = 0.0
     sole_temp: float = 0.0
     shank_temp: float = 0.0
+    NAME = 'RawImu'
+    FOOT_NAMES = ('RawImu_LF', 'RawImu_RF', 'RawImu_LH', 'RawImu_RH',)  # leg order
     TYPE = MsgType.RawImu
     BYTES = 48
     RATE_HZ = 1000  # nominal; 0 = on event
@@ -356,6 +362,8 @@ class RawAdc(Message):
     bridge4: int = 0
     bridge5: int = 0
     adc_status: int = 0
+    NAME = 'RawAdc'
+    FOOT_NAMES = ('RawAdc_LF', 'RawAdc_RF', 'RawAdc_LH', 'RawAdc_RH',)  # leg order
     TYPE = MsgType.RawAdc
     BYTES = 32
     RATE_HZ = 400  # nominal; 0 = on event
@@ -398,6 +406,8 @@ class Heartbeat(Message):
     last_command_status: CommandStatus = CommandStatus.OK
     commands_refused: int = 0
     config_page_b: bool = False
+    NAME = 'Heartbeat'
+    FOOT_NAMES = ('Heartbeat_LF', 'Heartbeat_RF', 'Heartbeat_LH', 'Heartbeat_RH',)  # leg order
     TYPE = MsgType.Heartbeat
     BYTES = 48
     RATE_HZ = 10  # nominal; 0 = on event
@@ -417,6 +427,8 @@ class FootCommand(Message):
     mode: FootMode = FootMode.IDLE
     state_rate_hz: int = 0
     raw_rate_hz: int = 0
+    NAME = 'FootCommand'
+    FOOT_NAMES = ('FootCommand_LF', 'FootCommand_RF', 'FootCommand_LH', 'FootCommand_RH',)  # leg order
     TYPE = MsgType.FootCommand
     BYTES = 16
     RATE_HZ = 0  # nominal; 0 = on event
@@ -435,6 +447,8 @@ class ParamRequest(Message):
     op: ParamOp = ParamOp.GET
     param_id: int = 0
     value: float = 0.0
+    NAME = 'ParamRequest'
+    FOOT_NAMES = ('ParamRequest_LF', 'ParamRequest_RF', 'ParamRequest_LH', 'ParamRequest_RH',)  # leg order
     TYPE = MsgType.ParamRequest
     BYTES = 16
     RATE_HZ = 0  # nominal; 0 = on event
@@ -454,6 +468,8 @@ class ParamReply(Message):
     param_id: int = 0
     value: float = 0.0
     status: ParamStatus = ParamStatus.OK
+    NAME = 'ParamReply'
+    FOOT_NAMES = ('ParamReply_LF', 'ParamReply_RF', 'ParamReply_LH', 'ParamReply_RH',)  # leg order
     TYPE = MsgType.ParamReply
     BYTES = 16
     RATE_HZ = 0  # nominal; 0 = on event
@@ -473,6 +489,8 @@ class FwUpdateControl(Message):
     image_size: int = 0
     image_crc32: int = 0
     allow_downgrade: bool = False
+    NAME = 'FwUpdateControl'
+    FOOT_NAMES = ('FwUpdateControl_LF', 'FwUpdateControl_RF', 'FwUpdateControl_LH', 'FwUpdateControl_RH',)  # leg order
     TYPE = MsgType.FwUpdateControl
     BYTES = 16
     RATE_HZ = 0  # nominal; 0 = on event
@@ -496,6 +514,8 @@ class FwUpdateData(Message):
     data3: int = 0
     data4: int = 0
     data5: int = 0
+    NAME = 'FwUpdateData'
+    FOOT_NAMES = ('FwUpdateData_LF', 'FwUpdateData_RF', 'FwUpdateData_LH', 'FwUpdateData_RH',)  # leg order
     TYPE = MsgType.FwUpdateData
     BYTES = 64
     RATE_HZ = 0  # nominal; 0 = on event
@@ -514,6 +534,8 @@ class FwUpdateStatus(Message):
     state: FwState = FwState.IDLE
     next_offset: int = 0
     error: FwError = FwError.NONE
+    NAME = 'FwUpdateStatus'
+    FOOT_NAMES = ('FwUpdateStatus_LF', 'FwUpdateStatus_RF', 'FwUpdateStatus_LH', 'FwUpdateStatus_RH',)  # leg order
     TYPE = MsgType.FwUpdateStatus
     BYTES = 16
     RATE_HZ = 0  # nominal; 0 = on event
@@ -531,6 +553,7 @@ class LockstepSync(Message):
     """Bench -> host: all state frames of this control tick are out; compute."""
     tick: int = 0
     sim_time_us: int = 0
+    NAME = 'LockstepSync'
     ID = 0x200
     BYTES = 16
     RATE_HZ = 400  # nominal; 0 = on event
@@ -543,6 +566,7 @@ class LockstepSync(Message):
 class LockstepDone(Message):
     """Host -> bench: commands for Tick sent."""
     tick: int = 0
+    NAME = 'LockstepDone'
     ID = 0x201
     BYTES = 8
     RATE_HZ = 400  # nominal; 0 = on event
@@ -556,6 +580,7 @@ class LockstepEnd(Message):
     """Bench -> host: the run is over (sent once, after the last tick, before the bench closes its buses)."""
     tick: int = 0
     reason: EndReason = EndReason.COMPLETE
+    NAME = 'LockstepEnd'
     ID = 0x202
     BYTES = 8
     RATE_HZ = 0  # nominal; 0 = on event
@@ -572,6 +597,8 @@ class JointTorqueCmd(Message):
     torque_hfe: float = 0.0
     torque_kfe: float = 0.0
     mode: JointMode = JointMode.TORQUE
+    NAME = 'JointTorqueCmd'
+    FOOT_NAMES = ('JointTorqueCmd_LF', 'JointTorqueCmd_RF', 'JointTorqueCmd_LH', 'JointTorqueCmd_RH',)  # leg order
     TYPE = MsgType.JointTorqueCmd
     BYTES = 16
     RATE_HZ = 400  # nominal; 0 = on event
@@ -597,6 +624,8 @@ class JointState(Message):
     torque_haa: float = 0.0
     torque_hfe: float = 0.0
     torque_kfe: float = 0.0
+    NAME = 'JointState'
+    FOOT_NAMES = ('JointState_LF', 'JointState_RF', 'JointState_LH', 'JointState_RH',)  # leg order
     TYPE = MsgType.JointState
     BYTES = 32
     RATE_HZ = 400  # nominal; 0 = on event
@@ -620,6 +649,7 @@ class BaseStatePose(Message):
     quat_x: float = 0.0
     quat_y: float = 0.0
     quat_z: float = 0.0
+    NAME = 'BaseStatePose'
     ID = 0x230
     BYTES = 32
     RATE_HZ = 400  # nominal; 0 = on event
@@ -638,6 +668,7 @@ class BaseStateTwist(Message):
     ang_vel_x: float = 0.0
     ang_vel_y: float = 0.0
     ang_vel_z: float = 0.0
+    NAME = 'BaseStateTwist'
     ID = 0x231
     BYTES = 24
     RATE_HZ = 400  # nominal; 0 = on event
@@ -659,6 +690,7 @@ class TorsoImu(Message):
     saturated_gyro: bool = False
     saturated_accel: bool = False
     device_error: bool = False
+    NAME = 'TorsoImu'
     ID = 0x232
     BYTES = 32
     RATE_HZ = 400  # nominal; 0 = on event

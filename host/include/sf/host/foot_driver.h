@@ -22,7 +22,16 @@ namespace sf::host {
 using FootContact = proto::Contact;
 using ContactHintValue = proto::Hint;
 using FootMode = proto::FootMode;
-static_assert(kNumLegs == proto::kNumFeet, "one foot per leg, node = leg + 1");
+
+// The foot's health counters: the Heartbeat's signals ImuSoleFaults .. Reinits, in signal order
+// (FootState::counters); the fault bits: the FootState message's Fault_ImuSole .. Fault_Can (fault_mask()).
+inline constexpr auto kFootCounterNames =
+    proto::signal_names<proto::Heartbeat, proto::signal_index<proto::Heartbeat>("ImuSoleFaults"),
+                        proto::signal_index<proto::Heartbeat>("Reinits") + 1>();
+inline constexpr auto kFootFaultNames =
+    proto::signal_names<proto::FootState, proto::signal_index<proto::FootState>("Fault_ImuSole"),
+                        proto::signal_index<proto::FootState>("Fault_Can") + 1>();
+inline constexpr size_t kFootCounters = kFootCounterNames.size();
 
 struct FootState {
   // From the last accepted FootState frame.
@@ -56,7 +65,7 @@ struct FootState {
   uint32_t uptime_ms = 0;
   uint16_t state_rate_hz = 0;
   // The foot's own counters (since its boot or its last ClearFaults), in kFootCounterNames order.
-  std::array<uint16_t, 7> counters{};
+  std::array<uint16_t, kFootCounters> counters{};
   bool config_valid = false;
   uint64_t heartbeats = 0;
   // From the last ParamReply.
@@ -75,14 +84,6 @@ struct FootState {
   }
   uint8_t fault_mask() const;  // bit k = kFootFaultNames[k]
 };
-
-// Heartbeat counter signals, in FootState::counters order.
-inline constexpr std::array<const char *, 7> kFootCounterNames{
-    "ImuSoleFaults", "ImuShankFaults", "AdcCrcErrors", "AdcStatusErrors", "CanRxLost", "CanTxDropped", "Reinits"};
-
-// Names of the FootState fault bits, in fault_mask() bit order.
-inline constexpr std::array<const char *, 5> kFootFaultNames{"Fault_ImuSole", "Fault_ImuShank", "Fault_Adc",
-                                                             "Fault_Config", "Fault_Can"};
 
 struct FootDriverSettings {
   // Three missed 400 Hz frames (the feet's 1 kHz ticks space them 2 or 3 ms apart): a silent

@@ -79,8 +79,8 @@ class FootSupervisor {
     uint64_t heartbeats = 0;
     uint32_t uptime_ms = 0;
     bool mode_wrong = false;
-    std::array<uint16_t, 7> counters{};    // at the last Heartbeat
-    std::array<uint32_t, 7> unreported{};  // increases not yet reported
+    std::array<uint16_t, kFootCounters> counters{};    // at the last Heartbeat
+    std::array<uint32_t, kFootCounters> unreported{};  // increases not yet reported
     uint64_t last_counters_us = 0;
     char mode_reason[64] = {};
     bool commanded = false;

@@ -72,13 +72,17 @@ class RobotBus {
  private:
   void handle(const CanFrame &f, LockstepTick *sync, bool *got_sync);
   uint32_t age_ticks(uint32_t tick, size_t first, size_t last, const char **oldest) const;
+  static const char *state_frame_name(size_t slot);  // its DBC name: a log label
 
   CanLink &link_;
   FrameDecoder decoder_;
   FrameEncoder encoder_;
   RobotState state_;
-  static constexpr uint32_t kBaseMask = 0x30u, kImuBit = 6;
-  std::array<uint32_t, 7> tick_of_{};  // last tick per state frame: 4 joints, pose, twist, IMU
+  // One slot per state frame: the legs' JointStates (slot = leg), BaseStatePose, BaseStateTwist,
+  // TorsoImu; bit k of seen_mask_ says slot k was received.
+  static constexpr uint32_t kPoseBit = kNumLegs, kTwistBit = kNumLegs + 1, kImuBit = kNumLegs + 2;
+  static constexpr uint32_t kJointMask = (1u << kNumLegs) - 1u, kBaseMask = (1u << kPoseBit) | (1u << kTwistBit);
+  std::array<uint32_t, kImuBit + 1> tick_of_{};  // last tick per state frame
   uint32_t seen_mask_ = 0;
   TorsoImuReading imu_;
   uint32_t imu_new_ = 0;

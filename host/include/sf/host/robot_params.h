@@ -8,13 +8,15 @@
 #include <stdexcept>
 #include <string>
 
+#include "sf/protocol.hpp"
+
 namespace sf::host {
 
-constexpr int kNumLegs = 4;
+// Canonical leg order everywhere in the host: the protocol's feet (leg k is node k + 1).
+constexpr int kNumLegs = proto::kNumFeet;
 constexpr int kJointsPerLeg = 3;
 constexpr int kNumJoints = kNumLegs * kJointsPerLeg;
-// Canonical leg order everywhere in the host: the protocol's node order.
-constexpr std::array<const char *, kNumLegs> kLegNames = {"LF", "RF", "LH", "RH"};
+inline constexpr const std::array<const char *, kNumLegs> &kLegNames = proto::kFeetNames;
 constexpr std::array<const char *, kJointsPerLeg> kJointNames = {"HAA", "HFE", "KFE"};
 
 struct RobotParams {

@@ -112,6 +112,62 @@
 #define SF_TORSO_IMU_BYTES 32u
 #define SF_TORSO_IMU_RATE_HZ 400u
 
+/* Names: a type's DBC name (a per-foot type's instances append _<foot>) and its signal
+ * names in DBC order, the value array of sf_frame_decode() (with the two E2E signals), as an
+ * initializer: static const char *const names[] = SF_<TYPE>_SIGNAL_NAMES; */
+#define SF_TIME_SYNC_NAME "TimeSync"
+#define SF_TIME_SYNC_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "HostTime_us"}
+#define SF_FOOT_STATE_NAME "FootState"
+#define SF_FOOT_STATE_FOOT_NAMES {"FootState_LF", "FootState_RF", "FootState_LH", "FootState_RH"}
+#define SF_FOOT_STATE_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "SampleTime_us", "SoleQuat_W", "SoleQuat_X", "SoleQuat_Y", "SoleQuat_Z", "ShankQuat_W", "ShankQuat_X", "ShankQuat_Y", "ShankQuat_Z", "Force_X", "Force_Y", "Force_Z", "Torque_X", "Torque_Y", "Torque_Z", "Contact", "ContactHint", "OrientationValid", "ShankValid", "WrenchValid", "AccelAccepted", "Saturated_Fxy", "Saturated_Fz", "Saturated_Torque", "Fault_ImuSole", "Fault_ImuShank", "Fault_Adc", "Fault_Config", "Fault_Can", "AdcSamples"}
+#define SF_CONTACT_HINT_NAME "ContactHint"
+#define SF_CONTACT_HINT_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Hint_LF", "Hint_RF", "Hint_LH", "Hint_RH"}
+#define SF_RAW_IMU_NAME "RawImu"
+#define SF_RAW_IMU_FOOT_NAMES {"RawImu_LF", "RawImu_RF", "RawImu_LH", "RawImu_RH"}
+#define SF_RAW_IMU_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "SampleTime_us", "SoleAccel_X", "SoleAccel_Y", "SoleAccel_Z", "ShankAccel_X", "ShankAccel_Y", "ShankAccel_Z", "SoleGyro_X", "SoleGyro_Y", "SoleGyro_Z", "ShankGyro_X", "ShankGyro_Y", "ShankGyro_Z", "SoleTemp", "ShankTemp"}
+#define SF_RAW_ADC_NAME "RawAdc"
+#define SF_RAW_ADC_FOOT_NAMES {"RawAdc_LF", "RawAdc_RF", "RawAdc_LH", "RawAdc_RH"}
+#define SF_RAW_ADC_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "SampleTime_us", "Bridge0", "Bridge1", "Bridge2", "Bridge3", "Bridge4", "Bridge5", "AdcStatus"}
+#define SF_HEARTBEAT_NAME "Heartbeat"
+#define SF_HEARTBEAT_FOOT_NAMES {"Heartbeat_LF", "Heartbeat_RF", "Heartbeat_LH", "Heartbeat_RH"}
+#define SF_HEARTBEAT_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "FwVersionMajor", "FwVersionMinor", "FwVersionPatch", "NodeId", "Mode", "Uptime_ms", "TickCyclesMean", "TickCyclesMax", "ImuSoleFaults", "ImuShankFaults", "AdcCrcErrors", "AdcStatusErrors", "CanRxLost", "CanTxDropped", "Reinits", "Reboots", "ConfigValid", "ImuSoleOk", "ImuShankOk", "AdcOk", "StateRate_hz", "BuildId", "ImagePhase", "LastCommand", "LastCommandStatus", "CommandsRefused", "ConfigPageB"}
+#define SF_FOOT_COMMAND_NAME "FootCommand"
+#define SF_FOOT_COMMAND_FOOT_NAMES {"FootCommand_LF", "FootCommand_RF", "FootCommand_LH", "FootCommand_RH"}
+#define SF_FOOT_COMMAND_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Command", "Mode", "StateRate_hz", "RawRate_hz"}
+#define SF_PARAM_REQUEST_NAME "ParamRequest"
+#define SF_PARAM_REQUEST_FOOT_NAMES {"ParamRequest_LF", "ParamRequest_RF", "ParamRequest_LH", "ParamRequest_RH"}
+#define SF_PARAM_REQUEST_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Op", "ParamId", "Value"}
+#define SF_PARAM_REPLY_NAME "ParamReply"
+#define SF_PARAM_REPLY_FOOT_NAMES {"ParamReply_LF", "ParamReply_RF", "ParamReply_LH", "ParamReply_RH"}
+#define SF_PARAM_REPLY_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Op", "ParamId", "Value", "Status"}
+#define SF_FW_UPDATE_CONTROL_NAME "FwUpdateControl"
+#define SF_FW_UPDATE_CONTROL_FOOT_NAMES {"FwUpdateControl_LF", "FwUpdateControl_RF", "FwUpdateControl_LH", "FwUpdateControl_RH"}
+#define SF_FW_UPDATE_CONTROL_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Op", "ImageSize", "ImageCrc32", "AllowDowngrade"}
+#define SF_FW_UPDATE_DATA_NAME "FwUpdateData"
+#define SF_FW_UPDATE_DATA_FOOT_NAMES {"FwUpdateData_LF", "FwUpdateData_RF", "FwUpdateData_LH", "FwUpdateData_RH"}
+#define SF_FW_UPDATE_DATA_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Offset", "Length", "Data0", "Data1", "Data2", "Data3", "Data4", "Data5"}
+#define SF_FW_UPDATE_STATUS_NAME "FwUpdateStatus"
+#define SF_FW_UPDATE_STATUS_FOOT_NAMES {"FwUpdateStatus_LF", "FwUpdateStatus_RF", "FwUpdateStatus_LH", "FwUpdateStatus_RH"}
+#define SF_FW_UPDATE_STATUS_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "State", "NextOffset", "Error"}
+#define SF_LOCKSTEP_SYNC_NAME "LockstepSync"
+#define SF_LOCKSTEP_SYNC_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Tick", "SimTime_us"}
+#define SF_LOCKSTEP_DONE_NAME "LockstepDone"
+#define SF_LOCKSTEP_DONE_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Tick"}
+#define SF_LOCKSTEP_END_NAME "LockstepEnd"
+#define SF_LOCKSTEP_END_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Tick", "Reason"}
+#define SF_JOINT_TORQUE_CMD_NAME "JointTorqueCmd"
+#define SF_JOINT_TORQUE_CMD_FOOT_NAMES {"JointTorqueCmd_LF", "JointTorqueCmd_RF", "JointTorqueCmd_LH", "JointTorqueCmd_RH"}
+#define SF_JOINT_TORQUE_CMD_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Tick", "Torque_HAA", "Torque_HFE", "Torque_KFE", "Mode"}
+#define SF_JOINT_STATE_NAME "JointState"
+#define SF_JOINT_STATE_FOOT_NAMES {"JointState_LF", "JointState_RF", "JointState_LH", "JointState_RH"}
+#define SF_JOINT_STATE_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Tick", "Position_HAA", "Position_HFE", "Position_KFE", "Velocity_HAA", "Velocity_HFE", "Velocity_KFE", "Torque_HAA", "Torque_HFE", "Torque_KFE"}
+#define SF_BASE_STATE_POSE_NAME "BaseStatePose"
+#define SF_BASE_STATE_POSE_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Tick", "Position_X", "Position_Y", "Position_Z", "Quat_W", "Quat_X", "Quat_Y", "Quat_Z"}
+#define SF_BASE_STATE_TWIST_NAME "BaseStateTwist"
+#define SF_BASE_STATE_TWIST_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Tick", "LinVel_X", "LinVel_Y", "LinVel_Z", "AngVel_X", "AngVel_Y", "AngVel_Z"}
+#define SF_TORSO_IMU_NAME "TorsoImu"
+#define SF_TORSO_IMU_SIGNAL_NAMES {"E2eCounter", "E2eCrc", "Tick", "AngRate_X", "AngRate_Y", "AngRate_Z", "SpecForce_X", "SpecForce_Y", "SpecForce_Z", "Saturated_Gyro", "Saturated_Accel", "DeviceError"}
+
 /* Choices (the DBC's value tables). */
 typedef enum {
     SF_CONTACT_SWING = 0,

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 
 #include "sf/can_frame.hpp"
 
@@ -182,10 +183,13 @@ inline constexpr int kJointModeMax = 1;
 
 // TimeSync: Host time base, broadcast; feet stamp samples with it.
 struct TimeSync {
+  static constexpr const char* kName = "TimeSync";
   static constexpr uint32_t kId = 0x01F;
   static constexpr int kBytes = 16;
   static constexpr int kRateHz = 100;
   static constexpr int kSignals = 3;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "HostTime_us"};
   uint64_t host_time_us{};  // us
 
   // From the physical values of sf_frame_decode() (DBC order).
@@ -202,11 +206,16 @@ struct TimeSync {
 
 // FootState: Foot state at 400 Hz: filtered orientations, calibrated wrench at the ankle centre, contact, validity and faults.
 struct FootState {
+  static constexpr const char* kName = "FootState";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"FootState_LF", "FootState_RF", "FootState_LH", "FootState_RH"};
   static constexpr uint32_t kType = 0x02;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 48;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 32;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "SampleTime_us", "SoleQuat_W", "SoleQuat_X", "SoleQuat_Y", "SoleQuat_Z", "ShankQuat_W", "ShankQuat_X", "ShankQuat_Y", "ShankQuat_Z", "Force_X", "Force_Y", "Force_Z", "Torque_X", "Torque_Y", "Torque_Z", "Contact", "ContactHint", "OrientationValid", "ShankValid", "WrenchValid", "AccelAccepted", "Saturated_Fxy", "Saturated_Fz", "Saturated_Torque", "Fault_ImuSole", "Fault_ImuShank", "Fault_Adc", "Fault_Config", "Fault_Can", "AdcSamples"};
   static constexpr double kSoleQuatWScale = 3.051850947599719e-05, kSoleQuatWMin = -1.0, kSoleQuatWMax = 1.0;
   static constexpr double kSoleQuatXScale = 3.051850947599719e-05, kSoleQuatXMin = -1.0, kSoleQuatXMax = 1.0;
   static constexpr double kSoleQuatYScale = 3.051850947599719e-05, kSoleQuatYMin = -1.0, kSoleQuatYMax = 1.0;
@@ -324,10 +333,13 @@ struct FootState {
 
 // ContactHint: Stance/swing hint from the gait schedule, broadcast.
 struct ContactHint {
+  static constexpr const char* kName = "ContactHint";
   static constexpr uint32_t kId = 0x03F;
   static constexpr int kBytes = 8;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 6;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Hint_LF", "Hint_RF", "Hint_LH", "Hint_RH"};
   Hint hint_lf{};
   Hint hint_rf{};
   Hint hint_lh{};
@@ -353,11 +365,16 @@ struct ContactHint {
 
 // RawImu: Raw IMU samples of both MPU-9250s (diagnostics, on request up to 1 kHz).
 struct RawImu {
+  static constexpr const char* kName = "RawImu";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"RawImu_LF", "RawImu_RF", "RawImu_LH", "RawImu_RH"};
   static constexpr uint32_t kType = 0x04;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 48;
   static constexpr int kRateHz = 1000;
   static constexpr int kSignals = 17;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "SampleTime_us", "SoleAccel_X", "SoleAccel_Y", "SoleAccel_Z", "ShankAccel_X", "ShankAccel_Y", "ShankAccel_Z", "SoleGyro_X", "SoleGyro_Y", "SoleGyro_Z", "ShankGyro_X", "ShankGyro_Y", "ShankGyro_Z", "SoleTemp", "ShankTemp"};
   static constexpr double kSoleAccelXScale = 0.0047884033203125, kSoleAccelXMin = -156.9064, kSoleAccelXMax = 156.9016115966797;
   static constexpr double kSoleAccelYScale = 0.0047884033203125, kSoleAccelYMin = -156.9064, kSoleAccelYMax = 156.9016115966797;
   static constexpr double kSoleAccelZScale = 0.0047884033203125, kSoleAccelZMin = -156.9064, kSoleAccelZMax = 156.9016115966797;
@@ -430,11 +447,16 @@ struct RawImu {
 
 // RawAdc: Raw ADS131M06 bridge codes and status word (diagnostics, on request).
 struct RawAdc {
+  static constexpr const char* kName = "RawAdc";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"RawAdc_LF", "RawAdc_RF", "RawAdc_LH", "RawAdc_RH"};
   static constexpr uint32_t kType = 0x05;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 32;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 10;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "SampleTime_us", "Bridge0", "Bridge1", "Bridge2", "Bridge3", "Bridge4", "Bridge5", "AdcStatus"};
   uint32_t sample_time_us{};  // us
   uint32_t bridge0{};  // LSB
   uint32_t bridge1{};  // LSB
@@ -472,11 +494,16 @@ struct RawAdc {
 
 // Heartbeat: Status at 10 Hz: version, uptime, loop timing, health counters.
 struct Heartbeat {
+  static constexpr const char* kName = "Heartbeat";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"Heartbeat_LF", "Heartbeat_RF", "Heartbeat_LH", "Heartbeat_RH"};
   static constexpr uint32_t kType = 0x06;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 48;
   static constexpr int kRateHz = 10;
   static constexpr int kSignals = 29;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "FwVersionMajor", "FwVersionMinor", "FwVersionPatch", "NodeId", "Mode", "Uptime_ms", "TickCyclesMean", "TickCyclesMax", "ImuSoleFaults", "ImuShankFaults", "AdcCrcErrors", "AdcStatusErrors", "CanRxLost", "CanTxDropped", "Reinits", "Reboots", "ConfigValid", "ImuSoleOk", "ImuShankOk", "AdcOk", "StateRate_hz", "BuildId", "ImagePhase", "LastCommand", "LastCommandStatus", "CommandsRefused", "ConfigPageB"};
   uint8_t fw_version_major{};
   uint8_t fw_version_minor{};
   uint8_t fw_version_patch{};
@@ -571,12 +598,17 @@ struct Heartbeat {
 
 // FootCommand: Command to one foot (node ID) or all (0x07F).
 struct FootCommand {
+  static constexpr const char* kName = "FootCommand";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"FootCommand_LF", "FootCommand_RF", "FootCommand_LH", "FootCommand_RH"};
   static constexpr uint32_t kType = 0x07;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr uint32_t kIdAll = can_id(kType, kNodeAll);
   static constexpr int kBytes = 16;
   static constexpr int kRateHz = 0;
   static constexpr int kSignals = 6;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Command", "Mode", "StateRate_hz", "RawRate_hz"};
   Command command{};
   FootMode mode{};
   uint16_t state_rate_hz{};  // Hz
@@ -602,11 +634,16 @@ struct FootCommand {
 
 // ParamRequest: Parameter get/set/save.
 struct ParamRequest {
+  static constexpr const char* kName = "ParamRequest";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"ParamRequest_LF", "ParamRequest_RF", "ParamRequest_LH", "ParamRequest_RH"};
   static constexpr uint32_t kType = 0x08;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 16;
   static constexpr int kRateHz = 0;
   static constexpr int kSignals = 5;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Op", "ParamId", "Value"};
   ParamOp op{};
   uint16_t param_id{};
   double value{};
@@ -629,11 +666,16 @@ struct ParamRequest {
 
 // ParamReply: Reply to ParamRequest.
 struct ParamReply {
+  static constexpr const char* kName = "ParamReply";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"ParamReply_LF", "ParamReply_RF", "ParamReply_LH", "ParamReply_RH"};
   static constexpr uint32_t kType = 0x09;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 16;
   static constexpr int kRateHz = 0;
   static constexpr int kSignals = 6;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Op", "ParamId", "Value", "Status"};
   ParamOp op{};
   uint16_t param_id{};
   double value{};
@@ -659,11 +701,16 @@ struct ParamReply {
 
 // FwUpdateControl: Firmware update: begin (erase staging in the background), commit (verify CRC-32 and the image descriptor), abort, install (journal the request and reboot into the bootloader), confirm (keep the new image).
 struct FwUpdateControl {
+  static constexpr const char* kName = "FwUpdateControl";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"FwUpdateControl_LF", "FwUpdateControl_RF", "FwUpdateControl_LH", "FwUpdateControl_RH"};
   static constexpr uint32_t kType = 0x0A;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 16;
   static constexpr int kRateHz = 0;
   static constexpr int kSignals = 6;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Op", "ImageSize", "ImageCrc32", "AllowDowngrade"};
   FwOp op{};
   uint32_t image_size{};  // B
   uint32_t image_crc32{};
@@ -689,11 +736,16 @@ struct FwUpdateControl {
 
 // FwUpdateData: Firmware update data chunk of up to 48 bytes at Offset.
 struct FwUpdateData {
+  static constexpr const char* kName = "FwUpdateData";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"FwUpdateData_LF", "FwUpdateData_RF", "FwUpdateData_LH", "FwUpdateData_RH"};
   static constexpr uint32_t kType = 0x0B;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 64;
   static constexpr int kRateHz = 0;
   static constexpr int kSignals = 10;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Offset", "Length", "Data0", "Data1", "Data2", "Data3", "Data4", "Data5"};
   uint32_t offset{};  // B
   uint8_t length{};  // B
   uint64_t data0{};
@@ -731,11 +783,16 @@ struct FwUpdateData {
 
 // FwUpdateStatus: Firmware update progress.
 struct FwUpdateStatus {
+  static constexpr const char* kName = "FwUpdateStatus";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"FwUpdateStatus_LF", "FwUpdateStatus_RF", "FwUpdateStatus_LH", "FwUpdateStatus_RH"};
   static constexpr uint32_t kType = 0x0C;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 16;
   static constexpr int kRateHz = 0;
   static constexpr int kSignals = 5;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "State", "NextOffset", "Error"};
   FwState state{};
   uint32_t next_offset{};  // B
   FwError error{};
@@ -758,10 +815,13 @@ struct FwUpdateStatus {
 
 // LockstepSync: Bench -> host: all state frames of this control tick are out; compute.
 struct LockstepSync {
+  static constexpr const char* kName = "LockstepSync";
   static constexpr uint32_t kId = 0x200;
   static constexpr int kBytes = 16;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 4;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Tick", "SimTime_us"};
   uint32_t tick{};
   uint64_t sim_time_us{};  // us
 
@@ -781,10 +841,13 @@ struct LockstepSync {
 
 // LockstepDone: Host -> bench: commands for Tick sent.
 struct LockstepDone {
+  static constexpr const char* kName = "LockstepDone";
   static constexpr uint32_t kId = 0x201;
   static constexpr int kBytes = 8;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 3;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Tick"};
   uint32_t tick{};
 
   // From the physical values of sf_frame_decode() (DBC order).
@@ -801,10 +864,13 @@ struct LockstepDone {
 
 // LockstepEnd: Bench -> host: the run is over (sent once, after the last tick, before the bench closes its buses).
 struct LockstepEnd {
+  static constexpr const char* kName = "LockstepEnd";
   static constexpr uint32_t kId = 0x202;
   static constexpr int kBytes = 8;
   static constexpr int kRateHz = 0;
   static constexpr int kSignals = 4;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Tick", "Reason"};
   uint32_t tick{};
   EndReason reason{};
 
@@ -824,11 +890,16 @@ struct LockstepEnd {
 
 // JointTorqueCmd: Torque command for the <foot> leg.
 struct JointTorqueCmd {
+  static constexpr const char* kName = "JointTorqueCmd";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"JointTorqueCmd_LF", "JointTorqueCmd_RF", "JointTorqueCmd_LH", "JointTorqueCmd_RH"};
   static constexpr uint32_t kType = 0x21;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 16;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 7;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Tick", "Torque_HAA", "Torque_HFE", "Torque_KFE", "Mode"};
   static constexpr double kTorqueHaaScale = 0.01, kTorqueHaaMin = -80.0, kTorqueHaaMax = 80.0;
   static constexpr double kTorqueHfeScale = 0.01, kTorqueHfeMin = -80.0, kTorqueHfeMax = 80.0;
   static constexpr double kTorqueKfeScale = 0.01, kTorqueKfeMin = -80.0, kTorqueKfeMax = 80.0;
@@ -860,11 +931,16 @@ struct JointTorqueCmd {
 
 // JointState: Measured joint state of the <foot> leg.
 struct JointState {
+  static constexpr const char* kName = "JointState";
+  // The DBC name of each foot's instance, in leg order.
+  static constexpr std::array<const char*, kNumFeet> kFootNames = {"JointState_LF", "JointState_RF", "JointState_LH", "JointState_RH"};
   static constexpr uint32_t kType = 0x22;
   static constexpr uint32_t id(uint32_t node) { return can_id(kType, node); }
   static constexpr int kBytes = 32;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 12;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Tick", "Position_HAA", "Position_HFE", "Position_KFE", "Velocity_HAA", "Velocity_HFE", "Velocity_KFE", "Torque_HAA", "Torque_HFE", "Torque_KFE"};
   static constexpr double kPositionHaaScale = 1e-06, kPositionHaaMin = -9.42477796076938, kPositionHaaMax = 9.42477796076938;
   static constexpr double kPositionHfeScale = 1e-06, kPositionHfeMin = -9.42477796076938, kPositionHfeMax = 9.42477796076938;
   static constexpr double kPositionKfeScale = 1e-06, kPositionKfeMin = -9.42477796076938, kPositionKfeMax = 9.42477796076938;
@@ -917,10 +993,13 @@ struct JointState {
 
 // BaseStatePose: Estimated base pose in world frame W.
 struct BaseStatePose {
+  static constexpr const char* kName = "BaseStatePose";
   static constexpr uint32_t kId = 0x230;
   static constexpr int kBytes = 32;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 10;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Tick", "Position_X", "Position_Y", "Position_Z", "Quat_W", "Quat_X", "Quat_Y", "Quat_Z"};
   static constexpr double kPositionXScale = 1e-05, kPositionXMin = -20000.0, kPositionXMax = 20000.0;
   static constexpr double kPositionYScale = 1e-05, kPositionYMin = -20000.0, kPositionYMax = 20000.0;
   static constexpr double kPositionZScale = 1e-05, kPositionZMin = -20000.0, kPositionZMax = 20000.0;
@@ -965,10 +1044,13 @@ struct BaseStatePose {
 
 // BaseStateTwist: Estimated base twist: linear velocity in W, angular in base frame B.
 struct BaseStateTwist {
+  static constexpr const char* kName = "BaseStateTwist";
   static constexpr uint32_t kId = 0x231;
   static constexpr int kBytes = 24;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 9;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Tick", "LinVel_X", "LinVel_Y", "LinVel_Z", "AngVel_X", "AngVel_Y", "AngVel_Z"};
   static constexpr double kLinVelXScale = 0.001, kLinVelXMin = -32.0, kLinVelXMax = 32.0;
   static constexpr double kLinVelYScale = 0.001, kLinVelYMin = -32.0, kLinVelYMax = 32.0;
   static constexpr double kLinVelZScale = 0.001, kLinVelZMin = -32.0, kLinVelZMax = 32.0;
@@ -1009,10 +1091,13 @@ struct BaseStateTwist {
 
 // TorsoImu: Torso IMU at the URDF imu_link: angular rate and specific force, one sample per 400 Hz tick.
 struct TorsoImu {
+  static constexpr const char* kName = "TorsoImu";
   static constexpr uint32_t kId = 0x232;
   static constexpr int kBytes = 32;
   static constexpr int kRateHz = 400;
   static constexpr int kSignals = 12;  // with the two E2E signals
+  // The signal names in DBC order: the index into the value array.
+  static constexpr std::array<const char*, kSignals> kSignalNames = {"E2eCounter", "E2eCrc", "Tick", "AngRate_X", "AngRate_Y", "AngRate_Z", "SpecForce_X", "SpecForce_Y", "SpecForce_Z", "Saturated_Gyro", "Saturated_Accel", "DeviceError"};
   static constexpr double kAngRateXScale = 1e-06, kAngRateXMin = -20.0, kAngRateXMax = 20.0;
   static constexpr double kAngRateYScale = 1e-06, kAngRateYMin = -20.0, kAngRateYMax = 20.0;
   static constexpr double kAngRateZScale = 1e-06, kAngRateZMin = -20.0, kAngRateZMax = 20.0;
@@ -1059,5 +1144,34 @@ struct TorsoImu {
     v[11] = device_error ? 1.0 : 0.0;
   }
 };
+
+// Every message type, in the description's order (generic code, tests).
+using Messages = std::tuple<TimeSync, FootState, ContactHint, RawImu, RawAdc, Heartbeat, FootCommand, ParamRequest, ParamReply, FwUpdateControl, FwUpdateData, FwUpdateStatus, LockstepSync, LockstepDone, LockstepEnd, JointTorqueCmd, JointState, BaseStatePose, BaseStateTwist, TorsoImu>;
+
+namespace detail {
+constexpr bool same_name(const char* a, const char* b) {
+  while (*a != '\0' && *a == *b) ++a, ++b;
+  return *a == *b;
+}
+}  // namespace detail
+
+// The index of a signal in M::kSignalNames (the value array), or -1: a name the code refers
+// to is checked at compile time (static_assert(signal_index<M>("X") >= 0)).
+template <typename M>
+constexpr int signal_index(const char* name) {
+  for (int i = 0; i < M::kSignals; ++i)
+    if (detail::same_name(M::kSignalNames[static_cast<std::size_t>(i)], name)) return i;
+  return -1;
+}
+
+// The names of the signals First .. Last - 1 of M (a run of signals, in DBC order).
+template <typename M, int First, int Last>
+constexpr std::array<const char*, static_cast<std::size_t>(Last - First)> signal_names() {
+  static_assert(0 <= First && First < Last && Last <= M::kSignals, "a run of M's signals");
+  std::array<const char*, static_cast<std::size_t>(Last - First)> out{};
+  for (int i = First; i < Last; ++i)
+    out[static_cast<std::size_t>(i - First)] = M::kSignalNames[static_cast<std::size_t>(i)];
+  return out;
+}
 
 }  // namespace sf::proto

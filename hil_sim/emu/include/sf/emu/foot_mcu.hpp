@@ -54,8 +54,10 @@ struct GdbEndpoint {
   uint16_t port = 0;
 };
 GdbEndpoint parse_gdb_endpoint(const std::string &text);
-// Node of a foot's name: LF 1, RF 2, LH 3, RH 4; 0 for anything else.
+// Node of a foot's name (sf::proto::kFeetNames: LF is node 1, ...); 0 for anything else.
 int node_from_name(const std::string &name);
+// The feet's names for an error message: "LF, RF, LH or RH".
+std::string foot_names_text();
 enum class SpiBus { spi1_imus = 0, spi2_adc = 1 };
 
 // Bad image file, bad ELF content, or a Unicorn failure.

@@ -1,7 +1,7 @@
 // The bench's physical world: MuJoCo 2.2.2 with ANYmal C on sensorized feet (the MJCF built
 // by model/build_mjcf.py) and one terrain. Everything is addressed by name (joints
 // <LEG>_<HAA|HFE|KFE>, sites <LEG>_sole_imu, ...), never by MuJoCo index.
-// Leg order everywhere: LF, RF, LH, RH (foot bus node IDs 1..4); joint order HAA, HFE, KFE.
+// Leg order everywhere: the protocol's feet (sf::proto::kFeetNames, foot node = leg + 1); joint order HAA, HFE, KFE.
 #pragma once
 
 #include <array>
@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sf/protocol.hpp"
 #include "sf/world/terrain.hpp"
 
 struct mjModel_;
@@ -17,10 +18,12 @@ struct mjData_;
 
 namespace sf::world {
 
-constexpr int kLegs = 4;
+// The legs are the protocol's feet, in its order (leg k is foot node k + 1); the model's
+// bodies, joints and sites are named after them.
+constexpr int kLegs = sf::proto::kNumFeet;
 constexpr int kJointsPerLeg = 3;
 constexpr int kJoints = kLegs * kJointsPerLeg;
-extern const std::array<const char *, kLegs> kLegNames;            // LF RF LH RH
+inline constexpr const std::array<const char *, kLegs> &kLegNames = sf::proto::kFeetNames;
 extern const std::array<const char *, kJointsPerLeg> kJointNames;  // HAA HFE KFE
 
 using Vec3 = std::array<double, 3>;
