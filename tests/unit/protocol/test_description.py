@@ -99,3 +99,19 @@ def test_python_typed_messages_round_trip_through_the_dbc_codec():
     name, values = codec.decode(can_id, codec.encode(can_id, msg.to_signals(), counter=9))
     assert name == "FootCommand_LH" and g.FootCommand.from_signals(values) == msg
     assert g.split_id(g.FootCommand.id(g.Node.ALL)) == (g.MsgType.FootCommand, 15)
+
+
+def test_python_names_are_the_dbc_names():
+    """NAME, FOOT_NAMES (leg order) and SIGNALS of every typed message against the DBC."""
+    from sf_protocol import generated as g
+    db = cantools.database.load_file(str(ROOT / "protocol" / "foot_bus.dbc"))
+    for m in g.MESSAGES:
+        if hasattr(m, "TYPE"):
+            assert m.FOOT_NAMES == tuple(f"{m.NAME}_{foot}" for foot in g.FEET)
+            frames = [db.get_message_by_frame_id(m.id(g.Node[foot])) for foot in g.FEET]
+            assert tuple(f.name for f in frames) == m.FOOT_NAMES
+        else:
+            frames = [db.get_message_by_frame_id(m.ID)]
+            assert frames[0].name == m.NAME
+        for f in frames:
+            assert tuple(s.name for s in f.signals if not s.name.startswith("E2e")) == m.SIGNALS, f.name
