@@ -12,7 +12,7 @@
 option(SF_SANITIZE "ASan + UBSan + libFuzzer build (clang); see cmake/sanitize.cmake" OFF)
 
 set(SF_SANITIZE_TESTS
-  protocol_e2e_test protocol_robustness_test protocol_vectors_c_test protocol_vectors_cpp_test
+  protocol_e2e_test protocol_robustness_test protocol_vectors_c_test protocol_vectors_cpp_test protocol_names_test
   firmware_test_mpu9250 firmware_test_ads131m06 firmware_test_quat firmware_test_comp_filter
   firmware_test_config firmware_test_ft_sensor firmware_test_contact firmware_test_frames
   firmware_test_app
