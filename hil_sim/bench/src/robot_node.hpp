@@ -61,7 +61,7 @@ class RobotNode {
   BaseStateFrames base_state_;
   SeededGaussian gaussian_;
   std::vector<TorqueCommand> queue_;
-  std::array<bool, 4> damping_{};
+  std::array<bool, sf::world::kLegs> damping_{};  // per leg: its last JointTorqueCmd asked for damping
   int64_t last_done_ = -1;
   uint32_t tick_ = 0;
   uint64_t bad_frames_ = 0, commands_ = 0, stale_commands_ = 0;
