@@ -177,6 +177,36 @@ TEST(Swing, EndPointsApexAndContinuity) {
   EXPECT_NEAR(z_max, 0.14, 1e-9);
 }
 
+TEST(Swing, ApexIsLoweredUntilTheJointsStayWithinTheirShareOfTheDriveSpeed) {
+  SwingSettings st;  // 0.1 m apex, 60 % of the drive speed, not below 4 cm
+  // A leg whose foot moves 0.2 m/s per rad/s of each joint (a bent knee's lever, decoupled).
+  const Eigen::Matrix3d jac = 0.2 * Eigen::Matrix3d::Identity();
+  const Eigen::Vector3d limit = Eigen::Vector3d::Constant(7.5);
+  const Eigen::Vector3d p0(0.0, 0.0, 0.0), p1(0.05, 0.0, 0.0);
+  const auto peak_speed = [&](double apex_m, double T) {
+    SwingSettings s = st;
+    s.apex_m = apex_m;
+    double w = 0.0;
+    for (int k = 0; k <= 400; ++k)
+      w = std::max(w, (swing_sample(p0, p1, k / 400.0, T, s).vel / 0.2).cwiseAbs().maxCoeff());
+    return w;
+  };
+  // Slow swing: the full apex.
+  EXPECT_DOUBLE_EQ(drive_limited_apex(jac, limit, p0, p1, 0.6, st), 0.1);
+  // The default trot's 0.245 s: 0.1 m needs ~6 rad/s here (> 0.6 x 7.5), so the apex comes
+  // down until it fits.
+  const double T = 0.245;
+  const double apex = drive_limited_apex(jac, limit, p0, p1, T, st);
+  EXPECT_GT(peak_speed(0.1, T), 0.6 * 7.5);
+  EXPECT_LT(apex, 0.1);
+  EXPECT_GE(apex, st.min_apex_m);
+  EXPECT_LT(peak_speed(apex, T), 0.6 * 7.5 * 1.01);   // within the share (sampled finer here)
+  EXPECT_GT(peak_speed(apex + 0.002, T), 0.6 * 7.5);  // and no lower than needed
+  // Far too fast for any apex: the minimum; a singular leg: the minimum too.
+  EXPECT_DOUBLE_EQ(drive_limited_apex(jac, limit, p0, p1, 0.05, st), st.min_apex_m);
+  EXPECT_DOUBLE_EQ(drive_limited_apex(Eigen::Matrix3d::Zero(), limit, p0, p1, T, st), st.min_apex_m);
+}
+
 // The walking controller on the real model, fed a kinematic trot (the feet sense contact
 // exactly when the schedule says stance): contacts change with the schedule, bounds ramp.
 TEST(WalkingController, ContactSetFollowsTheTrotWithLoadRamps) {
@@ -220,6 +250,45 @@ TEST(WalkingController, ContactSetFollowsTheTrotWithLoadRamps) {
   EXPECT_EQ(w.counters().late_touchdowns, 0u);
   // The reference moved forward at the command (0.3 m/s for 2 s, within the leash).
   EXPECT_GT(w.com_xy_ref().x() - com_x0, 0.1);
+}
+
+// Early touch-downs: the feet sense the ground from 70 % of their swing on. A foot that lands
+// inside its scheduled swing stands, fully loadable, until its next scheduled swing (it was
+// unloaded at once and held at lambda_min, measured in the sewer tube).
+TEST(WalkingController, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
+  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+  model.update(model.standing_configuration(0.6, -1.2), VectorV::Zero());
+  WalkingSettings ws;
+  WalkingController w(ws, 5.0, 9.81);
+  w.start(model, 0.0);
+  const VelocityCommand cmd{0.0, 0.0, 0.0, true};
+  TrotGait ref(ws.gait);
+  ref.start(0.0);
+  std::array<double, kNumLegs> landed_t{-1.0, -1.0, -1.0, -1.0};
+  int early_checked = 0;
+  for (int k = 0; k < 800; ++k) {
+    const double t = k * kDt;
+    std::array<bool, kNumLegs> sensed{};
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      const LegSchedule s = ref.leg(leg, t);
+      sensed[leg] = !s.swing || s.phase > 0.7;
+    }
+    const WalkingOutput &o = w.update(model, cmd, sensed, t);
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      if (!o.in_contact[leg]) {
+        landed_t[leg] = -1.0;
+        continue;
+      }
+      if (landed_t[leg] < 0.0) landed_t[leg] = t;
+      const LegSchedule s = ref.leg(leg, t);
+      if (s.swing && t - landed_t[leg] > ws.load_s + kDt && k > 100) {  // landed early, loaded
+        EXPECT_DOUBLE_EQ(o.max_normal_force_n[leg], ws.full_load_n) << t << " " << leg;
+        ++early_checked;
+      }
+    }
+  }
+  EXPECT_GT(w.counters().early_touchdowns, 8u);
+  EXPECT_GT(early_checked, 50);
 }
 
 // Slip from the contact/slip estimator's p_slip: a one-tick spike is no slip; p_slip above

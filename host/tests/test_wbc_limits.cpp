@@ -71,9 +71,13 @@ TEST_F(Limits, BoundsAreClosedFormAndOnlyNearALimitBecomeRows) {
   // enough for a row; HFE/KFE (+-3 pi) and the velocities are far from theirs.
   model.update(model.standing_configuration(0.6, -1.2), VectorV::Zero());
   joint_acceleration_bounds(model, s, b);
-  EXPECT_EQ(joint_limit_rows(b, s), 2 * kNumLegs);
+  const ContactMask in_air{false, false, false, false}, standing{true, true, true, true};
+  EXPECT_EQ(joint_limit_rows(b, s, in_air), 2 * kNumLegs);
+  // Stance legs get none (their joints move with the base), a swing leg its own two.
+  EXPECT_EQ(joint_limit_rows(b, s, standing), 0);
+  EXPECT_EQ(joint_limit_rows(b, s, ContactMask{true, false, true, true}), 2);
   s.enabled = false;
-  EXPECT_EQ(joint_limit_rows(b, s), 0);
+  EXPECT_EQ(joint_limit_rows(b, s, in_air), 0);
 }
 
 // The legs in the air, each foot pulled 1 m outwards and down by the swing task (PD 400/40):

@@ -20,22 +20,16 @@ TUBE_START_X_M = -1.1  # the tube spans x in [-1.5, 1.5]
 TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0, 0.0, 0.0, 0.0, False)]
 
 
-# Known failures (issue 12 open), recorded so a change that fixes them is noticed (strict).
-# Measured (wt-walk2 notes): before the WBC's joint-limit rows, in both runs the commanded
-# torques jumped onto the +-80 Nm limits in the tick the contact set became four feet and then
-# alternated between the limits tick by tick (JointTorqueCmd in robot_bus.log).
-TUBE_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "terrain-aware rolls over (30 deg) at 7.85 s, 0.93 m into the tube; without the WBC's joint "
-    "velocity rows its joints reached 11.2 rad/s (drive limit 7.5) and it collapsed at 15.75 s, "
-    "after the stop; earlier it passed with joint_encoders.velocity_source: truth"))
+# Known failure (issue 12 open), recorded so a change that fixes it is noticed (strict).
 V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "standard controller rolls over (30 deg) at 9.48 s (4.70 s without the joint-limit rows), also "
-    "on the bench's base state and with ideal joint velocities; standing, its front feet already "
-    "slip at the cone limit on the 30 deg plank (test_footd_standing)"))
+    "standard controller rolls over (30 deg) at 4.38 s, 1.4 s into trotting (9.48 s before the "
+    "drive-aware swing apex and the stance legs' exemption from the joint-limit rows), also on the "
+    "bench's base state and with ideal joint velocities; standing, its front feet already slip at "
+    "the cone limit on the 30 deg plank (test_footd_standing)"))
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", [pytest.param("terrain_aware", marks=TUBE_FALLS), "standard"])
+@pytest.mark.parametrize("mode", ["terrain_aware", "standard"])
 def test_trots_end_to_end_through_the_sewer_tube(hil_sim, native_build, feet_images, tmp_path, mode):
     scenario = ws.scenario_text(
         "tube_trot", 17.0, "{type: sewer_tube, tube_diameter_m: 1.0, tube_length_m: 3.0, friction: 0.7}",

@@ -161,6 +161,8 @@ void parse_locomotion(Section loco, FootdConfig &c) {
   w.swing.apex_m = sw.num("apex_m", w.swing.apex_m, 0.02, 0.3);
   w.swing.liftoff_speed_mps = sw.num("liftoff_speed_mps", w.swing.liftoff_speed_mps, 0.0, 2.0);
   w.swing.touchdown_speed_mps = sw.num("touchdown_speed_mps", w.swing.touchdown_speed_mps, 0.0, 2.0);
+  w.swing.joint_speed_fraction = sw.num("joint_speed_fraction", w.swing.joint_speed_fraction, 0.1, 1.0);
+  w.swing.min_apex_m = sw.num("min_apex_m", w.swing.min_apex_m, 0.01, w.swing.apex_m);
   sw.reject_unknown();
   Section fh = loco.section("footholds");
   w.foothold.feedback_max_m = fh.num("feedback_max_m", w.foothold.feedback_max_m, 0.0, 0.5);

@@ -1,5 +1,6 @@
 #include "sf/host/swing.h"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 
@@ -53,6 +54,33 @@ SwingSample swing_sample(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, d
   out.vel.z() = dz / half;
   out.acc.z() = ddz / (half * half);
   return out;
+}
+
+double drive_limited_apex(const Eigen::Matrix3d &leg_jacobian, const Eigen::Vector3d &joint_speed_limit_radps,
+                          const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double duration_s,
+                          const SwingSettings &s) {
+  const Eigen::FullPivLU<Eigen::Matrix3d> lu(leg_jacobian);
+  if (!lu.isInvertible() || s.apex_m <= s.min_apex_m) return std::min(s.apex_m, s.min_apex_m);
+  // The largest joint speed over the swing, relative to the allowed share of each limit.
+  const auto worst = [&](double apex_m) {
+    SwingSettings st = s;
+    st.apex_m = apex_m;
+    double w = 0.0;
+    constexpr int kSamples = 24;
+    for (int k = 1; k < kSamples; ++k) {
+      const Eigen::Vector3d qd = lu.solve(swing_sample(p0, p1, k / double(kSamples), duration_s, st).vel);
+      w = std::max(w, (qd.cwiseAbs().array() / (s.joint_speed_fraction * joint_speed_limit_radps.array())).maxCoeff());
+    }
+    return w;
+  };
+  if (worst(s.apex_m) <= 1.0) return s.apex_m;
+  if (worst(s.min_apex_m) > 1.0) return s.min_apex_m;
+  double lo = s.min_apex_m, hi = s.apex_m;  // lo fits, hi does not: the speed grows with the apex
+  for (int i = 0; i < 12; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (worst(mid) <= 1.0 ? lo : hi) = mid;
+  }
+  return lo;
 }
 
 }  // namespace sf::host

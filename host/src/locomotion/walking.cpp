@@ -16,6 +16,20 @@ double wrap_pi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 double yaw_of(const Eigen::Matrix3d &r) { return std::atan2(r(1, 0), r(0, 0)); }
 
+// The foot's velocity over the leg's own joint velocities (W), and those joints' speed limits.
+Eigen::Matrix3d leg_jacobian(const RobotModel &model, int leg) {
+  Eigen::Matrix3d j;
+  for (int k = 0; k < kJointsPerLeg; ++k) j.col(k) = model.leg(leg).jac_w.col(model.joint_v_index(leg, k));
+  return j;
+}
+
+Eigen::Vector3d leg_speed_limits(const RobotModel &model, int leg) {
+  Eigen::Vector3d v;
+  for (int k = 0; k < kJointsPerLeg; ++k)
+    v(k) = model.joint_limits().velocity_radps[static_cast<size_t>(leg * kJointsPerLeg + k)];
+  return v;
+}
+
 }  // namespace
 
 const char *leg_phase_name(LegPhase p) {
@@ -162,8 +176,18 @@ void WalkingController::update_leg(int leg, const RobotModel &model, bool sensed
     case LegPhase::kStance: {
       // Unload first, and only once the other diagonal pair carries the robot (a late
       // partner postpones the step: lifting would leave it on fewer than two feet).
-      const bool lift_due = gait_.leg(leg, t_s + s_.unload_s).swing && t_s - l.touchdown_t_s > s_.load_s;
+      // The swing due is the schedule's next one: a foot that touched down early, inside its
+      // scheduled swing, stands until then (unloading it at once held it at lambda_min for
+      // its whole stance, and its diagonal partner then lifted with nothing under it).
+      const LegSchedule next = gait_.leg(leg, t_s + s_.unload_s);
+      const double next_swing_start_s = t_s + s_.unload_s - next.phase * next.duration_s;
+      const bool lift_due = next.swing && next_swing_start_s > l.touchdown_t_s && t_s - l.touchdown_t_s > s_.load_s;
       if (lift_due && l.unload_t0_s < 0.0 && others_loaded(leg, t_s)) l.unload_t0_s = t_s;
+      // An unloaded foot whose swing is no longer due (the schedule moved on) is loaded again.
+      if (l.unload_t0_s >= 0.0 && t_s - l.unload_t0_s >= s_.unload_s && !sch.swing) {
+        l.unload_t0_s = -1.0;
+        l.touchdown_t_s = t_s;  // reloaded over load_s like a touch-down
+      }
       if (l.unload_t0_s >= 0.0 && t_s - l.unload_t0_s >= s_.unload_s && sch.swing) {
         l.phase = LegPhase::kSwing;  // lift off
         l.liftoff = k.ankle_pos_w;
@@ -172,6 +196,8 @@ void WalkingController::update_leg(int leg, const RobotModel &model, bool sensed
         l.planned_end_s = t_s + std::max(sch.remaining_s, s_.min_swing_fraction * gait_.swing_duration_s());
         l.late_counted = false;
         l.target = plan_foothold(leg, model, l.planned_end_s - t_s);
+        l.apex_m = drive_limited_apex(leg_jacobian(model, leg), leg_speed_limits(model, leg), l.liftoff, l.target,
+                                      l.planned_end_s - t_s, s_.swing);
         ++counters_.steps;
       }
       break;
@@ -226,7 +252,9 @@ void WalkingController::update_leg(int leg, const RobotModel &model, bool sensed
     r.foot_acc_w[i].setZero();
   } else if (l.phase == LegPhase::kSwing) {
     const double duration = std::max(l.planned_end_s - l.liftoff_t_s, 1e-3);
-    const SwingSample sw = swing_sample(l.liftoff, l.target, (t_s - l.liftoff_t_s) / duration, duration, s_.swing);
+    SwingSettings swing = s_.swing;
+    swing.apex_m = l.apex_m;
+    const SwingSample sw = swing_sample(l.liftoff, l.target, (t_s - l.liftoff_t_s) / duration, duration, swing);
     r.foot_pos_w[i] = sw.pos;
     r.foot_vel_w[i] = sw.vel;
     r.foot_acc_w[i] = sw.acc;

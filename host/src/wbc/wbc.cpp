@@ -48,14 +48,14 @@ void WholeBodyController::build_tasks(const ContactInput &contacts, const WbcRef
   {  // priority 0
     const int bounds = finite_bounds(c, contacts.max_normal_force_n);
     joint_acceleration_bounds(m, settings_.joint_limits, joint_bounds_);
-    const int limit_rows = joint_limit_rows(joint_bounds_, settings_.joint_limits);
+    const int limit_rows = joint_limit_rows(joint_bounds_, settings_.joint_limits, c);
     TaskWriter w(hqp_.task(0), 6 + 3 * kNumLegs, 2 * kNumJoints + 5 * nc + bounds + limit_rows);
     floating_base_eom(m, w);
     contact_constraints(m, c, w, &contacts.contact_damping_per_s);
     torque_limits(m, settings_.torque_limit_nm, w);
     friction_pyramid(c, out.frames, settings_.mu, settings_.lambda_min_n, w);
     normal_force_bounds(c, out.frames, contacts.max_normal_force_n, w);
-    joint_limits(m, joint_bounds_, settings_.joint_limits, w);
+    joint_limits(m, joint_bounds_, settings_.joint_limits, c, w);
   }
   {  // priority 1
     TaskWriter w(hqp_.task(1), 6 + 3 * (kNumLegs - nc), 0);

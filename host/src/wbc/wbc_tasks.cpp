@@ -114,20 +114,23 @@ void joint_acceleration_bounds(const RobotModel &m, const JointLimitSettings &s,
   }
 }
 
-int joint_limit_rows(const JointAccelerationBounds &b, const JointLimitSettings &s) {
+int joint_limit_rows(const JointAccelerationBounds &b, const JointLimitSettings &s, const ContactMask &c) {
   if (!s.enabled) return 0;
   int n = 0;
   for (int k = 0; k < kNumJoints; ++k) {
+    if (c[static_cast<size_t>(k / kJointsPerLeg)]) continue;
     n += b.upper[static_cast<size_t>(k)] < s.inactive_above_radps2 ? 1 : 0;
     n += b.lower[static_cast<size_t>(k)] > -s.inactive_above_radps2 ? 1 : 0;
   }
   return n;
 }
 
-void joint_limits(const RobotModel &m, const JointAccelerationBounds &b, const JointLimitSettings &s, TaskWriter &w) {
+void joint_limits(const RobotModel &m, const JointAccelerationBounds &b, const JointLimitSettings &s,
+                  const ContactMask &c, TaskWriter &w) {
   if (!s.enabled) return;
   for (int k = 0; k < kNumJoints; ++k) {
     const size_t i = static_cast<size_t>(k);
+    if (c[i / kJointsPerLeg]) continue;
     const int iv = m.joint_v_index(k / kJointsPerLeg, k % kJointsPerLeg);
     if (b.upper[i] < s.inactive_above_radps2) {  // qdd_k <= upper
       w.in_d(1)(0, iv) = 1.0;

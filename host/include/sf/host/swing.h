@@ -31,11 +31,26 @@ struct SwingSettings {
   double apex_m = 0.10;
   double liftoff_speed_mps = 0.3;
   double touchdown_speed_mps = 0.15;
+  // Drive speed: a swing whose joint speeds would pass this share of the drives' limits gets
+  // a lower apex (not below min_apex_m). With the full 0.1 m in 0.25 s, the knee needed
+  // 6-7 rad/s of its 7.5 at the reference alone, so the WBC's joint-velocity bounds cut the
+  // swing task every step and the level's least squares lifted the foot with the whole body
+  // (2x the robot's weight on the stance feet, measured).
+  double joint_speed_fraction = 0.6;
+  double min_apex_m = 0.04;
 };
 
 struct SwingSample {
   Eigen::Vector3d pos, vel, acc;
 };
+
+// The highest apex (<= s.apex_m, >= s.min_apex_m) at which the swing from p0 to p1 keeps every
+// joint of the leg within joint_speed_fraction of its speed limit, the foot velocity mapped
+// to joint speeds through the leg's Jacobian at lift-off (3 x 3, foot velocity over the leg's
+// joint velocities; the base taken as still). Returns min_apex_m when even that is too fast.
+double drive_limited_apex(const Eigen::Matrix3d &leg_jacobian, const Eigen::Vector3d &joint_speed_limit_radps,
+                          const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double duration_s,
+                          const SwingSettings &s);
 
 // Sample at phase s in [0, 1] of a swing from p0 to p1 lasting duration_s.
 SwingSample swing_sample(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double s, double duration_s,

@@ -99,6 +99,7 @@ class WalkingController {
     Eigen::Vector3d foothold = Eigen::Vector3d::Zero();  // last stance point
     Eigen::Vector3d liftoff = Eigen::Vector3d::Zero();
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
+    double apex_m = 0.0;  // this swing's apex height, within the drives' speed (swing.h)
     double touchdown_t_s = -1e9;
     double planned_end_s = 0.0;  // scheduled end of the swing
     double liftoff_t_s = 0.0;

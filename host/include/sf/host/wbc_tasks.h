@@ -75,8 +75,14 @@ struct JointAccelerationBounds {
   std::array<double, kNumJoints> lower{}, upper{};  // rad/s^2, canonical order
 };
 void joint_acceleration_bounds(const RobotModel &m, const JointLimitSettings &s, JointAccelerationBounds &out);
-int joint_limit_rows(const JointAccelerationBounds &b, const JointLimitSettings &s);
-void joint_limits(const RobotModel &m, const JointAccelerationBounds &b, const JointLimitSettings &s, TaskWriter &w);
+// Rows for the legs not in contact only: a stance leg's joints move with the base and the
+// ground, so bounding their accelerations at priority 0 means braking the body within
+// velocity_horizon_s. Measured on the V planks: a stance knee slid to 11 rad/s, its row asked
+// for -350 rad/s^2 and the solution's contact forces collapsed from the robot's weight to
+// 50 N in one tick, then jumped to twice the weight.
+int joint_limit_rows(const JointAccelerationBounds &b, const JointLimitSettings &s, const ContactMask &c);
+void joint_limits(const RobotModel &m, const JointAccelerationBounds &b, const JointLimitSettings &s,
+                  const ContactMask &c, TaskWriter &w);
 // Priority 1 -------------------------------------------------------------------------------
 void com_motion(const RobotModel &m, const Eigen::Vector3d &com_acc_des_w, TaskWriter &w);
 void base_angular_motion(const RobotModel &m, const Eigen::Vector3d &angacc_des_w, TaskWriter &w);
