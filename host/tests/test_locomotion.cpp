@@ -252,6 +252,41 @@ TEST(WalkingController, ContactSetFollowsTheTrotWithLoadRamps) {
   EXPECT_GT(w.com_xy_ref().x() - com_x0, 0.1);
 }
 
+// Stand -> trot: a trot balances on its diagonals, which cross at the footholds' centre. With
+// the CoM off that centre the trot waits while the reference moves the CoM over it (a robot
+// that cannot follow starts after centre_timeout_s, counted); with the CoM there it starts at
+// once, and the footholds are planned around the CoM.
+TEST(WalkingController, ATrotStartsWithTheComOverTheFootholdsCentre) {
+  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+  VectorQ leaning = model.standing_configuration(0.6, -1.2);
+  for (int leg = 0; leg < kNumLegs; ++leg) leaning(model.joint_v_index(leg, 1) + 1) += 0.3;  // feet swung back
+  model.update(leaning, VectorV::Zero());
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) centre += model.leg(leg).ankle_pos_w.head<2>() / kNumLegs;
+  ASSERT_GT((model.com_w().head<2>() - centre).norm(), 0.05);
+  WalkingSettings ws;
+  WalkingController w(ws, 5.0, 9.81);
+  w.start(model, 0.0);
+  const VelocityCommand walk{0.0, 0.0, 0.0, true};
+  const std::array<bool, kNumLegs> all{true, true, true, true};
+  const double d0 = (w.com_xy_ref() - centre).norm();
+  double t = 0.0;
+  for (; t < ws.centre_timeout_s - 0.1; t += kDt) w.update(model, walk, all, t);
+  EXPECT_FALSE(w.walking(t));
+  EXPECT_LT((w.com_xy_ref() - centre).norm(), d0 - 0.04);  // the reference moves over the centre
+  for (; t < ws.centre_timeout_s + 0.1; t += kDt) w.update(model, walk, all, t);
+  EXPECT_TRUE(w.walking(t));
+  EXPECT_EQ(w.counters().centre_timeouts, 1u);
+
+  // Centred: the trot starts in the first tick.
+  model.update(model.standing_configuration(0.6, -1.2), VectorV::Zero());
+  WalkingController centred(ws, 5.0, 9.81);
+  centred.start(model, 0.0);
+  centred.update(model, walk, all, 0.0);
+  EXPECT_TRUE(centred.walking(0.0));
+  EXPECT_EQ(centred.counters().centre_timeouts, 0u);
+}
+
 // Early touch-downs: the feet sense the ground from 70 % of their swing on. A foot that lands
 // inside its scheduled swing stands, fully loadable, until its next scheduled swing (it was
 // unloaded at once and held at lambda_min, measured in the sewer tube).

@@ -47,12 +47,13 @@ def fig09(feet_images):
 
 
 # The standard controller's V-planks walk falls (issue 12; the strict xfail of
-# tests/hil/test_footd_terrains.py): with the WBC's joint-limit rows at 9.5 s, and its soles
-# stumble on the planks well before that (not flat: their sensed normals 27 deg off at the
-# front, median, p90 83 deg), so the feet are no better than the plane fit there, measured.
+# tests/hil/test_footd_terrains.py), 4.3 s into the trot on seed 1. Up to the fall its soles
+# lie on the planks and its feet beat the plane fit (front 0.9 against 24.4 deg, measured);
+# with an earlier WBC it stumbled first (sensed normals 27 deg off at the front) and they did
+# not, so the mark stays, not strict.
 STANDARD_STUMBLES = pytest.mark.xfail(strict=False, reason=(
-    "the standard controller's V-planks walk stumbles and falls (issue 12): its soles do not lie "
-    "on the planks, front feet median error 26.9 deg against the plane fit's 22.1 deg"))
+    "the standard controller's V-planks walk falls (issue 12); over a walk that stumbled before "
+    "the fall its front feet's median error was 26.9 deg against the plane fit's 22.1 deg"))
 MODES = [pytest.param(m, marks=STANDARD_STUMBLES) if m == "standard" else m for m in paper_walks.MODES]
 
 

@@ -18,14 +18,14 @@ from sf_paper.walk_plots import COLORS, label
 from sf_paper.walking import WALKS, foot_tracks, walk_numbers
 
 TROT_S = WALKS["tube"].trot_start_s
-# Measured (seed 1, with the WBC's joint-limit rows): the standard controller's estimator drift
-# at the end of the walk 4.7 cm (the bound below: a thin margin); terrain-aware falls at 7.84 s.
-# Before those rows: standard 3.4 cm, LF's estimated position 3.3 cm off (the common drift of
-# the base estimate); terrain-aware 3.9 cm at its fall (15.75 s). Over the window both walked
-# (3-15.75 s) terrain-aware slipped more (131 events over 1 cm, 2.7 m slid over all events,
-# against 69 and 1.6 m; to 14 s: 108 against 58) and drifted alike (3.3 against 3.1 cm at
-# 14 s): the paper's direction (fewer, smaller slips, less drift) is not seen; measured and
-# plotted, not asserted.
+# Measured (seed 1, with the stand -> trot centring, the drive-aware swing apex and the stance
+# legs' exemption from the joint-limit rows): the standard controller's estimator drift at the
+# end of the walk 2.0 cm, LF's estimated position 2.0 cm off; terrain-aware falls at 12.88 s
+# with 6.1 cm. Over the window both walked (3-12.88 s) terrain-aware slipped more (80 events
+# over 1 cm, 2.3 m slid over all events, against 28 and 0.8 m) and drifted more (6.1 against
+# 1.6 cm at 12.88 s): the paper's direction (fewer, smaller slips, less drift) is not seen;
+# measured and plotted, not asserted. (Before those changes: standard 4.7 cm at the end,
+# terrain-aware falling at 7.84 s.)
 DRIFT_BOUND_M = 0.05
 ZOOM_S = (7.0, 9.0)  # the short-period panel: 2 s of steady trotting
 

@@ -168,6 +168,10 @@ void parse_locomotion(Section loco, FootdConfig &c) {
   w.foothold.feedback_max_m = fh.num("feedback_max_m", w.foothold.feedback_max_m, 0.0, 0.5);
   w.foothold.reach_max_m = fh.num("reach_max_m", w.foothold.reach_max_m, 0.0, 0.5);
   fh.reject_unknown();
+  Section st = loco.section("start");
+  w.centre_tolerance_m = st.num("centre_tolerance_m", w.centre_tolerance_m, 0.001, 0.2);
+  w.centre_timeout_s = st.num("centre_timeout_s", w.centre_timeout_s, 0.0, 10.0);
+  st.reject_unknown();
   Section att = loco.section("attitude");
   w.attitude_tau_s = att.num("tau_s", w.attitude_tau_s, 0.01, 10.0);
   w.max_tilt_rad = att.num("max_tilt_rad", w.max_tilt_rad, 0.0, 0.6);

@@ -60,7 +60,8 @@ void WalkingController::start(const RobotModel &model, const WbcReference &stand
   }
   const Eigen::Matrix2d r_yaw_t = rot2(yaw_).transpose();
   stand_offset_b_ = r_yaw_t * (com_xy_ - centre);
-  for (Leg &l : legs_) l.nominal_b = r_yaw_t * (l.foothold.head<2>() - com_xy_);
+  for (Leg &l : legs_) l.nominal_b = r_yaw_t * (l.foothold.head<2>() - centre);
+  walk_requested_s_ = -1.0;
   fit_terrain();
   last_t_s_ = t_s;
   started_ = true;
@@ -93,6 +94,29 @@ void WalkingController::fit_terrain() {
   }
 }
 
+Eigen::Vector2d WalkingController::footholds_centre() const {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const Leg &l : legs_) centre += l.foothold.head<2>() / kNumLegs;
+  return centre;
+}
+
+void WalkingController::start_gait_when_centred(const RobotModel &model, const VelocityCommand &cmd, double t_s) {
+  if (!cmd.walk) {
+    walk_requested_s_ = -1.0;
+    if (gait_.walking(t_s)) gait_.request_stop(t_s);
+    return;
+  }
+  if (gait_.walking(t_s)) return;
+  if (walk_requested_s_ < 0.0) walk_requested_s_ = t_s;
+  const Eigen::Vector2d centre = footholds_centre();
+  const bool centred = (model.com_w().head<2>() - centre).norm() < s_.centre_tolerance_m;
+  const bool timed_out = t_s - walk_requested_s_ >= s_.centre_timeout_s;
+  if (!centred && !timed_out) return;
+  if (!centred) ++counters_.centre_timeouts;
+  walk_requested_s_ = -1.0;
+  gait_.start(t_s);
+}
+
 double WalkingController::terrain_z(const Eigen::Vector2d &xy) const {
   return terrain_.x() * xy.x() + terrain_.y() * xy.y() + terrain_.z();
 }
@@ -105,12 +129,12 @@ void WalkingController::integrate_base(const RobotModel &model, const VelocityCo
     v_cmd_w_ = rot2(yaw_) * Eigen::Vector2d(cmd.vx_mps, cmd.vy_mps);
     com_xy_ += v_cmd_w_ * dt_s;
   } else {
-    // Standing: the CoM returns to its stance offset over the footholds' centre, slowly.
+    // Standing: the CoM returns to its stance offset over the footholds' centre, slowly; to
+    // the centre itself when a trot is to start.
     wz_cmd_ = 0.0;
     v_cmd_w_.setZero();
-    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-    for (const Leg &l : legs_) centre += l.foothold.head<2>() / kNumLegs;
-    const Eigen::Vector2d goal = centre + rot2(yaw_) * stand_offset_b_;
+    const Eigen::Vector2d centre = footholds_centre();
+    const Eigen::Vector2d goal = walk_requested_s_ >= 0.0 ? centre : (centre + rot2(yaw_) * stand_offset_b_).eval();
     const Eigen::Vector2d d = goal - com_xy_;
     const double max_step = 0.05 * dt_s;  // m per tick at 0.05 m/s
     com_xy_ += d.norm() > max_step ? (d * (max_step / d.norm())).eval() : d;
@@ -270,8 +294,7 @@ const WalkingOutput &WalkingController::update(const RobotModel &model, const Ve
                                                const std::array<bool, kNumLegs> &sensed_contact,
                                                const std::array<double, kNumLegs> &p_slip, double t_s) {
   const double dt = std::clamp(t_s - last_t_s_, 0.0, 0.1);
-  if (cmd.walk && !gait_.walking(t_s)) gait_.start(t_s);
-  if (!cmd.walk && gait_.walking(t_s)) gait_.request_stop(t_s);
+  start_gait_when_centred(model, cmd, t_s);
   last_t_s_ = t_s;
   integrate_base(model, cmd, dt);
   WbcReference &r = out_.ref;

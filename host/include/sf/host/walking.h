@@ -5,6 +5,11 @@
 //   within a leash of the measured CoM / yaw, so a blocked robot does not wind it up); the
 //   CoM height is the standing height above the terrain plane, and roll / pitch follow it
 //   (low-pass), the plane being fitted through the last stance foothold of every foot.
+// - Stand -> trot: a trot balances on its diagonals, which cross at the footholds' centre, so
+//   the CoM first moves over that centre (a standing robot may carry it anywhere inside its
+//   feet: on 15 cm blocks the stand put 2/3 of the weight on the low feet, and each diagonal
+//   pair then tipped the robot over its support line) and the footholds are planned around
+//   the CoM from then on.
 // - Legs: the trot schedule (gait.h) with reactive measures (paper, after [30]):
 //     early touch-down: a swinging foot that senses contact past mid-swing becomes a contact;
 //     late touch-down: a foot without contact at the end of its swing keeps moving down
@@ -48,6 +53,8 @@ struct WalkingSettings {
   double max_tilt_rad = 0.35;   // |roll|, |pitch| reference limit
   double leash_m = 0.15;        // reference CoM xy at most this far from the measured CoM
   double yaw_leash_rad = 0.3;
+  double centre_tolerance_m = 0.02;  // the trot starts once the CoM is this close over the footholds' centre
+  double centre_timeout_s = 2.0;     // ... or after shifting this long (counted: centre_timeouts)
 };
 
 enum class LegPhase { kStance, kSwing, kLate };
@@ -58,6 +65,7 @@ struct WalkingCounters {
   uint64_t early_touchdowns = 0;
   uint64_t late_touchdowns = 0;
   uint64_t slips = 0;
+  uint64_t centre_timeouts = 0;  // trots started with the CoM not yet over the footholds' centre
 };
 
 struct WalkingOutput {
@@ -108,10 +116,12 @@ class WalkingController {
     double slip_until_s = -1e9;
     double slip_since_s = -1.0;  // p_slip above the threshold since (-1: not)
     bool slipping = false;
-    Eigen::Vector2d nominal_b = Eigen::Vector2d::Zero();  // stance point from the CoM, yaw frame
+    Eigen::Vector2d nominal_b = Eigen::Vector2d::Zero();  // stance point from the footholds' centre, yaw frame
   };
   void integrate_base(const RobotModel &model, const VelocityCommand &cmd, double dt_s);
   void fit_terrain();
+  Eigen::Vector2d footholds_centre() const;
+  void start_gait_when_centred(const RobotModel &model, const VelocityCommand &cmd, double t_s);
   double terrain_z(const Eigen::Vector2d &xy) const;
   bool others_loaded(int leg, double t_s) const;  // the other diagonal pair stands, loaded
   void update_leg(int leg, const RobotModel &model, bool sensed, double p_slip, double t_s);
@@ -122,6 +132,7 @@ class WalkingController {
   TrotGait gait_;
   bool started_ = false;
   double last_t_s_ = 0.0;
+  double walk_requested_s_ = -1.0;  // a walk command waits for the CoM over the centre since (-1: none)
   Eigen::Vector2d com_xy_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d stand_offset_b_ = Eigen::Vector2d::Zero();  // CoM from the footholds' centre
   double yaw_ = 0.0, roll_ = 0.0, pitch_ = 0.0;
