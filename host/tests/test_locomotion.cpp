@@ -207,13 +207,19 @@ TEST(Swing, ApexIsLoweredUntilTheJointsStayWithinTheirShareOfTheDriveSpeed) {
   EXPECT_DOUBLE_EQ(drive_limited_apex(Eigen::Matrix3d::Zero(), limit, p0, p1, T, st), st.min_apex_m);
 }
 
+// ANYmal standing still in its nominal stance, for a walking controller to take over.
+class Walking : public ::testing::Test {
+ protected:
+  Walking() : model(load_robot_params(default_robot_params_path(), default_share_dir())) {
+    model.update(model.standing_configuration(0.6, -1.2), VectorV::Zero());
+  }
+  RobotModel model;
+  WalkingSettings ws;
+};
+
 // The walking controller on the real model, fed a kinematic trot (the feet sense contact
 // exactly when the schedule says stance): contacts change with the schedule, bounds ramp.
-TEST(WalkingController, ContactSetFollowsTheTrotWithLoadRamps) {
-  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
-  const VectorQ q = model.standing_configuration(0.6, -1.2);
-  model.update(q, VectorV::Zero());
-  WalkingSettings ws;
+TEST_F(Walking, ContactSetFollowsTheTrotWithLoadRamps) {
   WalkingController w(ws, 5.0, 9.81);
   const double com_x0 = model.com_w().x();
   w.start(model, 0.0);
@@ -256,15 +262,13 @@ TEST(WalkingController, ContactSetFollowsTheTrotWithLoadRamps) {
 // the CoM off that centre the trot waits while the reference moves the CoM over it (a robot
 // that cannot follow starts after centre_timeout_s, counted); with the CoM there it starts at
 // once, and the footholds are planned around the CoM.
-TEST(WalkingController, ATrotStartsWithTheComOverTheFootholdsCentre) {
-  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
+TEST_F(Walking, ATrotStartsWithTheComOverTheFootholdsCentre) {
   VectorQ leaning = model.standing_configuration(0.6, -1.2);
   for (int leg = 0; leg < kNumLegs; ++leg) leaning(model.joint_v_index(leg, 1) + 1) += 0.3;  // feet swung back
   model.update(leaning, VectorV::Zero());
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) centre += model.leg(leg).ankle_pos_w.head<2>() / kNumLegs;
   ASSERT_GT((model.com_w().head<2>() - centre).norm(), 0.05);
-  WalkingSettings ws;
   WalkingController w(ws, 5.0, 9.81);
   w.start(model, 0.0);
   const VelocityCommand walk{0.0, 0.0, 0.0, true};
@@ -290,10 +294,7 @@ TEST(WalkingController, ATrotStartsWithTheComOverTheFootholdsCentre) {
 // Early touch-downs: the feet sense the ground from 70 % of their swing on. A foot that lands
 // inside its scheduled swing stands, fully loadable, until its next scheduled swing (it was
 // unloaded at once and held at lambda_min, measured in the sewer tube).
-TEST(WalkingController, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
-  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
-  model.update(model.standing_configuration(0.6, -1.2), VectorV::Zero());
-  WalkingSettings ws;
+TEST_F(Walking, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
   WalkingController w(ws, 5.0, 9.81);
   w.start(model, 0.0);
   const VelocityCommand cmd{0.0, 0.0, 0.0, true};
@@ -328,10 +329,7 @@ TEST(WalkingController, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
 
 // Slip from the contact/slip estimator's p_slip: a one-tick spike is no slip; p_slip above
 // the threshold for slip_confirm_s is one slip event (contact damping for slip_hold_s).
-TEST(WalkingController, SlipIsASustainedSlipProbabilityNotASpike) {
-  RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
-  model.update(model.standing_configuration(0.6, -1.2), VectorV::Zero());
-  WalkingSettings ws;
+TEST_F(Walking, SlipIsASustainedSlipProbabilityNotASpike) {
   WalkingController w(ws, 5.0, 9.81);
   w.start(model, 0.0);
   const VelocityCommand stand{0.0, 0.0, 0.0, false};

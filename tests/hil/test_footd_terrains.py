@@ -59,11 +59,7 @@ def test_trots_end_to_end_through_the_sewer_tube(hil_sim, native_build, feet_ima
               "posture: {bend_rad: 0.6, haa_left_rad: -0.15, haa_right_rad: -0.15}}")
     footd, _, summary, rows = ws.run_walk(hil_sim, native_build, feet_images, tmp_path, scenario, mode,
                                           TUBE_PROFILE)
-    assert footd.returncode == 0, footd.stderr[-3000:]
-    assert ws.fall_reason(rows, after_s=0.5) is None, ws.fall_reason(rows, after_s=0.5)
-    assert not summary["fell"], summary
-    health = ws.health(footd.stderr)
-    assert health["failed_solves"] == 0, health
+    health = ws.assert_walked(footd, summary, rows)
     assert health["walk"]["gait"] == "stand", health
     travelled = rows[-1][1] - rows[0][1]
     assert travelled > 2.0, f"the base travelled {travelled:.2f} m along the tube"
@@ -81,11 +77,7 @@ def test_trots_along_the_v_planks_groove(hil_sim, native_build, feet_images, tmp
                                 start=V_PLANKS_START)
     footd, _, summary, rows = ws.run_walk(hil_sim, native_build, feet_images, tmp_path, scenario, mode,
                                           V_PLANKS_PROFILE, extra_footd="  attitude: {max_tilt_rad: 0.0}\n")
-    assert footd.returncode == 0, footd.stderr[-3000:]
-    assert ws.fall_reason(rows, after_s=0.5) is None, ws.fall_reason(rows, after_s=0.5)
-    assert not summary["fell"], summary
-    health = ws.health(footd.stderr)
-    assert health["failed_solves"] == 0, health
+    health = ws.assert_walked(footd, summary, rows)
     assert health["walk"]["gait"] == "trot" and health["walk"]["steps"] > 50, health
     moved = rows[-1][2] - ws.at(rows, 3.0)[2]
     assert moved > 0.1, f"the base moved {moved:.2f} m along the groove"
@@ -107,11 +99,7 @@ def test_trots_across_the_15cm_blocks(hil_sim, native_build, feet_images, tmp_pa
     scenario = ws.scenario_text("blocks_trot", 14.0, "{type: blocks, block_height_m: 0.15}")
     footd, _, summary, rows = ws.run_walk(hil_sim, native_build, feet_images, tmp_path, scenario, mode,
                                           BLOCKS_PROFILE)
-    assert footd.returncode == 0, footd.stderr[-3000:]
-    assert ws.fall_reason(rows, after_s=0.5) is None, ws.fall_reason(rows, after_s=0.5)
-    assert not summary["fell"], summary
-    health = ws.health(footd.stderr)
-    assert health["failed_solves"] == 0, health
+    health = ws.assert_walked(footd, summary, rows)
     out = tmp_path / "out"
     assert sole_z(out, "LF", 2.5) > 0.12, "LF did not start on its block"
     assert sole_z(out, "LF", 13.5) < 0.06, "LF never stepped down off its block"
@@ -129,9 +117,5 @@ def test_trots_ten_seconds_over_the_stones(hil_sim, native_build, feet_images, t
                                 start="{base_xy_m: [-0.7, 0.0]}")
     footd, _, summary, rows = ws.run_walk(hil_sim, native_build, feet_images, tmp_path, scenario, mode,
                                           STONES_PROFILE)
-    assert footd.returncode == 0, footd.stderr[-3000:]
-    assert ws.fall_reason(rows, after_s=0.5) is None, ws.fall_reason(rows, after_s=0.5)
-    assert not summary["fell"], summary
-    health = ws.health(footd.stderr)
-    assert health["failed_solves"] == 0, health
+    health = ws.assert_walked(footd, summary, rows)
     assert health["walk"]["steps"] > 40, health

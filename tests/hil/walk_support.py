@@ -67,6 +67,17 @@ def run_walk(hil_sim, native_build, feet_images, tmp_path, scenario, mode, segme
     return footd, bench, summary, read_truth(out / "truth.csv")
 
 
+def assert_walked(footd, summary, rows):
+    """The walk's common checks (footd exit 0, no fall after 0.5 s, no failed solve); returns
+    footd's last health line."""
+    assert footd.returncode == 0, footd.stderr[-3000:]
+    assert fall_reason(rows, after_s=0.5) is None, fall_reason(rows, after_s=0.5)
+    assert not summary["fell"], summary
+    health_line = health(footd.stderr)
+    assert health_line["failed_solves"] == 0, health_line
+    return health_line
+
+
 def read_truth(path):
     """Base pose per row: t, x, y, z, roll, pitch, yaw (rad)."""
     rows = []
