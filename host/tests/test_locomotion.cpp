@@ -333,19 +333,54 @@ TEST_F(Walking, SlipIsASustainedSlipProbabilityNotASpike) {
   WalkingController w(ws, 5.0, 9.81);
   w.start(model, 0.0);
   const VelocityCommand stand{0.0, 0.0, 0.0, false};
-  const std::array<bool, kNumLegs> sensed{true, true, true, true};
-  std::array<double, kNumLegs> p_slip{};
+  FootSensing feet;
+  feet.contact = {true, true, true, true};
   double damped_s = 0.0;
   for (int k = 0; k < 400; ++k) {
     const double t = k * kDt;
-    p_slip[1] = (k == 100) ? 0.99 : 0.0;                 // RF: one tick
-    p_slip[2] = (k >= 200 && k < 200 + 20) ? 0.9 : 0.0;  // LH: 50 ms
-    const WalkingOutput &o = w.update(model, stand, sensed, p_slip, t);
+    feet.p_slip[1] = (k == 100) ? 0.99 : 0.0;                 // RF: one tick
+    feet.p_slip[2] = (k >= 200 && k < 200 + 20) ? 0.9 : 0.0;  // LH: 50 ms
+    const WalkingOutput &o = w.update(model, stand, feet, t);
     EXPECT_EQ(o.contact_damping_per_s[1], 0.0) << t;
     if (o.contact_damping_per_s[2] > 0.0) damped_s += kDt;
   }
   EXPECT_EQ(w.counters().slips, 1u);
   EXPECT_NEAR(damped_s, ws.slip_hold_s, 2 * kDt);
+}
+
+// Lost foothold: a loaded stance foot that senses itself free for contact_lost_s leaves the
+// contact set and reaches down from where it is until it senses the ground again; a foot
+// that cannot tell (no usable wrench: neither contact nor free) stays a contact.
+TEST_F(Walking, AStanceFootThatSensesItselfFreeReachesDownForTheGround) {
+  ws.contact_lost_s = 0.02;
+  WalkingController w(ws, 5.0, 9.81);
+  w.start(model, 0.0);
+  const VelocityCommand stand{0.0, 0.0, 0.0, false};
+  FootSensing feet;
+  feet.contact = {true, true, true, true};
+  const Eigen::Vector3d lf0 = model.leg(0).ankle_pos_w;
+  double lost_at_s = -1.0;
+  for (int k = 0; k < 200; ++k) {
+    const double t = k * kDt;
+    feet.contact[0] = k < 40 || k >= 120;  // LF: free from 0.1 s, finds the ground at 0.3 s
+    feet.free[0] = !feet.contact[0];
+    feet.contact[1] = k < 40;  // RF: cannot tell from 0.1 s on (e.g. a saturated F/T)
+    const WalkingOutput &o = w.update(model, stand, feet, t);
+    EXPECT_TRUE(o.in_contact[1]) << t;
+    if (!o.in_contact[0] && lost_at_s < 0.0) lost_at_s = t;
+    if (k > 50 && k < 120) {
+      EXPECT_FALSE(o.in_contact[0]) << t;
+      EXPECT_EQ(o.phase[0], LegPhase::kLate) << t;
+      EXPECT_LT(o.ref.foot_pos_w[0].z(), lf0.z() - 0.5 * ws.late_speed_mps * (t - lost_at_s)) << t;  // reaching down
+      EXPECT_NEAR((o.ref.foot_pos_w[0] - lf0).head<2>().norm(), 0.0, 1e-9) << t;
+    }
+    if (k > 120) {
+      EXPECT_TRUE(o.in_contact[0]) << t;
+    }
+  }
+  EXPECT_NEAR(lost_at_s, 0.1 + ws.contact_lost_s, 1.5 * kDt);
+  EXPECT_EQ(w.counters().contact_losses, 1u);
+  EXPECT_EQ(w.counters().late_touchdowns, 0u);
 }
 
 }  // namespace

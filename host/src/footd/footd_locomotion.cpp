@@ -70,17 +70,22 @@ void Footd::reply_status() {
   endpoint_->reply(text, std::min(static_cast<size_t>(std::max(n, 0)), sizeof text - 1));
 }
 
-std::array<bool, kNumLegs> Footd::sensed_contacts() const {
+FootSensing Footd::foot_sensing() const {
   // The foot's own estimate (the firmware's hysteresis, or the force itself), fresh each
   // tick: a swinging foot lands when it senses the ground. A foot without usable force data
-  // senses nothing (it lands by the late touch-down extension, or not at all).
-  std::array<bool, kNumLegs> c{};
+  // senses nothing, neither contact nor its absence (it lands by the late touch-down
+  // extension, or not at all; a saturated F/T carrying kilonewtons is not a lost foothold).
+  FootSensing s;
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const FootState &f = feet_.foot(leg);
-    c[static_cast<size_t>(leg)] =
-        f.wrench_usable() && (f.contact == FootContact::kStance || f.force_n.z() > kSensedContactForce_n);
+    const size_t i = static_cast<size_t>(leg);
+    const bool loaded = f.contact == FootContact::kStance || f.force_n.z() > kSensedContactForce_n;
+    s.contact[i] = f.wrench_usable() && loaded;
+    s.free[i] = f.wrench_usable() && !loaded;
+    // Slip evidence: the contact/slip estimator's p_slip of the variant the base filter uses.
+    s.p_slip[i] = estimation_.contact(estimation_.settings().variant, leg).p_slip;
   }
-  return c;
+  return s;
 }
 
 WbcReference Footd::motion_reference() {
@@ -93,11 +98,7 @@ WbcReference Footd::motion_reference() {
   if (!walking_.started()) return standing_.reference(t_s_, model_, contacts_.in_contact);
   const bool was_walking = walking_.walking(t_s_);
   const VelocityCommand &cmd = shaper_.update(wanted_command(), 1.0 / cfg_.rate_hz);
-  // Slip evidence: the contact/slip estimator's p_slip of the variant the base filter uses.
-  std::array<double, kNumLegs> p_slip{};
-  for (int leg = 0; leg < kNumLegs; ++leg)
-    p_slip[static_cast<size_t>(leg)] = estimation_.contact(estimation_.settings().variant, leg).p_slip;
-  const WalkingOutput &o = walking_.update(model_, cmd, sensed_contacts(), p_slip, t_s_);
+  const WalkingOutput &o = walking_.update(model_, cmd, foot_sensing(), t_s_);
   if (walking_.walking(t_s_) != was_walking) {
     log_.log("info", "locomotion: %s", walking_.walking(t_s_) ? "trot" : "stand");
   }
@@ -119,16 +120,16 @@ int Footd::format_walk_health(char *buf, size_t size) const {
   const WalkingCounters &w = walking_.counters();
   const VelocityCommand &c = shaper_.output();
   const Eigen::Vector3d v = model_.com_vel_w();
-  return std::snprintf(buf, size,
-                       ", \"walk\": {\"gait\": \"%s\", \"cmd\": [%.3f, %.3f, %.3f], \"com_vel\": [%.3f, %.3f], "
-                       "\"steps\": %llu, \"early_touchdowns\": %llu, \"late_touchdowns\": %llu, \"slips\": %llu, "
-                       "\"centre_timeouts\": %llu, \"commands_refused\": %llu, \"watchdog_stops\": %llu}",
-                       walking_.walking(t_s_) ? "trot" : "stand", c.vx_mps, c.vy_mps, c.wz_radps, v.x(), v.y(),
-                       static_cast<unsigned long long>(w.steps), static_cast<unsigned long long>(w.early_touchdowns),
-                       static_cast<unsigned long long>(w.late_touchdowns), static_cast<unsigned long long>(w.slips),
-                       static_cast<unsigned long long>(w.centre_timeouts),
-                       static_cast<unsigned long long>(commands_refused_),
-                       static_cast<unsigned long long>(watchdog_stops_));
+  return std::snprintf(
+      buf, size,
+      ", \"walk\": {\"gait\": \"%s\", \"cmd\": [%.3f, %.3f, %.3f], \"com_vel\": [%.3f, %.3f], "
+      "\"steps\": %llu, \"early_touchdowns\": %llu, \"late_touchdowns\": %llu, \"slips\": %llu, "
+      "\"contact_losses\": %llu, \"centre_timeouts\": %llu, \"commands_refused\": %llu, \"watchdog_stops\": %llu}",
+      walking_.walking(t_s_) ? "trot" : "stand", c.vx_mps, c.vy_mps, c.wz_radps, v.x(), v.y(),
+      static_cast<unsigned long long>(w.steps), static_cast<unsigned long long>(w.early_touchdowns),
+      static_cast<unsigned long long>(w.late_touchdowns), static_cast<unsigned long long>(w.slips),
+      static_cast<unsigned long long>(w.contact_losses), static_cast<unsigned long long>(w.centre_timeouts),
+      static_cast<unsigned long long>(commands_refused_), static_cast<unsigned long long>(watchdog_stops_));
 }
 
 }  // namespace sf::host

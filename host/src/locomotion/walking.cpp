@@ -171,20 +171,22 @@ Eigen::Vector3d WalkingController::plan_foothold(int leg, const RobotModel &mode
   return p;
 }
 
-bool WalkingController::others_loaded(int leg, double t_s) const {
+bool WalkingController::others_stand(int leg, double t_s, double loaded_for_s) const {
   for (int other = 0; other < kNumLegs; ++other) {
     const Leg &o = legs_[static_cast<size_t>(other)];
     if (other != leg && TrotGait::offset(other) != TrotGait::offset(leg) &&
-        (o.phase != LegPhase::kStance || t_s - o.touchdown_t_s < s_.load_s)) {
+        (o.phase != LegPhase::kStance || t_s - o.touchdown_t_s < loaded_for_s)) {
       return false;
     }
   }
   return true;
 }
 
-void WalkingController::update_leg(int leg, const RobotModel &model, bool sensed, double p_slip, double t_s) {
+void WalkingController::update_leg(int leg, const RobotModel &model, const FootSensing &feet, double t_s) {
   const size_t i = static_cast<size_t>(leg);
   Leg &l = legs_[i];
+  const bool sensed = feet.contact[i];
+  const double p_slip = feet.p_slip[i];
   const LegSchedule sch = gait_.leg(leg, t_s);
   const LegKinematics &k = model.leg(leg);
   WbcReference &r = out_.ref;
@@ -198,6 +200,21 @@ void WalkingController::update_leg(int leg, const RobotModel &model, bool sensed
   };
   switch (l.phase) {
     case LegPhase::kStance: {
+      // Lost foothold: loaded, not about to lift, and sensing itself free for contact_lost_s.
+      if (s_.contact_lost_s > 0.0 && feet.free[i] && l.unload_t0_s < 0.0 && t_s - l.touchdown_t_s > s_.load_s) {
+        if (l.free_since_s < 0.0) l.free_since_s = t_s;
+        if (t_s - l.free_since_s >= s_.contact_lost_s) {
+          l.phase = LegPhase::kLate;  // reach down from here until it senses the ground
+          l.target = k.ankle_pos_w;
+          l.planned_end_s = t_s;
+          l.late_counted = true;  // not a late touch-down
+          l.free_since_s = -1.0;
+          ++counters_.contact_losses;
+          break;
+        }
+      } else {
+        l.free_since_s = -1.0;
+      }
       // Unload first, and only once the other diagonal pair carries the robot (a late
       // partner postpones the step: lifting would leave it on fewer than two feet).
       // The swing due is the schedule's next one: a foot that touched down early, inside its
@@ -206,9 +223,11 @@ void WalkingController::update_leg(int leg, const RobotModel &model, bool sensed
       const LegSchedule next = gait_.leg(leg, t_s + s_.unload_s);
       const double next_swing_start_s = t_s + s_.unload_s - next.phase * next.duration_s;
       const bool lift_due = next.swing && next_swing_start_s > l.touchdown_t_s && t_s - l.touchdown_t_s > s_.load_s;
-      if (lift_due && l.unload_t0_s < 0.0 && others_loaded(leg, t_s)) l.unload_t0_s = t_s;
-      // An unloaded foot whose swing is no longer due (the schedule moved on) is loaded again.
-      if (l.unload_t0_s >= 0.0 && t_s - l.unload_t0_s >= s_.unload_s && !sch.swing) {
+      if (lift_due && l.unload_t0_s < 0.0 && others_stand(leg, t_s, s_.load_s)) l.unload_t0_s = t_s;
+      // An unloaded foot whose swing is no longer due (the schedule moved on), or whose
+      // partners stopped carrying the robot while it unloaded (a lost foothold), is loaded again.
+      if (l.unload_t0_s >= 0.0 &&
+          ((t_s - l.unload_t0_s >= s_.unload_s && !sch.swing) || !others_stand(leg, t_s, 0.0))) {
         l.unload_t0_s = -1.0;
         l.touchdown_t_s = t_s;  // reloaded over load_s like a touch-down
       }
@@ -291,8 +310,7 @@ void WalkingController::update_leg(int leg, const RobotModel &model, bool sensed
 }
 
 const WalkingOutput &WalkingController::update(const RobotModel &model, const VelocityCommand &cmd,
-                                               const std::array<bool, kNumLegs> &sensed_contact,
-                                               const std::array<double, kNumLegs> &p_slip, double t_s) {
+                                               const FootSensing &feet, double t_s) {
   const double dt = std::clamp(t_s - last_t_s_, 0.0, 0.1);
   start_gait_when_centred(model, cmd, t_s);
   last_t_s_ = t_s;
@@ -306,10 +324,7 @@ const WalkingOutput &WalkingController::update(const RobotModel &model, const Ve
                    Eigen::AngleAxisd(roll_, Eigen::Vector3d::UnitX());
   r.base_angvel_w = Eigen::Vector3d(0.0, 0.0, wz_cmd_);
   r.base_angacc_w.setZero();
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const size_t i = static_cast<size_t>(leg);
-    update_leg(leg, model, sensed_contact[i], p_slip[i], t_s);
-  }
+  for (int leg = 0; leg < kNumLegs; ++leg) update_leg(leg, model, feet, t_s);
   return out_;
 }
 

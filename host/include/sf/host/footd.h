@@ -100,7 +100,7 @@ class Footd : private FootEventSink {
   // walking; while walking it also sets the contact set, load bounds and contact hints.
   WbcReference motion_reference();
   VelocityCommand wanted_command() const;
-  std::array<bool, kNumLegs> sensed_contacts() const;
+  FootSensing foot_sensing() const;
   int format_walk_health(char *buf, size_t size) const;
   void poll_commands();  // the live command endpoint, every tick
   void reply_status();

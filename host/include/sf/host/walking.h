@@ -14,6 +14,9 @@
 //     early touch-down: a swinging foot that senses contact past mid-swing becomes a contact;
 //     late touch-down: a foot without contact at the end of its swing keeps moving down
 //                      (up to late_max_m) until it senses one;
+//     lost foothold (off by default): a loaded stance foot that senses itself free of the
+//                    ground for contact_lost_s (it slid off an edge or a stone) leaves the
+//                    contact set and reaches down like a late touch-down;
 //     slip: a stance foot the contact/slip estimator (contact_estimator.h) believes to be
 //           slipping (p_slip above slip_probability for slip_confirm_s) gets contact damping (a stiffer leg)
 //           for slip_hold_s; each onset is one slip event.
@@ -45,6 +48,7 @@ struct WalkingSettings {
   double min_swing_fraction = 0.7;  // a postponed step's swing lasts at least this much of the nominal
   double late_after_s = 0.04;       // a touch-down this late counts as a late touch-down event
   double touchdown_lead_m = 0.01;   // swing aims this far below the terrain estimate
+  double contact_lost_s = 0.0;      // a loaded stance foot sensing itself free this long has lost its foothold (0: off)
   double slip_probability = 0.5;    // the estimator's p_slip above which a stance foot slips
   double slip_confirm_s = 0.02;     // ... for this long (its single-tick spikes are not slips)
   double slip_damping_per_s = 40.0;
@@ -65,7 +69,15 @@ struct WalkingCounters {
   uint64_t early_touchdowns = 0;
   uint64_t late_touchdowns = 0;
   uint64_t slips = 0;
+  uint64_t contact_losses = 0;   // stance feet that lost their foothold
   uint64_t centre_timeouts = 0;  // trots started with the CoM not yet over the footholds' centre
+};
+
+// What the feet sense, per leg (canonical order), each tick.
+struct FootSensing {
+  std::array<bool, kNumLegs> contact{};   // touching the ground (fresh, not latched)
+  std::array<bool, kNumLegs> free{};      // positively not touching (false where the foot cannot tell)
+  std::array<double, kNumLegs> p_slip{};  // the contact/slip estimator's slip probability
 };
 
 struct WalkingOutput {
@@ -85,15 +97,15 @@ class WalkingController {
   // The same from the model's current CoM and base orientation (tests, benchmarks).
   void start(const RobotModel &model, double t_s);
   bool started() const { return started_; }
-  // One tick. sensed_contact: the feet's own contact estimate (fresh, not latched); p_slip:
-  // the contact/slip estimator's slip probability per leg.
-  const WalkingOutput &update(const RobotModel &model, const VelocityCommand &cmd,
-                              const std::array<bool, kNumLegs> &sensed_contact,
-                              const std::array<double, kNumLegs> &p_slip, double t_s);
-  // The same without slip evidence (no slip events).
+  // One tick, on what the feet sense.
+  const WalkingOutput &update(const RobotModel &model, const VelocityCommand &cmd, const FootSensing &feet, double t_s);
+  // The same with feet that sense exactly (free = not in contact) and no slip evidence.
   const WalkingOutput &update(const RobotModel &model, const VelocityCommand &cmd,
                               const std::array<bool, kNumLegs> &sensed_contact, double t_s) {
-    return update(model, cmd, sensed_contact, std::array<double, kNumLegs>{}, t_s);
+    FootSensing feet;
+    feet.contact = sensed_contact;
+    for (size_t i = 0; i < feet.free.size(); ++i) feet.free[i] = !sensed_contact[i];
+    return update(model, cmd, feet, t_s);
   }
   const WalkingCounters &counters() const { return counters_; }
   bool walking(double t_s) const { return gait_.walking(t_s); }
@@ -115,6 +127,7 @@ class WalkingController {
     bool late_counted = false;
     double slip_until_s = -1e9;
     double slip_since_s = -1.0;  // p_slip above the threshold since (-1: not)
+    double free_since_s = -1.0;  // a loaded stance foot sensing itself free since (-1: not)
     bool slipping = false;
     Eigen::Vector2d nominal_b = Eigen::Vector2d::Zero();  // stance point from the footholds' centre, yaw frame
   };
@@ -123,8 +136,9 @@ class WalkingController {
   Eigen::Vector2d footholds_centre() const;
   void start_gait_when_centred(const RobotModel &model, const VelocityCommand &cmd, double t_s);
   double terrain_z(const Eigen::Vector2d &xy) const;
-  bool others_loaded(int leg, double t_s) const;  // the other diagonal pair stands, loaded
-  void update_leg(int leg, const RobotModel &model, bool sensed, double p_slip, double t_s);
+  // The other diagonal pair stands, each foot loaded for at least loaded_for_s.
+  bool others_stand(int leg, double t_s, double loaded_for_s) const;
+  void update_leg(int leg, const RobotModel &model, const FootSensing &feet, double t_s);
   Eigen::Vector3d plan_foothold(int leg, const RobotModel &model, double remaining_s) const;
 
   WalkingSettings s_;
