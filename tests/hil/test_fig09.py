@@ -46,19 +46,15 @@ def fig09(feet_images):
     return numbers
 
 
-# The standard controller's V-planks walk falls (issue 12; the strict xfail of
-# tests/hil/test_footd_terrains.py), 4.3 s into the trot on seed 1. Up to the fall its soles
-# lie on the planks and its feet beat the plane fit (front 0.9 against 24.4 deg, measured);
-# with an earlier WBC it stumbled first (sensed normals 27 deg off at the front) and they did
-# not, so the mark stays, not strict.
-STANDARD_STUMBLES = pytest.mark.xfail(strict=False, reason=(
-    "the standard controller's V-planks walk falls (issue 12); over a walk that stumbled before "
-    "the fall its front feet's median error was 26.9 deg against the plane fit's 22.1 deg"))
-MODES = [pytest.param(m, marks=STANDARD_STUMBLES) if m == "standard" else m for m in paper_walks.MODES]
+# The standard controller's V-planks walk falls 4.3 s into the trot on seed 1 (issue 12; the
+# strict xfail of tests/hil/test_footd_terrains.py); up to the fall its soles lie on the planks
+# and its feet beat the plane fit with margin (front 0.9 against 24.4 deg, hind 0.35 against
+# 24.5 deg, measured), so it is asserted over that window. (With an earlier WBC the walk
+# stumbled first, front sensed normals 27 deg off, and the feet did not: 26.9 against 22.1 deg.)
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", MODES)
+@pytest.mark.parametrize("mode", paper_walks.MODES)
 @pytest.mark.parametrize("pair", list(PAIRS))
 def test_feet_median_error_below_the_plane_fits(fig09, mode, pair):
     e = fig09[mode][pair]
