@@ -89,8 +89,8 @@ void CommandLog::record(double t_s, uint32_t tick, bool wbc_active, bool solve_o
   for (int k = 0; k < 3; ++k) csv_.num(wbc_active ? ref.com_pos_w[k] : nan, 5);
   for (int k = 0; k < 3; ++k) csv_.num(model.com_w()[k], 5);
   for (int k = 0; k < 3; ++k) csv_.num(model.com_vel_w()[k], 4);
-  const Eigen::AngleAxisd err(ref.base_quat_wb.toRotationMatrix() * model.r_wb().transpose());
-  for (int k = 0; k < 3; ++k) csv_.num(wbc_active ? err.angle() * err.axis()[k] : nan, 5);
+  const Eigen::Vector3d att_err = attitude_error_w(ref.base_quat_wb, model);
+  for (int k = 0; k < 3; ++k) csv_.num(wbc_active ? att_err[k] : nan, 5);
   for (int p = 0; p < kLoggedLevels; ++p) {
     const bool solved = wbc_active && p < hqp.num_levels() && hqp.report(p).ok;
     const HqpLevelReport &r = hqp.report(std::min(p, hqp.num_levels() - 1));

@@ -129,12 +129,10 @@ void StateEstimation::update_contacts(const FootDriver &feet, const std::array<b
     // Kinematics/dynamics only: the normal force the joint torques imply, J_leg^T lambda =
     // h_leg - tau_leg (the model's terms of the last tick; leg accelerations neglected).
     ContactEvidence kin = ev;
-    const LegKinematics &lk = model_.leg(leg);
-    Eigen::Matrix3d jt;
+    const Eigen::Matrix3d jt = model_.leg_jacobian(leg).transpose();
     Eigen::Vector3d rhs;
     for (int j = 0; j < kJointsPerLeg; ++j) {
       const int iv = model_.joint_v_index(leg, j);
-      jt.row(j) = lk.jac_w.col(iv).transpose();
       rhs(j) = model_.nonlinear_effects()(iv) - joints.joint_torque_nm[static_cast<size_t>(leg * kJointsPerLeg + j)];
     }
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(jt);

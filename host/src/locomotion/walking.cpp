@@ -16,13 +16,7 @@ double wrap_pi(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 double yaw_of(const Eigen::Matrix3d &r) { return std::atan2(r(1, 0), r(0, 0)); }
 
-// The foot's velocity over the leg's own joint velocities (W), and those joints' speed limits.
-Eigen::Matrix3d leg_jacobian(const RobotModel &model, int leg) {
-  Eigen::Matrix3d j;
-  for (int k = 0; k < kJointsPerLeg; ++k) j.col(k) = model.leg(leg).jac_w.col(model.joint_v_index(leg, k));
-  return j;
-}
-
+// The leg's joints' speed limits (HAA, HFE, KFE).
 Eigen::Vector3d leg_speed_limits(const RobotModel &model, int leg) {
   Eigen::Vector3d v;
   for (int k = 0; k < kJointsPerLeg; ++k)
@@ -51,13 +45,12 @@ void WalkingController::start(const RobotModel &model, const WbcReference &stand
   pitch_ = std::asin(std::clamp(-no_yaw(2, 0), -1.0, 1.0));
   roll_ = std::atan2(no_yaw(2, 1), no_yaw(2, 2));
   com_xy_ = stand.com_pos_w.head<2>();
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) {
     Leg &l = legs_[static_cast<size_t>(leg)];
     l = Leg{};
     l.foothold = model.leg(leg).ankle_pos_w;
-    centre += l.foothold.head<2>() / kNumLegs;
   }
+  const Eigen::Vector2d centre = footholds_centre();
   const Eigen::Matrix2d r_yaw_t = rot2(yaw_).transpose();
   stand_offset_b_ = r_yaw_t * (com_xy_ - centre);
   for (Leg &l : legs_) l.nominal_b = r_yaw_t * (l.foothold.head<2>() - centre);
@@ -239,7 +232,7 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
         l.planned_end_s = t_s + std::max(sch.remaining_s, s_.min_swing_fraction * gait_.swing_duration_s());
         l.late_counted = false;
         l.target = plan_foothold(leg, model, l.planned_end_s - t_s);
-        l.apex_m = drive_limited_apex(leg_jacobian(model, leg), leg_speed_limits(model, leg), l.liftoff, l.target,
+        l.apex_m = drive_limited_apex(model.leg_jacobian(leg), leg_speed_limits(model, leg), l.liftoff, l.target,
                                       l.planned_end_s - t_s, s_.swing);
         ++counters_.steps;
       }

@@ -172,6 +172,12 @@ void RobotModel::update(const VectorQ &q, const VectorV &v) {
   }
 }
 
+Eigen::Matrix3d RobotModel::leg_jacobian(int i) const {
+  Eigen::Matrix3d j;
+  for (int k = 0; k < kJointsPerLeg; ++k) j.col(k) = leg(i).jac_w.col(joint_v_index(i, k));
+  return j;
+}
+
 VectorV RobotModel::rnea(const VectorQ &q, const VectorV &v, const VectorV &a) {
   return pinocchio::rnea(impl_->model, *impl_->data, q, v, a);
 }

@@ -60,11 +60,10 @@ void WholeBodyController::build_tasks(const ContactInput &contacts, const WbcRef
   {  // priority 1
     TaskWriter w(hqp_.task(1), 6 + 3 * (kNumLegs - nc), 0);
     com_motion(m, pd(settings_.com, ref.com_pos_w - m.com_w(), ref.com_vel_w - m.com_vel_w(), ref.com_acc_w), w);
-    const Eigen::AngleAxisd err(ref.base_quat_wb.toRotationMatrix() * m.r_wb().transpose());
-    base_angular_motion(
-        m,
-        pd(settings_.base_angular, err.angle() * err.axis(), ref.base_angvel_w - m.base_angvel_w(), ref.base_angacc_w),
-        w);
+    base_angular_motion(m,
+                        pd(settings_.base_angular, attitude_error_w(ref.base_quat_wb, m),
+                           ref.base_angvel_w - m.base_angvel_w(), ref.base_angacc_w),
+                        w);
     std::array<Eigen::Vector3d, kNumLegs> foot_acc;
     for (int leg = 0; leg < kNumLegs; ++leg) {
       const size_t i = static_cast<size_t>(leg);

@@ -151,6 +151,11 @@ void com_motion(const RobotModel &m, const Eigen::Vector3d &com_acc_des_w, TaskW
   w.next_eq(3);
 }
 
+Eigen::Vector3d attitude_error_w(const Eigen::Quaterniond &ref_wb, const RobotModel &m) {
+  const Eigen::AngleAxisd err(ref_wb.toRotationMatrix() * m.r_wb().transpose());
+  return err.angle() * err.axis();
+}
+
 void base_angular_motion(const RobotModel &m, const Eigen::Vector3d &angacc_des_w, TaskWriter &w) {
   // World angular acceleration of the base = R_WB * d/dt(omega_B) (omega x omega = 0).
   w.eq_a(3).middleCols(3, 3) = m.r_wb();

@@ -84,6 +84,9 @@ class RobotModel {
   const MatrixV &mass_matrix() const { return mass_; }
   const VectorV &nonlinear_effects() const { return nle_; }  // C(q,v) v + g(q)
   const LegKinematics &leg(int i) const { return legs_[static_cast<size_t>(i)]; }
+  // The ankle's velocity in W over the leg's own joint velocities (HAA, HFE, KFE): the leg's
+  // columns of leg(i).jac_w.
+  Eigen::Matrix3d leg_jacobian(int i) const;
   const Eigen::Vector3d &com_w() const { return com_; }
   const Eigen::Vector3d &com_vel_w() const { return com_vel_; }
   const Jacobian3 &com_jacobian() const { return jac_com_; }

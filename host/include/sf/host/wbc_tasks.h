@@ -6,6 +6,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 
 #include "sf/host/drift_correction.h"
@@ -86,6 +87,9 @@ void joint_limits(const RobotModel &m, const JointAccelerationBounds &b, const J
 // Priority 1 -------------------------------------------------------------------------------
 void com_motion(const RobotModel &m, const Eigen::Vector3d &com_acc_des_w, TaskWriter &w);
 void base_angular_motion(const RobotModel &m, const Eigen::Vector3d &angacc_des_w, TaskWriter &w);
+// The base's attitude error in W as a rotation vector: the turn from the measured to the
+// reference orientation (the base angular task's position error).
+Eigen::Vector3d attitude_error_w(const Eigen::Quaterniond &ref_wb, const RobotModel &m);
 void swing_leg_motion(const RobotModel &m, const ContactMask &c,
                       const std::array<Eigen::Vector3d, kNumLegs> &foot_acc_des_w, TaskWriter &w);
 // Priority 2 -------------------------------------------------------------------------------
