@@ -6,8 +6,10 @@
 // with exactly two swing legs are timed. wbc.walk_reference_us_median: the walking
 // controller's own update (footholds, swing splines, schedule) per tick.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
+#include <string>
 #include <vector>
 
 #include "perf_report.h"
@@ -45,6 +47,9 @@ int main() {
   VectorV v;
   std::vector<double> solve_us, reference_us;
   int failures = 0;
+  // Per HQP level over the timed ticks: how often phase B (the slack QP) ran, and the QP
+  // iterations (0: the level's least-squares point already met every inequality).
+  std::array<int, 3> slack_phases{}, qp_iterations{};
   const int ticks = 12000;  // 30 s of trot at 400 Hz
   for (int k = 0; k < ticks; ++k) {
     const double t = k / 400.0;
@@ -66,12 +71,23 @@ int main() {
     reference_us.push_back(std::chrono::duration<double, std::micro>(r1 - r0).count());
     if (count_contacts(contacts.in_contact) == 2) {
       solve_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+      for (int level = 0; level < wbc.hqp().num_levels(); ++level) {
+        const HqpLevelReport &r = wbc.hqp().report(level);
+        slack_phases[static_cast<size_t>(level)] += r.phase == HqpPhase::kSlack ? 1 : 0;
+        qp_iterations[static_cast<size_t>(level)] += r.qp_iterations;
+      }
     }
   }
   emit("wbc.walk_update_us_median", percentile(solve_us, 0.5), "us");
   emit("wbc.walk_update_us_p99", percentile(solve_us, 0.99), "us");
   emit("wbc.walk_update_ticks", static_cast<double>(solve_us.size()), "count");
   emit("wbc.walk_update_failures", failures, "count");
+  const double timed = std::max<double>(1.0, static_cast<double>(solve_us.size()));
+  for (size_t level = 0; level < slack_phases.size(); ++level) {
+    const std::string prefix = "wbc.walk_level" + std::to_string(level);
+    emit((prefix + "_slack_phase_share").c_str(), slack_phases[level] / timed, "ratio");
+    emit((prefix + "_qp_iterations_mean").c_str(), qp_iterations[level] / timed, "count");
+  }
   emit("wbc.walk_reference_us_median", percentile(reference_us, 0.5), "us");
   if (failures != 0) std::fprintf(stderr, "bench_walk: %d WBC ticks failed\n", failures);
   return failures == 0 ? 0 : 1;

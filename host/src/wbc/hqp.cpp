@@ -50,6 +50,10 @@ struct HierarchicalQp::Level {
   // tolerance; otherwise a lower level could start from an infeasible point in a direction
   // it cannot move and wrongly call its problem infeasible.
   Eigen::VectorXd held;
+  // This level's inequality rows in the space left, D Z: for the basis Z of the level being
+  // solved (d_z) and for the one it leaves (d_z_next). Carried down level by level
+  // (D Z' = (D Z) Q2, r columns instead of n), not formed again from D for every QP.
+  HqpMatrix d_z, d_z_next;
   // Workspaces by size: exact phase has r' variables (the space left after this level's
   // equalities), slack phase r + cap.ineq_rows; index = r' or r, 0..n.
   std::vector<QpSlot> exact, slack_phase;
@@ -67,12 +71,12 @@ double hqp_slack_ridge(double max_diagonal) {
 }
 
 namespace {
-// The inequality rows of levels 0..p for a QP over z with x = x0 + basis z, in eiquadprog's
-// form C z + cv >= 0 over C's first basis.cols() columns: D_j x <= held_j for the levels
-// above p, D_p x <= f_p for level p. Rows past a level's own count are padding that is
-// never active (0 z + 1 >= 0).
-template <typename Levels, typename Basis, typename Point>
-void fill_inequalities(const Levels &levels, int p, const Basis &basis, const Point &x0, QpSlot &s) {
+// The inequality rows of levels 0..p for a QP over z with x = x0 + Z z (Z: the basis of the
+// level being solved, or with `next` the one it leaves), in eiquadprog's form C z + cv >= 0:
+// D_j x <= held_j for the levels above p, D_p x <= f_p for level p. Rows past a level's own
+// count are padding that is never active (0 z + 1 >= 0).
+template <typename Levels, typename Point>
+void fill_inequalities(const Levels &levels, int p, bool next, const Point &x0, QpSlot &s) {
   for (int j = 0; j <= p; ++j) {
     const auto &lj = *levels[static_cast<size_t>(j)];
     const int rows = lj.task.ineq_rows();
@@ -81,7 +85,8 @@ void fill_inequalities(const Levels &levels, int p, const Basis &basis, const Po
     c_blk.setZero();
     cv_blk.setOnes();
     if (rows == 0) continue;
-    c_blk.topLeftCorner(rows, basis.cols()).noalias() = -lj.task.d * basis;
+    const HqpMatrix &d_z = next ? lj.d_z_next : lj.d_z;
+    c_blk.topLeftCorner(rows, d_z.cols()) = -d_z;
     cv_blk.head(rows) = (j < p ? lj.held.head(rows) : lj.task.f) - lj.task.d * x0;
   }
 }
@@ -145,22 +150,44 @@ bool HierarchicalQp::solve_levels(int n_levels) {
   return true;
 }
 
+bool HierarchicalQp::satisfies_inequalities(int p, const Eigen::VectorXd &x) const {
+  for (int j = 0; j <= p; ++j) {
+    const Level &lj = *levels_[static_cast<size_t>(j)];
+    const int rows = lj.task.ineq_rows();
+    if (rows == 0) continue;
+    const double worst =
+        j < p ? (lj.task.d * x - lj.held.head(rows)).maxCoeff() : (lj.task.d * x - lj.task.f).maxCoeff();
+    if (!(worst <= feas_tol_ * (1.0 + lj.task.f.cwiseAbs().maxCoeff()))) return false;
+  }
+  return true;
+}
+
 bool HierarchicalQp::solve_level(int p) {
   Level &lv = *levels_[static_cast<size_t>(p)];
   const HqpTask &t = lv.task;
   const int m_eq = t.eq_rows();
   const int m_in = t.ineq_rows();
   const int r = static_cast<int>(basis_.cols());
+  const bool first = p == 0;  // Z = I and x* = 0: no products with them
 
-  // Equality task in the space left: M z = rhs with x = x* + Z z.
+  // Equality task in the space left: M z = rhs with x = x* + Z z; this level's inequality
+  // rows in it too.
   HqpMatrix m;
-  m.noalias() = t.a * basis_;
   HqpVector rhs = t.b;
-  rhs.noalias() -= t.a * x_;
+  if (first) {
+    m = t.a;
+    lv.d_z = t.d;
+  } else {
+    m.noalias() = t.a * basis_;
+    rhs.noalias() -= t.a * x_;
+    lv.d_z.noalias() = t.d * basis_;
+  }
 
-  // Row space of M (Q1, rank k), its null space (Q2) and the min-norm LS step z0 = Q1 y.
+  // Row space of M (rank k), a basis Q2 of its null space and the min-norm LS step z0. With
+  // M' P = Q R: M Q = P R', so the step needs no product with Q, only Q's first k reflectors
+  // (the others only turn Q2 within the same null space).
   HqpVarVector z0 = HqpVarVector::Zero(r);
-  HqpSquare basis_next = basis_;
+  HqpSquare q2;  // r x (r - k); unset while k = 0 (then Q2 = I)
   int k = 0;
   if (m_eq > 0 && r > 0) {
     lv.qr_t.compute(m.transpose());
@@ -172,39 +199,67 @@ bool HierarchicalQp::solve_level(int p) {
     while (k < r_diag.size() && std::abs(r_diag(k)) > rank_tol_ * scale) ++k;
     lv.report.min_pivot = k > 0 ? std::abs(r_diag(k - 1)) / scale : 0.0;
     if (k > 0) {
-      HqpSquare q(r, r);
-      HqpVarVector work(r);
-      lv.qr_t.householderQ().evalTo(q, work);
-      HqpMatrix bmat;
-      bmat.noalias() = m * q.leftCols(k);
-      lv.qr_b.compute(bmat);
-      const HqpVarVector y = lv.qr_b.solve(rhs);
-      z0.noalias() = q.leftCols(k) * y;
-      basis_next.noalias() = basis_ * q.rightCols(r - k);
+      // LS in the row space: min ||R_k' y - P' rhs|| with R_k = the first k rows of R, by
+      // triangular substitution when M has full row rank, else by QR.
+      HqpVector rhs_p;
+      rhs_p.noalias() = lv.qr_t.colsPermutation().transpose() * rhs;
+      const auto r_k = lv.qr_t.matrixQR().topLeftCorner(k, m_eq);
+      if (k == m_eq) {
+        z0.head(k) = r_k.template triangularView<Eigen::Upper>().transpose().solve(rhs_p);
+      } else {
+        HqpMatrix r_kt;
+        r_kt = r_k.transpose().template triangularView<Eigen::Lower>();
+        lv.qr_b.compute(r_kt);
+        z0.head(k) = lv.qr_b.solve(rhs_p);
+      }
+      const auto q_k = lv.qr_t.householderQ().setLength(k);
+      z0.applyOnTheLeft(q_k);
+      q2.setZero(r, r - k);
+      q2.bottomRows(r - k).setIdentity();
+      q2.applyOnTheLeft(q_k);
     }
   }
   lv.report.rank = k;
   const int r_next = r - k;
-  x_p_ = x_;
-  x_p_.noalias() += basis_ * z0;
+  HqpSquare basis_next;
+  if (k == 0) {
+    basis_next = basis_;
+  } else if (first) {
+    basis_next = q2;
+  } else {
+    basis_next.noalias() = basis_ * q2;
+  }
+  if (first) {
+    x_p_ = z0;
+  } else {
+    x_p_ = x_;
+    x_p_.noalias() += basis_ * z0;
+  }
+
+  // The inequality rows of every level so far in the space this level leaves (for phase A's
+  // QP and for the levels below).
+  bool next_rows_ready = false;
+  const auto carry_rows_down = [&] {
+    if (next_rows_ready) return;
+    next_rows_ready = true;
+    for (int j = 0; j <= p; ++j) {
+      Level &lj = *levels_[static_cast<size_t>(j)];
+      if (lj.task.ineq_rows() == 0) continue;
+      if (k == 0) {
+        lj.d_z_next = lj.d_z;
+      } else {
+        lj.d_z_next.noalias() = lj.d_z * q2;
+      }
+    }
+  };
 
   // Phase A: x = x_p + Z' z, min ||z||^2, every inequality hard (this level's without slack).
-  bool exact_ok = false;
-  if (lv.ineq_total == 0) {
-    exact_ok = true;  // nothing to satisfy: the LS point is optimal
-  } else if (r_next == 0) {
-    exact_ok = true;  // no freedom left: x_p must satisfy the inequalities as it is
-    for (int j = 0; j <= p && exact_ok; ++j) {
-      const Level &lj = *levels_[static_cast<size_t>(j)];
-      const int rows = lj.task.ineq_rows();
-      if (rows == 0) continue;
-      const double worst =
-          j < p ? (lj.task.d * x_p_ - lj.held.head(rows)).maxCoeff() : (lj.task.d * x_p_ - lj.task.f).maxCoeff();
-      exact_ok = worst <= feas_tol_ * (1.0 + lj.task.f.cwiseAbs().maxCoeff());
-    }
-  } else {
+  // z = 0 first: where the LS point meets every row no QP is needed.
+  bool exact_ok = lv.ineq_total == 0 || satisfies_inequalities(p, x_p_);
+  if (!exact_ok && r_next > 0) {
+    carry_rows_down();
     QpSlot &s = lv.exact[static_cast<size_t>(r_next)];
-    fill_inequalities(levels_, p, basis_next, x_p_, s);
+    fill_inequalities(levels_, p, true, x_p_, s);
     lv.report.qp_status = s.qp->solve(s.h, s.g, s.c, s.cv, s.y);
     exact_ok = lv.report.qp_status == QpStatus::kOptimal;
     lv.report.qp_iterations = s.qp->last_iterations();
@@ -225,11 +280,9 @@ bool HierarchicalQp::solve_level(int p) {
     s.h.bottomRightCorner(cap_in, cap_in).setIdentity();
     s.g.setZero();
     s.g.head(r).noalias() = -m.transpose() * rhs;
-    fill_inequalities(levels_, p, basis_, x_, s);
+    fill_inequalities(levels_, p, false, x_, s);
     // This level's rows get their slacks: D_p x - w <= f_p.
-    if (const int rows = t.ineq_rows(); rows > 0) {
-      s.c.block(lv.ineq_offset, r, rows, rows).setIdentity();
-    }
+    if (m_in > 0) s.c.block(lv.ineq_offset, r, m_in, m_in).setIdentity();
     const QpStatus st = s.qp->solve(s.h, s.g, s.c, s.cv, s.y);
     lv.report.qp_status = st;
     lv.report.qp_iterations += s.qp->last_iterations();
@@ -238,10 +291,21 @@ bool HierarchicalQp::solve_level(int p) {
       lv.report.ok = false;
       return false;
     }
-    x_.noalias() += basis_ * s.y.head(r);
+    if (first) {
+      x_ = s.y.head(r);
+    } else {
+      x_.noalias() += basis_ * s.y.head(r);
+    }
     lv.slack.head(m_in) = s.y.segment(r, m_in);
   }
   basis_ = basis_next;
+  if (p + 1 < num_levels()) {
+    carry_rows_down();
+    for (int j = 0; j <= p; ++j) {
+      Level &lj = *levels_[static_cast<size_t>(j)];
+      if (lj.task.ineq_rows() > 0) lj.d_z = lj.d_z_next;
+    }
+  }
   lv.held.head(m_in) = t.f + lv.slack.head(m_in);
   for (int j = 0; j <= p; ++j) {
     Level &lj = *levels_[static_cast<size_t>(j)];

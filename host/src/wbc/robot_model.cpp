@@ -151,7 +151,6 @@ void RobotModel::update(const VectorQ &q, const VectorV &v) {
   // Second-order kinematics with a = 0 gives the J̇ v drift terms of every frame and the CoM.
   pinocchio::forwardKinematics(m, d, q, v, impl_->zero_v);
   pinocchio::computeJointJacobians(m, d);
-  pinocchio::updateFramePlacements(m, d);
   pinocchio::centerOfMass(m, d, pinocchio::ACCELERATION, false);
   com_ = d.com[0];
   com_vel_ = d.vcom[0];
@@ -162,6 +161,10 @@ void RobotModel::update(const VectorQ &q, const VectorV &v) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     LegKinematics &lk = legs_[static_cast<size_t>(leg)];
     const pinocchio::FrameIndex fid = impl_->ankle_frame[static_cast<size_t>(leg)];
+    // Only the frames read here are placed (the URDF's other frames would be most of
+    // updateFramePlacements' work).
+    pinocchio::updateFramePlacement(m, d, fid);
+    pinocchio::updateFramePlacement(m, d, impl_->shank_frame[static_cast<size_t>(leg)]);
     impl_->frame_jac.setZero();
     pinocchio::getFrameJacobian(m, d, fid, pinocchio::LOCAL_WORLD_ALIGNED, impl_->frame_jac);
     lk.jac_w = impl_->frame_jac.topRows<3>();

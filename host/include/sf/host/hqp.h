@@ -12,9 +12,15 @@
 //
 // Per level, phase A first tries the cheap exact case: the least-squares step of the
 // equality task (QR, min-norm) plus the smallest null-space correction that satisfies every
-// inequality hard (QP with H = I). If that QP is feasible its objective attains the lower
+// inequality hard (QP with H = I; no QP at all where the LS point already meets every row,
+// within the feasibility tolerance). If that QP is feasible its objective attains the lower
 // bound (LS residual, zero slack), so it is optimal. Otherwise phase B solves the level's
 // full QP in (z, w).
+//
+// Cost (bench_walk): the LS step comes from the QR of (A Z)' itself (A Z Q = P R', a
+// triangular solve at full row rank), the null-space basis from its first rank reflectors
+// only, and every level's inequality rows are carried down in the current basis (D Z,
+// updated by Q2) instead of formed again from D for every QP.
 //
 // All buffers have fixed capacity (Eigen's fixed-max-size dynamic matrices, and one QP
 // workspace per possible QP size, all sized at construction): solve() performs no heap
@@ -98,6 +104,8 @@ class HierarchicalQp {
  private:
   struct Level;
   bool solve_level(int p);
+  // Whether x meets every inequality of levels 0..p (the held bounds above p) within feas_tol_.
+  bool satisfies_inequalities(int p, const Eigen::VectorXd &x) const;
 
   int n_;
   double rank_tol_ = 1e-9;
