@@ -81,7 +81,7 @@ protocol: deps ## regenerate the DBC and the C/C++/Python protocol constants fro
 
 # Every checked-in C/C++ file but the generated protocol headers, for .clang-format.
 FORMAT_FILES = $(shell git ls-files '*.c' '*.h' '*.cpp' '*.hpp' ':!protocol/c/include/sf/protocol.h' \
-  ':!protocol/cpp/include/sf/protocol.hpp')
+  ':!protocol/cpp/include/sf/protocol.hpp' ':!protocol/cpp/include/sf/protocol/*.hpp')
 
 format: deps ## reformat every C/C++ file with .clang-format (in place)
 	@clang-format -i $(FORMAT_FILES)

@@ -1,5 +1,6 @@
 # protocol/: sf_protocol.yaml is the one description. The checked-in DBC and constants
-# (sf/protocol.h, sf/protocol.hpp, sf_protocol/generated.py) are written by `make protocol`;
+# (sf/protocol.h, sf/protocol.hpp with sf/protocol/*.hpp, sf_protocol/generated.py with its
+# _gen_*.py) are written by `make protocol`;
 # at build time codegen/gen_protocol.py --codec writes the typed C codec (cantools, one struct
 # and pack/unpack per message type: sf_protocol_codec.{c,h}) and the per-ID table over it
 # (sf_protocol_msgtable.{c,h}); neither is committed. sf_protocol adds the E2E counter/CRC

@@ -129,6 +129,7 @@ def _keys(d, allowed, where):
 
 SIGNAL_KEYS = ("name", "bits", "start", "signed", "float", "scale", "offset", "min", "max", "unit",
                "choices", "comment", "each")
+BUSES = ("foot", "robot")  # the foot bus (feet, host, bench) and the robot bus (drives, torso IMU)
 MESSAGE_KEYS = ("name", "bus", "type", "id", "per_foot", "node", "broadcast", "sender", "receivers",
                 "length", "rate_hz", "comment", "signals")
 
@@ -257,8 +258,8 @@ def load(path=DESCRIPTION):
         for key in ("name", "bus", "length", "sender", "receivers", "signals"):
             if key not in spec:
                 raise DescriptionError(f"{where}: missing {key!r}")
-        if spec["bus"] not in ("foot", "robot"):
-            raise DescriptionError(f"{where}: bus must be foot or robot, got {spec['bus']!r}")
+        if spec["bus"] not in BUSES:
+            raise DescriptionError(f"{where}: bus must be one of {', '.join(BUSES)}, got {spec['bus']!r}")
         if spec["length"] not in FD_LENGTHS:
             raise DescriptionError(f"{where}: length {spec['length']} is not a CAN FD DLC length")
         per_foot = bool(spec.get("per_foot", False))

@@ -7,7 +7,8 @@
 
 Checked in (readable, diffable, used by tools that do not build):
     protocol/foot_bus.dbc, protocol/c/include/sf/protocol.h,
-    protocol/cpp/include/sf/protocol.hpp, protocol/python/sf_protocol/generated.py
+    protocol/cpp/include/sf/protocol.hpp (with sf/protocol/: base.hpp and one header per type),
+    protocol/python/sf_protocol/generated.py (with _gen_base.py and one _gen_<bus>_bus.py per bus)
 Generated at build time (large, derived, never committed):
     sf_protocol_codec.{h,c}     cantools' typed codec, one struct and pack/unpack per type
     sf_protocol_msgtable.{h,c}  the per-ID table with generic decode/encode (sf/frame.h)
@@ -21,20 +22,29 @@ sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))  # run as a scr
 
 import description  # noqa: E402
 import gen_consts  # noqa: E402
+import gen_cpp  # noqa: E402
 import gen_dbc  # noqa: E402
 import gen_msgtable  # noqa: E402
+import gen_python  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-CHECKED_IN = {
-    "protocol/foot_bus.dbc": gen_dbc.generate,
-    "protocol/c/include/sf/protocol.h": gen_consts.c_header,
-    "protocol/cpp/include/sf/protocol.hpp": gen_consts.cpp_header,
-    "protocol/python/sf_protocol/generated.py": gen_consts.py_module,
-}
+# Folders holding generated files only, by pattern: a file there that the description no
+# longer makes (a message type removed or renamed) is stale too.
+GENERATED_ONLY = {f"{gen_cpp.INCLUDE}/{gen_cpp.MESSAGE_DIR}": "*.hpp", gen_python.PACKAGE: "_gen_*.py"}
 
 
 def checked_in(proto):
-    return {path: make(proto) for path, make in CHECKED_IN.items()}
+    files = {"protocol/foot_bus.dbc": gen_dbc.generate(proto),
+             "protocol/c/include/sf/protocol.h": gen_consts.c_header(proto)}
+    files.update(gen_cpp.headers(proto))
+    files.update(gen_python.modules(proto))
+    return files
+
+
+def leftovers(files):
+    """Files in the generated-only folders that `files` does not contain."""
+    return sorted(str(f.relative_to(ROOT)) for folder, pattern in GENERATED_ONLY.items()
+                  for f in (ROOT / folder).glob(pattern) if str(f.relative_to(ROOT)) not in files)
 
 
 def codec(proto):
@@ -87,9 +97,13 @@ def main():
         stale = [p for p, text in files.items() if not (ROOT / p).exists() or (ROOT / p).read_text() != text]
         for p in stale:
             print(f"gen_protocol: {p} is stale: run `make protocol` and commit the result", file=sys.stderr)
-        return 1 if stale else 0
+        for p in leftovers(files):
+            print(f"gen_protocol: {p} is no longer generated: run `make protocol` (it deletes it)", file=sys.stderr)
+        return 1 if stale or leftovers(files) else 0
     for p, text in files.items():
         write_if_changed(ROOT / p, text)
+    for p in leftovers(files):
+        (ROOT / p).unlink()
     return 0
 
 

@@ -35,6 +35,20 @@ def test_check_mode_exits_non_zero_naming_a_stale_file(tmp_path):
     assert "protocol/foot_bus.dbc is stale" in run.stderr
 
 
+def test_a_generated_file_the_description_no_longer_makes_is_stale(tmp_path, monkeypatch):
+    """A header of a removed message type left in sf/protocol/ is named (and deleted by a write)."""
+    files = gen_protocol.checked_in(PROTO)
+    for path, text in files.items():
+        (tmp_path / path).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / path).write_text(text)
+    removed = tmp_path / gen_protocol.gen_cpp.INCLUDE / gen_protocol.gen_cpp.MESSAGE_DIR / "removed_type.hpp"
+    removed.write_text("// a message type the description dropped\n")
+    kept = tmp_path / gen_protocol.gen_python.PACKAGE / "codec.py"  # hand-written, not matched
+    kept.write_text("")
+    monkeypatch.setattr(gen_protocol, "ROOT", tmp_path)
+    assert gen_protocol.leftovers(files) == [str(removed.relative_to(tmp_path))]
+
+
 def test_the_dbc_says_what_the_description_says():
     db = cantools.database.load_file(str(ROOT / "protocol" / "foot_bus.dbc"))
     assert len(db.messages) == len(PROTO.instances())
