@@ -18,14 +18,15 @@ from sf_paper.walk_plots import COLORS, label
 from sf_paper.walking import WALKS, foot_tracks, walk_numbers
 
 TROT_S = WALKS["tube"].trot_start_s
-# Measured (seed 1, with the stand -> trot centring, the drive-aware swing apex and the stance
-# legs' exemption from the joint-limit rows): the standard controller's estimator drift at the
-# end of the walk 2.0 cm, LF's estimated position 2.0 cm off; terrain-aware falls at 12.88 s
-# with 6.1 cm. Over the window both walked (3-12.88 s) terrain-aware slipped more (80 events
-# over 1 cm, 2.3 m slid over all events, against 28 and 0.8 m) and drifted more (6.1 against
-# 1.6 cm at 12.88 s): the paper's direction (fewer, smaller slips, less drift) is not seen;
-# measured and plotted, not asserted. (Before those changes: standard 4.7 cm at the end,
-# terrain-aware falling at 7.84 s.)
+# Measured (seed 1, with the slip evidence taken against the other stance feet one by one):
+# both controllers walk the tube to its end; the estimator drift at the end is 2.0 cm standard,
+# 1.8 cm terrain-aware (LF's estimated position 2.0 cm off), and terrain-aware slips more (120
+# slip events over 1 cm, 3.4 m slid over all events, against 37 and 1.1 m): less drift by a
+# margin within the noise, more slips, so the paper's direction (fewer, smaller slips, less
+# drift) is not seen; measured and plotted, not asserted. (Before that change terrain-aware
+# fell at 12.88 s with 6.1 cm; before the stand -> trot centring, the drive-aware swing apex and
+# the stance legs' exemption from the joint-limit rows: standard 4.7 cm, terrain-aware falling
+# at 7.84 s.)
 DRIFT_BOUND_M = 0.05
 ZOOM_S = (7.0, 9.0)  # the short-period panel: 2 s of steady trotting
 

@@ -30,28 +30,27 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 
 
 # Known failures (issue 12 open), recorded so a change that fixes one is noticed (strict).
-# Measured on seed 1 with the stand -> trot centring (the CoM over the footholds' centre
-# before the first step); the times without it are in brackets.
-TUBE_TERRAIN_AWARE_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "terrain-aware rolls over (31.5 deg) at 12.88 s, 0.5 m before the tube's end: its hind feet "
-    "slide down the staves (LH at 2.0 m/s carrying 47 of the 330 N commanded) and the lateral "
-    "sway grows (it passed without the centring; Fig. 17 counts twice the standard's slips)"))
+# Measured on seed 1 with the slip evidence taken against the other stance feet one by one
+# (state estimation); the times before that change are in brackets. The terrain-aware tube
+# walk, which fell at 12.88 s, passes since.
 V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "standard controller rolls over (30 deg) at 7.66 s, 4.7 s into trotting (4.38 s), also on "
+    "standard controller rolls over (30 deg) at 6.55 s (7.66 s), 3.5 s into trotting, also on "
     "the bench's base state and with ideal joint velocities; standing, its front feet already "
     "slip at the cone limit on the 30 deg plank (test_footd_standing)"))
 BLOCKS_FALL = pytest.mark.xfail(strict=True, reason=(
-    "falls 2 s into the forward trot (terrain-aware 7.28 s, standard 6.84 s; both 4.2-4.5 s "
-    "before the centring, trotting in place): terrain-aware's LF steps down off its block (the "
-    "late touch-down finds the ground) and then LH, still on its block, slides off the block's "
-    "front edge; a blind foothold plan knows no edges"))
+    "falls 2 s into the forward trot (terrain-aware 7.33 s (7.28), standard 6.79 s (6.84)): "
+    "terrain-aware's LF steps down off its block (the late touch-down finds the ground) and then "
+    "LH, still on its block, slides off the block's front edge; a blind foothold plan knows no "
+    "edges"))
 STONES_FALL = pytest.mark.xfail(strict=True, reason=(
-    "rolls over 10.2-10.5 s into the trot (terrain-aware 13.22 s, standard 13.47 s; before the "
-    "centring 4.83 s and 10.09 s): footd's blind trot on 15-45 deg stone flanks (Fig. 15)"))
+    "rolls over (terrain-aware 6.91 s (13.22 s), standard 13.15 s (13.47 s)): footd's blind trot "
+    "on 15-45 deg stone flanks (Fig. 15); terrain-aware: LF lands on a flank and slides at 3 m/s "
+    "(1 kN impact, 5.93 s), then RF loses its stone while footd keeps it in stance and LH alone "
+    "pushes 870 N (6.11 s): the base is thrown up and rolls"))
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", [pytest.param("terrain_aware", marks=TUBE_TERRAIN_AWARE_FALLS), "standard"])
+@pytest.mark.parametrize("mode", ["terrain_aware", "standard"])
 def test_trots_end_to_end_through_the_sewer_tube(hil_sim, native_build, feet_images, tmp_path, mode):
     scenario = ws.scenario_text(
         "tube_trot", 17.0, "{type: sewer_tube, tube_diameter_m: 1.0, tube_length_m: 3.0, friction: 0.7}",
@@ -63,6 +62,7 @@ def test_trots_end_to_end_through_the_sewer_tube(hil_sim, native_build, feet_ima
     assert health["walk"]["gait"] == "stand", health
     travelled = rows[-1][1] - rows[0][1]
     assert travelled > 2.0, f"the base travelled {travelled:.2f} m along the tube"
+    ws.assert_slip_evidence(tmp_path / "out", after_s=3.0)
 
 
 V_PLANKS_START = "{posture: {bend_rad: 0.6, shank_tilt_front_rad: 0.0, shank_tilt_hind_rad: 0.5}}"
@@ -81,6 +81,7 @@ def test_trots_along_the_v_planks_groove(hil_sim, native_build, feet_images, tmp
     assert health["walk"]["gait"] == "trot" and health["walk"]["steps"] > 50, health
     moved = rows[-1][2] - ws.at(rows, 3.0)[2]
     assert moved > 0.1, f"the base moved {moved:.2f} m along the groove"
+    ws.assert_slip_evidence(tmp_path / "out", after_s=3.0)
 
 
 BLOCKS_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (5.0, 1.0, 0.15, 0.0, 0.0), (11.0, 1.0, 0.0, 0.0, 0.0)]

@@ -8,8 +8,11 @@ import pathlib
 import subprocess
 import time
 
+from sf_protocol.generated import FEET as LEGS  # leg order
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
+TRUTH_PERIOD_S = 0.0025  # truth.csv's row period (one control tick)
 BASE_NOISE = ("robot_bus:\n  base_noise: {position_m: 0.0005, orientation_rad: 0.001, "
               "linear_velocity_mps: 0.005, angular_velocity_radps: 0.005}\n")
 
@@ -113,3 +116,44 @@ def health(footd_stderr):
     """footd's last health line as a dict."""
     line = [l for l in footd_stderr.splitlines() if " health {" in l][-1]
     return json.loads(line[line.index("{"):])
+
+
+def slip_detection(out, after_s, p_slip=0.5, slide_mps=0.05):
+    """The contact estimator's slip evidence against the bench's truth, per stance tick after
+    after_s (footd and truth both in contact): (precision, recall, true slide ticks) of
+    "p_slip > p_slip" (host_estimate.csv, foot-sensor variant) for "the contact patch slides
+    faster than slide_mps" (truth.csv)."""
+    def by_time(name):
+        with open(out / name, newline="") as f:
+            return {round(float(r["t_s"]), 4): r for r in csv.DictReader(f)}
+    estimate, commands, truth = by_time("host_estimate.csv"), by_time("host_commands.csv"), by_time("truth.csv")
+    true_pos = false_pos = false_neg = 0
+    for t, e in estimate.items():
+        tr = truth.get(round(round(t / TRUTH_PERIOD_S) * TRUTH_PERIOD_S, 4))  # the physics step it saw
+        h = commands.get(t)
+        if t < after_s or tr is None or h is None:
+            continue
+        for leg in LEGS:
+            if h[f"{leg}_contact"] != "1" or tr[f"{leg}_contact"] != "1":
+                continue
+            said = float(e[f"{leg}_fs_p_slip"]) > p_slip
+            slid = float(tr[f"{leg}_slip_mps"]) > slide_mps
+            true_pos += said and slid
+            false_pos += said and not slid
+            false_neg += slid and not said
+    return (true_pos / max(1, true_pos + false_pos), true_pos / max(1, true_pos + false_neg),
+            true_pos + false_neg)
+
+
+# The slip evidence's floor on a walk (seed 1, measured: V planks terrain-aware 0.50 / 0.85,
+# the tube 0.58-0.59 / 0.97-0.98; against the mean of the other stance feet it was 0.21 on
+# the V planks, 0.05 trotting on flat ground).
+SLIP_PRECISION_MIN, SLIP_RECALL_MIN = 0.35, 0.7
+
+
+def assert_slip_evidence(out, after_s):
+    """Most stance ticks the contact estimator calls slipping slide, and most slides are seen."""
+    precision, recall, slides = slip_detection(out, after_s)
+    assert slides > 100, f"only {slides} stance ticks slide: nothing to judge the slip evidence on"
+    assert precision >= SLIP_PRECISION_MIN and recall >= SLIP_RECALL_MIN, (
+        f"slip evidence per stance tick: precision {precision:.2f}, recall {recall:.2f} over {slides} sliding ticks")

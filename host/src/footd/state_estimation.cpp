@@ -102,19 +102,20 @@ void StateEstimation::update_contacts(const FootDriver &feet, const std::array<b
     if (filter_.initialised() && leg_ok[i]) {
       ev.foot_valid = true;
       ev.foot_pos_w = e.pos_w + r_wb * body_.ankle_pos_b[i];
-      // A slip is a foot moving against the ground the others stand on: measured against the
-      // mean velocity of the other stance feet, so an error of the base velocity (which moves
-      // every foot alike) is not taken for a slip of all four. (A slide of the whole stance
-      // at once is not seen this way; it shows as base motion.)
-      Eigen::Vector3d ref = Eigen::Vector3d::Zero();
-      int n = 0;
+      // A slip is a foot moving against the ground: against the base estimate's world or
+      // against any other stance foot, whichever says less. An error of the base velocity
+      // moves every foot alike, and a foot still counted in contact while it lifts or settles
+      // moves alone; against the mean of the other stance feet (before) either read as a slip
+      // of a standing foot (per-tick precision against the bench's truth, seed 1: flat trot
+      // 0.05 -> 0.10, V planks 0.21 -> 0.50, recall 0.83-0.86 either way). (A slide of the
+      // whole stance at once is not seen this way; it shows as base motion.)
+      ev.foot_vel_w = foot_vel_w[i];
       for (int j = 0; j < kNumLegs; ++j) {
         const size_t k = static_cast<size_t>(j);
         if (j == leg || !legs_[k].valid || !legs_[k].contact) continue;
-        ref += foot_vel_w[k];
-        ++n;
+        const Eigen::Vector3d against = foot_vel_w[i] - foot_vel_w[k];
+        if (against.squaredNorm() < ev.foot_vel_w.squaredNorm()) ev.foot_vel_w = against;
       }
-      ev.foot_vel_w = n >= 2 ? Eigen::Vector3d(foot_vel_w[i] - ref / n) : foot_vel_w[i];
     }
     ContactEvidence sensed = ev;
     if (f.valid && f.wrench_usable()) {
