@@ -89,5 +89,29 @@ TEST(ContactEstimator, MissingOrNonFiniteEvidenceKeepsThePrediction) {
   EXPECT_TRUE(std::isfinite(c.output().p_contact));
 }
 
+// The slip evidence's velocity: an error of the base velocity (every foot alike) and a foot
+// still counted in contact while it lifts (alone) are no slip of a standing foot; a foot
+// sliding alone is.
+TEST(ContactEstimator, SlipVelocityIsAgainstTheGroundTheOtherFeetStandOn) {
+  using V = Eigen::Vector3d;
+  const std::array<bool, 4> stance{true, true, true, true};
+  const V base_error(0.08, -0.03, 0.0);
+  const std::array<V, 4> drifting{base_error, base_error, base_error, base_error};
+  for (std::size_t foot = 0; foot < 4; ++foot) {
+    EXPECT_LT(velocity_against_ground(foot, drifting, stance).norm(), 1e-12);
+  }
+  const std::array<V, 4> lifting{V::Zero(), V::Zero(), V::Zero(), V(0.1, 0.0, 0.4)};
+  for (std::size_t foot = 0; foot < 3; ++foot) {
+    EXPECT_LT(velocity_against_ground(foot, lifting, stance).norm(), 1e-12);
+  }
+  EXPECT_NEAR(velocity_against_ground(3, lifting, stance).norm(), V(0.1, 0.0, 0.4).norm(), 1e-12);
+  // A trot's diagonal pair: the sliding foot and its partner see the slide against each other,
+  // but the partner's own velocity in W (near zero) is the smaller and it stays standing.
+  const std::array<bool, 4> diagonal{true, false, false, true};
+  const std::array<V, 4> sliding{V(0.3, 0.0, 0.0), V(5, 5, 5), V(5, 5, 5), V(0.01, 0.0, 0.0)};
+  EXPECT_NEAR(velocity_against_ground(0, sliding, diagonal).x(), 0.29, 1e-12);
+  EXPECT_NEAR(velocity_against_ground(3, sliding, diagonal).x(), 0.01, 1e-12);
+}
+
 }  // namespace
 }  // namespace sf::host

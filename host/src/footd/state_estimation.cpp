@@ -102,20 +102,10 @@ void StateEstimation::update_contacts(const FootDriver &feet, const std::array<b
     if (filter_.initialised() && leg_ok[i]) {
       ev.foot_valid = true;
       ev.foot_pos_w = e.pos_w + r_wb * body_.ankle_pos_b[i];
-      // A slip is a foot moving against the ground: against the base estimate's world or
-      // against any other stance foot, whichever says less. An error of the base velocity
-      // moves every foot alike, and a foot still counted in contact while it lifts or settles
-      // moves alone; against the mean of the other stance feet (before) either read as a slip
-      // of a standing foot (per-tick precision against the bench's truth, seed 1: flat trot
-      // 0.05 -> 0.10, V planks 0.21 -> 0.50, recall 0.83-0.86 either way). (A slide of the
-      // whole stance at once is not seen this way; it shows as base motion.)
-      ev.foot_vel_w = foot_vel_w[i];
-      for (int j = 0; j < kNumLegs; ++j) {
-        const size_t k = static_cast<size_t>(j);
-        if (j == leg || !legs_[k].valid || !legs_[k].contact) continue;
-        const Eigen::Vector3d against = foot_vel_w[i] - foot_vel_w[k];
-        if (against.squaredNorm() < ev.foot_vel_w.squaredNorm()) ev.foot_vel_w = against;
-      }
+      // Contact states as they stand: this tick's for the legs already updated.
+      std::array<bool, kNumLegs> stance{};
+      for (size_t k = 0; k < kNumLegs; ++k) stance[k] = legs_[k].valid && legs_[k].contact;
+      ev.foot_vel_w = velocity_against_ground(i, foot_vel_w, stance);
     }
     ContactEvidence sensed = ev;
     if (f.valid && f.wrench_usable()) {
