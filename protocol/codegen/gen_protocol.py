@@ -93,16 +93,17 @@ def main():
             write_if_changed(pathlib.Path(args.codec) / name, text)
         return 0
     files = checked_in(proto)
+    left = leftovers(files)
     if args.check:
         stale = [p for p, text in files.items() if not (ROOT / p).exists() or (ROOT / p).read_text() != text]
         for p in stale:
             print(f"gen_protocol: {p} is stale: run `make protocol` and commit the result", file=sys.stderr)
-        for p in leftovers(files):
+        for p in left:
             print(f"gen_protocol: {p} is no longer generated: run `make protocol` (it deletes it)", file=sys.stderr)
-        return 1 if stale or leftovers(files) else 0
+        return 1 if stale or left else 0
     for p, text in files.items():
         write_if_changed(ROOT / p, text)
-    for p in leftovers(files):
+    for p in left:
         (ROOT / p).unlink()
     return 0
 
