@@ -220,6 +220,7 @@ class Walking : public ::testing::Test {
 // The walking controller on the real model, fed a kinematic trot (the feet sense contact
 // exactly when the schedule says stance): contacts change with the schedule, bounds ramp.
 TEST_F(Walking, ContactSetFollowsTheTrotWithLoadRamps) {
+  ws.stumble_lag_m = 0.0;  // the model's feet stay where they are: every swing would stumble
   WalkingController w(ws, 5.0, 9.81);
   const double com_x0 = model.com_w().x();
   w.start(model, 0.0);
@@ -381,6 +382,64 @@ TEST_F(Walking, AStanceFootThatSensesItselfFreeReachesDownForTheGround) {
   EXPECT_NEAR(lost_at_s, 0.1 + ws.contact_lost_s, 1.5 * kDt);
   EXPECT_EQ(w.counters().contact_losses, 1u);
   EXPECT_EQ(w.counters().late_touchdowns, 0u);
+}
+
+// Stumble: a swinging foot held back along its step (here the model's feet stay where they
+// are, as a toe caught on a step's face would, and never sense the ground) is pulled back and
+// up over stumble_retract_s, stumble_raise_m on its first stumble and twice that on its
+// second, then swings again from there to a foothold at least stumble_reach_m past where it
+// was caught; after stumble_max_retries it reaches down like a late touch-down.
+TEST_F(Walking, ASwingFootHeldBackIsPulledUpAndSwingsOnPastWhereItWasCaught) {
+  WalkingController w(ws, 5.0, 9.81);
+  w.start(model, 0.0);
+  const VelocityCommand cmd{0.3, 0.0, 0.0, true};
+  const Eigen::Vector3d lf0 = model.leg(0).ankle_pos_w;
+  std::array<double, 3> top_z{-1e9, -1e9, -1e9};  // LF's highest reference before / in each retraction
+  uint64_t lf_stumbles = 0;
+  double retract_end_s = -1.0;
+  Eigen::Vector3d retracted = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_ref = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 800; ++k) {
+    const double t = k * kDt;
+    std::array<bool, kNumLegs> sensed{};
+    for (int leg = 0; leg < kNumLegs; ++leg) sensed[leg] = w.phase(leg) == LegPhase::kStance;
+    const uint64_t before = w.counters().stumbles;
+    const LegPhase lf_before = w.phase(0);
+    const WalkingOutput &o = w.update(model, cmd, sensed, t);
+    if (w.counters().stumbles > before && lf_before != LegPhase::kStance && o.ref.foot_pos_w[0] == lf0) {
+      ++lf_stumbles;
+      retract_end_s = t + ws.stumble_retract_s;
+    }
+    if (lf_stumbles > 0 && std::abs(t - retract_end_s) < 0.5 * kDt) retracted = o.ref.foot_pos_w[0];
+    if (o.phase[0] != LegPhase::kStance) {
+      top_z[std::min<uint64_t>(lf_stumbles, 2)] =
+          std::max(top_z[std::min<uint64_t>(lf_stumbles, 2)], o.ref.foot_pos_w[0].z() - lf0.z());
+    }
+    last_ref = o.ref.foot_pos_w[0];
+  }
+  EXPECT_EQ(lf_stumbles, 2u);
+  EXPECT_EQ(w.counters().stumbles, 4u);  // LF and its diagonal partner RH, twice each
+  EXPECT_EQ(w.counters().steps, 2u);     // the other pair waits for them
+  EXPECT_EQ(w.phase(0), LegPhase::kLate);
+  // Pulled back along the step (here +x) and up, each retraction above the last.
+  EXPECT_NEAR(retracted.z() - lf0.z(), 2 * ws.stumble_raise_m, 1e-6);
+  EXPECT_NEAR((retracted - lf0).head<2>().norm(), ws.stumble_back_m, 1e-6);
+  EXPECT_LT(retracted.x(), lf0.x());
+  EXPECT_GT(top_z[1], ws.stumble_raise_m - 1e-6);
+  EXPECT_GT(top_z[2], 2 * ws.stumble_raise_m - 1e-6);
+  // Reaching down past where it was caught.
+  EXPECT_GE(last_ref.x() - lf0.x(), ws.stumble_reach_m - 1e-6);
+  EXPECT_LT(last_ref.z(), lf0.z() + 2 * ws.stumble_raise_m);
+}
+
+TEST(Swing, StraightMoveIsMinimumJerkBetweenItsEnds) {
+  const Eigen::Vector3d p0(0.1, -0.2, 0.3), p1(0.08, -0.2, 0.45);
+  const SwingSample a = straight_move(p0, p1, 0.0, 0.12), b = straight_move(p0, p1, 1.0, 0.12);
+  EXPECT_TRUE(a.pos.isApprox(p0) && b.pos.isApprox(p1));
+  EXPECT_LT(a.vel.norm() + b.vel.norm() + a.acc.norm() + b.acc.norm(), 1e-12);
+  const SwingSample mid = straight_move(p0, p1, 0.5, 0.12);
+  EXPECT_TRUE(mid.pos.isApprox(0.5 * (p0 + p1)));
+  EXPECT_NEAR(mid.vel.norm(), 1.875 * (p1 - p0).norm() / 0.12, 1e-9);  // the quintic's peak speed
 }
 
 }  // namespace

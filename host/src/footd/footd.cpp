@@ -253,7 +253,7 @@ bool Footd::settle(std::array<double, kNumJoints> &torque_nm) {
 void Footd::log_health() {
   const GuardCounters &g = guard_.counters();
   const FootSupervisorCounters fs = supervisor_.totals();
-  char feet[96], walk[256];
+  char feet[96], walk[320];
   format_walk_health(walk, sizeof walk);
   int n = 0;
   for (int leg = 0; leg < kNumLegs; ++leg) {

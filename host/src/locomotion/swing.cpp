@@ -27,20 +27,23 @@ Eigen::Vector3d raibert_foothold(const Eigen::Vector3d &p_hip_w, const Eigen::Ve
   return {p_hip_w.x() + step.x(), p_hip_w.y() + step.y(), p_hip_w.z()};
 }
 
-SwingSample swing_sample(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double s, double duration_s,
-                         const SwingSettings &st) {
+SwingSample straight_move(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double s, double duration_s) {
   s = std::clamp(s, 0.0, 1.0);
   const double T = std::max(duration_s, 1e-3);
-  SwingSample out;
-  // x, y: minimum jerk.
   const double s2 = s * s, s3 = s2 * s;
   const double m = s3 * (10.0 - 15.0 * s + 6.0 * s2);
   const double dm = 30.0 * s2 * (1.0 - 2.0 * s + s2) / T;
   const double ddm = 60.0 * s * (1.0 - 3.0 * s + 2.0 * s2) / (T * T);
-  const Eigen::Vector2d d = (p1 - p0).head<2>();
-  out.pos.head<2>() = p0.head<2>() + m * d;
-  out.vel.head<2>() = dm * d;
-  out.acc.head<2>() = ddm * d;
+  const Eigen::Vector3d d = p1 - p0;
+  return {p0 + m * d, dm * d, ddm * d};
+}
+
+SwingSample swing_sample(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double s, double duration_s,
+                         const SwingSettings &st) {
+  s = std::clamp(s, 0.0, 1.0);
+  const double T = std::max(duration_s, 1e-3);
+  // x, y: minimum jerk (z replaced below).
+  SwingSample out = straight_move(p0, p1, s, T);
   // z: up to the apex over the first half, down over the second (each half lasts T / 2).
   const double apex = std::max(p0.z(), p1.z()) + st.apex_m;
   const double half = 0.5 * T;

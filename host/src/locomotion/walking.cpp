@@ -191,7 +191,7 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
     if (early) ++counters_.early_touchdowns;
     fit_terrain();
   };
-  switch (l.phase) {
+  switch (l.phase) {  // lift-off and stumbles (a new swing from here)
     case LegPhase::kStance: {
       // Lost foothold: loaded, not about to lift, and sensing itself free for contact_lost_s.
       if (s_.contact_lost_s > 0.0 && feet.free[i] && l.unload_t0_s < 0.0 && t_s - l.touchdown_t_s > s_.load_s) {
@@ -225,22 +225,38 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
         l.touchdown_t_s = t_s;  // reloaded over load_s like a touch-down
       }
       if (l.unload_t0_s >= 0.0 && t_s - l.unload_t0_s >= s_.unload_s && sch.swing) {
-        l.phase = LegPhase::kSwing;  // lift off
-        l.liftoff = k.ankle_pos_w;
-        l.liftoff_t_s = t_s;
-        // A postponed step still gets a swing of at least min_swing_fraction of the nominal.
-        l.planned_end_s = t_s + std::max(sch.remaining_s, s_.min_swing_fraction * gait_.swing_duration_s());
-        l.late_counted = false;
-        l.target = plan_foothold(leg, model, l.planned_end_s - t_s);
-        l.apex_m = drive_limited_apex(model.leg_jacobian(leg), leg_speed_limits(model, leg), l.liftoff, l.target,
-                                      l.planned_end_s - t_s, s_.swing);
+        l.stumbles = 0;
+        begin_swing(leg, model, k.ankle_pos_w, t_s, sch.remaining_s);  // lift off
         ++counters_.steps;
       }
       break;
     }
+    case LegPhase::kSwing:
+    case LegPhase::kLate:
+      if (stumbled(l, k.ankle_pos_w, sensed)) {
+        ++l.stumbles;
+        ++counters_.stumbles;
+        const Eigen::Vector2d step = (l.target - l.liftoff).head<2>().normalized();
+        l.stumble_dir = step;
+        l.phase = LegPhase::kSwing;
+        l.stumble_from = k.ankle_pos_w;
+        l.stumble_to = k.ankle_pos_w + Eigen::Vector3d(-s_.stumble_back_m * step.x(), -s_.stumble_back_m * step.y(),
+                                                       s_.stumble_raise_m * l.stumbles);
+        l.stumble_t0_s = t_s;
+        l.stumble_end_s = t_s + s_.stumble_retract_s;
+      }
+      break;
+  }
+  switch (l.phase) {
+    case LegPhase::kStance: break;
     case LegPhase::kSwing: {
+      if (l.stumble_end_s >= 0.0) {  // retracting: then the swing again, from up there
+        if (t_s < l.stumble_end_s - 1e-9) break;
+        l.stumble_end_s = -1.0;
+        begin_swing(leg, model, l.stumble_to, t_s, s_.stumble_swing_s);
+      }
       const double s = (t_s - l.liftoff_t_s) / std::max(l.planned_end_s - l.liftoff_t_s, 1e-3);
-      if (s < 0.5) l.target = plan_foothold(leg, model, l.planned_end_s - t_s);  // frozen after
+      if (s < 0.5) l.target = swing_target(leg, model, l.planned_end_s - t_s);  // frozen after
       if (sensed && s > 0.5) {
         land(l.planned_end_s - t_s > s_.late_after_s);
       } else if (t_s >= l.planned_end_s - 1e-9) {
@@ -286,6 +302,12 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
     r.foot_pos_w[i] = l.foothold;
     r.foot_vel_w[i].setZero();
     r.foot_acc_w[i].setZero();
+  } else if (l.phase == LegPhase::kSwing && l.stumble_end_s >= 0.0) {
+    const SwingSample sw = straight_move(l.stumble_from, l.stumble_to, (t_s - l.stumble_t0_s) / s_.stumble_retract_s,
+                                         s_.stumble_retract_s);
+    r.foot_pos_w[i] = sw.pos;
+    r.foot_vel_w[i] = sw.vel;
+    r.foot_acc_w[i] = sw.acc;
   } else if (l.phase == LegPhase::kSwing) {
     const double duration = std::max(l.planned_end_s - l.liftoff_t_s, 1e-3);
     SwingSettings swing = s_.swing;
@@ -300,6 +322,42 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
     r.foot_vel_w[i] = Eigen::Vector3d(0.0, 0.0, down < s_.late_max_m ? -s_.late_speed_mps : 0.0);
     r.foot_acc_w[i].setZero();
   }
+  l.swing_ref = r.foot_pos_w[i];
+}
+
+Eigen::Vector3d WalkingController::swing_target(int leg, const RobotModel &model, double remaining_s) const {
+  const Leg &l = legs_[static_cast<size_t>(leg)];
+  Eigen::Vector3d p = plan_foothold(leg, model, remaining_s);
+  if (l.stumbles == 0) return p;
+  // Past the edge the toe was caught on by a foot's length at least, not on the edge itself.
+  const double past = l.stumble_dir.dot((p - l.stumble_from).head<2>());
+  if (past < s_.stumble_reach_m) p.head<2>() += (s_.stumble_reach_m - past) * l.stumble_dir;
+  return p;
+}
+
+bool WalkingController::stumbled(const Leg &l, const Eigen::Vector3d &ankle_w, bool sensed) const {
+  // A foot that senses the ground is landing, not stumbling.
+  if (s_.stumble_lag_m <= 0.0 || l.stumbles >= s_.stumble_max_retries || sensed || l.stumble_end_s >= 0.0) return false;
+  // Held back along the step's direction: a foot pushed aside or sliding at lift-off is not
+  // caught on anything.
+  const Eigen::Vector2d step = (l.target - l.liftoff).head<2>();
+  if (step.norm() < s_.stumble_lag_m) return false;
+  return step.normalized().dot((l.swing_ref - ankle_w).head<2>()) > s_.stumble_lag_m;
+}
+
+void WalkingController::begin_swing(int leg, const RobotModel &model, const Eigen::Vector3d &from, double t_s,
+                                    double remaining_s) {
+  Leg &l = legs_[static_cast<size_t>(leg)];
+  l.phase = LegPhase::kSwing;
+  l.liftoff = from;
+  l.liftoff_t_s = t_s;
+  // A postponed step still gets a swing of at least min_swing_fraction of the nominal.
+  l.planned_end_s = t_s + std::max(remaining_s, s_.min_swing_fraction * gait_.swing_duration_s());
+  l.late_counted = false;
+  l.target = swing_target(leg, model, l.planned_end_s - t_s);
+  l.apex_m = drive_limited_apex(model.leg_jacobian(leg), leg_speed_limits(model, leg), l.liftoff, l.target,
+                                l.planned_end_s - t_s, s_.swing);
+  l.swing_ref = l.liftoff;
 }
 
 const WalkingOutput &WalkingController::update(const RobotModel &model, const VelocityCommand &cmd,

@@ -52,6 +52,10 @@ double drive_limited_apex(const Eigen::Matrix3d &leg_jacobian, const Eigen::Vect
                           const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double duration_s,
                           const SwingSettings &s);
 
+// Sample at phase s in [0, 1] of a straight minimum-jerk move from p0 to p1 lasting
+// duration_s (zero velocity and acceleration at both ends): a stumble's retraction.
+SwingSample straight_move(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double s, double duration_s);
+
 // Sample at phase s in [0, 1] of a swing from p0 to p1 lasting duration_s.
 SwingSample swing_sample(const Eigen::Vector3d &p0, const Eigen::Vector3d &p1, double s, double duration_s,
                          const SwingSettings &st);

@@ -14,9 +14,15 @@
 //     early touch-down: a swinging foot that senses contact past mid-swing becomes a contact;
 //     late touch-down: a foot without contact at the end of its swing keeps moving down
 //                      (up to late_max_m) until it senses one;
-//     lost foothold (off by default): a loaded stance foot that senses itself free of the
+//     lost foothold: a loaded stance foot that senses itself free of the
 //                    ground for contact_lost_s (it slid off an edge or a stone) leaves the
 //                    contact set and reaches down like a late touch-down;
+//     stumble: a swinging foot held back by more than stumble_lag_m from its reference along
+//              the step (its toe caught on a step's face or a stone's flank, where the sole's
+//              force is along the ground and no touch-down is sensed) is pulled back and up
+//              by stumble_raise_m (twice that on a second stumble; at most
+//              stumble_max_retries per step) over stumble_retract_s, then swings again from
+//              there to its re-planned foothold;
 //     slip: a stance foot the contact/slip estimator (contact_estimator.h) believes to be
 //           slipping (p_slip above slip_probability for slip_confirm_s) gets contact damping (a stiffer leg)
 //           for slip_hold_s; each onset is one slip event.
@@ -48,7 +54,14 @@ struct WalkingSettings {
   double min_swing_fraction = 0.7;  // a postponed step's swing lasts at least this much of the nominal
   double late_after_s = 0.04;       // a touch-down this late counts as a late touch-down event
   double touchdown_lead_m = 0.01;   // swing aims this far below the terrain estimate
-  double contact_lost_s = 0.0;      // a loaded stance foot sensing itself free this long has lost its foothold (0: off)
+  double stumble_lag_m = 0.06;      // a swing foot this far behind its reference (xy) has stumbled (0: off)
+  double stumble_raise_m = 0.1;     // ... is pulled up this much (per stumble of the step)
+  double stumble_back_m = 0.02;     // ... and back along the step this much
+  double stumble_retract_s = 0.12;  // ... over this long
+  double stumble_swing_s = 0.3;     // ... and then swings again in this long
+  double stumble_reach_m = 0.12;    // ... to a foothold at least this far past where it was caught
+  int stumble_max_retries = 2;      // ... at most this often per step
+  double contact_lost_s = 0.02;     // a loaded stance foot sensing itself free this long has lost its foothold (0: off)
   double slip_probability = 0.5;    // the estimator's p_slip above which a stance foot slips
   double slip_confirm_s = 0.02;     // ... for this long (its single-tick spikes are not slips)
   double slip_damping_per_s = 40.0;
@@ -70,6 +83,7 @@ struct WalkingCounters {
   uint64_t late_touchdowns = 0;
   uint64_t slips = 0;
   uint64_t contact_losses = 0;   // stance feet that lost their foothold
+  uint64_t stumbles = 0;         // swing feet caught on an obstacle, swung again higher
   uint64_t centre_timeouts = 0;  // trots started with the CoM not yet over the footholds' centre
 };
 
@@ -120,6 +134,13 @@ class WalkingController {
     Eigen::Vector3d liftoff = Eigen::Vector3d::Zero();
     Eigen::Vector3d target = Eigen::Vector3d::Zero();
     double apex_m = 0.0;  // this swing's apex height, within the drives' speed (swing.h)
+    Eigen::Vector3d swing_ref = Eigen::Vector3d::Zero();     // the swing reference sent last tick
+    int stumbles = 0;                                        // stumbles in this step
+    Eigen::Vector3d stumble_from = Eigen::Vector3d::Zero();  // retraction: from where it was caught
+    Eigen::Vector3d stumble_to = Eigen::Vector3d::Zero();    // ... to above and behind it
+    Eigen::Vector2d stumble_dir = Eigen::Vector2d::UnitX();  // the step's direction (W, unit)
+    double stumble_t0_s = 0.0;
+    double stumble_end_s = -1.0;  // retracting until (-1: not)
     double touchdown_t_s = -1e9;
     double planned_end_s = 0.0;  // scheduled end of the swing
     double liftoff_t_s = 0.0;
@@ -139,7 +160,15 @@ class WalkingController {
   // The other diagonal pair stands, each foot loaded for at least loaded_for_s.
   bool others_stand(int leg, double t_s, double loaded_for_s) const;
   void update_leg(int leg, const RobotModel &model, const FootSensing &feet, double t_s);
+  // The swinging (or late) foot at ankle_w is held back from its reference: a stumble.
+  bool stumbled(const Leg &l, const Eigen::Vector3d &ankle_w, bool sensed) const;
   Eigen::Vector3d plan_foothold(int leg, const RobotModel &model, double remaining_s) const;
+  // The foothold a swing aims at: the plan, or after a stumble at least stumble_reach_m past
+  // the point the foot was caught at.
+  Eigen::Vector3d swing_target(int leg, const RobotModel &model, double remaining_s) const;
+  // A new swing from `from` to the leg's (re-planned) foothold, ending at the earliest after
+  // min_swing_fraction of a nominal swing.
+  void begin_swing(int leg, const RobotModel &model, const Eigen::Vector3d &from, double t_s, double remaining_s);
 
   WalkingSettings s_;
   double lambda_min_n_, gravity_;
