@@ -30,23 +30,24 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 
 
 # Known failures (issue 12 open), recorded so a change that fixes one is noticed (strict).
-# Measured on seed 1 with the slip evidence taken against the other stance feet one by one
-# (state estimation); the times before that change are in brackets. The terrain-aware tube
-# walk, which fell at 12.88 s, passes since.
+# Measured on seed 1 with the stumble reflex and the lost-foothold reaction (walking.h); the
+# times before them in brackets.
 V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "standard controller rolls over (30 deg) at 6.55 s (7.66 s), 3.5 s into trotting, also on "
-    "the bench's base state and with ideal joint velocities; standing, its front feet already "
-    "slip at the cone limit on the 30 deg plank (test_footd_standing)"))
+    "standard controller pitches to 29.7 deg at 6.36 s, 3.4 s into trotting, and founders, its "
+    "hind feet off the planks (base below 0.35 m at 8.55 s; it rolled over at 6.55 s); standing, "
+    "its front feet already slip at the cone limit on the 30 deg plank (test_footd_standing)"))
 BLOCKS_FALL = pytest.mark.xfail(strict=True, reason=(
-    "falls 2 s into the forward trot (terrain-aware 7.33 s (7.28), standard 6.79 s (6.84)): "
-    "terrain-aware's LF steps down off its block (the late touch-down finds the ground) and then "
-    "LH, still on its block, slides off the block's front edge; a blind foothold plan knows no "
-    "edges"))
+    "falls in the forward trot (terrain-aware 7.44 s (7.33), standard 9.35 s (6.79)): "
+    "terrain-aware's LF steps down off its block while the body, rolled 12-14 deg by the blocks, "
+    "sinks 0.2 m below its reference on LF and RH and pitches over; standard: LH, placed on its "
+    "block's front edge by the blind plan, slides off it (caught, it reaches down), later "
+    "stumbles on the front block's face (pulled up, it lands on that block at 770 N and slides "
+    "off its side) and falls"))
 STONES_FALL = pytest.mark.xfail(strict=True, reason=(
-    "rolls over (terrain-aware 6.91 s (13.22 s), standard 13.15 s (13.47 s)): footd's blind trot "
-    "on 15-45 deg stone flanks (Fig. 15); terrain-aware: LF lands on a flank and slides at 3 m/s "
-    "(1 kN impact, 5.93 s), then RF loses its stone while footd keeps it in stance and LH alone "
-    "pushes 870 N (6.11 s): the base is thrown up and rolls"))
+    "rolls over (terrain-aware 11.21 s (6.91 s), standard 13.76 s (13.15 s)): footd's blind trot "
+    "on 15-45 deg stone flanks (Fig. 15): swing feet land hard on flanks higher than the "
+    "footholds' plane (750 N against a commanded 0) as stance feet slide off theirs, and the "
+    "base is thrown up and rolls"))
 
 
 @pytest.mark.slow
