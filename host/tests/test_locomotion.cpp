@@ -349,9 +349,10 @@ TEST_F(Walking, SlipIsASustainedSlipProbabilityNotASpike) {
   EXPECT_NEAR(damped_s, ws.slip_hold_s, 2 * kDt);
 }
 
-// Lost foothold: a loaded stance foot that senses itself free for contact_lost_s leaves the
-// contact set and reaches down from where it is until it senses the ground again; a foot
-// that cannot tell (no usable wrench: neither contact nor free) stays a contact.
+// Lost foothold: a loaded stance foot the WBC gives more than contact_lost_min_n that senses
+// itself free for contact_lost_s leaves the contact set and reaches down from where it is
+// until it senses the ground again; a foot that cannot tell (no usable wrench: neither
+// contact nor free) stays a contact, and so does a free foot the others relieve (given less).
 TEST_F(Walking, AStanceFootThatSensesItselfFreeReachesDownForTheGround) {
   ws.contact_lost_s = 0.02;
   WalkingController w(ws, 5.0, 9.81);
@@ -359,6 +360,7 @@ TEST_F(Walking, AStanceFootThatSensesItselfFreeReachesDownForTheGround) {
   const VelocityCommand stand{0.0, 0.0, 0.0, false};
   FootSensing feet;
   feet.contact = {true, true, true, true};
+  feet.commanded_n = {120.0, 120.0, 120.0, 0.5 * ws.contact_lost_min_n};
   const Eigen::Vector3d lf0 = model.leg(0).ankle_pos_w;
   double lost_at_s = -1.0;
   for (int k = 0; k < 200; ++k) {
@@ -366,8 +368,11 @@ TEST_F(Walking, AStanceFootThatSensesItselfFreeReachesDownForTheGround) {
     feet.contact[0] = k < 40 || k >= 120;  // LF: free from 0.1 s, finds the ground at 0.3 s
     feet.free[0] = !feet.contact[0];
     feet.contact[1] = k < 40;  // RF: cannot tell from 0.1 s on (e.g. a saturated F/T)
+    feet.contact[3] = k < 40;  // RH: free from 0.1 s on, but relieved by the others
+    feet.free[3] = !feet.contact[3];
     const WalkingOutput &o = w.update(model, stand, feet, t);
     EXPECT_TRUE(o.in_contact[1]) << t;
+    EXPECT_TRUE(o.in_contact[3]) << t;
     if (!o.in_contact[0] && lost_at_s < 0.0) lost_at_s = t;
     if (k > 50 && k < 120) {
       EXPECT_FALSE(o.in_contact[0]) << t;

@@ -7,7 +7,7 @@ the quartile lines of F_par / F_perp. make test runs seed 1 (walking runs cost ~
 time per simulated second on 2 cores); the 3-seed check the assertion rests on (measured below):
 `SF_PAPER_SEEDS=1,2,3 .venv/bin/python -m pytest tests/hil/test_fig13_14.py`.
 
-Where a controller falls (the standard one rolls over 3.3-5.1 s into the trot today, a known
+Where a controller falls (the standard one falls 3.6-4.0 s into the trot today, a known
 failure: tests/hil/test_footd_terrains.py), its data go up to the fall; the comparison uses the
 window both controllers walked (trot start to the earlier fall), and the whole walk of each
 is reported beside it. Writes out/paper/fig13.png, fig14.png and their JSON."""
@@ -26,9 +26,10 @@ SEEDS = tuple(int(s) for s in os.environ.get("SF_PAPER_SEEDS", "1").split(","))
 WALK = "v_planks"
 TROT_S = WALKS[WALK].trot_start_s
 # The issue's aim: terrain-aware <= 0.5 x standard. Measured on the common window (trot start to
-# the standard's fall at 6.34 / 8.13 / 6.64 s, seeds 1 / 2 / 3, with the stumble reflex and the
-# lost-foothold reaction): median 0.054 / 0.078 / 0.057 against 0.382 / 0.385 / 0.355
-# (0.14-0.20x), upper quartile 0.138 / 0.204 / 0.171 against 0.566 / 0.565 / 0.567 (0.24-0.36x).
+# the standard's fall at 6.99 / 6.73 / 6.62 s, seeds 1 / 2 / 3, with the stumble reflex, the
+# lost-foothold reaction and the sensed normals' bound): median 0.063 / 0.059 / 0.057 against
+# 0.368 / 0.372 / 0.377 (0.15-0.17x), upper quartile 0.185 / 0.179 / 0.170 against 0.565 /
+# 0.565 / 0.567 (0.30-0.33x).
 RATIO_FACTOR_BOUND = 0.5
 
 

@@ -30,21 +30,22 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 
 
 # Known failures (issue 12 open), recorded so a change that fixes one is noticed (strict).
-# Measured on seed 1 with the stumble reflex and the lost-foothold reaction (walking.h); the
-# times before them in brackets.
+# Measured on seed 1 with the stumble reflex, the lost-foothold reaction (walking.h) and the
+# sensed normals' plausibility bound (footd: none more than 65 deg off the vertical); the times
+# before them in brackets. Only seed 1 runs here; on seeds 2 and 3 the terrain-aware blocks walk
+# falls (7.47, 7.89 s), the standard one passes on seed 3, the terrain-aware tube walk falls on
+# seed 2 (12.37 s; 12.13 s before) and the stones walks fall at 5.0-6.9 s (on seed 3 the
+# terrain-aware one while standing up, at 2.4 s), measured with the same scenarios.
 V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "standard controller pitches to 29.7 deg at 6.36 s, 3.4 s into trotting, and founders, its "
-    "hind feet off the planks (base below 0.35 m at 8.55 s; it rolled over at 6.55 s); standing, "
-    "its front feet already slip at the cone limit on the 30 deg plank (test_footd_standing)"))
-BLOCKS_FALL = pytest.mark.xfail(strict=True, reason=(
-    "falls in the forward trot (terrain-aware 7.44 s (7.33), standard 9.35 s (6.79)): "
-    "terrain-aware's LF steps down off its block while the body, rolled 12-14 deg by the blocks, "
-    "sinks 0.2 m below its reference on LF and RH and pitches over; standard: LH, placed on its "
-    "block's front edge by the blind plan, slides off it (caught, it reaches down), later "
-    "stumbles on the front block's face (pulled up, it lands on that block at 770 N and slides "
-    "off its side) and falls"))
+    "standard controller tilts past 20 deg at 6.26 s, 3.3 s into trotting, and founders (base "
+    "below 0.35 m) at 6.99 s (rolled over at 6.55 s; seeds 2, 3: 7.75, 6.62 s); standing, its front feet already slip at the cone limit on the "
+    "30 deg plank (test_footd_standing)"))
+BLOCKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
+    "falls at 9.81 s (6.79 s): LH, placed on its block's front edge by the blind plan, slides off "
+    "it (caught, it reaches down to the ground), later stumbles on the front block's face (pulled "
+    "up, it lands 2 cm inside that block's edge and slides off again) and the robot rolls over"))
 STONES_FALL = pytest.mark.xfail(strict=True, reason=(
-    "rolls over (terrain-aware 11.21 s (6.91 s), standard 13.76 s (13.15 s)): footd's blind trot "
+    "rolls over (terrain-aware 6.54 s (6.91 s), standard 13.84 s (13.15 s)): footd's blind trot "
     "on 15-45 deg stone flanks (Fig. 15): swing feet land hard on flanks higher than the "
     "footholds' plane (750 N against a commanded 0) as stance feet slide off theirs, and the "
     "base is thrown up and rolls"))
@@ -95,8 +96,15 @@ def sole_z(out, leg, t_s):
     return float(row[f"{leg}_sole_z_m"])
 
 
+def lowest_sole_z(out, leg, t0_s, t1_s):
+    """The lowest true height of a sole over [t0_s, t1_s] (truth.csv): where its stances were,
+    whatever the phase at any one instant (the sole's centre is 0.06 m above what it stands on)."""
+    with open(out / "truth.csv") as f:
+        return min(float(r[f"{leg}_sole_z_m"]) for r in csv.DictReader(f) if t0_s <= float(r["t_s"]) <= t1_s)
+
+
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", [pytest.param(m, marks=BLOCKS_FALL) for m in ("terrain_aware", "standard")])
+@pytest.mark.parametrize("mode", ["terrain_aware", pytest.param("standard", marks=BLOCKS_STANDARD_FALLS)])
 def test_trots_across_the_15cm_blocks(hil_sim, native_build, feet_images, tmp_path, mode):
     scenario = ws.scenario_text("blocks_trot", 14.0, "{type: blocks, block_height_m: 0.15}")
     footd, _, summary, rows = ws.run_walk(hil_sim, native_build, feet_images, tmp_path, scenario, mode,
@@ -104,7 +112,8 @@ def test_trots_across_the_15cm_blocks(hil_sim, native_build, feet_images, tmp_pa
     health = ws.assert_walked(footd, summary, rows)
     out = tmp_path / "out"
     assert sole_z(out, "LF", 2.5) > 0.12, "LF did not start on its block"
-    assert sole_z(out, "LF", 13.5) < 0.06, "LF never stepped down off its block"
+    # On its block its sole is at 0.21 m, on the ground 0.06 m; it trots in place at the end.
+    assert lowest_sole_z(out, "LF", 12.0, 14.0) < 0.1, "LF never stepped down off its block"
     moved = rows[-1][1] - ws.at(rows, 3.0)[1]
     assert moved > 0.5, f"the base moved {moved:.2f} m forward"
 

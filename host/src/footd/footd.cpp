@@ -21,8 +21,8 @@ AnkleLimits ankle_limits(const RobotParams &p) {
   return a;
 }
 
-constexpr double kContactForce_n = 20.0;
-constexpr double kHandover_s = 0.25;  // joint hold -> WBC blend  // ankle force along the sole normal meaning "loaded"
+constexpr double kHandover_s = 0.25;                         // joint hold -> WBC blend
+constexpr double kMaxSurfaceTilt_rad = 65.0 * M_PI / 180.0;  // a sensed normal further off the vertical is none
 
 FootSupervisorSettings supervisor_settings(const FootdConfig &c) {
   FootSupervisorSettings s;
@@ -169,6 +169,14 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
         if (dr.status == DriftStatus::kCorrected) ++health_.drift_corrections[i];
         contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
         contacts_.sensed_q_wf[i] = dr.q_wf;
+        // No surface to stand on lies this far off the vertical: the foot is in the air with
+        // its ankle at a stop or flipped (measured on the stones: a stance foot that had slid
+        // off reported normals sideways and downwards, and the WBC pulled on the ground with
+        // 0.8 kN through them). The stones' flanks reach 57 deg.
+        const bool implausible = contacts_.sensed_normal_w[i].z() < std::cos(kMaxSurfaceTilt_rad);
+        if (implausible && !health_.normal_rejected[i]) ++health_.normals_rejected;
+        health_.normal_rejected[i] = implausible;
+        if (implausible) contacts_.sensed_normal_valid[i] = false;  // the WBC uses the plane's
       }
       ref_ = motion_reference();
       ok = wbc_.solve(contacts_, ref_, out_);
@@ -216,10 +224,7 @@ void Footd::update_contacts() {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
     const FootState &f = feet_.foot(leg);
-    if (f.wrench_usable()) {
-      const bool loaded = f.force_n.z() > kContactForce_n;
-      if (f.contact == FootContact::kStance || loaded) touched_down_[i] = true;
-    }
+    if (f.senses_load()) touched_down_[i] = true;
     contacts_.in_contact[i] = touched_down_[i];
   }
 }
@@ -268,7 +273,7 @@ void Footd::log_health() {
   log_.log("info",
            "health {\"ticks\": %llu, \"mode\": \"%s\", \"command\": \"%s\", \"failed_solves\": %llu, "
            "\"held_ticks\": %llu, \"damping_ticks\": %llu, \"incomplete_state\": %llu, "
-           "\"bridged_state\": %llu, \"state_losses\": %llu, "
+           "\"bridged_state\": %llu, \"state_losses\": %llu, \"normals_rejected\": %llu, "
            "\"decode_errors\": %llu, \"compute_us_mean\": %.1f, \"compute_us_max\": %.1f, "
            "\"compute_us_median\": %.0f, \"compute_us_p99\": %.0f, "
            "\"feet\": \"%s\", \"foot_events\": {\"stale\": %llu, \"faults\": %llu, \"reboots\": %llu, "
@@ -279,6 +284,7 @@ void Footd::log_health() {
            static_cast<unsigned long long>(health_.incomplete_state_ticks),
            static_cast<unsigned long long>(health_.bridged_state_ticks),
            static_cast<unsigned long long>(health_.state_loss_events),
+           static_cast<unsigned long long>(health_.normals_rejected),
            static_cast<unsigned long long>(feet_.decoder().counters().total_errors() +
                                            robot_.decoder().counters().total_errors()),
            health_.ticks ? health_.compute_us_sum / static_cast<double>(health_.ticks) : 0.0, health_.compute_us_max,

@@ -6,12 +6,6 @@
 #include "sf/host/footd.h"
 
 namespace sf::host {
-namespace {
-
-constexpr double kSensedContactForce_n = 20.0;  // along the sole normal: the foot is loaded
-
-}  // namespace
-
 VelocityCommand Footd::wanted_command() const { return live_.active() ? live_.at(t_s_) : cfg_.profile.at(t_s_); }
 
 void Footd::poll_commands() {
@@ -79,11 +73,12 @@ FootSensing Footd::foot_sensing() const {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const FootState &f = feet_.foot(leg);
     const size_t i = static_cast<size_t>(leg);
-    const bool loaded = f.contact == FootContact::kStance || f.force_n.z() > kSensedContactForce_n;
-    s.contact[i] = f.wrench_usable() && loaded;
-    s.free[i] = f.wrench_usable() && !loaded;
+    s.contact[i] = f.senses_load();
+    s.free[i] = f.senses_no_load();
     // Slip evidence: the contact/slip estimator's p_slip of the variant the base filter uses.
     s.p_slip[i] = estimation_.contact(estimation_.settings().variant, leg).p_slip;
+    // What the WBC asked of it on the last tick (its contact forces are in W).
+    s.commanded_n[i] = contacts_.in_contact[i] ? out_.x[lambda_index(leg) + 2] : 0.0;
   }
   return s;
 }

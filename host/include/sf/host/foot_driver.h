@@ -82,6 +82,14 @@ struct FootState {
   bool wrench_usable() const {
     return valid && wrench_valid && !fault_adc && !fault_config && !saturated_fxy && !saturated_fz && !saturated_torque;
   }
+  // Load on the sole: the firmware's Contact flag or more than kLoadedForce_n along the sole
+  // normal. Both answers need a usable wrench: a foot without one (a saturated F/T carrying
+  // kilonewtons included) can tell neither.
+  static constexpr double kLoadedForce_n = 20.0;
+  bool senses_load() const {
+    return wrench_usable() && (contact == FootContact::kStance || force_n.z() > kLoadedForce_n);
+  }
+  bool senses_no_load() const { return wrench_usable() && !senses_load(); }
   uint8_t fault_mask() const;  // bit k = kFootFaultNames[k]
 };
 

@@ -49,6 +49,8 @@ struct FootdHealth {
   double compute_us_max = 0.0;
   double compute_us_sum = 0.0;
   std::array<uint64_t, kNumLegs> drift_corrections{};
+  uint64_t normals_rejected = 0;  // onsets of a foot's sensed normal too far off the vertical to be a surface's
+  std::array<bool, kNumLegs> normal_rejected{};
   // Tick compute times in 10 us bins (the last: 20 ms and more), for the median and p99.
   static constexpr int kComputeBins = 2001;
   std::array<uint32_t, kComputeBins> compute_hist{};

@@ -14,9 +14,10 @@
 //     early touch-down: a swinging foot that senses contact past mid-swing becomes a contact;
 //     late touch-down: a foot without contact at the end of its swing keeps moving down
 //                      (up to late_max_m) until it senses one;
-//     lost foothold: a loaded stance foot that senses itself free of the
-//                    ground for contact_lost_s (it slid off an edge or a stone) leaves the
-//                    contact set and reaches down like a late touch-down;
+//     lost foothold: a loaded stance foot that the WBC gives more than contact_lost_min_n and
+//                    that senses itself free of the ground for contact_lost_s (it slid off an
+//                    edge or a stone) leaves the contact set and reaches down like a late
+//                    touch-down;
 //     stumble: a swinging foot held back by more than stumble_lag_m from its reference along
 //              the step (its toe caught on a step's face or a stone's flank, where the sole's
 //              force is along the ground and no touch-down is sensed) is pulled back and up
@@ -62,8 +63,9 @@ struct WalkingSettings {
   double stumble_reach_m = 0.12;    // ... to a foothold at least this far past where it was caught
   int stumble_max_retries = 2;      // ... at most this often per step
   double contact_lost_s = 0.02;     // a loaded stance foot sensing itself free this long has lost its foothold (0: off)
-  double slip_probability = 0.5;    // the estimator's p_slip above which a stance foot slips
-  double slip_confirm_s = 0.02;     // ... for this long (its single-tick spikes are not slips)
+  double contact_lost_min_n = 50.0;  // ... while given this much (a foot the others relieve senses little)
+  double slip_probability = 0.5;     // the estimator's p_slip above which a stance foot slips
+  double slip_confirm_s = 0.02;      // ... for this long (its single-tick spikes are not slips)
   double slip_damping_per_s = 40.0;
   double slip_hold_s = 0.3;
   double attitude_tau_s = 0.3;  // roll/pitch reference low-pass
@@ -89,9 +91,10 @@ struct WalkingCounters {
 
 // What the feet sense, per leg (canonical order), each tick.
 struct FootSensing {
-  std::array<bool, kNumLegs> contact{};   // touching the ground (fresh, not latched)
-  std::array<bool, kNumLegs> free{};      // positively not touching (false where the foot cannot tell)
-  std::array<double, kNumLegs> p_slip{};  // the contact/slip estimator's slip probability
+  std::array<bool, kNumLegs> contact{};        // touching the ground (fresh, not latched)
+  std::array<bool, kNumLegs> free{};           // positively not touching (false where the foot cannot tell)
+  std::array<double, kNumLegs> p_slip{};       // the contact/slip estimator's slip probability
+  std::array<double, kNumLegs> commanded_n{};  // normal force the WBC gave the foot last tick (0: none)
 };
 
 struct WalkingOutput {
