@@ -24,7 +24,7 @@ SANITIZE_ARGS := $(NATIVE_ARGS) -DCMAKE_BUILD_TYPE=Debug -DCMAKE_C_FLAGS_DEBUG="
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
   -DSF_SANITIZE=ON
 
-.PHONY: help deps build firmware sanitize-build sanitize test run bench soak fuzz debug clean protocol format format-check
+.PHONY: help deps build firmware sanitize-build sanitize test run bench soak walk-sweep fuzz debug clean protocol format format-check
 
 help: ## list every target with one line each
 	@grep -hE '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | sed -E 's/^([a-z-]+):.*## (.*)/  make \1\t\2/' | expand -t 20
@@ -68,6 +68,9 @@ bench: build ## run the benchmarks; JSON lines on stdout and in out/bench/result
 
 soak: build ## the full power-cut sweep of a firmware update (1000 cuts, ~15 min): [CUTS=1000]
 	@SF_NATIVE=$(NATIVE) SF_CROSS=$(CROSS) $(PY) tools/perf/bench_update.py --cuts $(or $(CUTS),1000)
+
+walk-sweep: build ## the paper's walks, both controllers, several seeds: where each fell (2 min measured, 18 runs): [SEEDS=1,2,3 JOBS=2]
+	@$(PY) tools/walk_sweep.py --seeds $(or $(SEEDS),1,2,3) --jobs $(or $(JOBS),2)
 
 debug: build ## the bench with one foot's firmware waiting for GDB: [FOOT=LF SCENARIO=v_planks_host PORT=3333 DURATION=s]
 	@$(PY) tools/debug.py --foot $(or $(FOOT),LF) --scenario $(or $(SCENARIO),v_planks_host) \

@@ -104,13 +104,17 @@ def _truth(out):
     return _csv(pathlib.Path(out) / "truth.csv")
 
 
+def base_tilt_deg(tr):
+    """The base's tilt from upright (deg) per row of a truth log."""
+    qx, qy = tr["base_qx"], tr["base_qy"]
+    return np.degrees(np.arccos(np.clip(1 - 2 * (qx * qx + qy * qy), -1, 1)))
+
+
 def fall_time_s(out, ground_z_m=0.0, after_s=0.5):
     """Simulated time of the first fall (see FALL_*), or None."""
     tr = _truth(out)
-    qx, qy = tr["base_qx"], tr["base_qy"]
-    tilt = np.degrees(np.arccos(np.clip(1 - 2 * (qx * qx + qy * qy), -1, 1)))
     bad = (tr["t_s"] >= after_s) & ((tr["base_z_m"] - ground_z_m < FALL_HEIGHT_M) |
-                                    (tilt > FALL_TILT_DEG))
+                                    (base_tilt_deg(tr) > FALL_TILT_DEG))
     return float(tr["t_s"][np.argmax(bad)]) if bad.any() else None
 
 
