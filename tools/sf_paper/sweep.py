@@ -13,24 +13,17 @@ import pathlib
 
 import numpy as np
 
-from .walking import WALKS, _truth, base_tilt_deg, fall_time_s, run_walk
+from .walking import WALKS, fall_time_s, first_tilt_s, run_walk
 
 MODES = ("standard", "terrain_aware")
 TILT_WARN_DEG = 20.0
-
-
-def first_tilt_s(out, tilt_deg=TILT_WARN_DEG, after_s=0.5):
-    """Simulated time the base first tilted more than tilt_deg (after after_s), or None."""
-    tr = _truth(out)
-    bad = (tr["t_s"] >= after_s) & (base_tilt_deg(tr) > tilt_deg)
-    return float(tr["t_s"][np.argmax(bad)]) if bad.any() else None
 
 
 def run_one(walk, mode, seed, out_dir, feet):
     """One walk of the sweep; returns its row."""
     run = run_walk(walk, mode, pathlib.Path(out_dir) / f"{walk}_{mode}_s{seed}", feet, seed)
     return {"walk": walk, "mode": mode, "seed": int(seed), "fell_at_s": fall_time_s(run.out),
-            "tilt20_s": first_tilt_s(run.out), "end_s": float(run.summary["sim_time_s"]),
+            "tilt20_s": first_tilt_s(run.out, TILT_WARN_DEG), "end_s": float(run.summary["sim_time_s"]),
             "footd_rc": run.footd_rc}
 
 

@@ -110,6 +110,13 @@ def base_tilt_deg(tr):
     return np.degrees(np.arccos(np.clip(1 - 2 * (qx * qx + qy * qy), -1, 1)))
 
 
+def first_tilt_s(out, tilt_deg, after_s=0.5):
+    """Simulated time the base first tilted more than tilt_deg (after after_s), or None."""
+    tr = _truth(out)
+    bad = (tr["t_s"] >= after_s) & (base_tilt_deg(tr) > tilt_deg)
+    return float(tr["t_s"][np.argmax(bad)]) if bad.any() else None
+
+
 def fall_time_s(out, ground_z_m=0.0, after_s=0.5):
     """Simulated time of the first fall (see FALL_*), or None."""
     tr = _truth(out)

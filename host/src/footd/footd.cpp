@@ -174,8 +174,12 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
         // off reported normals sideways and downwards, and the WBC pulled on the ground with
         // 0.8 kN through them). The stones' flanks reach 57 deg.
         const bool implausible = contacts_.sensed_normal_w[i].z() < std::cos(kMaxSurfaceTilt_rad);
-        if (implausible && !health_.normal_rejected[i]) ++health_.normals_rejected;
-        health_.normal_rejected[i] = implausible;
+        if (implausible && !normal_rejected_[i]) {
+          ++health_.normals_rejected;
+          log_.log("warn", "%s: sensed normal %.0f deg off the vertical: no surface's, the plane's used", kLegNames[i],
+                   std::acos(std::clamp(contacts_.sensed_normal_w[i].z(), -1.0, 1.0)) * 180.0 / M_PI);
+        }
+        normal_rejected_[i] = implausible;
         if (implausible) contacts_.sensed_normal_valid[i] = false;  // the WBC uses the plane's
       }
       ref_ = motion_reference();

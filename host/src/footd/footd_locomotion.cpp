@@ -115,18 +115,22 @@ int Footd::format_walk_health(char *buf, size_t size) const {
   const WalkingCounters &w = walking_.counters();
   const VelocityCommand &c = shaper_.output();
   const Eigen::Vector3d v = model_.com_vel_w();
-  return std::snprintf(buf, size,
-                       ", \"walk\": {\"gait\": \"%s\", \"cmd\": [%.3f, %.3f, %.3f], \"com_vel\": [%.3f, %.3f], "
-                       "\"steps\": %llu, \"early_touchdowns\": %llu, \"late_touchdowns\": %llu, \"slips\": %llu, "
-                       "\"contact_losses\": %llu, \"stumbles\": %llu, \"centre_timeouts\": %llu, \"commands_refused\": "
-                       "%llu, \"watchdog_stops\": %llu}",
-                       walking_.walking(t_s_) ? "trot" : "stand", c.vx_mps, c.vy_mps, c.wz_radps, v.x(), v.y(),
-                       static_cast<unsigned long long>(w.steps), static_cast<unsigned long long>(w.early_touchdowns),
-                       static_cast<unsigned long long>(w.late_touchdowns), static_cast<unsigned long long>(w.slips),
-                       static_cast<unsigned long long>(w.contact_losses), static_cast<unsigned long long>(w.stumbles),
-                       static_cast<unsigned long long>(w.centre_timeouts),
-                       static_cast<unsigned long long>(commands_refused_),
-                       static_cast<unsigned long long>(watchdog_stops_));
+  const int n = std::snprintf(
+      buf, size,
+      ", \"walk\": {\"gait\": \"%s\", \"cmd\": [%.3f, %.3f, %.3f], \"com_vel\": [%.3f, %.3f], "
+      "\"steps\": %llu, \"early_touchdowns\": %llu, \"late_touchdowns\": %llu, \"slips\": %llu, "
+      "\"contact_losses\": %llu, \"stumbles\": %llu, \"centre_timeouts\": %llu, \"commands_refused\": "
+      "%llu, \"watchdog_stops\": %llu}",
+      walking_.walking(t_s_) ? "trot" : "stand", c.vx_mps, c.vy_mps, c.wz_radps, v.x(), v.y(),
+      static_cast<unsigned long long>(w.steps), static_cast<unsigned long long>(w.early_touchdowns),
+      static_cast<unsigned long long>(w.late_touchdowns), static_cast<unsigned long long>(w.slips),
+      static_cast<unsigned long long>(w.contact_losses), static_cast<unsigned long long>(w.stumbles),
+      static_cast<unsigned long long>(w.centre_timeouts), static_cast<unsigned long long>(commands_refused_),
+      static_cast<unsigned long long>(watchdog_stops_));
+  if (n < 0 || static_cast<size_t>(n) >= size) {  // cut short it would spoil the health line's JSON
+    return std::snprintf(buf, size, ", \"walk\": null");
+  }
+  return n;
 }
 
 }  // namespace sf::host

@@ -248,16 +248,15 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
         l.stumble_to = k.ankle_pos_w + Eigen::Vector3d(-s_.stumble_back_m * step.x(), -s_.stumble_back_m * step.y(),
                                                        s_.stumble_raise_m * l.stumbles);
         l.stumble_t0_s = t_s;
-        l.stumble_end_s = t_s + s_.stumble_retract_s;
       }
       break;
   }
   switch (l.phase) {
     case LegPhase::kStance: break;
     case LegPhase::kSwing: {
-      if (l.stumble_end_s >= 0.0) {  // retracting: then the swing again, from up there
-        if (t_s < l.stumble_end_s - 1e-9) break;
-        l.stumble_end_s = -1.0;
+      if (l.stumble_t0_s >= 0.0) {  // retracting: then the swing again, from up there
+        if (t_s < l.stumble_t0_s + s_.stumble_retract_s - 1e-9) break;
+        l.stumble_t0_s = -1.0;
         begin_swing(leg, model, l.stumble_to, t_s, s_.stumble_swing_s);
       }
       const double s = (t_s - l.liftoff_t_s) / std::max(l.planned_end_s - l.liftoff_t_s, 1e-3);
@@ -307,7 +306,7 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
     r.foot_pos_w[i] = l.foothold;
     r.foot_vel_w[i].setZero();
     r.foot_acc_w[i].setZero();
-  } else if (l.phase == LegPhase::kSwing && l.stumble_end_s >= 0.0) {
+  } else if (l.phase == LegPhase::kSwing && l.stumble_t0_s >= 0.0) {
     const SwingSample sw = straight_move(l.stumble_from, l.stumble_to, (t_s - l.stumble_t0_s) / s_.stumble_retract_s,
                                          s_.stumble_retract_s);
     r.foot_pos_w[i] = sw.pos;
@@ -342,7 +341,7 @@ Eigen::Vector3d WalkingController::swing_target(int leg, const RobotModel &model
 
 bool WalkingController::stumbled(const Leg &l, const Eigen::Vector3d &ankle_w, bool sensed) const {
   // A foot that senses the ground is landing, not stumbling.
-  if (s_.stumble_lag_m <= 0.0 || l.stumbles >= s_.stumble_max_retries || sensed || l.stumble_end_s >= 0.0) return false;
+  if (s_.stumble_lag_m <= 0.0 || l.stumbles >= s_.stumble_max_retries || sensed || l.stumble_t0_s >= 0.0) return false;
   // Held back along the step's direction: a foot pushed aside or sliding at lift-off is not
   // caught on anything.
   const Eigen::Vector2d step = (l.target - l.liftoff).head<2>();

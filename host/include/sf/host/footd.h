@@ -50,7 +50,6 @@ struct FootdHealth {
   double compute_us_sum = 0.0;
   std::array<uint64_t, kNumLegs> drift_corrections{};
   uint64_t normals_rejected = 0;  // onsets of a foot's sensed normal too far off the vertical to be a surface's
-  std::array<bool, kNumLegs> normal_rejected{};
   // Tick compute times in 10 us bins (the last: 20 ms and more), for the median and p99.
   static constexpr int kComputeBins = 2001;
   std::array<uint32_t, kComputeBins> compute_hist{};
@@ -127,6 +126,7 @@ class Footd : private FootEventSink {
   std::array<ContactHintValue, kNumLegs> hints_{ContactHintValue::kStance, ContactHintValue::kStance,
                                                 ContactHintValue::kStance, ContactHintValue::kStance};
   std::array<DriftCorrector, kNumLegs> drift_;
+  std::array<bool, kNumLegs> normal_rejected_{};  // last tick's sensed normal was none (health: normals_rejected)
   ContactInput contacts_;
   std::array<bool, kNumLegs> touched_down_{};  // latched stance since standing started
   // Settle phase (joint PD hold) before the WBC.

@@ -142,8 +142,7 @@ class WalkingController {
     Eigen::Vector3d stumble_from = Eigen::Vector3d::Zero();  // retraction: from where it was caught
     Eigen::Vector3d stumble_to = Eigen::Vector3d::Zero();    // ... to above and behind it
     Eigen::Vector2d stumble_dir = Eigen::Vector2d::UnitX();  // the step's direction (W, unit)
-    double stumble_t0_s = 0.0;
-    double stumble_end_s = -1.0;  // retracting until (-1: not)
+    double stumble_t0_s = -1.0;                              // retracting since (-1: not), for stumble_retract_s
     double touchdown_t_s = -1e9;
     double planned_end_s = 0.0;  // scheduled end of the swing
     double liftoff_t_s = 0.0;
