@@ -7,6 +7,9 @@ NATIVE := build/native
 CROSS := build/firmware
 SANITIZE := build/sanitize
 JOBS ?= $(shell nproc)
+# make walk-sweep's seeds (a variable: inside $(or ...) the commas would split the list)
+SWEEP_SEEDS = $(or $(SEEDS),1$(comma)2$(comma)3)
+comma := ,
 
 # Paths found by tools/deps.sh (MuJoCo, cmeel prefix, Unicorn). On a fresh machine the file is
 # missing: make builds it with deps.sh, then restarts and reads it.
@@ -70,7 +73,7 @@ soak: build ## the full power-cut sweep of a firmware update (1000 cuts, ~15 min
 	@SF_NATIVE=$(NATIVE) SF_CROSS=$(CROSS) $(PY) tools/perf/bench_update.py --cuts $(or $(CUTS),1000)
 
 walk-sweep: build ## the paper's walks, both controllers, several seeds: where each fell (2 min measured, 18 runs): [SEEDS=1,2,3 JOBS=2]
-	@$(PY) tools/walk_sweep.py --seeds $(or $(SEEDS),1,2,3) --jobs $(or $(JOBS),2)
+	@$(PY) tools/walk_sweep.py --seeds $(SWEEP_SEEDS) --jobs $(or $(JOBS),2)
 
 debug: build ## the bench with one foot's firmware waiting for GDB: [FOOT=LF SCENARIO=v_planks_host PORT=3333 DURATION=s]
 	@$(PY) tools/debug.py --foot $(or $(FOOT),LF) --scenario $(or $(SCENARIO),v_planks_host) \

@@ -41,6 +41,17 @@ std::array<SurfaceFrame, kNumLegs> v_plank_frames() {
   return frames;
 }
 
+// Signed distance of p to the boundary of triangle (a, b, c) in the xy plane (> 0 inside).
+double triangle_margin(const Vector3d &p, const Vector3d &a, const Vector3d &b, const Vector3d &c) {
+  auto edge = [&](const Vector3d &u, const Vector3d &w, const Vector3d &other) {
+    const Eigen::Vector2d d = (w - u).head<2>().normalized();
+    const Eigen::Vector2d nrm(-d.y(), d.x());
+    const double side = nrm.dot((other - u).head<2>()) > 0 ? 1.0 : -1.0;
+    return side * nrm.dot((p - u).head<2>());
+  };
+  return std::min({edge(a, b, c), edge(b, c, a), edge(c, a, b)});
+}
+
 struct Fixture : ::testing::Test {
   Fixture() : model(params()) {}
   void standing(VectorQ &q, VectorV &v) {
@@ -53,6 +64,42 @@ struct Fixture : ::testing::Test {
     ref.com_pos_w = model.com_w();
     ref.base_quat_wb = Eigen::Quaterniond(model.r_wb());
     for (int leg = 0; leg < kNumLegs; ++leg) ref.foot_pos_w[leg] = model.leg(leg).ankle_pos_w;
+    return ref;
+  }
+  // Standing still on LF, RF, LH (RH swings) needs the CoM inside their triangle: the body
+  // shifted towards LF by moving every leg's HAA/HFE (deterministic search over a small grid).
+  VectorQ tripod_lf_rf_lh() {
+    VectorQ q = model.standing_configuration(0.6, -1.2);
+    double best = -1.0;
+    VectorQ best_q = q;
+    for (double dhaa : {-0.3, -0.15, 0.0, 0.15, 0.3}) {
+      for (double dhfe : {-0.4, -0.2, 0.0, 0.2, 0.4}) {
+        VectorQ qq = q;
+        for (int leg = 0; leg < kNumLegs; ++leg) {
+          qq(model.joint_v_index(leg, 0) + 1) += dhaa;
+          qq(model.joint_v_index(leg, 1) + 1) += dhfe;
+        }
+        model.update(qq, VectorV::Zero());
+        const double margin = triangle_margin(model.com_w(), model.leg(0).ankle_pos_w, model.leg(1).ankle_pos_w,
+                                              model.leg(2).ankle_pos_w);
+        if (margin > best) {
+          best = margin;
+          best_q = qq;
+        }
+      }
+    }
+    EXPECT_GT(best, 0.03) << "no configuration with the CoM 3 cm inside the support triangle";
+    return best_q;
+  }
+  static ContactInput rh_swinging() {
+    ContactInput ci;
+    ci.in_contact = {true, true, true, false};
+    return ci;
+  }
+  // Holding still in q, RH asked to accelerate upwards.
+  WbcReference rh_lifting(const VectorQ &q, double acc_up_mps2) {
+    WbcReference ref = hold_reference(q);
+    ref.foot_acc_w[3] = Vector3d(0.0, 0.0, acc_up_mps2);
     return ref;
   }
   RobotModel model;
@@ -140,7 +187,7 @@ TEST_F(Fixture, MotionTasksMatchModelJacobians) {
   base_angular_motion(model, Vector3d(0.1, 0, 0), w);
   std::array<Vector3d, kNumLegs> acc{};
   acc[3] = Vector3d(0, 0, 2);
-  swing_leg_motion(model, c, acc, w);
+  swing_leg_motion(model, c, acc, 1.0, w);
   EXPECT_TRUE(w.complete());
   EXPECT_LT((t.a.block(0, 0, 3, kNv) - model.com_jacobian()).norm(), 1e-15);
   EXPECT_LT((t.b.head<3>() - (Vector3d(0, 0, 1) - model.com_drift_w())).norm(), 1e-15);
@@ -242,46 +289,11 @@ TEST_F(Fixture, TerrainAwareAlignsForcesWithNormals) {
   EXPECT_LT(aware_small_gamma, aware);
 }
 
-// Signed distance of p to the boundary of triangle (a, b, c) in the xy plane (> 0 inside).
-double triangle_margin(const Vector3d &p, const Vector3d &a, const Vector3d &b, const Vector3d &c) {
-  auto edge = [&](const Vector3d &u, const Vector3d &w, const Vector3d &other) {
-    const Eigen::Vector2d d = (w - u).head<2>().normalized();
-    const Eigen::Vector2d nrm(-d.y(), d.x());
-    const double side = nrm.dot((other - u).head<2>()) > 0 ? 1.0 : -1.0;
-    return side * nrm.dot((p - u).head<2>());
-  };
-  return std::min({edge(a, b, c), edge(b, c, a), edge(c, a, b)});
-}
-
 TEST_F(Fixture, SwingLegTracksItsAccelerationAndCarriesNoForce) {
-  // RH swings. Standing still on LF, RF, LH needs the CoM inside their triangle: shift the
-  // body towards LF by moving every leg's HAA/HFE (deterministic search over a small grid).
-  VectorQ q = model.standing_configuration(0.6, -1.2);
-  double best = -1.0;
-  VectorQ best_q = q;
-  for (double dhaa : {-0.3, -0.15, 0.0, 0.15, 0.3}) {
-    for (double dhfe : {-0.4, -0.2, 0.0, 0.2, 0.4}) {
-      VectorQ qq = q;
-      for (int leg = 0; leg < kNumLegs; ++leg) {
-        qq(model.joint_v_index(leg, 0) + 1) += dhaa;
-        qq(model.joint_v_index(leg, 1) + 1) += dhfe;
-      }
-      model.update(qq, VectorV::Zero());
-      const double margin =
-          triangle_margin(model.com_w(), model.leg(0).ankle_pos_w, model.leg(1).ankle_pos_w, model.leg(2).ankle_pos_w);
-      if (margin > best) {
-        best = margin;
-        best_q = qq;
-      }
-    }
-  }
-  ASSERT_GT(best, 0.03) << "no configuration with the CoM 3 cm inside the support triangle";
-  q = best_q;
+  const VectorQ q = tripod_lf_rf_lh();
   const VectorV v = VectorV::Zero();
-  WbcReference ref = hold_reference(q);
-  ContactInput ci;
-  ci.in_contact = {true, true, true, false};
-  ref.foot_acc_w[3] = Vector3d(0.0, 0.0, 3.0);
+  const ContactInput ci = rh_swinging();
+  const WbcReference ref = rh_lifting(q, 3.0);
   WbcSettings s;
   WholeBodyController wbc(model, s);
   WbcOutput out;
@@ -293,6 +305,35 @@ TEST_F(Fixture, SwingLegTracksItsAccelerationAndCarriesNoForce) {
   EXPECT_LT((acc - Vector3d(0, 0, 3.0)).norm(), 1e-6);
   // The other tasks of priority 1 hold too: CoM and base still.
   EXPECT_LT((model.com_jacobian() * out.x.head<kNv>() + model.com_drift_w()).norm(), 1e-6);
+}
+
+TEST_F(Fixture, AnUnreachableSwingGivesWayBeforeTheBase) {
+  // RH asked for 300 m/s^2 upwards, past what its drives can give: priority 1 cannot meet
+  // every task, and the swing weight decides which gives way (see WbcSettings::swing_weight).
+  const VectorQ q = tripod_lf_rf_lh();
+  const VectorV v = VectorV::Zero();
+  const ContactInput ci = rh_swinging();
+  const WbcReference ref = rh_lifting(q, 300.0);
+  // The base's share of the level's squared error (CoM m/s^2, base rad/s^2, as the level
+  // weighs them) and the swing foot's acceleration error (m/s^2).
+  const auto errors = [&](double weight) {
+    WbcSettings s;
+    s.swing_weight = weight;
+    WholeBodyController wbc(model, s);
+    WbcOutput out;
+    EXPECT_TRUE(wbc.update(q, v, ci, ref, out));
+    EXPECT_GT(wbc.hqp().report(1).eq_residual_sq, 1.0);  // not met
+    model.update(q, v);
+    const Eigen::VectorXd qdd = out.x.head<kNv>();
+    const Vector3d com_acc = model.com_jacobian() * qdd + model.com_drift_w();
+    const Vector3d base_angacc = model.r_wb() * qdd.segment<3>(3);
+    const Vector3d foot_acc = model.leg(3).jac_w * qdd + model.leg(3).drift_w;
+    return std::make_pair(com_acc.squaredNorm() + base_angacc.squaredNorm(), (foot_acc - ref.foot_acc_w[3]).norm());
+  };
+  const auto [base_err_full, foot_err_full] = errors(1.0);
+  const auto [base_err_low, foot_err_low] = errors(0.3);
+  EXPECT_LT(base_err_low, 0.25 * base_err_full);  // measured: 45 against 497
+  EXPECT_GT(foot_err_low, foot_err_full);         // 74 against 66 m/s^2
 }
 
 TEST_F(Fixture, ModeSwitchAtRunTimeChangesNormalsAndGamma) {

@@ -70,7 +70,7 @@ void WholeBodyController::build_tasks(const ContactInput &contacts, const WbcRef
       foot_acc[i] = pd(settings_.swing, ref.foot_pos_w[i] - m.leg(leg).ankle_pos_w,
                        ref.foot_vel_w[i] - m.leg(leg).ankle_vel_w, ref.foot_acc_w[i]);
     }
-    swing_leg_motion(m, c, foot_acc, w);
+    swing_leg_motion(m, c, foot_acc, settings_.swing_weight, w);
   }
   {  // priority 2
     TaskWriter w(hqp_.task(2), 3 * nc, 0);

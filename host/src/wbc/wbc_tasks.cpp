@@ -164,11 +164,11 @@ void base_angular_motion(const RobotModel &m, const Eigen::Vector3d &angacc_des_
 }
 
 void swing_leg_motion(const RobotModel &m, const ContactMask &c,
-                      const std::array<Eigen::Vector3d, kNumLegs> &foot_acc_des_w, TaskWriter &w) {
+                      const std::array<Eigen::Vector3d, kNumLegs> &foot_acc_des_w, double weight, TaskWriter &w) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     if (c[static_cast<size_t>(leg)]) continue;
-    w.eq_a(3).leftCols(kNv) = m.leg(leg).jac_w;
-    w.eq_b(3) = foot_acc_des_w[static_cast<size_t>(leg)] - m.leg(leg).drift_w;
+    w.eq_a(3).leftCols(kNv) = weight * m.leg(leg).jac_w;
+    w.eq_b(3) = weight * (foot_acc_des_w[static_cast<size_t>(leg)] - m.leg(leg).drift_w);
     w.next_eq(3);
   }
 }

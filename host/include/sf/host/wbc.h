@@ -40,6 +40,13 @@ struct WbcSettings {
   PdGains com{100.0, 20.0};
   PdGains base_angular{150.0, 25.0};
   PdGains swing{400.0, 40.0};
+  // Swing-leg rows' weight against the base's (CoM, angular) in priority 1's least squares.
+  // Where the level cannot meet every task (a swing the drives' speed limits cut, a swing
+  // foot caught on a stone), 1 traded the base's motion for the feet's: the stance feet
+  // pushed the body up (2x its weight) and it lost its footing. 0.3: 21 of 48 terrain walks
+  // (8 walks x 2 controllers x seeds 1-6) walked against 18, measured (0.5 on seeds 1-3 and
+  // 0.1 on seed 1: fewer).
+  double swing_weight = 0.3;
   JointLimitSettings joint_limits;  // joint ranges and drive velocity limits (URDF), priority 0
   QpSolverKind solver = QpSolverKind::kEiquadprog;
   ControllerMode mode = ControllerMode::kTerrainAware;

@@ -90,8 +90,11 @@ void base_angular_motion(const RobotModel &m, const Eigen::Vector3d &angacc_des_
 // The base's attitude error in W as a rotation vector: the turn from the measured to the
 // reference orientation (the base angular task's position error).
 Eigen::Vector3d attitude_error_w(const Eigen::Quaterniond &ref_wb, const RobotModel &m);
+// Rows scaled by weight: where the level cannot meet every task (a swing foot held by an
+// obstacle, a swing the drives' speed cannot follow), its least squares gives way on the
+// swing feet before the base.
 void swing_leg_motion(const RobotModel &m, const ContactMask &c,
-                      const std::array<Eigen::Vector3d, kNumLegs> &foot_acc_des_w, TaskWriter &w);
+                      const std::array<Eigen::Vector3d, kNumLegs> &foot_acc_des_w, double weight, TaskWriter &w);
 // Priority 2 -------------------------------------------------------------------------------
 // Eq. 10-11: [T_i' ; gamma n_i'] lambda_i = 0 per contact (3 rows each).
 void contact_force_optimization(const ContactMask &c, const std::array<SurfaceFrame, kNumLegs> &frames, double gamma,
