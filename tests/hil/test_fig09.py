@@ -46,10 +46,10 @@ def fig09(feet_images):
     return numbers
 
 
-# The standard controller's V-planks walk falls 4.0 s into the trot on seed 1 (issue 12; the
+# The standard controller's V-planks walk falls 3.4 s into the trot on seed 1 (issue 12; the
 # strict xfail of tests/hil/test_footd_terrains.py); up to the fall its soles lie on the planks
-# and its feet beat the plane fit with margin (front 0.63 against 24.4 deg, hind 0.26 against
-# 24.5 deg, measured), so it is asserted over that window. (With an earlier WBC the walk
+# and its feet beat the plane fit with margin (front 0.58 against 24.4 deg, hind 0.24 against
+# 24.6 deg, measured), so it is asserted over that window. (With an earlier WBC the walk
 # stumbled first, front sensed normals 27 deg off, and the feet did not: 26.9 against 22.1 deg.)
 
 

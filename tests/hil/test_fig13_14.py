@@ -26,10 +26,10 @@ SEEDS = tuple(int(s) for s in os.environ.get("SF_PAPER_SEEDS", "1").split(","))
 WALK = "v_planks"
 TROT_S = WALKS[WALK].trot_start_s
 # The issue's aim: terrain-aware <= 0.5 x standard. Measured on the common window (trot start to
-# the standard's fall at 6.99 / 6.73 / 6.62 s, seeds 1 / 2 / 3, with the stumble reflex, the
-# lost-foothold reaction and the sensed normals' bound): median 0.063 / 0.059 / 0.057 against
-# 0.368 / 0.372 / 0.377 (0.15-0.17x), upper quartile 0.185 / 0.179 / 0.170 against 0.565 /
-# 0.565 / 0.567 (0.30-0.33x).
+# the standard's fall at 6.36 s on seed 1 and 7.63 s on seed 3; on seed 2 it walks to the end),
+# swing rows weighted 0.3 in the WBC: median 0.055 / 0.117 / 0.070 against 0.379 / 0.425 /
+# 0.423 (0.15-0.28x), upper quartile 0.128 / 0.243 / 0.198 against 0.565 / 0.536 / 0.568
+# (0.23-0.45x).
 RATIO_FACTOR_BOUND = 0.5
 
 

@@ -18,12 +18,12 @@ from sf_paper.walk_plots import COLORS, label
 from sf_paper.walking import WALKS, foot_tracks, walk_numbers
 
 TROT_S = WALKS["tube"].trot_start_s
-# Measured (seed 1, with the stumble reflex, the lost-foothold reaction and the sensed normals'
-# bound): both controllers walk the tube to its end; the estimator drift at the end is 2.0 cm
-# standard, 2.2 cm terrain-aware (LF's estimated position 2.0 cm off), and terrain-aware slips
-# more (111 slip events over 1 cm, 3.1 m slid over all events, against 37 and 1.1 m): the
-# paper's direction (fewer, smaller slips, less drift) is not seen; measured and plotted, not
-# asserted. (Before them: 120 events, 3.4 m, 1.8 cm;
+# Measured (seed 1, swing rows weighted 0.3 in the WBC): both controllers walk the tube to its
+# end; the estimator drift at the end is 2.8 cm standard, 2.4 cm terrain-aware, and
+# terrain-aware slips more (105 slip events over 1 cm, 3.0 m slid over all events, against 38
+# and 1.1 m): the paper's direction (fewer, smaller slips) is not seen, the drift's is within a
+# few mm; measured and plotted, not asserted. (With the swing rows weighted 1.0: 111 and 37
+# events, drift 2.2 / 2.0 cm; before the stumble reflex: 120 events, 3.4 m, 1.8 cm;
 # before the slip evidence was taken against the other stance feet one by one, terrain-aware
 # fell at 12.88 s with 6.1 cm; before the stand -> trot centring, the drive-aware swing apex and
 # the stance legs' exemption from the joint-limit rows: standard 4.7 cm, terrain-aware falling
