@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""`make walk-sweep`: the paper's walks (sf_paper.walking.WALKS: V planks, sewer tube, stones)
-with both controllers on several seeds, and where each one fell.
+"""`make walk-sweep`: the terrain walks (sf_paper.walking.WALKS: the paper's V planks, sewer
+tube and stones, and the terrain tests' blocks) with both controllers on several seeds, and
+where each one fell.
 
 Flashes the firmware ELF onto four emulated feet, runs every (walk, controller, seed) with the
 bench and footd in lockstep (`--jobs` at a time), prints one line per walk and controller with

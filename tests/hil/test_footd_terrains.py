@@ -23,6 +23,8 @@ import csv
 
 import pytest
 
+from sf_paper.walking import WALKS
+
 import walk_support as ws
 
 TUBE_START_X_M = -1.1  # the tube spans x in [-1.5, 1.5]
@@ -88,7 +90,7 @@ def test_trots_along_the_v_planks_groove(hil_sim, native_build, feet_images, tmp
     ws.assert_slip_evidence(tmp_path / "out", after_s=3.0)
 
 
-BLOCKS_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (5.0, 1.0, 0.15, 0.0, 0.0), (11.0, 1.0, 0.0, 0.0, 0.0)]
+BLOCKS_PROFILE = WALKS["blocks"].profile  # make walk-sweep runs the same walk on other seeds
 
 
 def sole_z(out, leg, t_s):

@@ -8,6 +8,9 @@ Walks (both controllers on the same terrain, profile and seed):
   the groove (+y) at 0.02 m/s, body level (tests/hil/test_footd_terrains.py says why).
 - ``tube``: the 3 m sewer tube, 0.2 m/s along it from 0.4 m inside one end.
 - ``stones``: the stones field (paper Fig. 5d), 0.15 m/s forward across it.
+- ``blocks``: not one of the paper's walks but the terrain tests' (tests/hil/
+  test_footd_terrains.py): trot in place, then 6 s forward at 0.15 m/s over the 15 cm blocks,
+  so that `make walk-sweep` covers every terrain walk of `make test`.
 """
 import dataclasses
 import functools
@@ -66,6 +69,11 @@ WALKS = {
          "start": {"base_xy_m": [-0.7, 0.0]}},
         ((3.0, 0.0, 0.0, 0.0, 0.0, True), (4.0, 1.0, 0.15, 0.0, 0.0, True),
          (12.0, 0.0, 0.0, 0.0, 0.0, False)), 3.0),
+    "blocks": Walk(
+        "blocks",
+        {"duration_s": 14.0, **_HOST},
+        ((3.0, 0.0, 0.0, 0.0, 0.0, True), (5.0, 1.0, 0.15, 0.0, 0.0, True),
+         (11.0, 1.0, 0.0, 0.0, 0.0, True)), 3.0),
 }
 
 # A slip event: the sole in contact sliding faster than SLIP_SPEED_MPS (truth.csv
