@@ -59,6 +59,8 @@ def main(argv=None):
     print(table(rows))
     print(f"walked {s['walked']} of {s['runs']}, mean time to a fall or the end "
           f"{s['mean_time_to_fall_or_end_s']:.2f} s ({time.monotonic() - t0:.0f} s wall); {a.out / 'walks.json'}")
+    print(f"footd's WBC needed slack in its priority 0 (hard constraints) before "
+          f"{s['falls_after_priority0_slack']} of the {s['runs'] - s['walked']} falls")
     failed = [r for r in rows if r["footd_rc"] != 0]
     for r in failed:
         print(f"walk sweep: footd exited {r['footd_rc']} in {r['walk']} {r['mode']} seed {r['seed']}", file=sys.stderr)

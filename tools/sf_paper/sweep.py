@@ -3,17 +3,19 @@ controllers on each seed, and where each one fell. `make test` runs one seed of 
 a sweep says how far that result carries (on this bench a walk's outcome can turn on the
 seed: measured, the terrain-aware tube walk falls on seed 2 only).
 
-A run is reduced to {walk, mode, seed, fell_at_s, tilt20_s, end_s, footd_rc}: fell_at_s from
-sf_paper.walking.fall_time_s (None: walked to the end), tilt20_s the first time the base
-tilted more than 20 deg (the start of most falls, None if never), end_s the run's simulated
-length."""
+A run is reduced to {walk, mode, seed, fell_at_s, tilt20_s, end_s, footd_rc,
+priority0_slack_s, priority0_slack_ticks}: fell_at_s from sf_paper.walking.fall_time_s (None:
+walked to the end), tilt20_s the first time the base tilted more than 20 deg (the start of most
+falls, None if never), end_s the run's simulated length, priority0_slack_* when and how long
+footd's WBC could not meet its hard constraints (sf_paper.walking.priority0_slack: it came
+before 12 of 13 falls on seeds 1-3)."""
 import concurrent.futures
 import json
 import pathlib
 
 import numpy as np
 
-from .walking import WALKS, fall_time_s, first_tilt_s, run_walk
+from .walking import WALKS, fall_time_s, first_tilt_s, priority0_slack, run_walk
 
 MODES = ("standard", "terrain_aware")
 TILT_WARN_DEG = 20.0
@@ -22,9 +24,10 @@ TILT_WARN_DEG = 20.0
 def run_one(walk, mode, seed, out_dir, feet):
     """One walk of the sweep; returns its row."""
     run = run_walk(walk, mode, pathlib.Path(out_dir) / f"{walk}_{mode}_s{seed}", feet, seed)
+    slack_s, slack_ticks = priority0_slack(run.out)
     return {"walk": walk, "mode": mode, "seed": int(seed), "fell_at_s": fall_time_s(run.out),
             "tilt20_s": first_tilt_s(run.out, TILT_WARN_DEG), "end_s": float(run.summary["sim_time_s"]),
-            "footd_rc": run.footd_rc}
+            "footd_rc": run.footd_rc, "priority0_slack_s": slack_s, "priority0_slack_ticks": slack_ticks}
 
 
 def sweep(walks, seeds, out_dir, feet, jobs=2):
@@ -40,17 +43,20 @@ def sweep(walks, seeds, out_dir, feet, jobs=2):
 
 
 def summarise(rows):
-    """{"walked": n, "runs": n, "mean_time_to_fall_or_end_s": x, "by_walk": {walk: {mode:
-    {"walked": n, "of": n}}}} of a sweep's rows."""
+    """{"walked": n, "runs": n, "mean_time_to_fall_or_end_s": x, "falls_after_priority0_slack":
+    n (falls that footd's priority 0 needed slack before), "by_walk": {walk: {mode: {"walked": n,
+    "of": n}}}} of a sweep's rows."""
     by_walk = {}
     for r in rows:
         cell = by_walk.setdefault(r["walk"], {}).setdefault(r["mode"], {"walked": 0, "of": 0})
         cell["of"] += 1
         cell["walked"] += r["fell_at_s"] is None
     survived = [r["end_s"] if r["fell_at_s"] is None else r["fell_at_s"] for r in rows]
+    after_slack = sum(r["fell_at_s"] is not None and r.get("priority0_slack_s") is not None and
+                      r["priority0_slack_s"] <= r["fell_at_s"] for r in rows)
     return {"walked": sum(r["fell_at_s"] is None for r in rows), "runs": len(rows),
             "mean_time_to_fall_or_end_s": float(np.mean(survived)) if rows else None,
-            "by_walk": by_walk}
+            "falls_after_priority0_slack": after_slack, "by_walk": by_walk}
 
 
 def table(rows):

@@ -125,6 +125,17 @@ def first_tilt_s(out, tilt_deg, after_s=0.5):
     return float(tr["t_s"][np.argmax(bad)]) if bad.any() else None
 
 
+def priority0_slack(out, min_sq=1.0):
+    """(first time, ticks) footd's WBC could not meet its priority 0 (dynamics, contact rows,
+    friction cones, torque and joint limits: squared slack above min_sq, from footd's command
+    log), or (None, 0). Measured (make walk-sweep, seeds 1-3): 12 of the 13 falls came 0.1-5.4 s
+    after its onset (the 13th 10 ms before it); the 11 walks that did not fall had at most 38
+    ticks of it, 8 of them none."""
+    cmd = _csv(pathlib.Path(out) / "host_commands.csv")
+    bad = np.nan_to_num(cmd["hqp0_slack_sq"], nan=0.0) > min_sq
+    return (float(cmd["t_s"][np.argmax(bad)]) if bad.any() else None), int(bad.sum())
+
+
 def fall_time_s(out, ground_z_m=0.0, after_s=0.5):
     """Simulated time of the first fall (see FALL_*), or None."""
     tr = _truth(out)

@@ -10,11 +10,11 @@ from sf_paper.sweep import summarise, table, write
 
 ROWS = [
     {"walk": "tube", "mode": "standard", "seed": 1, "fell_at_s": None, "tilt20_s": None, "end_s": 17.0,
-     "footd_rc": 0},
+     "footd_rc": 0, "priority0_slack_s": 9.0, "priority0_slack_ticks": 3},
     {"walk": "tube", "mode": "standard", "seed": 2, "fell_at_s": 12.5, "tilt20_s": 12.25, "end_s": 17.0,
-     "footd_rc": 0},
+     "footd_rc": 0, "priority0_slack_s": 12.0, "priority0_slack_ticks": 400},
     {"walk": "tube", "mode": "terrain_aware", "seed": 1, "fell_at_s": 6.0, "tilt20_s": None, "end_s": 17.0,
-     "footd_rc": 0},
+     "footd_rc": 0, "priority0_slack_s": None, "priority0_slack_ticks": 0},
 ]
 
 
@@ -24,6 +24,7 @@ def test_summary_counts_the_walks_and_the_mean_time_to_a_fall_or_the_end():
     assert s["mean_time_to_fall_or_end_s"] == pytest.approx((17.0 + 12.5 + 6.0) / 3)
     assert s["by_walk"]["tube"]["standard"] == {"walked": 1, "of": 2}
     assert s["by_walk"]["tube"]["terrain_aware"] == {"walked": 0, "of": 1}
+    assert s["falls_after_priority0_slack"] == 1  # the walk that did not fall does not count
 
 
 def test_table_has_a_column_per_seed_and_a_line_per_walk_and_controller():

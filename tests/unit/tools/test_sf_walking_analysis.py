@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from sf_analysis.stones import stone_footholds
-from sf_paper.walking import fall_time_s, ratio_stats, slip_events
+from sf_paper.walking import fall_time_s, priority0_slack, ratio_stats, slip_events
 
 LEGS = ("LF", "RF", "LH", "RH")
 DT = 0.0025
@@ -69,6 +69,15 @@ def test_fall_time_from_tilt(tmp_path):
     assert fall_time_s(tmp_path) == pytest.approx(1.5)
     write_truth(tmp_path / "truth.csv", 800, lambda leg, k: {})
     assert fall_time_s(tmp_path) is None
+
+
+def test_priority0_slack_from_the_command_log(tmp_path):
+    # footd's command log: 'none' before the WBC runs, then slack on ticks 10-12 only.
+    rows = ["t_s,tick,hqp0_slack_sq"] + [f"{k * DT:.4f},{k},none" for k in range(5)]
+    rows += [f"{k * DT:.4f},{k},{50.0 if 10 <= k <= 12 else 0.2}" for k in range(5, 40)]
+    (tmp_path / "host_commands.csv").write_text("\n".join(rows) + "\n")
+    assert priority0_slack(tmp_path) == (pytest.approx(10 * DT), 3)
+    assert priority0_slack(tmp_path, min_sq=100.0) == (None, 0)
 
 
 def test_ratio_stats_ignore_unloaded_samples():
