@@ -1,7 +1,7 @@
 """The walking experiments over several seeds: every walk of sf_paper.walking.WALKS with both
 controllers on each seed, and where each one fell. `make test` runs one seed of each walk;
 a sweep says how far that result carries (on this bench a walk's outcome can turn on the
-seed: measured, the terrain-aware tube walk falls on seed 2 only).
+seed: measured, the standard V-planks walk walks on seed 2 only, of seeds 1-6).
 
 A run is reduced to {walk, mode, seed, fell_at_s, tilt20_s, end_s, footd_rc,
 priority0_slack_s, priority0_slack_ticks}: fell_at_s from sf_paper.walking.fall_time_s (None:
