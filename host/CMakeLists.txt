@@ -82,7 +82,7 @@ target_compile_definitions(sf_host_model PRIVATE EIGEN_DONT_PARALLELIZE)
 sf_host_target(sf_host_model)
 
 add_library(sf_host_wbc STATIC src/wbc/wbc.cpp src/wbc/wbc_tasks.cpp src/wbc/command_guard.cpp
-  src/wbc/standing.cpp)
+  src/wbc/standing.cpp src/wbc/contact_relaxation.cpp)
 target_include_directories(sf_host_wbc PUBLIC include)
 target_link_libraries(sf_host_wbc PUBLIC sf_host_model sf_host_hqp sf_host_estimation)
 sf_host_target(sf_host_wbc)

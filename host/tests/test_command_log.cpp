@@ -79,7 +79,7 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   const auto rows = read_csv(path);
   ASSERT_EQ(rows.size(), 3u);
   const auto &h = rows[0];
-  ASSERT_EQ(h.size(), 13u + 4u * 17u + 12u + 3u * 4u + 4u * 4u);
+  ASSERT_EQ(h.size(), 13u + 4u * 17u + 12u + 3u * 4u + 2u + 4u * 4u);
   for (const auto &r : rows) EXPECT_EQ(r.size(), h.size());
   auto col = [&](const std::string &name) {
     for (size_t k = 0; k < h.size(); ++k) {
@@ -117,7 +117,9 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   EXPECT_NEAR(std::stod(r[col("com_ref_z_m")]) - std::stod(r[col("com_z_m")]), 0.01, 1e-5);
   EXPECT_EQ(r[col("att_err_y_rad")], "0.00000");
   EXPECT_EQ(r[col("hqp0_phase")], "exact");
-  EXPECT_EQ(r[col("hqp1_rank")], "6");          // CoM and base angular rows, four contacts
+  EXPECT_EQ(r[col("hqp1_rank")], "6");               // CoM and base angular rows, four contacts
+  EXPECT_EQ(r[col("contact_motion_relaxed")], "0");  // strict priority 0 met exactly
+  EXPECT_EQ(r[col("contact_motion_residual_sq")], "nan");
   EXPECT_EQ(r[col("LF_load_bound_n")], "nan");  // standing: no bound (inf)
   EXPECT_EQ(r[col("RF_HFE_tau_nm")], "-33.33");
   EXPECT_EQ(r[col("RF_HAA_tau_nm")], "0.00");

@@ -66,6 +66,7 @@ TEST(FootdConfig, ValidFileAndDefaults) {
   EXPECT_EQ(c.wbc.gamma, 0.5);
   EXPECT_EQ(c.wbc.mu, 0.5);
   EXPECT_EQ(c.wbc.lambda_min_n, 5.0);
+  EXPECT_FALSE(c.wbc.relax_contact_motion);
   EXPECT_EQ(c.feet.stale_after_us, 30000u);
   EXPECT_EQ(c.clock, LoopClock::kLockstep);
   EXPECT_EQ(c.robot_params_path, default_robot_params_path());
@@ -141,6 +142,8 @@ TEST(FootdConfig, BadFilesAreRefusedByName) {
       {"links: {bench_dir: r}\ncontroller: {torque_limit_nm: 120}\n",
        "'controller.torque_limit_nm' must be in [1, 80]"},
       {"links: {bench_dir: r}\ncontroller: {gains: {com: {kp: -1}}}\n", "'controller.gains.com.kp'"},
+      {"links: {bench_dir: r}\ncontroller: {relax_contact_motion: maybe}\n",
+       "'controller.relax_contact_motion' must be true or false"},
       {"controller: {mode: standard}\n", "'links' is required"},
       {"links: {foot_bus: {type: usb}}\n", "'links.foot_bus.type' must be 'bench' or 'socketcan'"},
       {"links: {foot_bus: {type: socketcan}, robot_bus: {type: socketcan, interface: can1}}\n",

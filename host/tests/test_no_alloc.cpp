@@ -1,5 +1,6 @@
 // The control loop allocates nothing: model terms, plane fit, drift correction, all three
-// HQP levels and the torques, in both modes, with contact-set changes and the slack phase.
+// HQP levels and the torques, in both modes, with contact-set changes and the slack phase
+// (and the relaxed hierarchy solved on priority 0's slack ticks).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -37,6 +38,7 @@ TEST(NoAlloc, CounterSeesAllocations) {
 TEST(NoAlloc, ControlTickAllocatesNothing) {
   RobotModel model(load_robot_params(default_robot_params_path(), default_share_dir()));
   WbcSettings s;
+  s.relax_contact_motion = true;  // the strict HQP every tick, the relaxed one on its slack ticks
   WholeBodyController wbc(model, s);
   DriftCorrector drift;
   const VectorQ q0 = model.standing_configuration(0.6, -1.2);
@@ -55,7 +57,7 @@ TEST(NoAlloc, ControlTickAllocatesNothing) {
   std::normal_distribution<double> g(0.0, 1.0);
   ASSERT_TRUE(wbc.update(q0, VectorV::Zero(), ci, ref, out));  // warm-up outside the scope
 
-  int solved = 0, slack_phases = 0;
+  int solved = 0, slack_phases = 0, relaxed = 0;
   const std::size_t before = alloc_count();
   {
     AllocScope scope;
@@ -66,17 +68,20 @@ TEST(NoAlloc, ControlTickAllocatesNothing) {
       for (int i = 7; i < kNq; ++i) q(i) += 0.02 * g(rng);
       wbc.set_mode(tick % 100 < 50 ? ControllerMode::kTerrainAware : ControllerMode::kStandard);
       ci.in_contact = {true, true, true, tick % 40 >= 20 ? false : true};
-      ref.com_acc_w.z() = tick % 7 == 0 ? -30.0 : 0.0;  // an infeasible ask now and then
+      ref.com_acc_w.z() = tick % 7 == 0 ? -30.0 : 0.0;                    // an infeasible ask now and then
+      ci.contact_damping_per_s = per_leg(tick % 11 == 0 ? 2000.0 : 0.0);  // ... and one of priority 0
       const Eigen::Quaterniond q_ws(model.leg(0).r_ws);
       const DriftResult dr = drift.update(q_ws, q_ws);
       solved += wbc.update(q, v, ci, ref, out) ? 1 : 0;
       slack_phases += wbc.hqp().report(0).phase == HqpPhase::kSlack || wbc.hqp().report(1).phase == HqpPhase::kSlack;
+      relaxed += out.contact_motion_relaxed ? 1 : 0;
       EXPECT_TRUE(dr.q_wf.coeffs().allFinite());
     }
   }
   EXPECT_EQ(alloc_count() - before, 0u) << "heap allocations in the control loop";
   EXPECT_EQ(solved, 400);
   EXPECT_GT(slack_phases, 0) << "the slack phase was exercised too";
+  EXPECT_GT(relaxed, 0) << "the relaxed hierarchy was exercised too";
 }
 
 // Walking: the shaper, the profile, the walking controller (trot schedule, footholds,

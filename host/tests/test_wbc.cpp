@@ -52,6 +52,20 @@ double triangle_margin(const Vector3d &p, const Vector3d &a, const Vector3d &b, 
   return std::min({edge(a, b, c), edge(b, c, a), edge(c, a, b)});
 }
 
+// Friction pyramid with mu = 0.5 on the normals in use, lambda_min = 5 N, 80 Nm torque limits.
+void expect_within_pyramids_and_torque_limits(const WbcOutput &out) {
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const Vector3d l = out.x.segment<3>(lambda_index(leg));
+    const SurfaceFrame &f = out.frames[leg];
+    const double fn = f.n.dot(l);
+    EXPECT_GE(fn, 5.0 - 1e-7);
+    EXPECT_LE(std::abs(f.t_h.dot(l)), 0.5 * fn + 1e-7);
+    EXPECT_LE(std::abs(f.t_l.dot(l)), 0.5 * fn + 1e-7);
+  }
+  // 1e-6 Nm: a limit that is active is met to the QP's rounding (measured 1.7e-7).
+  for (double t : out.torque_nm) EXPECT_LE(std::abs(t), 80.0 + 1e-6);
+}
+
 struct Fixture : ::testing::Test {
   Fixture() : model(params()) {}
   void standing(VectorQ &q, VectorV &v) {
@@ -97,6 +111,26 @@ struct Fixture : ::testing::Test {
     return ci;
   }
   // Holding still in q, RH asked to accelerate upwards.
+  // The equations of motion with the solution's accelerations, forces and torques, against
+  // RNEA (N, Nm per generalised coordinate).
+  VectorV eom_residual(const VectorQ &q, const VectorV &v, const WbcOutput &out) {
+    model.update(q, v);
+    VectorV gen_force = VectorV::Zero();
+    for (int leg = 0; leg < kNumLegs; ++leg) {
+      gen_force += model.leg(leg).jac_w.transpose() * out.x.segment<3>(lambda_index(leg));
+      for (int j = 0; j < kJointsPerLeg; ++j) gen_force(model.joint_v_index(leg, j)) += out.torque_nm[leg * 3 + j];
+    }
+    return model.rnea(q, v, out.x.head<kNv>()) - gen_force;
+  }
+  // One tick of a fresh WBC with settings s; `report` gets the strict HQP's level `level`.
+  WbcOutput solve_once(const WbcSettings &s, const VectorQ &q, const VectorV &v, const ContactInput &ci,
+                       const WbcReference &ref, int level, HqpLevelReport &report) {
+    WholeBodyController wbc(model, s);
+    WbcOutput out;
+    EXPECT_TRUE(wbc.update(q, v, ci, ref, out));
+    report = wbc.hqp().report(level);
+    return out;
+  }
   WbcReference rh_lifting(const VectorQ &q, double acc_up_mps2) {
     WbcReference ref = hold_reference(q);
     ref.foot_acc_w[3] = Vector3d(0.0, 0.0, acc_up_mps2);
@@ -220,33 +254,15 @@ TEST_P(WbcOnPlanks, SolutionSatisfiesEomFrictionAndTorqueLimits) {
   WbcOutput out;
   ASSERT_TRUE(wbc.update(q, v, ci, ref, out));
   const VectorV qdd = out.x.head<kNv>();
-  // Equations of motion with the computed torques, checked against RNEA.
-  VectorV gen_force = VectorV::Zero();
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    gen_force += model.leg(leg).jac_w.transpose() * out.x.segment<3>(lambda_index(leg));
-  }
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    for (int j = 0; j < kJointsPerLeg; ++j) {
-      gen_force(model.joint_v_index(leg, j)) += out.torque_nm[leg * 3 + j];
-    }
-  }
-  const VectorV residual = model.rnea(q, v, qdd) - gen_force;
+  EXPECT_FALSE(out.contact_motion_relaxed);  // priority 0 met exactly: Table II as written
+  const VectorV residual = eom_residual(q, v, out);
   EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9) << residual.transpose();
   // Contacts do not move.
   model.update(q, v);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     EXPECT_LT((model.leg(leg).jac_w * qdd + model.leg(leg).drift_w).norm(), 1e-9);
   }
-  // Friction pyramid with mu = 0.5 on the normals in use, lambda_min = 5 N, torque limits.
-  for (int leg = 0; leg < kNumLegs; ++leg) {
-    const Vector3d l = out.x.segment<3>(lambda_index(leg));
-    const SurfaceFrame &f = out.frames[leg];
-    const double fn = f.n.dot(l);
-    EXPECT_GE(fn, 5.0 - 1e-7);
-    EXPECT_LE(std::abs(f.t_h.dot(l)), 0.5 * fn + 1e-7);
-    EXPECT_LE(std::abs(f.t_l.dot(l)), 0.5 * fn + 1e-7);
-  }
-  for (double t : out.torque_nm) EXPECT_LE(std::abs(t), 80.0 + 1e-7);
+  expect_within_pyramids_and_torque_limits(out);
   // Newton for the whole robot: sum of contact forces = m (a_com - g).
   Vector3d total = Vector3d::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) total += out.x.segment<3>(lambda_index(leg));
@@ -319,10 +335,9 @@ TEST_F(Fixture, AnUnreachableSwingGivesWayBeforeTheBase) {
   const auto errors = [&](double weight) {
     WbcSettings s;
     s.swing_weight = weight;
-    WholeBodyController wbc(model, s);
-    WbcOutput out;
-    EXPECT_TRUE(wbc.update(q, v, ci, ref, out));
-    EXPECT_GT(wbc.hqp().report(1).eq_residual_sq, 1.0);  // not met
+    HqpLevelReport priority1;
+    const WbcOutput out = solve_once(s, q, v, ci, ref, 1, priority1);
+    EXPECT_GT(priority1.eq_residual_sq, 1.0);  // not met
     model.update(q, v);
     const Eigen::VectorXd qdd = out.x.head<kNv>();
     const Vector3d com_acc = model.com_jacobian() * qdd + model.com_drift_w();
@@ -334,6 +349,35 @@ TEST_F(Fixture, AnUnreachableSwingGivesWayBeforeTheBase) {
   const auto [base_err_low, foot_err_low] = errors(0.3);
   EXPECT_LT(base_err_low, 0.25 * base_err_full);  // measured: 45 against 497
   EXPECT_GT(foot_err_low, foot_err_full);         // 74 against 66 m/s^2
+}
+
+TEST_F(Fixture, FeetThatCannotBeStoppedGiveWayNotTheDynamics) {
+  // The whole robot sliding at 1.5 m/s with every foot's contact damping at 400 /s: the
+  // no-motion rows ask 600 m/s^2 of each foot, past what friction and the drives allow, so
+  // Table II's priority 0 has no exact solution.
+  VectorQ q;
+  VectorV v;
+  standing(q, v);
+  v(0) = 1.5;
+  const WbcReference ref = hold_reference(q);
+  ContactInput ci;
+  ci.contact_damping_per_s = per_leg(400.0);
+  const auto solve = [&](bool relax) {
+    WbcSettings s;
+    s.relax_contact_motion = relax;
+    HqpLevelReport priority0;
+    const WbcOutput out = solve_once(s, q, v, ci, ref, 0, priority0);
+    EXPECT_EQ(priority0.phase, HqpPhase::kSlack);  // of the strict problem, solved either way
+    return out;
+  };
+  const WbcOutput strict = solve(false);
+  EXPECT_FALSE(strict.contact_motion_relaxed);
+  EXPECT_GT(eom_residual(q, v, strict).cwiseAbs().maxCoeff(), 1.0);  // the slack went into the dynamics
+  const WbcOutput relaxed = solve(true);
+  EXPECT_TRUE(relaxed.contact_motion_relaxed);
+  EXPECT_GT(relaxed.contact_motion_residual_sq, 1.0);  // the feet's wish is what gave way
+  EXPECT_LT(eom_residual(q, v, relaxed).cwiseAbs().maxCoeff(), 1e-8);
+  expect_within_pyramids_and_torque_limits(relaxed);
 }
 
 TEST_F(Fixture, ModeSwitchAtRunTimeChangesNormalsAndGamma) {

@@ -130,7 +130,9 @@ def priority0_slack(out, min_sq=1.0):
     friction cones, torque and joint limits: squared slack above min_sq, from footd's command
     log), or (None, 0). Measured (make walk-sweep, seeds 1-3): 12 of the 13 falls came 0.1-5.4 s
     after its onset (the 13th 10 ms before it); the 11 walks that did not fall had at most 38
-    ticks of it, 8 of them none."""
+    ticks of it, 8 of them none. Solving those ticks with dynamics and limits kept hard
+    (`controller.relax_contact_motion`) fell as often: the slack goes with a fall, it does not
+    cause it."""
     cmd = _csv(pathlib.Path(out) / "host_commands.csv")
     bad = np.nan_to_num(cmd["hqp0_slack_sq"], nan=0.0) > min_sq
     return (float(cmd["t_s"][np.argmax(bad)]) if bad.any() else None), int(bad.sum())

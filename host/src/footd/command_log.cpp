@@ -42,6 +42,7 @@ std::string header() {
   for (int p = 0; p < kLoggedLevels; ++p) {
     for (const char *c : {"phase", "rank", "residual_sq", "slack_sq"}) h += ",hqp" + std::to_string(p) + "_" + c;
   }
+  h += ",contact_motion_relaxed,contact_motion_residual_sq";
   for (const char *l : kLegNames) {
     h += std::string(",") + l + "_load_bound_n";
     for (const char *j : kJointNames) h += std::string(",") + l + "_" + j + "_tau_nm";
@@ -99,6 +100,9 @@ void CommandLog::record(double t_s, uint32_t tick, bool wbc_active, bool solve_o
     csv_.num(solved ? r.eq_residual_sq : nan, 4);
     csv_.num(solved ? r.slack_sq : nan, 4);
   }
+  const bool relaxed = commanded && out.contact_motion_relaxed;
+  csv_.text(relaxed ? "1" : "0");
+  csv_.num(relaxed ? out.contact_motion_residual_sq : nan, 4);
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const size_t i = static_cast<size_t>(leg);
     csv_.num(wbc_active && contacts.in_contact[i] ? contacts.max_normal_force_n[i] : nan, 1);

@@ -184,6 +184,7 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
       }
       ref_ = motion_reference();
       ok = wbc_.solve(contacts_, ref_, out_);
+      if (ok && out_.contact_motion_relaxed) ++health_.contact_motion_relaxed_ticks;
       // Hand over from the joint hold to the WBC gradually, so the contact forces are not
       // redistributed in one step (which the feet answer with a slip).
       const double alpha = std::clamp((t_s_ - health_.wbc_start_s) / kHandover_s, 0.0, 1.0);
@@ -278,6 +279,7 @@ void Footd::log_health() {
            "health {\"ticks\": %llu, \"mode\": \"%s\", \"command\": \"%s\", \"failed_solves\": %llu, "
            "\"held_ticks\": %llu, \"damping_ticks\": %llu, \"incomplete_state\": %llu, "
            "\"bridged_state\": %llu, \"state_losses\": %llu, \"normals_rejected\": %llu, "
+           "\"relaxed_ticks\": %llu, "
            "\"decode_errors\": %llu, \"compute_us_mean\": %.1f, \"compute_us_max\": %.1f, "
            "\"compute_us_median\": %.0f, \"compute_us_p99\": %.0f, "
            "\"feet\": \"%s\", \"foot_events\": {\"stale\": %llu, \"faults\": %llu, \"reboots\": %llu, "
@@ -289,6 +291,7 @@ void Footd::log_health() {
            static_cast<unsigned long long>(health_.bridged_state_ticks),
            static_cast<unsigned long long>(health_.state_loss_events),
            static_cast<unsigned long long>(health_.normals_rejected),
+           static_cast<unsigned long long>(health_.contact_motion_relaxed_ticks),
            static_cast<unsigned long long>(feet_.decoder().counters().total_errors() +
                                            robot_.decoder().counters().total_errors()),
            health_.ticks ? health_.compute_us_sum / static_cast<double>(health_.ticks) : 0.0, health_.compute_us_max,

@@ -3,12 +3,23 @@
 namespace sf::host {
 namespace {
 
+// Priority 0's inequalities: torque limits, pyramid + load bound, joint limits.
+constexpr int kPriority0IneqRows = 2 * kNumJoints + 6 * kNumLegs + 2 * kNumJoints;
+
 std::vector<HqpLevelCapacity> table_ii_capacity() {
   return {
-      // priority 0: torque limits, pyramid + load bound, joint limits
-      {6 + 3 * kNumLegs, 2 * kNumJoints + 6 * kNumLegs + 2 * kNumJoints},
-      {6 + 3 * kNumLegs, 0},  // priority 1
-      {3 * kNumLegs, 0},      // priority 2
+      {kEomRows + 3 * kNumLegs, kPriority0IneqRows},  // priority 0
+      {6 + 3 * kNumLegs, 0},                          // priority 1
+      {3 * kNumLegs, 0},                              // priority 2
+  };
+}
+
+std::vector<HqpLevelCapacity> relaxed_capacity() {
+  return {
+      {kEomRows + 3 * kNumLegs, kPriority0IneqRows},  // 0a: dynamics, swing lambda = 0, limits
+      {3 * kNumLegs, 0},                              // 0b: stance no-motion rows
+      {6 + 3 * kNumLegs, 0},                          // priority 1
+      {3 * kNumLegs, 0},                              // priority 2
   };
 }
 
@@ -20,7 +31,10 @@ Eigen::Vector3d pd(const PdGains &g, const Eigen::Vector3d &pos_err, const Eigen
 }  // namespace
 
 WholeBodyController::WholeBodyController(RobotModel &model, const WbcSettings &settings)
-    : model_(model), settings_(settings), hqp_(kNx, table_ii_capacity(), settings.solver) {}
+    : model_(model),
+      settings_(settings),
+      hqp_(kNx, table_ii_capacity(), settings.solver),
+      relaxed_hqp_(kNx, relaxed_capacity(), settings.solver) {}
 
 void WholeBodyController::build_tasks(const ContactInput &contacts, const WbcReference &ref, WbcOutput &out) {
   const RobotModel &m = model_;
@@ -87,11 +101,27 @@ bool WholeBodyController::update(const VectorQ &q, const VectorV &v, const Conta
 bool WholeBodyController::solve(const ContactInput &contacts, const WbcReference &ref, WbcOutput &out) {
   build_tasks(contacts, ref, out);
   out.ok = hqp_.solve();
-  if (out.ok) {
+  out.contact_motion_relaxed = false;
+  out.contact_motion_residual_sq = 0.0;
+  const bool strict_exact = out.ok && hqp_.report(0).phase == HqpPhase::kExact;
+  if (!strict_exact && settings_.relax_contact_motion && solve_relaxed(contacts.in_contact, out)) {
+    out.ok = true;
+    out.x = relaxed_hqp_.x();
+  } else if (out.ok) {
     out.x = hqp_.x();
-    joint_torques(model_, out.x, out.torque_nm);
   }
+  if (out.ok) joint_torques(model_, out.x, out.torque_nm);
   return out.ok;
+}
+
+bool WholeBodyController::solve_relaxed(const ContactMask &c, WbcOutput &out) {
+  split_contact_rows(hqp_.task(0), c, relaxed_hqp_.task(0), relaxed_hqp_.task(1));
+  relaxed_hqp_.task(2) = hqp_.task(1);
+  relaxed_hqp_.task(3) = hqp_.task(2);
+  if (!relaxed_hqp_.solve()) return false;
+  out.contact_motion_relaxed = true;
+  out.contact_motion_residual_sq = relaxed_hqp_.report(1).eq_residual_sq;
+  return true;
 }
 
 }  // namespace sf::host

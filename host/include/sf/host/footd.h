@@ -49,6 +49,7 @@ struct FootdHealth {
   double compute_us_max = 0.0;
   double compute_us_sum = 0.0;
   std::array<uint64_t, kNumLegs> drift_corrections{};
+  uint64_t contact_motion_relaxed_ticks = 0;  // WBC ticks solved by the relaxed hierarchy (wbc.h)
   uint64_t normals_rejected = 0;  // onsets of a foot's sensed normal too far off the vertical to be a surface's
   // Tick compute times in 10 us bins (the last: 20 ms and more), for the median and p99.
   static constexpr int kComputeBins = 2001;

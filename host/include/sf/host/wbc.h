@@ -4,6 +4,8 @@
 //   priority 1: CoM linear and base angular motion (PD + feed-forward), swing-leg tracking
 //   priority 2: contact force optimisation (eq. 10-11)
 //               joint ranges and drive velocity limits as joint-acceleration bounds
+// On a tick where priority 0 has no exact solution, optionally a relaxed hierarchy
+// (contact_relaxation.h, WbcSettings::relax_contact_motion).
 // Modes (switchable between two ticks):
 //   standard       every contact uses the plane-fit normal, gamma = 1 (force minimisation)
 //   terrain-aware  every contact uses its sensed normal (plane normal when the foot has none),
@@ -15,6 +17,7 @@
 #include <memory>
 #include <string>
 
+#include "sf/host/contact_relaxation.h"
 #include "sf/host/drift_correction.h"
 #include "sf/host/hqp.h"
 #include "sf/host/plane_fit.h"
@@ -47,6 +50,12 @@ struct WbcSettings {
   // (8 walks x 2 controllers x seeds 1-6) walked against 18, measured (0.5 on seeds 1-3 and
   // 0.1 on seed 1: fewer).
   double swing_weight = 0.3;
+  // On a tick where priority 0 cannot be met exactly: solve the relaxed hierarchy of
+  // contact_relaxation.h (dynamics and limits hard, the stance feet's no-motion rows least
+  // squares) instead of taking the strict HQP's slack solution. Off (Table II strictly): on the
+  // walk sweep (4 terrain walks x 2 controllers x seeds 1-3) it changed no outcome for the
+  // better, 11 of 24 walked either way, mean time to a fall 11.21 s against 11.42 s strict.
+  bool relax_contact_motion = false;
   JointLimitSettings joint_limits;  // joint ranges and drive velocity limits (URDF), priority 0
   QpSolverKind solver = QpSolverKind::kEiquadprog;
   ControllerMode mode = ControllerMode::kTerrainAware;
@@ -97,6 +106,10 @@ struct WbcOutput {
   Eigen::Vector3d plane_centroid_w = Eigen::Vector3d::Zero();  // the fitted points' centroid
   PlaneFitStatus plane_status = PlaneFitStatus::kHeldTooFewPoints;
   double gamma = 1.0;
+  // This tick's solution is the relaxed hierarchy's (priority 0 could not be met exactly),
+  // and by how much the stance feet's no-motion rows were missed there (m^2/s^4).
+  bool contact_motion_relaxed = false;
+  double contact_motion_residual_sq = 0.0;
 };
 
 class WholeBodyController {
@@ -116,17 +129,22 @@ class WholeBodyController {
   ControllerMode mode() const { return settings_.mode; }
   void set_gamma(double g) { settings_.gamma = g; }
   const WbcSettings &settings() const { return settings_; }
+  // The strict Table II problem of the last tick (solved every tick) and the relaxed one
+  // (solved on the ticks where the strict priority 0 needed slack).
   const HierarchicalQp &hqp() const { return hqp_; }
+  const HierarchicalQp &relaxed_hqp() const { return relaxed_hqp_; }
   // The joint-acceleration bounds of the last tick (joint ranges, drive velocity limits).
   const JointAccelerationBounds &joint_bounds() const { return joint_bounds_; }
   RobotModel &model() { return model_; }
 
  private:
   void build_tasks(const ContactInput &contacts, const WbcReference &ref, WbcOutput &out);
+  bool solve_relaxed(const ContactMask &c, WbcOutput &out);
 
   RobotModel &model_;
   WbcSettings settings_;
   HierarchicalQp hqp_;
+  HierarchicalQp relaxed_hqp_;
   PlaneFit plane_fit_;
   Eigen::Matrix<double, 3, kNumLegs> contact_points_;
   JointAccelerationBounds joint_bounds_;
