@@ -40,7 +40,12 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 # 12 before: the terrain-aware one on seed 1 walked, and falls now), the stones walks on 11 of 12 (as before).
 V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
     "standard controller: LF slides down the 30 deg plank 2.9 s into trotting and the body "
-    "founders (base below 0.35 m) at 6.36 s (6.99 s); standing, its front feet already slip at "
+    "founders (base below 0.35 m) at 6.36 s (6.99 s). Its cone is the plane fit's (about the "
+    "vertical), so LF's commanded force stood 32-35 deg off the plank's true normal while "
+    "trotting and tilted to 41 deg at the next touch-down (LH down, RF still in the air), past "
+    "the true cone (atan 0.8 = 38.7 deg): "
+    "LF slid off at up to 1.7 m/s (the paper's slip, with no margin left at this friction); "
+    "standing, its front feet already slip at "
     "the cone limit on that plank (test_footd_standing); seeds 2-6: walks on seed 2, falls at "
     "7.6-10.6 s on the others"))
 BLOCKS_FALL = pytest.mark.xfail(strict=True, reason=(
