@@ -67,6 +67,9 @@ TEST(FootdConfig, ValidFileAndDefaults) {
   EXPECT_EQ(c.wbc.mu, 0.5);
   EXPECT_EQ(c.wbc.lambda_min_n, 5.0);
   EXPECT_FALSE(c.wbc.relax_contact_motion);
+  EXPECT_TRUE(
+      load_footd_config(d.write("relaxed.yaml", "links: {bench_dir: r}\ncontroller: {relax_contact_motion: true}\n"))
+          .wbc.relax_contact_motion);
   EXPECT_EQ(c.feet.stale_after_us, 30000u);
   EXPECT_EQ(c.clock, LoopClock::kLockstep);
   EXPECT_EQ(c.robot_params_path, default_robot_params_path());

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <random>
+#include <vector>
 
 #include "sf/host/wbc.h"
 
@@ -110,7 +111,6 @@ struct Fixture : ::testing::Test {
     ci.in_contact = {true, true, true, false};
     return ci;
   }
-  // Holding still in q, RH asked to accelerate upwards.
   // The equations of motion with the solution's accelerations, forces and torques, against
   // RNEA (N, Nm per generalised coordinate).
   VectorV eom_residual(const VectorQ &q, const VectorV &v, const WbcOutput &out) {
@@ -131,6 +131,7 @@ struct Fixture : ::testing::Test {
     report = wbc.hqp().report(level);
     return out;
   }
+  // Holding still in q, RH asked to accelerate upwards.
   WbcReference rh_lifting(const VectorQ &q, double acc_up_mps2) {
     WbcReference ref = hold_reference(q);
     ref.foot_acc_w[3] = Vector3d(0.0, 0.0, acc_up_mps2);
@@ -378,6 +379,35 @@ TEST_F(Fixture, FeetThatCannotBeStoppedGiveWayNotTheDynamics) {
   EXPECT_GT(relaxed.contact_motion_residual_sq, 1.0);  // the feet's wish is what gave way
   EXPECT_LT(eom_residual(q, v, relaxed).cwiseAbs().maxCoeff(), 1e-8);
   expect_within_pyramids_and_torque_limits(relaxed);
+}
+
+TEST(ContactRelaxation, PriorityZeroSplitsIntoHardRowsAndTheStanceFeetsMotion) {
+  // Priority 0 as the WBC writes it: EoM, then 3 rows per leg, then the inequalities; each row
+  // tagged with its index. RF swings: its lambda = 0 rows stay hard with the EoM.
+  HqpTask p0, hard, motion;
+  p0.set_rows(kEomRows + 3 * kNumLegs, 10, kNx);
+  for (int r = 0; r < p0.eq_rows(); ++r) {
+    p0.a(r, 0) = r;
+    p0.b(r) = -r;
+  }
+  p0.d.setRandom();
+  p0.f.setRandom();
+  ASSERT_TRUE(split_contact_rows(p0, ContactMask{true, false, true, true}, hard, motion));
+  const std::vector<int> hard_rows{0, 1, 2, 3, 4, 5, 9, 10, 11};
+  const std::vector<int> motion_rows{6, 7, 8, 12, 13, 14, 15, 16, 17};
+  ASSERT_EQ(hard.eq_rows(), 9);
+  ASSERT_EQ(motion.eq_rows(), 9);
+  for (int k = 0; k < 9; ++k) {
+    EXPECT_EQ(hard.a(k, 0), hard_rows[static_cast<size_t>(k)]);
+    EXPECT_EQ(hard.b(k), -hard_rows[static_cast<size_t>(k)]);
+    EXPECT_EQ(motion.a(k, 0), motion_rows[static_cast<size_t>(k)]);
+  }
+  EXPECT_EQ(motion.ineq_rows(), 0);
+  EXPECT_EQ(hard.d, p0.d);
+  EXPECT_EQ(hard.f, p0.f);
+  // Not that layout: nothing split.
+  p0.set_rows(kEomRows + 3, 0, kNx);
+  EXPECT_FALSE(split_contact_rows(p0, ContactMask{true, true, true, true}, hard, motion));
 }
 
 TEST_F(Fixture, ModeSwitchAtRunTimeChangesNormalsAndGamma) {

@@ -2,7 +2,8 @@
 
 namespace sf::host {
 
-void split_contact_rows(const HqpTask &priority0, const ContactMask &c, HqpTask &hard, HqpTask &contact_motion) {
+bool split_contact_rows(const HqpTask &priority0, const ContactMask &c, HqpTask &hard, HqpTask &contact_motion) {
+  if (priority0.eq_rows() != kEomRows + 3 * kNumLegs) return false;
   const int nc = count_contacts(c);
   const int n_vars = static_cast<int>(priority0.a.cols());
   hard.set_rows(kEomRows + 3 * (kNumLegs - nc), priority0.ineq_rows(), n_vars);
@@ -20,6 +21,7 @@ void split_contact_rows(const HqpTask &priority0, const ContactMask &c, HqpTask 
   }
   hard.d = priority0.d;
   hard.f = priority0.f;
+  return true;
 }
 
 }  // namespace sf::host

@@ -63,7 +63,7 @@ void WholeBodyController::build_tasks(const ContactInput &contacts, const WbcRef
     const int bounds = finite_bounds(c, contacts.max_normal_force_n);
     joint_acceleration_bounds(m, settings_.joint_limits, joint_bounds_);
     const int limit_rows = joint_limit_rows(joint_bounds_, settings_.joint_limits, c);
-    TaskWriter w(hqp_.task(0), 6 + 3 * kNumLegs, 2 * kNumJoints + 5 * nc + bounds + limit_rows);
+    TaskWriter w(hqp_.task(0), kEomRows + 3 * kNumLegs, 2 * kNumJoints + 5 * nc + bounds + limit_rows);
     floating_base_eom(m, w);
     contact_constraints(m, c, w, &contacts.contact_damping_per_s);
     torque_limits(m, settings_.torque_limit_nm, w);
@@ -103,8 +103,11 @@ bool WholeBodyController::solve(const ContactInput &contacts, const WbcReference
   out.ok = hqp_.solve();
   out.contact_motion_relaxed = false;
   out.contact_motion_residual_sq = 0.0;
-  const bool strict_exact = out.ok && hqp_.report(0).phase == HqpPhase::kExact;
-  if (!strict_exact && settings_.relax_contact_motion && solve_relaxed(contacts.in_contact, out)) {
+  // Only priority 0's own trouble (slack, or a numerical failure there) calls for the relaxed
+  // hierarchy; a failure below it is the strict HQP's to report.
+  const HqpLevelReport &p0 = hqp_.report(0);
+  const bool priority0_exact = p0.ok && p0.phase == HqpPhase::kExact;
+  if (!priority0_exact && settings_.relax_contact_motion && solve_relaxed(contacts.in_contact, out)) {
     out.ok = true;
     out.x = relaxed_hqp_.x();
   } else if (out.ok) {
@@ -115,10 +118,12 @@ bool WholeBodyController::solve(const ContactInput &contacts, const WbcReference
 }
 
 bool WholeBodyController::solve_relaxed(const ContactMask &c, WbcOutput &out) {
-  split_contact_rows(hqp_.task(0), c, relaxed_hqp_.task(0), relaxed_hqp_.task(1));
+  if (!split_contact_rows(hqp_.task(0), c, relaxed_hqp_.task(0), relaxed_hqp_.task(1))) return false;
   relaxed_hqp_.task(2) = hqp_.task(1);
   relaxed_hqp_.task(3) = hqp_.task(2);
-  if (!relaxed_hqp_.solve()) return false;
+  // Used only where dynamics and limits hold exactly; else (swing joint limits against torque
+  // limits, say) the strict solution stands.
+  if (!relaxed_hqp_.solve() || relaxed_hqp_.report(0).phase != HqpPhase::kExact) return false;
   out.contact_motion_relaxed = true;
   out.contact_motion_residual_sq = relaxed_hqp_.report(1).eq_residual_sq;
   return true;

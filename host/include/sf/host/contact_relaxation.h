@@ -13,12 +13,13 @@
 //   0a  floating-base EoM, lambda = 0 in swing, every inequality of priority 0
 //   0b  stance feet's no-motion rows (least squares in what 0a leaves)
 //   1, 2 as in Table II
-// It is solved only on the ticks where the strict priority 0 needed slack, and only with
-// `controller.relax_contact_motion` (off by default). Measured with it on, walk sweep (4 terrain
-// walks x 2 controllers x seeds 1-3): 11 of 24 walked, as strict; mean time to a fall or the
-// end 11.21 s (strict 11.42 s); one fall became a walk (blocks, standard, seed 2) and one walk
-// a fall (V planks, standard, seed 2). The slack ticks go with the falls but do not cause
-// them: giving the robot consistent torques on them does not keep it up.
+// It is solved only on the ticks where the strict priority 0 needed slack (or failed), only
+// with `controller.relax_contact_motion` (off by default), and used only where 0a is met
+// exactly. Measured with it on, walk sweep (4 terrain walks x 2 controllers x seeds 1-6): 20 of
+// 48 walked (strict: 21); mean time to a fall or the end 11.05 s (strict 11.31 s); one fall
+// became a walk (blocks, standard, seed 2), two walks falls (V planks, standard, seed 2;
+// blocks, standard, seed 5). The slack ticks go with the falls but do not cause them: giving
+// the robot consistent torques on them does not keep it up.
 #pragma once
 
 #include "sf/host/hqp.h"
@@ -30,7 +31,8 @@ constexpr int kEomRows = 6;  // floating_base_eom()'s rows, the first of priorit
 
 // Splits priority 0 as written by WholeBodyController (floating_base_eom(), then
 // contact_constraints()' 3 rows per leg in leg order, then the inequalities) into level 0a
-// (`hard`) and level 0b (`contact_motion`). No heap allocation.
-void split_contact_rows(const HqpTask &priority0, const ContactMask &c, HqpTask &hard, HqpTask &contact_motion);
+// (`hard`) and level 0b (`contact_motion`). false (nothing split) when priority 0 has not that
+// layout's kEomRows + 3 kNumLegs equality rows. No heap allocation.
+bool split_contact_rows(const HqpTask &priority0, const ContactMask &c, HqpTask &hard, HqpTask &contact_motion);
 
 }  // namespace sf::host

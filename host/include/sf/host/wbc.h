@@ -53,8 +53,8 @@ struct WbcSettings {
   // On a tick where priority 0 cannot be met exactly: solve the relaxed hierarchy of
   // contact_relaxation.h (dynamics and limits hard, the stance feet's no-motion rows least
   // squares) instead of taking the strict HQP's slack solution. Off (Table II strictly): on the
-  // walk sweep (4 terrain walks x 2 controllers x seeds 1-3) it changed no outcome for the
-  // better, 11 of 24 walked either way, mean time to a fall 11.21 s against 11.42 s strict.
+  // walk sweep (4 terrain walks x 2 controllers x seeds 1-6) 20 of 48 walked with it, 21
+  // strict; mean time to a fall or the end 11.05 s against 11.31 s.
   bool relax_contact_motion = false;
   JointLimitSettings joint_limits;  // joint ranges and drive velocity limits (URDF), priority 0
   QpSolverKind solver = QpSolverKind::kEiquadprog;
