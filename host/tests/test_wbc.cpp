@@ -53,8 +53,9 @@ double triangle_margin(const Vector3d &p, const Vector3d &a, const Vector3d &b, 
   return std::min({edge(a, b, c), edge(b, c, a), edge(c, a, b)});
 }
 
-// Friction pyramid with mu = 0.5 on the normals in use, lambda_min = 5 N, 80 Nm torque limits.
-void expect_within_pyramids_and_torque_limits(const WbcOutput &out) {
+// Friction pyramid with mu = 0.5 on the normals in use, lambda_min = 5 N, 80 Nm torque limits
+// (met to torque_tol_nm).
+void expect_within_pyramids_and_torque_limits(const WbcOutput &out, double torque_tol_nm) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     const Vector3d l = out.x.segment<3>(lambda_index(leg));
     const SurfaceFrame &f = out.frames[leg];
@@ -63,8 +64,7 @@ void expect_within_pyramids_and_torque_limits(const WbcOutput &out) {
     EXPECT_LE(std::abs(f.t_h.dot(l)), 0.5 * fn + 1e-7);
     EXPECT_LE(std::abs(f.t_l.dot(l)), 0.5 * fn + 1e-7);
   }
-  // 1e-6 Nm: a limit that is active is met to the QP's rounding (measured 1.7e-7).
-  for (double t : out.torque_nm) EXPECT_LE(std::abs(t), 80.0 + 1e-6);
+  for (double t : out.torque_nm) EXPECT_LE(std::abs(t), 80.0 + torque_tol_nm);
 }
 
 struct Fixture : ::testing::Test {
@@ -258,12 +258,11 @@ TEST_P(WbcOnPlanks, SolutionSatisfiesEomFrictionAndTorqueLimits) {
   EXPECT_FALSE(out.contact_motion_relaxed);  // priority 0 met exactly: Table II as written
   const VectorV residual = eom_residual(q, v, out);
   EXPECT_LT(residual.cwiseAbs().maxCoeff(), 1e-9) << residual.transpose();
-  // Contacts do not move.
-  model.update(q, v);
+  // Contacts do not move (the model at (q, v) from eom_residual).
   for (int leg = 0; leg < kNumLegs; ++leg) {
     EXPECT_LT((model.leg(leg).jac_w * qdd + model.leg(leg).drift_w).norm(), 1e-9);
   }
-  expect_within_pyramids_and_torque_limits(out);
+  expect_within_pyramids_and_torque_limits(out, 1e-7);
   // Newton for the whole robot: sum of contact forces = m (a_com - g).
   Vector3d total = Vector3d::Zero();
   for (int leg = 0; leg < kNumLegs; ++leg) total += out.x.segment<3>(lambda_index(leg));
@@ -378,7 +377,8 @@ TEST_F(Fixture, FeetThatCannotBeStoppedGiveWayNotTheDynamics) {
   EXPECT_TRUE(relaxed.contact_motion_relaxed);
   EXPECT_GT(relaxed.contact_motion_residual_sq, 1.0);  // the feet's wish is what gave way
   EXPECT_LT(eom_residual(q, v, relaxed).cwiseAbs().maxCoeff(), 1e-8);
-  expect_within_pyramids_and_torque_limits(relaxed);
+  // 1e-6 Nm: an active torque limit is met to the QP's rounding (measured 1.7e-7).
+  expect_within_pyramids_and_torque_limits(relaxed, 1e-6);
 }
 
 TEST(ContactRelaxation, PriorityZeroSplitsIntoHardRowsAndTheStanceFeetsMotion) {

@@ -34,7 +34,9 @@ WholeBodyController::WholeBodyController(RobotModel &model, const WbcSettings &s
     : model_(model),
       settings_(settings),
       hqp_(kNx, table_ii_capacity(), settings.solver),
-      relaxed_hqp_(kNx, relaxed_capacity(), settings.solver) {}
+      relaxed_hqp_(settings.relax_contact_motion
+                       ? std::make_unique<HierarchicalQp>(kNx, relaxed_capacity(), settings.solver)
+                       : nullptr) {}
 
 void WholeBodyController::build_tasks(const ContactInput &contacts, const WbcReference &ref, WbcOutput &out) {
   const RobotModel &m = model_;
@@ -107,9 +109,9 @@ bool WholeBodyController::solve(const ContactInput &contacts, const WbcReference
   // hierarchy; a failure below it is the strict HQP's to report.
   const HqpLevelReport &p0 = hqp_.report(0);
   const bool priority0_exact = p0.ok && p0.phase == HqpPhase::kExact;
-  if (!priority0_exact && settings_.relax_contact_motion && solve_relaxed(contacts.in_contact, out)) {
+  if (!priority0_exact && relaxed_hqp_ && solve_relaxed(contacts.in_contact, out)) {
     out.ok = true;
-    out.x = relaxed_hqp_.x();
+    out.x = relaxed_hqp_->x();
   } else if (out.ok) {
     out.x = hqp_.x();
   }
@@ -118,14 +120,15 @@ bool WholeBodyController::solve(const ContactInput &contacts, const WbcReference
 }
 
 bool WholeBodyController::solve_relaxed(const ContactMask &c, WbcOutput &out) {
-  if (!split_contact_rows(hqp_.task(0), c, relaxed_hqp_.task(0), relaxed_hqp_.task(1))) return false;
-  relaxed_hqp_.task(2) = hqp_.task(1);
-  relaxed_hqp_.task(3) = hqp_.task(2);
+  HierarchicalQp &relaxed = *relaxed_hqp_;
+  if (!split_contact_rows(hqp_.task(0), c, relaxed.task(0), relaxed.task(1))) return false;
+  relaxed.task(2) = hqp_.task(1);
+  relaxed.task(3) = hqp_.task(2);
   // Used only where dynamics and limits hold exactly; else (swing joint limits against torque
   // limits, say) the strict solution stands.
-  if (!relaxed_hqp_.solve() || relaxed_hqp_.report(0).phase != HqpPhase::kExact) return false;
+  if (!relaxed.solve() || relaxed.report(0).phase != HqpPhase::kExact) return false;
   out.contact_motion_relaxed = true;
-  out.contact_motion_residual_sq = relaxed_hqp_.report(1).eq_residual_sq;
+  out.contact_motion_residual_sq = relaxed.report(1).eq_residual_sq;
   return true;
 }
 

@@ -129,10 +129,8 @@ class WholeBodyController {
   ControllerMode mode() const { return settings_.mode; }
   void set_gamma(double g) { settings_.gamma = g; }
   const WbcSettings &settings() const { return settings_; }
-  // The strict Table II problem of the last tick (solved every tick) and the relaxed one
-  // (solved on the ticks where the strict priority 0 needed slack).
+  // The strict Table II problem of the last tick (solved every tick, relaxed or not).
   const HierarchicalQp &hqp() const { return hqp_; }
-  const HierarchicalQp &relaxed_hqp() const { return relaxed_hqp_; }
   // The joint-acceleration bounds of the last tick (joint ranges, drive velocity limits).
   const JointAccelerationBounds &joint_bounds() const { return joint_bounds_; }
   RobotModel &model() { return model_; }
@@ -144,7 +142,7 @@ class WholeBodyController {
   RobotModel &model_;
   WbcSettings settings_;
   HierarchicalQp hqp_;
-  HierarchicalQp relaxed_hqp_;
+  std::unique_ptr<HierarchicalQp> relaxed_hqp_;  // only with settings_.relax_contact_motion
   PlaneFit plane_fit_;
   Eigen::Matrix<double, 3, kNumLegs> contact_points_;
   JointAccelerationBounds joint_bounds_;
