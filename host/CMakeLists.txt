@@ -36,7 +36,8 @@ target_link_libraries(host_test_link PRIVATE sf_host_link)
 
 # --- estimation: drift correction (eq. 3-6), surface frames, plane fit --------------------
 add_library(sf_host_estimation STATIC src/estimation/drift_correction.cpp src/estimation/plane_fit.cpp
-            src/estimation/contact_estimator.cpp src/estimation/base_estimator.cpp)
+            src/estimation/contact_estimator.cpp src/estimation/base_estimator.cpp
+            src/estimation/stance_normal.cpp)
 target_include_directories(sf_host_estimation PUBLIC include)
 target_link_libraries(sf_host_estimation PUBLIC Eigen3::Eigen sf_protocol_consts)
 sf_host_target(sf_host_estimation)

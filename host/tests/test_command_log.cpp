@@ -56,8 +56,10 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   for (int leg = 0; leg < kNumLegs; ++leg) {
     out.x.segment<3>(lambda_index(leg)) = Eigen::Vector3d(-12.3456, 0.0004, 130.0 + leg);
     contacts.sensed_normal_valid[static_cast<size_t>(leg)] = leg != 3;
-    contacts.sensed_normal_w[static_cast<size_t>(leg)] = Eigen::Vector3d(0.0, -0.5, 0.866025);
-    contacts.sensed_q_wf[static_cast<size_t>(leg)] = Eigen::Quaterniond::Identity();
+    // The sole turned 30 deg about x; the WBC's (low-passed) normal lags it.
+    contacts.sensed_q_wf[static_cast<size_t>(leg)] =
+        Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 6.0, Eigen::Vector3d::UnitX()));
+    contacts.sensed_normal_w[static_cast<size_t>(leg)] = Eigen::Vector3d(0.0, -0.2, 0.98);
   }
   // A real solve for the HQP's columns: standing, the reference where the robot is.
   WholeBodyController wbc(model, WbcSettings{});
@@ -107,7 +109,8 @@ TEST(CommandLog, RowsCarryTheCommandInFixedPointAndNanWhenNothingWasCommanded) {
   EXPECT_EQ(r[col("LF_cmd_fx_n")], "-12.346");
   EXPECT_EQ(r[col("LF_cmd_fy_n")], "0.000");
   EXPECT_EQ(r[col("RH_cmd_fz_n")], "133.000");
-  EXPECT_EQ(r[col("LF_sensed_nz")], "0.86603");
+  EXPECT_EQ(r[col("LF_sensed_nz")], "0.86603");  // the sole's own normal, not the WBC's
+  EXPECT_EQ(r[col("LF_sensed_ny")], "-0.50000");
   EXPECT_EQ(r[col("RH_sensed_valid")], "0");
   EXPECT_EQ(r[col("RH_sensed_nx")], "nan");
   EXPECT_EQ(r[col("LF_meas_fz_n")], "nan");  // the (null-link) foot never sent a wrench

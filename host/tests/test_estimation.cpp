@@ -1,11 +1,13 @@
 // Drift correction (eq. 3-6), surface frames and the plane fit of the standard controller.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "sf/host/drift_correction.h"
 #include "sf/host/plane_fit.h"
+#include "sf/host/stance_normal.h"
 
 namespace sf::host {
 namespace {
@@ -215,3 +217,51 @@ TEST(PlaneFit, FallbackHoldsLastNormalForTooFewOrCollinearPoints) {
 
 }  // namespace
 }  // namespace sf::host
+
+// The stance normal filter: first sample as is, a step answered as a first-order lag of time
+// constant tau (63 % after tau), a rocking sole's 10 Hz swing attenuated, reset = afresh.
+Eigen::Vector3d tilted_about_x(double deg) {
+  const double a = deg * M_PI / 180.0;
+  return Eigen::Vector3d(0.0, -std::sin(a), std::cos(a));
+}
+double angle_deg(const Eigen::Vector3d &a, const Eigen::Vector3d &b) {
+  return std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+TEST(StanceNormalFilter, FirstSampleThenFirstOrderLagOnTheSphere) {
+  constexpr double kDt = 0.0025;
+  sf::host::StanceNormalFilter f(0.1);
+  EXPECT_FALSE(f.initialised());
+  EXPECT_LT(angle_deg(f.update(2.0 * tilted_about_x(30.0), kDt), tilted_about_x(30.0)), 1e-9);  // normalised
+  EXPECT_TRUE(f.initialised());
+  // A 10 deg step: after tau the filter has covered 1 - 1/e of it, after 5 tau all but 1 %.
+  for (int k = 0; k < 40; ++k) f.update(tilted_about_x(40.0), kDt);
+  EXPECT_NEAR(angle_deg(f.normal_w(), tilted_about_x(30.0)), 10.0 * (1.0 - std::exp(-1.0)), 0.15);
+  for (int k = 0; k < 160; ++k) f.update(tilted_about_x(40.0), kDt);
+  EXPECT_LT(angle_deg(f.normal_w(), tilted_about_x(40.0)), 0.1);
+  EXPECT_NEAR(f.normal_w().norm(), 1.0, 1e-12);
+  f.reset();
+  EXPECT_LT(angle_deg(f.update(tilted_about_x(5.0), kDt), tilted_about_x(5.0)), 1e-9);
+  f.update(Eigen::Vector3d::Zero(), kDt);  // no direction: ignored
+  EXPECT_LT(angle_deg(f.normal_w(), tilted_about_x(5.0)), 1e-9);
+}
+
+TEST(StanceNormalFilter, RockingAttenuatedSlowTiltTrackedZeroPassesThrough) {
+  constexpr double kDt = 0.0025;
+  sf::host::StanceNormalFilter f(0.1), raw(0.0);
+  double swing_max = 0.0, lag_max = 0.0;
+  for (int k = 0; k < 800; ++k) {  // 2 s: +-6 deg at 10 Hz about 15 deg, which tilts at 1 deg/s
+    const double t = k * kDt, slow = 15.0 + t;
+    const Eigen::Vector3d sensed = tilted_about_x(slow + 6.0 * std::sin(2.0 * M_PI * 10.0 * t));
+    EXPECT_LT(angle_deg(raw.update(sensed, kDt), sensed), 1e-9);
+    const Eigen::Vector3d n = f.update(sensed, kDt);
+    if (t > 0.5) {
+      swing_max = std::max(swing_max, angle_deg(n, tilted_about_x(slow)));
+      lag_max = std::max(lag_max, std::abs(angle_deg(n, Eigen::Vector3d::UnitZ()) - slow));
+    }
+  }
+  // Gain of a first order at 10 Hz with tau 0.1 s: 1/sqrt(1 + (2 pi 10 0.1)^2) = 0.16.
+  EXPECT_LT(swing_max, 6.0 * 0.2);
+  EXPECT_LT(lag_max, 6.0 * 0.2);  // the slow tilt's lag (0.1 deg) and what is left of the swing
+  EXPECT_THROW(sf::host::StanceNormalFilter(-0.1), std::invalid_argument);
+}

@@ -67,6 +67,10 @@ TEST(FootdConfig, ValidFileAndDefaults) {
   EXPECT_EQ(c.wbc.mu, 0.5);
   EXPECT_EQ(c.wbc.lambda_min_n, 5.0);
   EXPECT_FALSE(c.wbc.relax_contact_motion);
+  EXPECT_EQ(c.stance_normal_tau_s, 0.1);
+  EXPECT_EQ(load_footd_config(d.write("tau.yaml", "links: {bench_dir: r}\ncontroller: {normal_tau_s: 0}\n"))
+                .stance_normal_tau_s,
+            0.0);
   EXPECT_TRUE(
       load_footd_config(d.write("relaxed.yaml", "links: {bench_dir: r}\ncontroller: {relax_contact_motion: true}\n"))
           .wbc.relax_contact_motion);
@@ -145,6 +149,7 @@ TEST(FootdConfig, BadFilesAreRefusedByName) {
       {"links: {bench_dir: r}\ncontroller: {torque_limit_nm: 120}\n",
        "'controller.torque_limit_nm' must be in [1, 80]"},
       {"links: {bench_dir: r}\ncontroller: {gains: {com: {kp: -1}}}\n", "'controller.gains.com.kp'"},
+      {"links: {bench_dir: r}\ncontroller: {normal_tau_s: -0.1}\n", "'controller.normal_tau_s' must be in [0, 2]"},
       {"links: {bench_dir: r}\ncontroller: {relax_contact_motion: maybe}\n",
        "'controller.relax_contact_motion' must be true or false"},
       {"controller: {mode: standard}\n", "'links' is required"},

@@ -75,7 +75,8 @@ def test_footd_logs_what_it_commanded(run_dir):
         n = np.array([cols[f"{leg}_used_n{k}"][last] for k in "xyz"])
         s = np.array([cols[f"{leg}_sensed_n{k}"][last] for k in "xyz"])
         m = np.array([cols[f"{leg}_meas_f{k}_n"][last] for k in "xyz"])
-        assert cols[f"{leg}_contact"][last] == 1 and np.allclose(n, s, atol=1e-5)
+        # The normal used is the sensed one, low-passed over the stance (controller.normal_tau_s)
+        assert cols[f"{leg}_contact"][last] == 1 and np.degrees(np.arccos(min(n.dot(s), 1.0))) < 1.0, leg
         assert f.dot(n) / np.linalg.norm(f) > 0.9, leg
         assert abs(np.linalg.norm(m) - np.linalg.norm(f)) < 0.3 * np.linalg.norm(f), leg
     assert set(cols["plane_status"][wbc]) <= {"fitted", "held_too_few_points", "held_degenerate"}

@@ -76,7 +76,9 @@ void CommandLog::record(double t_s, uint32_t tick, bool wbc_active, bool solve_o
     const bool sensed = wbc_active && contacts.sensed_normal_valid[i];
     csv_.text(contacts.in_contact[i] ? "1" : "0");
     csv_.text(sensed ? "1" : "0");
-    for (int k = 0; k < 3; ++k) csv_.num(sensed ? contacts.sensed_normal_w[i][k] : nan, 5);
+    // The sole's own normal (the WBC's, in used_n*, is low-passed over the stance).
+    const Eigen::Vector3d sole_n_w = contacts.sensed_q_wf[i] * Eigen::Vector3d::UnitZ();
+    for (int k = 0; k < 3; ++k) csv_.num(sensed ? sole_n_w[k] : nan, 5);
     for (int k = 0; k < 3; ++k) csv_.num(wbc_active ? out.frames[i].n[k] : nan, 5);
     for (int k = 0; k < 3; ++k) csv_.num(commanded ? out.x[lambda_index(leg) + k] : nan, 3);
     // The foot's measured force (at the ankle centre, in F) in W through the same corrected

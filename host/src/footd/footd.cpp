@@ -90,6 +90,7 @@ Footd::Footd(const FootdConfig &config, Logger &log)
   if (!cfg_.estimate_log_file.empty()) estimate_log_ = std::make_unique<EstimateLog>(cfg_.estimate_log_file);
   const AnkleLimits limits = ankle_limits(model_.params());
   for (DriftCorrector &d : drift_) d = DriftCorrector(limits);
+  for (StanceNormalFilter &n : stance_normal_) n = StanceNormalFilter(cfg_.stance_normal_tau_s);
   log_.log("info", "footd: foot bus %s, robot bus %s, %s clock, mode %s, gamma %.2f, solver %s",
            foot_link_->describe().c_str(), robot_link_->describe().c_str(),
            cfg_.clock == LoopClock::kLockstep ? "lockstep" : "wall", controller_mode_name(wbc_.mode()), cfg_.wbc.gamma,
@@ -164,7 +165,10 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
         const size_t i = static_cast<size_t>(leg);
         const FootState &f = feet_.foot(leg);
         contacts_.sensed_normal_valid[i] = f.orientation_usable();
-        if (!f.orientation_usable()) continue;
+        if (!f.orientation_usable()) {
+          stance_normal_[i].reset();
+          continue;
+        }
         const DriftResult dr = drift_[i].update(Eigen::Quaterniond(model_.leg(leg).r_ws), f.q_w1f);
         if (dr.status == DriftStatus::kCorrected) ++health_.drift_corrections[i];
         contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
@@ -180,7 +184,14 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
                    std::acos(std::clamp(contacts_.sensed_normal_w[i].z(), -1.0, 1.0)) * 180.0 / M_PI);
         }
         normal_rejected_[i] = implausible;
-        if (implausible) contacts_.sensed_normal_valid[i] = false;  // the WBC uses the plane's
+        // Last tick's stance (this tick's contact set is decided after the normals).
+        const bool stance = walking_.started() ? walking_.phase(leg) == LegPhase::kStance : contacts_.in_contact[i];
+        if (implausible || !stance) stance_normal_[i].reset();
+        if (implausible) {
+          contacts_.sensed_normal_valid[i] = false;  // the WBC uses the plane's
+        } else {
+          contacts_.sensed_normal_w[i] = stance_normal_[i].update(contacts_.sensed_normal_w[i], 1.0 / cfg_.rate_hz);
+        }
       }
       ref_ = motion_reference();
       ok = wbc_.solve(contacts_, ref_, out_);

@@ -20,6 +20,7 @@
 #include "sf/host/footd_config.h"
 #include "sf/host/robot_bus.h"
 #include "sf/host/standing.h"
+#include "sf/host/stance_normal.h"
 #include "sf/host/velocity_command.h"
 #include "sf/host/walking.h"
 #include "sf/host/state_estimation.h"
@@ -127,6 +128,7 @@ class Footd : private FootEventSink {
   std::array<ContactHintValue, kNumLegs> hints_{ContactHintValue::kStance, ContactHintValue::kStance,
                                                 ContactHintValue::kStance, ContactHintValue::kStance};
   std::array<DriftCorrector, kNumLegs> drift_;
+  std::array<StanceNormalFilter, kNumLegs> stance_normal_;  // the normals the WBC uses
   std::array<bool, kNumLegs> normal_rejected_{};  // last tick's sensed normal was none (health: normals_rejected)
   ContactInput contacts_;
   std::array<bool, kNumLegs> touched_down_{};  // latched stance since standing started

@@ -39,6 +39,9 @@ struct FootdConfig {
   double sync_timeout_s = 10.0;  // lockstep: no LockstepSync for this long = bench hung (0: never)
   double run_for_s = 0.0;        // 0 = until SIGINT/SIGTERM or the bench closes the bus
   WbcSettings wbc;
+  // Time constant of the stance normals the terrain-aware WBC uses (controller.normal_tau_s;
+  // stance_normal.h says why; 0: the sole's sensed normal of each tick).
+  double stance_normal_tau_s = 0.1;
   StandingSettings standing;
   // Locomotion (the `locomotion` section; absent: footd only stands, as before).
   bool locomotion = false;
