@@ -264,4 +264,24 @@ TEST(StanceNormalFilter, RockingAttenuatedSlowTiltTrackedZeroPassesThrough) {
   EXPECT_LT(swing_max, 6.0 * 0.2);
   EXPECT_LT(lag_max, 6.0 * 0.2);  // the slow tilt's lag (0.1 deg) and what is left of the swing
   EXPECT_THROW(sf::host::StanceNormalFilter(-0.1), std::invalid_argument);
+  EXPECT_THROW(sf::host::StanceNormalFilter(0.1, -0.1), std::invalid_argument);
+}
+
+TEST(StanceNormalFilter, SettlingSoleFollowedThenLowPassedFromWhereItSettled) {
+  constexpr double kDt = 0.0025;
+  sf::host::StanceNormalFilter f(0.1, 0.05);
+  // Touch-down: the sole turns from 20 deg onto the 5 deg surface over 40 ms, as sensed.
+  for (int k = 0; k < 16; ++k) {
+    const Eigen::Vector3d sensed = tilted_about_x(20.0 - 15.0 * k / 15.0);
+    EXPECT_LT(angle_deg(f.update(sensed, kDt), sensed), 1e-9) << k;
+  }
+  for (int k = 0; k < 8; ++k) f.update(tilted_about_x(5.0), kDt);  // settled, to 60 ms
+  EXPECT_LT(angle_deg(f.normal_w(), tilted_about_x(5.0)), 1e-6);
+  // From there on a low-pass: a 10 deg jump moves it by dt / (tau + dt) of the way.
+  f.update(tilted_about_x(15.0), kDt);
+  EXPECT_NEAR(angle_deg(f.normal_w(), tilted_about_x(5.0)), 10.0 * kDt / (0.1 + kDt), 0.01);
+  // A new stance settles afresh.
+  f.reset();
+  EXPECT_LT(angle_deg(f.update(tilted_about_x(30.0), kDt), tilted_about_x(30.0)), 1e-9);
+  EXPECT_LT(angle_deg(f.update(tilted_about_x(25.0), kDt), tilted_about_x(25.0)), 1e-9);
 }

@@ -68,6 +68,7 @@ TEST(FootdConfig, ValidFileAndDefaults) {
   EXPECT_EQ(c.wbc.lambda_min_n, 5.0);
   EXPECT_FALSE(c.wbc.relax_contact_motion);
   EXPECT_EQ(c.stance_normal_tau_s, 0.1);
+  EXPECT_EQ(c.stance_normal_settle_s, 0.1);
   EXPECT_EQ(load_footd_config(d.write("tau.yaml", "links: {bench_dir: r}\ncontroller: {normal_tau_s: 0}\n"))
                 .stance_normal_tau_s,
             0.0);
@@ -150,6 +151,7 @@ TEST(FootdConfig, BadFilesAreRefusedByName) {
        "'controller.torque_limit_nm' must be in [1, 80]"},
       {"links: {bench_dir: r}\ncontroller: {gains: {com: {kp: -1}}}\n", "'controller.gains.com.kp'"},
       {"links: {bench_dir: r}\ncontroller: {normal_tau_s: -0.1}\n", "'controller.normal_tau_s' must be in [0, 2]"},
+      {"links: {bench_dir: r}\ncontroller: {normal_settle_s: 3}\n", "'controller.normal_settle_s' must be in [0, 2]"},
       {"links: {bench_dir: r}\ncontroller: {relax_contact_motion: maybe}\n",
        "'controller.relax_contact_motion' must be true or false"},
       {"controller: {mode: standard}\n", "'links' is required"},

@@ -1,6 +1,7 @@
 """Closed loop, terrain-aware: footd stands ANYmal on the stones (paper Fig. 5d), every sole on
 a stone's curved flank, with the stance normals the WBC uses low-passed (controller.normal_tau_s,
-host/include/sf/host/stance_normal.h) and, for the comparison, with every tick's sensed normal.
+host/include/sf/host/stance_normal.h) and, for the comparison, with every tick's sensed normal
+and with the standard controller.
 
 Why: the WBC points each stance foot's force along its sensed normal, and the sole turns on its
 passive ankle with the force it carries; on a round stone every tick's normal closed a loop
@@ -52,10 +53,10 @@ def stands(hil_sim, native_build, feet_images, tmp_path_factory):
 
 
 # Measured (mean over the feet of the true normal force's sd over WINDOW_S, N), seeds 1-6:
-# every tick's normal 28.5 / 50.6 / fell at 2.37 s (138) / 15.9 / 20.8 / 20.2, low-passed 11.0 /
-# 39.0 / 14.4 / 8.2 / 14.3 / 19.9, the standard controller 7.1 / 27.8 / 8.7 / 13.6 / 10.1 / 20.3.
+# every tick's normal 28.5 / 50.6 / fell at 2.37 s (138) / 15.9 / 20.8 / 20.2, low-passed 11.2 /
+# 46.0 / 16.0 / 11.8 / 13.8 / 20.8, the standard controller 7.1 / 27.8 / 8.7 / 13.6 / 10.1 / 20.3.
 # Asserted on seeds 1 and 3, where the loop showed, with margin: low-passed below half of every
-# tick's (0.39x, 0.10x) and within 2.5x the standard controller's (1.5x, 1.7x).
+# tick's (0.39x, 0.12x) and within 2.5x the standard controller's (1.6x, 1.8x).
 
 
 @pytest.mark.slow

@@ -39,7 +39,8 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 # on 3 of 6 before), the standard V-planks walk on one; the blocks walks fall on 11 of 12 (10 of
 # 12 before: the terrain-aware one on seed 1 walked, and falls now), the stones walks on 11 of 12 (as before).
 # The terrain-aware walks' times are with the stance normals low-passed (controller.normal_tau_s
-# 0.1 s); with every tick's sensed normal they fell at 7.75 s (blocks) and 10.35 s (stones).
+# 0.1 s after normal_settle_s 0.1 s); with every tick's sensed normal they fell at 7.75 s
+# (blocks) and 10.35 s (stones).
 V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
     "standard controller: LF slides down the 30 deg plank 2.9 s into trotting and the body "
     "founders (base below 0.35 m) at 6.36 s (6.99 s). Its cone is the plane fit's (about the "
@@ -51,12 +52,13 @@ V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
     "the cone limit on that plank (test_footd_standing); seeds 2-6: walks on seed 2, falls at "
     "7.6-10.6 s on the others"))
 BLOCKS_FALL = pytest.mark.xfail(strict=True, reason=(
-    "blind footholds on block edges: terrain-aware 8.10 s (walked), standard 8.69 s (9.81 s). "
+    "blind footholds on block edges: terrain-aware 7.41 s (walked), standard 8.69 s (9.81 s). "
     "LH, placed near its block's front edge, rolls over that edge while LF steps down beside the "
     "block's face (it scrapes down the face, late, and lands at its foot), then LH slides off and "
     "the robot rolls over; seeds 2-6 fall at 6.8-12.3 s (the standard walk on seed 5 walks)"))
 STONES_FALL = pytest.mark.xfail(strict=True, reason=(
-    "falls on the stones' 15-45 deg flanks (Fig. 15): terrain-aware 11.39 s (6.54 s), standard "
+    "falls on the stones' 15-45 deg flanks (Fig. 15): terrain-aware 13.61 s (its base 0.2 m below "
+    "the start; 6.54 s), standard "
     "13.62 s (13.84 s): stance feet slide off their stones' flanks (RF from 31 to 46 deg) and "
     "swing feet land hard on flanks higher than the footholds' plane (1.6 kN), the base pitches "
     "or rolls over; seeds 2-6 fall at 4.7-12.1 s (on seed 3 both as the trot starts; there the "

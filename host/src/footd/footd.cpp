@@ -90,7 +90,8 @@ Footd::Footd(const FootdConfig &config, Logger &log)
   if (!cfg_.estimate_log_file.empty()) estimate_log_ = std::make_unique<EstimateLog>(cfg_.estimate_log_file);
   const AnkleLimits limits = ankle_limits(model_.params());
   for (DriftCorrector &d : drift_) d = DriftCorrector(limits);
-  for (StanceNormalFilter &n : stance_normal_) n = StanceNormalFilter(cfg_.stance_normal_tau_s);
+  for (StanceNormalFilter &n : stance_normal_)
+    n = StanceNormalFilter(cfg_.stance_normal_tau_s, cfg_.stance_normal_settle_s);
   log_.log("info", "footd: foot bus %s, robot bus %s, %s clock, mode %s, gamma %.2f, solver %s",
            foot_link_->describe().c_str(), robot_link_->describe().c_str(),
            cfg_.clock == LoopClock::kLockstep ? "lockstep" : "wall", controller_mode_name(wbc_.mode()), cfg_.wbc.gamma,

@@ -302,6 +302,7 @@ FootdConfig parse_footd_config(const std::string &yaml_text, const std::string &
     c.wbc.swing_weight = ctl.num("swing_weight", c.wbc.swing_weight, 0.01, 1.0);
     c.wbc.relax_contact_motion = ctl.boolean("relax_contact_motion", c.wbc.relax_contact_motion);
     c.stance_normal_tau_s = ctl.num("normal_tau_s", c.stance_normal_tau_s, 0.0, 2.0);
+    c.stance_normal_settle_s = ctl.num("normal_settle_s", c.stance_normal_settle_s, 0.0, 2.0);
     gains.reject_unknown();
     ctl.reject_unknown();
 

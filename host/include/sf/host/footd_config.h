@@ -42,6 +42,7 @@ struct FootdConfig {
   // Time constant of the stance normals the terrain-aware WBC uses (controller.normal_tau_s;
   // stance_normal.h says why; 0: the sole's sensed normal of each tick).
   double stance_normal_tau_s = 0.1;
+  double stance_normal_settle_s = 0.1;  // ... after this long in stance (controller.normal_settle_s)
   StandingSettings standing;
   // Locomotion (the `locomotion` section; absent: footd only stands, as before).
   bool locomotion = false;
