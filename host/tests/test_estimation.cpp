@@ -215,9 +215,6 @@ TEST(PlaneFit, FallbackHoldsLastNormalForTooFewOrCollinearPoints) {
   EXPECT_EQ(r.normal, tilted);
 }
 
-}  // namespace
-}  // namespace sf::host
-
 // The stance normal filter: first sample as is, a step answered as a first-order lag of time
 // constant tau (63 % after tau), a rocking sole's 10 Hz swing attenuated, reset = afresh.
 Eigen::Vector3d tilted_about_x(double deg) {
@@ -230,7 +227,7 @@ double angle_deg(const Eigen::Vector3d &a, const Eigen::Vector3d &b) {
 
 TEST(StanceNormalFilter, FirstSampleThenFirstOrderLagOnTheSphere) {
   constexpr double kDt = 0.0025;
-  sf::host::StanceNormalFilter f(0.1);
+  StanceNormalFilter f(0.1);
   EXPECT_FALSE(f.initialised());
   EXPECT_LT(angle_deg(f.update(2.0 * tilted_about_x(30.0), kDt), tilted_about_x(30.0)), 1e-9);  // normalised
   EXPECT_TRUE(f.initialised());
@@ -248,7 +245,7 @@ TEST(StanceNormalFilter, FirstSampleThenFirstOrderLagOnTheSphere) {
 
 TEST(StanceNormalFilter, RockingAttenuatedSlowTiltTrackedZeroPassesThrough) {
   constexpr double kDt = 0.0025;
-  sf::host::StanceNormalFilter f(0.1), raw(0.0);
+  StanceNormalFilter f(0.1), raw(0.0);
   double swing_max = 0.0, lag_max = 0.0;
   for (int k = 0; k < 800; ++k) {  // 2 s: +-6 deg at 10 Hz about 15 deg, which tilts at 1 deg/s
     const double t = k * kDt, slow = 15.0 + t;
@@ -263,19 +260,24 @@ TEST(StanceNormalFilter, RockingAttenuatedSlowTiltTrackedZeroPassesThrough) {
   // Gain of a first order at 10 Hz with tau 0.1 s: 1/sqrt(1 + (2 pi 10 0.1)^2) = 0.16.
   EXPECT_LT(swing_max, 6.0 * 0.2);
   EXPECT_LT(lag_max, 6.0 * 0.2);  // the slow tilt's lag (0.1 deg) and what is left of the swing
-  EXPECT_THROW(sf::host::StanceNormalFilter(-0.1), std::invalid_argument);
-  EXPECT_THROW(sf::host::StanceNormalFilter(0.1, -0.1), std::invalid_argument);
+  EXPECT_THROW(StanceNormalFilter(-0.1), std::invalid_argument);
+  EXPECT_THROW(StanceNormalFilter(0.1, -0.1), std::invalid_argument);
 }
 
 TEST(StanceNormalFilter, SettlingSoleFollowedThenLowPassedFromWhereItSettled) {
   constexpr double kDt = 0.0025;
-  sf::host::StanceNormalFilter f(0.1, 0.05);
+  StanceNormalFilter f(0.1, 0.05);
   // Touch-down: the sole turns from 20 deg onto the 5 deg surface over 40 ms, as sensed.
   for (int k = 0; k < 16; ++k) {
     const Eigen::Vector3d sensed = tilted_about_x(20.0 - 15.0 * k / 15.0);
     EXPECT_LT(angle_deg(f.update(sensed, kDt), sensed), 1e-9) << k;
   }
-  for (int k = 0; k < 8; ++k) f.update(tilted_about_x(5.0), kDt);  // settled, to 60 ms
+  for (int k = 16; k < 19; ++k) f.update(tilted_about_x(5.0), kDt);  // settled
+  // The 20th sample (47.5 ms after the first) still passes through; the 21st (50 ms) is filtered.
+  EXPECT_LT(angle_deg(f.update(tilted_about_x(7.0), kDt), tilted_about_x(7.0)), 1e-9);
+  EXPECT_NEAR(angle_deg(f.update(tilted_about_x(17.0), kDt), tilted_about_x(7.0)), 10.0 * kDt / (0.1 + kDt), 0.01);
+  f.reset();
+  for (int k = 0; k < 24; ++k) f.update(tilted_about_x(5.0), kDt);  // a new stance, settled to 60 ms
   EXPECT_LT(angle_deg(f.normal_w(), tilted_about_x(5.0)), 1e-6);
   // From there on a low-pass: a 10 deg jump moves it by dt / (tau + dt) of the way.
   f.update(tilted_about_x(15.0), kDt);
@@ -285,3 +287,6 @@ TEST(StanceNormalFilter, SettlingSoleFollowedThenLowPassedFromWhereItSettled) {
   EXPECT_LT(angle_deg(f.update(tilted_about_x(30.0), kDt), tilted_about_x(30.0)), 1e-9);
   EXPECT_LT(angle_deg(f.update(tilted_about_x(25.0), kDt), tilted_about_x(25.0)), 1e-9);
 }
+
+}  // namespace
+}  // namespace sf::host

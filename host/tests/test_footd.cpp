@@ -69,6 +69,9 @@ TEST(FootdConfig, ValidFileAndDefaults) {
   EXPECT_FALSE(c.wbc.relax_contact_motion);
   EXPECT_EQ(c.stance_normal_tau_s, 0.1);
   EXPECT_EQ(c.stance_normal_settle_s, 0.1);
+  EXPECT_EQ(load_footd_config(d.write("settle.yaml", "links: {bench_dir: r}\ncontroller: {normal_settle_s: 0.05}\n"))
+                .stance_normal_settle_s,
+            0.05);
   EXPECT_EQ(load_footd_config(d.write("tau.yaml", "links: {bench_dir: r}\ncontroller: {normal_tau_s: 0}\n"))
                 .stance_normal_tau_s,
             0.0);

@@ -2,7 +2,7 @@
 quartile lines of F_par / F_perp, walking on the stones (Fig. 15: the field of paper Fig. 5d,
 0.15 m/s forward across it) and through the sewer tube (Fig. 16: 0.2 m/s along the 3 m tube),
 both controllers on the same profile, terrain and seed (sf_paper.walking.WALKS), from the
-trot's start to the run's end or a fall (a known one: terrain-aware on the stones,
+trot's start to the run's end or a fall (the stones' walks fall on most seeds,
 tests/hil/test_footd_terrains.py). On the stones, the share of stance samples on a stone and
 the stones' true inclination under the feet are reported and the share asserted. Writes
 out/paper/fig15.png, fig16.png and their JSON."""

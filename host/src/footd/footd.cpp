@@ -165,11 +165,14 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
       for (int leg = 0; leg < kNumLegs; ++leg) {
         const size_t i = static_cast<size_t>(leg);
         const FootState &f = feet_.foot(leg);
+        // A stance's normal filter starts afresh at each touch-down; a tick without a usable
+        // normal inside a stance keeps it (restarting would pass the raw normal through again).
+        // Walking: last tick's phase (this tick's is decided after the normals); standing: the
+        // latched contacts of this tick.
+        const bool stance = walking_.started() ? walking_.phase(leg) == LegPhase::kStance : contacts_.in_contact[i];
+        if (!stance) stance_normal_[i].reset();
         contacts_.sensed_normal_valid[i] = f.orientation_usable();
-        if (!f.orientation_usable()) {
-          stance_normal_[i].reset();
-          continue;
-        }
+        if (!f.orientation_usable()) continue;
         const DriftResult dr = drift_[i].update(Eigen::Quaterniond(model_.leg(leg).r_ws), f.q_w1f);
         if (dr.status == DriftStatus::kCorrected) ++health_.drift_corrections[i];
         contacts_.sensed_normal_w[i] = dr.q_wf * Eigen::Vector3d::UnitZ();
@@ -185,9 +188,6 @@ void Footd::control_tick(uint32_t tick, uint64_t now_us, bool state_ok) {
                    std::acos(std::clamp(contacts_.sensed_normal_w[i].z(), -1.0, 1.0)) * 180.0 / M_PI);
         }
         normal_rejected_[i] = implausible;
-        // Last tick's stance (this tick's contact set is decided after the normals).
-        const bool stance = walking_.started() ? walking_.phase(leg) == LegPhase::kStance : contacts_.in_contact[i];
-        if (implausible || !stance) stance_normal_[i].reset();
         if (implausible) {
           contacts_.sensed_normal_valid[i] = false;  // the WBC uses the plane's
         } else {
