@@ -351,8 +351,9 @@ TEST_F(Walking, SlipIsASustainedSlipProbabilityNotASpike) {
 
 // Lost foothold: a loaded stance foot the WBC gives more than contact_lost_min_n that senses
 // itself free for contact_lost_s leaves the contact set and reaches down from where it is
-// until it senses the ground again; a foot that cannot tell (no usable wrench: neither
-// contact nor free) stays a contact, and so does a free foot the others relieve (given less).
+// until it senses the ground again, even if the WBC's answer to the missing foot drops its
+// force for a tick meanwhile; a foot that cannot tell (no usable wrench: neither contact nor
+// free) stays a contact, and so does a free foot the others relieve (given less).
 TEST_F(Walking, AStanceFootThatSensesItselfFreeReachesDownForTheGround) {
   ws.contact_lost_s = 0.02;
   WalkingController w(ws, 5.0, 9.81);
@@ -367,8 +368,9 @@ TEST_F(Walking, AStanceFootThatSensesItselfFreeReachesDownForTheGround) {
     const double t = k * kDt;
     feet.contact[0] = k < 40 || k >= 120;  // LF: free from 0.1 s, finds the ground at 0.3 s
     feet.free[0] = !feet.contact[0];
-    feet.contact[1] = k < 40;  // RF: cannot tell from 0.1 s on (e.g. a saturated F/T)
-    feet.contact[3] = k < 40;  // RH: free from 0.1 s on, but relieved by the others
+    feet.commanded_n[0] = k == 44 ? 5.0 : 120.0;  // 10 ms into it: one tick at lambda_min (5 N)
+    feet.contact[1] = k < 40;                     // RF: cannot tell from 0.1 s on (e.g. a saturated F/T)
+    feet.contact[3] = k < 40;                     // RH: free from 0.1 s on, but relieved by the others
     feet.free[3] = !feet.contact[3];
     const WalkingOutput &o = w.update(model, stand, feet, t);
     EXPECT_TRUE(o.in_contact[1]) << t;

@@ -26,10 +26,10 @@ SEEDS = tuple(int(s) for s in os.environ.get("SF_PAPER_SEEDS", "1").split(","))
 WALK = "v_planks"
 TROT_S = WALKS[WALK].trot_start_s
 # The aim: terrain-aware <= 0.5 x standard. Measured on the common window (trot start to
-# the standard's fall at 6.36 s on seed 1 and 7.63 s on seed 3; on seed 2 it walks to the end),
-# swing rows weighted 0.3 in the WBC: median 0.055 / 0.117 / 0.070 against 0.379 / 0.425 /
-# 0.423 (0.15-0.28x), upper quartile 0.128 / 0.243 / 0.198 against 0.565 / 0.536 / 0.568
-# (0.23-0.45x).
+# the standard's fall at 6.37 / 7.94 / 6.02 s on seeds 1 / 2 / 3: its base sinks 0.2 m below its
+# start), swing rows weighted 0.3 in the WBC, stance normals low-passed: median 0.056 / 0.076 /
+# 0.049 against 0.387 / 0.367 / 0.376 (0.13-0.21x), upper quartile 0.127 / 0.203 / 0.116 against
+# 0.565 / 0.559 / 0.567 (0.20-0.36x).
 RATIO_FACTOR_BOUND = 0.5
 
 

@@ -32,37 +32,39 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 
 
 # Known failures (issue 12 open), recorded so a change that fixes one is noticed (strict).
-# Measured on seed 1 with the swing rows weighted 0.3 against the base's in the WBC's
-# priority 1 (controller.swing_weight; the times with 1.0 in brackets). Only seed 1 runs here.
-# Over seeds 1-6 (these scenarios, `make walk-sweep` for the paper's walks) 21 of 48 terrain walks
-# walked with 0.3 against 18 with 1.0: both tube walks on every seed (the terrain-aware one fell
-# on 3 of 6 before), the standard V-planks walk on one; the blocks walks fall on 11 of 12 (10 of
-# 12 before: the terrain-aware one on seed 1 walked, and falls now), the stones walks on 11 of 12 (as before).
-# The terrain-aware walks' times are with the stance normals low-passed (controller.normal_tau_s
-# 0.1 s after normal_settle_s 0.1 s); with every tick's sensed normal they fell at 7.75 s
-# (blocks) and 10.35 s (stones).
+# Seed 1 here (`make walk-sweep` runs these scenarios and the paper's walks on other seeds). A
+# fall: base below 0.35 m, tilted over 30 deg, or sunk 0.2 m below its start (the bench's own
+# fall). Measured with the swing rows weighted 0.3 against the base's in the WBC's priority 1
+# (controller.swing_weight; the times with 1.0 in brackets, by tilt and height only), the
+# terrain-aware stance normals low-passed (controller.normal_tau_s; with every tick's sensed
+# normal the terrain-aware blocks walk fell at 7.75 s, its stones walk at 10.35 s) and the
+# lost-foothold count kept running through the WBC's own answer (walking.cpp). Over seeds 1-6,
+# 4 walks x 2 controllers: 21 of 48 walk (both tube walks and the terrain-aware V-planks walk on
+# every seed, the standard blocks walk on seed 5, both stones walks on seed 1).
 V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
     "standard controller: LF slides down the 30 deg plank 2.9 s into trotting and the body "
-    "founders (base below 0.35 m) at 6.36 s (6.99 s). Its cone is the plane fit's (about the "
+    "founders at 6.37 s (6.99 s): its base sinks 0.2 m below its start and it trots on on its "
+    "knees, 0.5 m up, two soles turned over. Its cone is the plane fit's (about the "
     "vertical), so LF's commanded force stood 32-35 deg off the plank's true normal while "
     "trotting and tilted to 41 deg at the next touch-down (LH down, RF still in the air), past "
     "the true cone (atan 0.8 = 38.7 deg): "
     "LF slid off at up to 1.7 m/s (the paper's slip, with no margin left at this friction); "
     "standing, its front feet already slip at "
-    "the cone limit on that plank (test_footd_standing); seeds 2-6: walks on seed 2, falls at "
-    "7.6-10.6 s on the others"))
+    "the cone limit on that plank (test_footd_standing); seeds 2-6 founder at 6.0-8.9 s"))
 BLOCKS_FALL = pytest.mark.xfail(strict=True, reason=(
-    "blind footholds on block edges: terrain-aware 7.41 s (walked), standard 8.69 s (9.81 s). "
-    "LH, placed near its block's front edge, rolls over that edge while LF steps down beside the "
-    "block's face (it scrapes down the face, late, and lands at its foot), then LH slides off and "
-    "the robot rolls over; seeds 2-6 fall at 6.8-12.3 s (the standard walk on seed 5 walks)"))
+    "blind footholds on block edges: terrain-aware 7.58 s (walked), standard 8.38 s (9.81 s). "
+    "LF steps down beside its block's face (it scrapes down the face, late, and lands at its "
+    "foot) while RF and LH carry the robot, whose CoM is past their diagonal towards LF: it tips "
+    "towards LF for the 0.3 s the late foot reaches down (RH, landed on time, cannot help), then "
+    "LH slides off its block's edge and the robot rolls over; seeds 2-6 fall at 7.3-11.9 s (the "
+    "standard walk on seed 5 walks)"))
 STONES_FALL = pytest.mark.xfail(strict=True, reason=(
-    "falls on the stones' 15-45 deg flanks (Fig. 15): terrain-aware 13.61 s (its base 0.2 m below "
-    "the start; 6.54 s), standard "
-    "13.62 s (13.84 s): stance feet slide off their stones' flanks (RF from 31 to 46 deg) and "
-    "swing feet land hard on flanks higher than the footholds' plane (1.6 kN), the base pitches "
-    "or rolls over; seeds 2-6 fall at 4.7-12.1 s (on seed 3 both as the trot starts; there the "
-    "terrain-aware one fell while standing up, at 2.3 s, with every tick's sensed normal)"))
+    "falls on the stones' 15-45 deg flanks (Fig. 15): terrain-aware 13.75 s (6.54 s), standard "
+    "13.57 s (13.84 s), each its base sinking 0.2 m below its start: stance feet slide off their "
+    "stones' flanks (RF from 31 to 46 deg) and swing feet land hard on flanks higher than the "
+    "footholds' plane (1.6 kN), the base pitches or rolls over; seeds 2-6 fall at 4.5-11.5 s (on "
+    "seed 3 both as the trot starts; there the terrain-aware one fell while standing up, at "
+    "2.3 s, with every tick's sensed normal)"))
 
 
 @pytest.mark.slow

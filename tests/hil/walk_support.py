@@ -96,12 +96,16 @@ def read_truth(path):
 
 
 def fall_reason(rows, ground_z=0.0, after_s=0.0):
-    """The first fall (base height < 0.35 m above ground_z, |roll| or |pitch| > 30 deg)."""
+    """The first fall (base height < 0.35 m above ground_z, |roll| or |pitch| > 30 deg, or the
+    base 0.2 m below its start: the bench's own fall, sf_paper.walking.FALL_SINK_M)."""
+    z0 = rows[0][3] if rows else 0.0
     for t, _, _, z, roll, pitch, _ in rows:
         if t < after_s:
             continue
         if z - ground_z < 0.35:
             return f"base height {z - ground_z:.3f} m at t = {t:.2f} s"
+        if z - z0 < -0.2:
+            return f"base {z0 - z:.3f} m below its start at t = {t:.2f} s"
         if abs(roll) > math.radians(30) or abs(pitch) > math.radians(30):
             return f"roll {math.degrees(roll):.1f} / pitch {math.degrees(pitch):.1f} deg at t = {t:.2f} s"
     return None

@@ -82,9 +82,14 @@ WALKS = {
 SLIP_SPEED_MPS = 0.05
 SLIP_MIN_S = 0.01
 # A fall: base below FALL_HEIGHT_M over the terrain's lowest point under the start, or tilted
-# more than FALL_TILT_DEG (as tests/hil/walk_support.fall_reason).
+# more than FALL_TILT_DEG (as tests/hil/walk_support.fall_reason), or sunk more than FALL_SINK_M
+# below its height at the start (the bench's own fall, summary.json `fell`, which the walking
+# tests assert too). The last one is a robot down on its knees: measured on the V planks
+# (standard, seed 1), LF slid down its plank, the base dropped 0.23 m in 0.3 s and stayed there
+# 0.5 m up, level, with two soles turned over (110 deg), which the first two never counted.
 FALL_HEIGHT_M = 0.35
 FALL_TILT_DEG = 30.0
+FALL_SINK_M = 0.2
 
 
 def run_walk(name, mode, out, feet, seed=1):
@@ -141,8 +146,9 @@ def priority0_slack(out, min_sq=1.0):
 def fall_time_s(out, ground_z_m=0.0, after_s=0.5):
     """Simulated time of the first fall (see FALL_*), or None."""
     tr = _truth(out)
-    bad = (tr["t_s"] >= after_s) & ((tr["base_z_m"] - ground_z_m < FALL_HEIGHT_M) |
-                                    (base_tilt_deg(tr) > FALL_TILT_DEG))
+    z = tr["base_z_m"]
+    bad = (tr["t_s"] >= after_s) & ((z - ground_z_m < FALL_HEIGHT_M) | (base_tilt_deg(tr) > FALL_TILT_DEG) |
+                                    (z - z[0] < -FALL_SINK_M))
     return float(tr["t_s"][np.argmax(bad)]) if bad.any() else None
 
 

@@ -193,14 +193,17 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
   };
   switch (l.phase) {  // lift-off and stumbles (a new swing from here)
     case LegPhase::kStance: {
-      // Lost foothold: loaded, not about to lift, given a share of the robot's weight, and
-      // sensing itself free for contact_lost_s. (A foot the other pair relieves near the end
-      // of its stance senses under 20 N while on the ground: as lost, in the tube it reached
-      // down instead of stepping, 3/4 of the losses there, measured.)
+      // Lost foothold: loaded, not about to lift, given a share of the robot's weight when it
+      // went free, and sensing itself free for contact_lost_s since. (A foot the other pair
+      // relieves near the end of its stance senses under 20 N while on the ground: as lost, in
+      // the tube it reached down instead of stepping, 3/4 of the losses there, measured. Once
+      // free, the WBC's own answer to the missing foot, which may drop its force to lambda_min
+      // for a tick, does not restart the count.)
       const bool needed = feet.commanded_n[i] > s_.contact_lost_min_n;
-      if (s_.contact_lost_s > 0.0 && feet.free[i] && needed && l.unload_t0_s < 0.0 &&
+      const bool counting = l.free_since_s >= 0.0;
+      if (s_.contact_lost_s > 0.0 && feet.free[i] && (needed || counting) && l.unload_t0_s < 0.0 &&
           t_s - l.touchdown_t_s > s_.load_s) {
-        if (l.free_since_s < 0.0) l.free_since_s = t_s;
+        if (!counting) l.free_since_s = t_s;
         if (t_s - l.free_since_s >= s_.contact_lost_s) {
           l.phase = LegPhase::kLate;  // reach down from here until it senses the ground
           l.target = k.ankle_pos_w;

@@ -13,14 +13,16 @@ DT = 0.0025
 
 
 def write_truth(path, n, leg_columns, base_z=0.55, tilt_rad=None):
-    """truth.csv with the columns the reductions read; leg_columns(leg, k) -> dict."""
+    """truth.csv with the columns the reductions read; leg_columns(leg, k) -> dict; base_z a
+    height or a function of time."""
     cols = ["t_s", "base_z_m", "base_qw", "base_qx", "base_qy", "base_qz"]
     per_leg = ["contact", "pz_m", "nx", "ny", "nz", "slip_mps"]
     cols += [f"{l}_{c}" for l in LEGS for c in per_leg]
     rows = []
     for k in range(n):
         tilt = tilt_rad(k * DT) if tilt_rad else 0.0
-        row = [k * DT, base_z, math.cos(tilt / 2), math.sin(tilt / 2), 0.0, 0.0]
+        z = base_z(k * DT) if callable(base_z) else base_z
+        row = [k * DT, z, math.cos(tilt / 2), math.sin(tilt / 2), 0.0, 0.0]
         for leg in LEGS:
             v = {"contact": 1, "pz_m": 0.0, "nx": 0.0, "ny": 0.0, "nz": 1.0, "slip_mps": 0.0,
                  **leg_columns(leg, k)}
@@ -69,6 +71,16 @@ def test_fall_time_from_tilt(tmp_path):
     assert fall_time_s(tmp_path) == pytest.approx(1.5)
     write_truth(tmp_path / "truth.csv", 800, lambda leg, k: {})
     assert fall_time_s(tmp_path) is None
+
+
+def test_fall_time_from_sinking_or_height(tmp_path):
+    # Down on its knees: level, still 0.5 m up, but 0.25 m below where it started.
+    write_truth(tmp_path / "truth.csv", 800, lambda leg, k: {}, base_z=lambda t: 0.75 if t < 1.2 else 0.5)
+    assert fall_time_s(tmp_path) == pytest.approx(1.2)
+    write_truth(tmp_path / "truth.csv", 800, lambda leg, k: {}, base_z=lambda t: 0.75 if t < 1.2 else 0.6)
+    assert fall_time_s(tmp_path) is None  # 0.15 m lower: a step down, not a fall
+    write_truth(tmp_path / "truth.csv", 800, lambda leg, k: {}, base_z=lambda t: 0.45 if t < 1.0 else 0.3)
+    assert fall_time_s(tmp_path) == pytest.approx(1.0)  # below 0.35 m
 
 
 def test_priority0_slack_from_the_command_log(tmp_path):
