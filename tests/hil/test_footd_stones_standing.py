@@ -43,7 +43,7 @@ def stands(hil_sim, native_build, feet_images, tmp_path_factory):
         for mode, tau in (("standard", 0.1), ("terrain_aware", 0.0), ("terrain_aware", 0.1)):
             tmp = tmp_path_factory.mktemp(f"stones_s{seed}_{mode}_tau{tau}")
             scenario = ws.scenario_text("stones_stand", DURATION_S, "{type: stones, stone_area_m: 3.0}",
-                                        start="{base_xy_m: [-0.7, 0.0]}").replace("seed: 1", f"seed: {seed}")
+                                        start="{base_xy_m: [-0.7, 0.0]}", seed=seed)
             footd, _, summary, rows = ws.run_walk(hil_sim, native_build, feet_images, tmp, scenario,
                                                   mode, [(0.0, 0.0, 0.0, 0.0, 0.0, False)],
                                                   extra_controller=f"normal_tau_s: {tau}")

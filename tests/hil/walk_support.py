@@ -8,6 +8,7 @@ import pathlib
 import subprocess
 import time
 
+from sf_paper.walking import FALL_HEIGHT_M, FALL_SINK_M, FALL_TILT_DEG
 from sf_protocol.generated import FEET as LEGS  # leg order
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -17,9 +18,9 @@ BASE_NOISE = ("robot_bus:\n  base_noise: {position_m: 0.0005, orientation_rad: 0
               "linear_velocity_mps: 0.005, angular_velocity_radps: 0.005}\n")
 
 
-def scenario_text(name, duration_s, terrain, start=""):
+def scenario_text(name, duration_s, terrain, start="", seed=1):
     """A host-controlled scenario (YAML text) on the given terrain mapping."""
-    text = (f"name: {name}\nseed: 1\nduration_s: {duration_s}\nterrain: {terrain}\n"
+    text = (f"name: {name}\nseed: {seed}\nduration_s: {duration_s}\nterrain: {terrain}\n"
             "controller: {mode: host, host_timeout_s: 20, kd_nms_per_rad: 8}\n" + BASE_NOISE)
     return text + (f"start: {start}\n" if start else "")
 
@@ -96,17 +97,18 @@ def read_truth(path):
 
 
 def fall_reason(rows, ground_z=0.0, after_s=0.0):
-    """The first fall (base height < 0.35 m above ground_z, |roll| or |pitch| > 30 deg, or the
-    base 0.2 m below its start: the bench's own fall, sf_paper.walking.FALL_SINK_M)."""
+    """The first fall (sf_paper.walking's FALL_*: base below FALL_HEIGHT_M above ground_z,
+    |roll| or |pitch| over FALL_TILT_DEG, or the base FALL_SINK_M below its start)."""
     z0 = rows[0][3] if rows else 0.0
+    tilt_rad = math.radians(FALL_TILT_DEG)
     for t, _, _, z, roll, pitch, _ in rows:
         if t < after_s:
             continue
-        if z - ground_z < 0.35:
+        if z - ground_z < FALL_HEIGHT_M:
             return f"base height {z - ground_z:.3f} m at t = {t:.2f} s"
-        if z - z0 < -0.2:
+        if z - z0 < -FALL_SINK_M:
             return f"base {z0 - z:.3f} m below its start at t = {t:.2f} s"
-        if abs(roll) > math.radians(30) or abs(pitch) > math.radians(30):
+        if abs(roll) > tilt_rad or abs(pitch) > tilt_rad:
             return f"roll {math.degrees(roll):.1f} / pitch {math.degrees(pitch):.1f} deg at t = {t:.2f} s"
     return None
 
