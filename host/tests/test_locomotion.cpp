@@ -329,8 +329,11 @@ TEST_F(Walking, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
 }
 
 // Slip from the contact/slip estimator's p_slip: a one-tick spike is no slip; p_slip above
-// the threshold for slip_confirm_s is one slip event (contact damping for slip_hold_s).
+// the threshold for slip_confirm_s is one slip event (contact damping raised from the stance
+// feet's to the slip's for slip_hold_s).
 TEST_F(Walking, SlipIsASustainedSlipProbabilityNotASpike) {
+  ws.contact_damping_per_s = 20.0;
+  ws.slip_damping_per_s = 80.0;
   WalkingController w(ws, 5.0, 9.81);
   w.start(model, 0.0);
   const VelocityCommand stand{0.0, 0.0, 0.0, false};
@@ -342,8 +345,9 @@ TEST_F(Walking, SlipIsASustainedSlipProbabilityNotASpike) {
     feet.p_slip[1] = (k == 100) ? 0.99 : 0.0;                 // RF: one tick
     feet.p_slip[2] = (k >= 200 && k < 200 + 20) ? 0.9 : 0.0;  // LH: 50 ms
     const WalkingOutput &o = w.update(model, stand, feet, t);
-    EXPECT_EQ(o.contact_damping_per_s[1], 0.0) << t;
-    if (o.contact_damping_per_s[2] > 0.0) damped_s += kDt;
+    EXPECT_EQ(o.contact_damping_per_s[1], 20.0) << t;
+    if (o.contact_damping_per_s[2] == 80.0) damped_s += kDt;
+    EXPECT_TRUE(o.contact_damping_per_s[2] == 20.0 || o.contact_damping_per_s[2] == 80.0) << t;
   }
   EXPECT_EQ(w.counters().slips, 1u);
   EXPECT_NEAR(damped_s, ws.slip_hold_s, 2 * kDt);

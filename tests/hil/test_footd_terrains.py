@@ -34,37 +34,20 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 # Known failures (issue 12 open), recorded so a change that fixes one is noticed (strict).
 # Seed 1 here (`make walk-sweep` runs these scenarios and the paper's walks on other seeds). A
 # fall: base below 0.35 m, tilted over 30 deg, or sunk 0.2 m below its start (the bench's own
-# fall). Measured with the swing rows weighted 0.3 against the base's in the WBC's priority 1
-# (controller.swing_weight; the times with 1.0 in brackets, by tilt and height only), the
-# terrain-aware stance normals low-passed (controller.normal_tau_s; with every tick's sensed
-# normal the terrain-aware blocks walk fell at 7.75 s, its stones walk at 10.35 s) and the
-# lost-foothold count kept running through the WBC's own answer (walking.cpp). Over seeds 1-6,
-# 4 walks x 2 controllers: 21 of 48 walk (both tube walks and the terrain-aware V-planks walk on
-# every seed, the standard blocks walk on seed 5, both stones walks on seed 1).
-V_PLANKS_STANDARD_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "standard controller: LF slides down the 30 deg plank 2.9 s into trotting and the body "
-    "founders at 6.37 s (6.99 s): its base sinks 0.2 m below its start and it trots on on its "
-    "knees, 0.5 m up, two soles turned over. Its cone is the plane fit's (about the "
-    "vertical), so LF's commanded force stood 32-35 deg off the plank's true normal while "
-    "trotting and tilted to 41 deg at the next touch-down (LH down, RF still in the air), past "
-    "the true cone (atan 0.8 = 38.7 deg): "
-    "LF slid off at up to 1.7 m/s (the paper's slip, with no margin left at this friction); "
-    "standing, its front feet already slip at "
-    "the cone limit on that plank (test_footd_standing); seeds 2-6 founder at 6.0-8.9 s"))
-BLOCKS_FALL = pytest.mark.xfail(strict=True, reason=(
-    "blind footholds on block edges: terrain-aware 7.58 s (walked), standard 8.38 s (9.81 s). "
-    "LF steps down beside its block's face (it scrapes down the face, late, and lands at its "
-    "foot) while RF and LH carry the robot, whose CoM is past their diagonal towards LF: it tips "
-    "towards LF for the 0.3 s the late foot reaches down (RH, landed on time, cannot help), then "
-    "LH slides off its block's edge and the robot rolls over; seeds 2-6 fall at 7.3-11.9 s (the "
-    "standard walk on seed 5 walks)"))
-STONES_FALL = pytest.mark.xfail(strict=True, reason=(
-    "falls on the stones' 15-45 deg flanks (Fig. 15): terrain-aware 13.75 s (6.54 s), standard "
-    "13.57 s (13.84 s), each its base sinking 0.2 m below its start: stance feet slide off their "
-    "stones' flanks (RF from 31 to 46 deg) and swing feet land hard on flanks higher than the "
-    "footholds' plane (1.6 kN), the base pitches or rolls over; seeds 2-6 fall at 4.5-11.5 s (on "
-    "seed 3 both as the trot starts; there the terrain-aware one fell while standing up, at "
-    "2.3 s, with every tick's sensed normal)"))
+# fall). Measured with every loaded stance foot's contact constraint damped
+# (locomotion.reactive.contact_damping_per_s 100; without it, the standard V-planks walk, the
+# standard blocks walk and both stones walks fell here too, at 6.37, 8.38, 13.57 and 13.75 s).
+# Over seeds 1-6, 4 walks x 2 controllers: 32 of 48 walk (21 without the damping); held-out
+# seeds 7-9: 15 of 24 (9 without). Still falling on some seeds: the terrain-aware blocks walk
+# (3 of 6; 0 of 3 on seeds 7-9), the standard V-planks walk (3 of 6 walk, 3 of 3 on 7-9) and
+# the stones (3 of 12 walk, 1 of 6 on 7-9).
+BLOCKS_TERRAIN_AWARE_FALLS = pytest.mark.xfail(strict=True, reason=(
+    "blind footholds on block edges: terrain-aware falls at 7.64 s (its base 0.2 m below its "
+    "start). LF steps down beside its block's face (it scrapes down the face, late) while RF and "
+    "LH carry the robot, whose CoM is past their diagonal towards LF: it tips towards LF for "
+    "the ~0.3 s the late foot reaches down (RH, landed on time, cannot help), LF lands hard "
+    "(0.4 kN) and the robot rolls over; on seeds 1-6 it walks on 3 (falls at 7.6-11.9 s); the "
+    "standard walk here walks on every seed 1-6"))
 
 
 @pytest.mark.slow
@@ -88,7 +71,7 @@ V_PLANKS_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (3.5, 1.0, 0.0, 0.02, 0.0)]
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", ["terrain_aware", pytest.param("standard", marks=V_PLANKS_STANDARD_FALLS)])
+@pytest.mark.parametrize("mode", ["terrain_aware", "standard"])
 def test_trots_along_the_v_planks_groove(hil_sim, native_build, feet_images, tmp_path, mode):
     scenario = ws.scenario_text("v_planks_trot", 14.0,
                                 "{type: v_planks, direction: pitch, slopes_deg: [30, 19], friction: 0.8}",
@@ -120,7 +103,7 @@ def lowest_sole_z(out, leg, t0_s, t1_s):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", [pytest.param(m, marks=BLOCKS_FALL) for m in ("terrain_aware", "standard")])
+@pytest.mark.parametrize("mode", [pytest.param("terrain_aware", marks=BLOCKS_TERRAIN_AWARE_FALLS), "standard"])
 def test_trots_across_the_15cm_blocks(hil_sim, native_build, feet_images, tmp_path, mode):
     scenario = ws.scenario_text("blocks_trot", 14.0, "{type: blocks, block_height_m: 0.15}")
     footd, _, summary, rows = ws.run_walk(hil_sim, native_build, feet_images, tmp_path, scenario, mode,
@@ -138,7 +121,7 @@ STONES_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.15, 0.0, 0.0), (13.0, 
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", [pytest.param(m, marks=STONES_FALL) for m in ("terrain_aware", "standard")])
+@pytest.mark.parametrize("mode", ["terrain_aware", "standard"])
 def test_trots_ten_seconds_over_the_stones(hil_sim, native_build, feet_images, tmp_path, mode):
     scenario = ws.scenario_text("stones_trot", 14.0, "{type: stones, stone_area_m: 3.0}",
                                 start="{base_xy_m: [-0.7, 0.0]}")

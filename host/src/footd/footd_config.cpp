@@ -185,6 +185,7 @@ void parse_locomotion(Section loco, FootdConfig &c) {
   w.stumble_max_retries = re.integer("stumble_max_retries", w.stumble_max_retries, 0, 5);
   w.slip_probability = re.num("slip_probability", w.slip_probability, 0.01, 0.99);
   w.slip_confirm_s = re.num("slip_confirm_s", w.slip_confirm_s, 0.0, 1.0);
+  w.contact_damping_per_s = re.num("contact_damping_per_s", w.contact_damping_per_s, 0.0, 400.0);
   w.slip_damping_per_s = re.num("slip_damping_per_s", w.slip_damping_per_s, 0.0, 400.0);
   re.reject_unknown();
   Section lim = loco.section("limits");

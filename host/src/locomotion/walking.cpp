@@ -305,7 +305,8 @@ void WalkingController::update_leg(int leg, const RobotModel &model, const FootS
       l.slip_until_s = t_s + s_.slip_hold_s;
     }
     l.slipping = slipping;
-    if (t_s < l.slip_until_s) out_.contact_damping_per_s[i] = s_.slip_damping_per_s;
+    out_.contact_damping_per_s[i] =
+        t_s < l.slip_until_s ? std::max(s_.contact_damping_per_s, s_.slip_damping_per_s) : s_.contact_damping_per_s;
     r.foot_pos_w[i] = l.foothold;
     r.foot_vel_w[i].setZero();
     r.foot_acc_w[i].setZero();

@@ -25,8 +25,9 @@
 //              stumble_max_retries per step) over stumble_retract_s, then swings again from
 //              there to its re-planned foothold;
 //     slip: a stance foot the contact/slip estimator (contact_estimator.h) believes to be
-//           slipping (p_slip above slip_probability for slip_confirm_s) gets contact damping (a stiffer leg)
-//           for slip_hold_s; each onset is one slip event.
+//           slipping (p_slip above slip_probability for slip_confirm_s) gets the contact
+//           damping slip_damping_per_s (a stiffer leg) for slip_hold_s where that is above the
+//           stance feet's contact_damping_per_s; each onset is one slip event.
 // - Loads: a foot about to lift is unloaded over unload_s (upper bound on its normal force
 //   ramping down to lambda_min), a foot touching down is loaded over load_s from lambda_min.
 #pragma once
@@ -66,7 +67,11 @@ struct WalkingSettings {
   double contact_lost_min_n = 50.0;  // ... while given this much (a foot the others relieve senses little)
   double slip_probability = 0.5;     // the estimator's p_slip above which a stance foot slips
   double slip_confirm_s = 0.02;      // ... for this long (its single-tick spikes are not slips)
-  double slip_damping_per_s = 40.0;
+  // Every loaded stance foot's no-motion constraint is damped, J qdd + Jdot qd = -D v (the WBC
+  // asks a foot that moves, landing, rolling or sliding, to come to rest within ~1/D instead of
+  // keeping its velocity); a slip raises D to slip_damping_per_s where that is higher.
+  double contact_damping_per_s = 100.0;
+  double slip_damping_per_s = 100.0;
   double slip_hold_s = 0.3;
   double attitude_tau_s = 0.3;  // roll/pitch reference low-pass
   double max_tilt_rad = 0.35;   // |roll|, |pitch| reference limit
