@@ -40,7 +40,10 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 # Over seeds 1-6, 4 walks x 2 controllers: 32 of 48 walk (21 without the damping); held-out
 # seeds 7-9: 15 of 24 (9 without). Still falling on some seeds: the terrain-aware blocks walk
 # (3 of 6; 0 of 3 on seeds 7-9), the standard V-planks walk (3 of 6 walk, 3 of 3 on 7-9) and
-# the stones (3 of 12 walk, 1 of 6 on 7-9).
+# the stones (3 of 12 walk, 1 of 6 on 7-9). Before the blocks fall below, LH stands on its
+# block's front edge with its ankle at the pitch stop (sole 33-36 deg, the edge against the
+# sole's face: the terrain-aware cone is set about that face); a sole within 2 deg of an ankle
+# stop given the plane's normal instead walked the terrain-aware blocks on 2 of seeds 1-6.
 BLOCKS_TERRAIN_AWARE_FALLS = pytest.mark.xfail(strict=True, reason=(
     "blind footholds on block edges: terrain-aware falls at 7.64 s (its base 0.2 m below its "
     "start). LF steps down beside its block's face (it scrapes down the face, late) while RF and "
