@@ -37,20 +37,23 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 # fall). Measured with every loaded stance foot's contact constraint damped
 # (locomotion.reactive.contact_damping_per_s 100; without it, the standard V-planks walk, the
 # standard blocks walk and both stones walks fell here too, at 6.37, 8.38, 13.57 and 13.75 s).
-# Over seeds 1-6, 4 walks x 2 controllers: 32 of 48 walk (21 without the damping); held-out
-# seeds 7-9: 15 of 24 (9 without). Still falling on some seeds: the terrain-aware blocks walk
-# (3 of 6; 0 of 3 on seeds 7-9), the standard V-planks walk (3 of 6 walk, 3 of 3 on 7-9) and
-# the stones (3 of 12 walk, 1 of 6 on 7-9). Before the blocks fall below, LH stands on its
-# block's front edge with its ankle at the pitch stop (sole 33-36 deg, the edge against the
-# sole's face: the terrain-aware cone is set about that face); a sole within 2 deg of an ankle
-# stop given the plane's normal instead walked the terrain-aware blocks on 2 of seeds 1-6.
+# Over seeds 1-6, 4 walks x 2 controllers: 29 of 48 walk (21 without the damping); held-out
+# seeds 7-9: 17 of 24 (9 without). The blocks reach 5 cm into the ground since a sole pressed
+# into a block's face at ground level was squeezed between the block's bottom face and the
+# ground (0.1-1.6 MN, a MuJoCo box-box artefact, hil_sim/world/src/terrain.cpp): with that
+# artefact the terrain-aware blocks walk walked on 3 of seeds 1-6 and 0 of 7-9, the standard
+# one on 6 and 2; without it 0 and 1, 6 and 3. Still falling on some seeds: the terrain-aware
+# blocks walk, the standard V-planks walk (3 of 6 walk, 3 of 3 on 7-9) and the stones (3 of 12
+# walk, 1 of 6 on 7-9). Before the blocks fall below, LH stands on its block's front edge with
+# its ankle at the pitch stop (sole 33-36 deg, the edge against the sole's face: the
+# terrain-aware cone is set about that face); a sole within 2 deg of an ankle stop given the
+# plane's normal instead (with the artefact) walked the terrain-aware blocks on 2 of seeds 1-6.
 BLOCKS_TERRAIN_AWARE_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "blind footholds on block edges: terrain-aware falls at 7.64 s (its base 0.2 m below its "
-    "start). LF steps down beside its block's face (it scrapes down the face, late) while RF and "
-    "LH carry the robot, whose CoM is past their diagonal towards LF: it tips towards LF for "
-    "the ~0.3 s the late foot reaches down (RH, landed on time, cannot help), LF lands hard "
-    "(0.4 kN) and the robot rolls over; on seeds 1-6 it walks on 3 (falls at 7.6-11.9 s); the "
-    "standard walk here walks on every seed 1-6"))
+    "blind footholds on block edges: terrain-aware falls at 7.58 s (rolled over 30 deg). LH "
+    "stands on its block's front edge at its ankle stop and slides off it as LF steps down "
+    "beside the block's face; the WBC still loads LH (0.3-0.85 kN asked, the foot in the air) "
+    "while RH slips, LF lands hard and the robot rolls over; on seeds 1-6 it walks on none "
+    "(falls at 7.3-9.2 s), on seeds 7-9 on one; the standard walk here walks on every seed 1-9"))
 
 
 @pytest.mark.slow

@@ -12,6 +12,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kPlankThicknessM = 0.04;
+// A block's box reaches this far below the ground, out of any foot's reach. MuJoCo's box-box
+// collision pushes along the axis of least overlap: with the bottom face on the ground plane, a
+// sole pressed into a block's face at ground level overlapped the block least along that bottom
+// face, and the block pushed it down into the ground (the two contacts squeezed it with 0.1-1.6
+// MN, the F/T reading 0.1-0.5 kN; measured on the blocks walk, issue 12).
+constexpr double kBlockBuriedM = 0.05;
 constexpr double kDeg = kPi / 180.0;
 
 struct Axis {
@@ -156,8 +162,9 @@ std::string terrain_mjcf(const TerrainSpec &s, const std::array<double, 4> &bloc
       for (int k = 0; k < 2; ++k) {
         o << "<geom name=\"block" << k << "\" class=\"terrain\" group=\"" << kTerrainGeomGroup
           << "\" type=\"box\" pos=\"" << block_feet_xy[2 * k] << ' ' << block_feet_xy[2 * k + 1] << ' '
-          << s.block_height_m / 2.0 << "\" size=\"" << s.block_size_m / 2.0 << ' ' << s.block_size_m / 2.0 << ' '
-          << s.block_height_m / 2.0 << "\" " << friction_attr(s.friction) << "/>\n";
+          << (s.block_height_m - kBlockBuriedM) / 2.0 << "\" size=\"" << s.block_size_m / 2.0 << ' '
+          << s.block_size_m / 2.0 << ' ' << (s.block_height_m + kBlockBuriedM) / 2.0 << "\" "
+          << friction_attr(s.friction) << "/>\n";
       }
       break;
     case TerrainType::v_planks:
