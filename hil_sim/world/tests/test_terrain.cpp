@@ -1,8 +1,12 @@
 // The terrain generator: the stones field is what the paper's Fig. 5d shows (large round
-// stones close together) for any seed.
+// stones close together) for any seed; a block pushes a sole off its face, not into the ground.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -68,6 +72,53 @@ TEST(Terrain, StonesCoverTheFieldForEverySeed) {
 TEST(Terrain, StonesArePlacedFromTheSeed) {
   EXPECT_EQ(terrain_mjcf(stones_spec(3), {}), terrain_mjcf(stones_spec(3), {}));
   EXPECT_NE(terrain_mjcf(stones_spec(3), {}), terrain_mjcf(stones_spec(4), {}));
+}
+
+// A sole (the robot's 100 x 60 x 15 mm box, alone, free) sitting 4 mm into the ground and
+// 20 mm into a block's face at ground level, pressed on by a leg (200 N into the face, 300 N
+// down), under the robot model's contact options. With the block's bottom face on the ground
+// plane, MuJoCo's box-box collision took that face (the least overlap) and pushed the sole down
+// into the ground: the two contacts squeezed it with ~0.1-1 MN (as on the blocks walk, 1.6 MN).
+TEST(Terrain, ABlockPushesASoleOffItsFaceNotIntoTheGround) {
+  TerrainSpec spec;
+  spec.type = TerrainType::blocks;
+  const double face_x = 0.5 - spec.block_size_m / 2.0;  // the block's -x face (block at x 0.5)
+  const std::string xml =
+      "<mujoco><option timestep=\"0.0005\" cone=\"pyramidal\" impratio=\"1000\"/>"
+      "<default><default class=\"terrain\"><geom contype=\"0\" conaffinity=\"1\" condim=\"3\"/></default>"
+      "</default><worldbody>" +
+      terrain_mjcf(spec, {0.5, 0.0, 5.0, 5.0}) + "<body name=\"sole\" pos=\"" + std::to_string(face_x - 0.05 + 0.02) +
+      " 0 0.0035\"><freejoint/><geom type=\"box\" size=\"0.05 0.03 0.0075\" mass=\"0.184\" contype=\"1\" "
+      "conaffinity=\"0\" condim=\"3\" friction=\"0.8 0.005 0.0001\"/></body></worldbody></mujoco>";
+  const std::string path = testing::TempDir() + "sole_at_block.xml";
+  std::ofstream(path) << xml;
+  char error[512] = "";
+  mjModel *m = mj_loadXML(path.c_str(), nullptr, error, sizeof error);
+  ASSERT_NE(m, nullptr) << error;
+  mjData *d = mj_makeData(m);
+  const int sole = mj_name2id(m, mjOBJ_BODY, "sole");
+  double max_normal_sum_n = 0.0, min_z_m = 1.0;
+  for (int step = 0; step < 200; ++step) {
+    d->xfrc_applied[6 * sole + 0] = 200.0;
+    d->xfrc_applied[6 * sole + 2] = -300.0;
+    mj_step(m, d);
+    double normal_sum_n = 0.0;
+    for (int c = 0; c < d->ncon; ++c) {
+      mjtNum f[6];
+      mj_contactForce(m, d, c, f);
+      normal_sum_n += f[0];
+    }
+    max_normal_sum_n = std::max(max_normal_sum_n, normal_sum_n);
+    min_z_m = std::min(min_z_m, d->xpos[3 * sole + 2]);
+  }
+  // The contacts push the sole out of the face and carry the leg's push, no squeeze: measured
+  // 2.7 kN at most (the 20 mm overlap resolved), 805 kN with the block's bottom face on the
+  // ground plane. The sole is not driven into the ground (its centre starts 3.5 mm above it).
+  EXPECT_LT(max_normal_sum_n, 5000.0) << "at its lowest the sole was at z " << min_z_m << " m";
+  EXPECT_GT(min_z_m, 0.0);
+  mj_deleteData(d);
+  mj_deleteModel(m);
+  std::remove(path.c_str());
 }
 
 }  // namespace
