@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sf/world/terrain.hpp"
+#include "sf/world/world.hpp"
 
 namespace sf::world {
 namespace {
@@ -74,22 +75,33 @@ TEST(Terrain, StonesArePlacedFromTheSeed) {
   EXPECT_NE(terrain_mjcf(stones_spec(3), {}), terrain_mjcf(stones_spec(4), {}));
 }
 
-// A sole (the robot's 100 x 60 x 15 mm box, alone, free) sitting 4 mm into the ground and
-// 20 mm into a block's face at ground level, pressed on by a leg (200 N into the face, 300 N
-// down), under the robot model's contact options. With the block's bottom face on the ground
-// plane, MuJoCo's box-box collision took that face (the least overlap) and pushed the sole down
-// into the ground: the two contacts squeezed it with ~0.1-1 MN (as on the blocks walk, 1.6 MN).
+// A sole (the robot model's LF sole box, alone, free, with its contact options) sitting 4 mm
+// into the ground and 20 mm into a block's face at ground level, pressed on by a leg (200 N
+// into the face, 300 N down). With the block's bottom face on the ground plane, MuJoCo's
+// box-box collision took that face (the least overlap) and pushed the sole down into the
+// ground: the two contacts squeezed it with ~0.1-1 MN (as on the blocks walk, 1.6 MN).
 TEST(Terrain, ABlockPushesASoleOffItsFaceNotIntoTheGround) {
+  TerrainSpec flat;
+  const World robot(default_model_path(), flat, StartPose{});
+  const mjModel *r = robot.model();
+  const int sole_geom = mj_name2id(r, mjOBJ_GEOM, "LF_sole");
+  ASSERT_GE(sole_geom, 0);
+  const mjtNum *half = r->geom_size + 3 * sole_geom;
+  const mjtNum *mu = r->geom_friction + 3 * sole_geom;
+  auto num = [](double v) { return std::to_string(v); };
   TerrainSpec spec;
   spec.type = TerrainType::blocks;
   const double face_x = 0.5 - spec.block_size_m / 2.0;  // the block's -x face (block at x 0.5)
   const std::string xml =
-      "<mujoco><option timestep=\"0.0005\" cone=\"pyramidal\" impratio=\"1000\"/>"
-      "<default><default class=\"terrain\"><geom contype=\"0\" conaffinity=\"1\" condim=\"3\"/></default>"
-      "</default><worldbody>" +
-      terrain_mjcf(spec, {0.5, 0.0, 5.0, 5.0}) + "<body name=\"sole\" pos=\"" + std::to_string(face_x - 0.05 + 0.02) +
-      " 0 0.0035\"><freejoint/><geom type=\"box\" size=\"0.05 0.03 0.0075\" mass=\"0.184\" contype=\"1\" "
-      "conaffinity=\"0\" condim=\"3\" friction=\"0.8 0.005 0.0001\"/></body></worldbody></mujoco>";
+      "<mujoco><option timestep=\"" + num(r->opt.timestep) + "\" cone=\"" +
+      (r->opt.cone == mjCONE_PYRAMIDAL ? "pyramidal" : "elliptic") + "\" impratio=\"" + num(r->opt.impratio) +
+      "\"/><default><default class=\"terrain\"><geom contype=\"0\" conaffinity=\"1\" condim=\"3\"/>"
+      "</default></default><worldbody>" +
+      terrain_mjcf(spec, {0.5, 0.0, 5.0, 5.0}) + "<body name=\"sole\" pos=\"" + num(face_x - half[0] + 0.02) + " 0 " +
+      num(half[2] - 0.004) + "\"><freejoint/><geom type=\"box\" size=\"" + num(half[0]) + ' ' + num(half[1]) + ' ' +
+      num(half[2]) + "\" mass=\"" + num(r->body_mass[r->geom_bodyid[sole_geom]]) +
+      "\" contype=\"1\" conaffinity=\"0\" condim=\"3\" friction=\"" + num(mu[0]) + ' ' + num(mu[1]) + ' ' + num(mu[2]) +
+      "\"/></body></worldbody></mujoco>";
   const std::string path = testing::TempDir() + "sole_at_block.xml";
   std::ofstream(path) << xml;
   char error[512] = "";
