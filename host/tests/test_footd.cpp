@@ -91,6 +91,7 @@ TEST(FootdConfig, LocomotionProfileAndLimits) {
       d.write("footd.yaml", std::string(kValid) + "locomotion:\n"
                                                   "  gait: {period_s: 0.75, duty: 0.62}\n"
                                                   "  limits: {vx_mps: 0.5}\n"
+                                                  "  reactive: {late_max_m: 0.25, late_speed_mps: 0.6}\n"
                                                   "  profile:\n"
                                                   "    - {t_s: 3, vx_mps: 0.0}\n"
                                                   "    - {t_s: 5, ramp_s: 2, vx_mps: 0.3, wz_radps: 0.1}\n"
@@ -100,6 +101,8 @@ TEST(FootdConfig, LocomotionProfileAndLimits) {
   EXPECT_EQ(c.walking.gait.period_s, 0.75);
   EXPECT_EQ(c.walking.gait.duty, 0.62);
   EXPECT_EQ(c.velocity_limits.vx_mps, 0.5);
+  EXPECT_EQ(c.walking.late_max_m, 0.25);
+  EXPECT_EQ(c.walking.late_speed_mps, 0.6);
   ASSERT_EQ(c.profile.segments().size(), 3u);
   EXPECT_NEAR(c.profile.at(6.0).vx_mps, 0.15, 1e-12);
   EXPECT_TRUE(c.profile.at(6.0).walk);
@@ -113,6 +116,9 @@ TEST(FootdConfig, LocomotionProfileAndLimits) {
             std::string::npos);
   EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  profile:\n    - {t_s: 5, walk: maybe}\n")
                 .find("'locomotion.profile[0].walk' must be true or false"),
+            std::string::npos);
+  EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  reactive: {late_speed_mps: 0}\n")
+                .find("'locomotion.reactive.late_speed_mps' must be in [0.05, 2]"),
             std::string::npos);
   EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  gait: {duty: 0.4}\n")
                 .find("'locomotion.gait.duty' must be in"),

@@ -328,6 +328,47 @@ TEST_F(Walking, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
   EXPECT_GT(early_checked, 50);
 }
 
+// Late touch-down: a swing foot that finds no ground where the terrain estimate put it (it
+// steps down off a 15 cm block, the blocks walk's step) keeps going down over its foothold at
+// late_speed_mps until it senses the ground, and reaches that step: late_max_m is more than
+// the step and the touch-down lead.
+TEST_F(Walking, ALateTouchDownReachesDownAStepUntilItSensesTheGround) {
+  constexpr double kStepDown_m = 0.15;
+  ASSERT_GT(ws.late_max_m, kStepDown_m + ws.touchdown_lead_m);
+  ws.stumble_lag_m = 0.0;  // the model's feet stay where they are
+  WalkingController w(ws, 5.0, 9.81);
+  w.start(model, 0.0);
+  const VelocityCommand cmd{0.0, 0.0, 0.0, true};
+  TrotGait ref(ws.gait);
+  ref.start(0.0);
+  double late_t0 = -1.0, landed_t = -1.0;
+  Eigen::Vector3d late_from = Eigen::Vector3d::Zero();
+  bool lf_swung = false, ground_reached = false;
+  for (int k = 0; k < 800 && landed_t < 0.0; ++k) {
+    const double t = k * kDt;
+    std::array<bool, kNumLegs> sensed{};
+    for (int leg = 0; leg < kNumLegs; ++leg) sensed[leg] = !ref.leg(leg, t).swing;
+    sensed[0] = lf_swung ? ground_reached : !ref.leg(0, t).swing;  // LF: no ground after its first swing
+    const WalkingOutput &o = w.update(model, cmd, sensed, t);
+    lf_swung = lf_swung || o.phase[0] == LegPhase::kSwing;
+    if (o.phase[0] == LegPhase::kLate && late_t0 < 0.0) {
+      late_t0 = t;
+      late_from = o.ref.foot_pos_w[0];
+    }
+    if (late_t0 >= 0.0 && o.phase[0] == LegPhase::kLate) {
+      const double down = late_from.z() - o.ref.foot_pos_w[0].z();
+      EXPECT_NEAR(down, std::min(ws.late_speed_mps * (t - late_t0), ws.late_max_m), ws.late_speed_mps * kDt) << t;
+      EXPECT_NEAR((o.ref.foot_pos_w[0] - late_from).head<2>().norm(), 0.0, 1e-9) << t;  // over its foothold
+      ground_reached = down >= kStepDown_m;
+    }
+    if (late_t0 >= 0.0 && o.phase[0] == LegPhase::kStance) landed_t = t;
+  }
+  ASSERT_GE(late_t0, 0.0) << "LF never went late";
+  ASSERT_GE(landed_t, 0.0) << "LF never reached the step's foot";
+  EXPECT_NEAR(landed_t - late_t0, kStepDown_m / ws.late_speed_mps, 2.0 * kDt);
+  EXPECT_EQ(w.counters().late_touchdowns, 1u);
+}
+
 // Slip from the contact/slip estimator's p_slip: a one-tick spike is no slip; p_slip above
 // the threshold for slip_confirm_s is one slip event (contact damping raised from the stance
 // feet's to the slip's for slip_hold_s).

@@ -31,29 +31,20 @@ TUBE_START_X_M = -1.1  # the tube spans x in [-1.5, 1.5]
 TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0, 0.0, 0.0, 0.0, False)]
 
 
-# Known failures (issue 12 open), recorded so a change that fixes one is noticed (strict).
-# Seed 1 here (`make walk-sweep` runs these scenarios and the paper's walks on other seeds). A
-# fall: base below 0.35 m, tilted over 30 deg, or sunk 0.2 m below its start (the bench's own
-# fall). Measured with every loaded stance foot's contact constraint damped
-# (locomotion.reactive.contact_damping_per_s 100; without it, the standard V-planks walk, the
-# standard blocks walk and both stones walks fell here too, at 6.37, 8.38, 13.57 and 13.75 s).
-# Over seeds 1-6, 4 walks x 2 controllers: 29 of 48 walk (21 without the damping); held-out
-# seeds 7-9: 17 of 24 (9 without). The blocks reach 5 cm into the ground since a sole pressed
-# into a block's face at ground level was squeezed between the block's bottom face and the
-# ground (0.1-1.6 MN, a MuJoCo box-box artefact, hil_sim/world/src/terrain.cpp): with that
-# artefact the terrain-aware blocks walk walked on 3 of seeds 1-6 and 0 of 7-9, the standard
-# one on 6 and 2; without it 0 and 1, 6 and 3. Still falling on some seeds: the terrain-aware
-# blocks walk, the standard V-planks walk (3 of 6 walk, 3 of 3 on 7-9) and the stones (3 of 12
-# walk, 1 of 6 on 7-9). Before the blocks fall below, LH stands on its block's front edge with
-# its ankle at the pitch stop (sole 33-36 deg, the edge against the sole's face: the
-# terrain-aware cone is set about that face); a sole within 2 deg of an ankle stop given the
-# plane's normal instead (with the artefact) walked the terrain-aware blocks on 2 of seeds 1-6.
-BLOCKS_TERRAIN_AWARE_FALLS = pytest.mark.xfail(strict=True, reason=(
-    "blind footholds on block edges: terrain-aware falls at 7.58 s (rolled over 30 deg). LH "
-    "stands on its block's front edge at its ankle stop and slides off it as LF steps down "
-    "beside the block's face; the WBC still loads LH (0.3-0.85 kN asked, the foot in the air) "
-    "while RH slips, LF lands hard and the robot rolls over; on seeds 1-6 it walks on none "
-    "(falls at 7.3-9.2 s), on seeds 7-9 on one; the standard walk here walks on every seed 1-9"))
+# Seed 1 here, every walk to its end (`make walk-sweep` runs these scenarios and the paper's
+# walks on other seeds, where some still fall: issue 12 open). A fall: base below 0.35 m,
+# tilted over 30 deg, or sunk 0.2 m below its start (the bench's own fall). Over seeds 1-6, 4
+# walks x 2 controllers, 39 of 48 walk; held-out seeds 7-9: 18 of 24. Still falling on some
+# seeds: the stones (4 of 12 walk on 1-6, 3 of 6 on 7-9), the standard V-planks walk (5 of 6,
+# 1 of 3) and the terrain-aware blocks walk (6 of 6, 2 of 3). What got them here, each
+# measured over the same seeds: every loaded stance foot's contact constraint damped
+# (locomotion.reactive.contact_damping_per_s 100; 21 of 48 walked without); the blocks reach 5
+# cm into the ground (a sole pressed into a block's face at ground level was squeezed between
+# the block's bottom face and the ground with 0.1-1.6 MN, a MuJoCo box-box artefact,
+# hil_sim/world/src/terrain.cpp); a late touch-down reaches 0.2 m down at 0.8 m/s (it reached
+# 0.12 m at 0.4 m/s: a foot stepping down off a 15 cm block hung 2 cm above the ground while
+# the diagonal pair left standing let the body run to 0.33 m/s, and the terrain-aware blocks
+# walk fell on 6 of seeds 1-6 and 2 of 7-9; 29 of 48 and 17 of 24 walked; host/README.md).
 
 
 @pytest.mark.slow
@@ -109,7 +100,7 @@ def lowest_sole_z(out, leg, t0_s, t1_s):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("mode", [pytest.param("terrain_aware", marks=BLOCKS_TERRAIN_AWARE_FALLS), "standard"])
+@pytest.mark.parametrize("mode", ["terrain_aware", "standard"])
 def test_trots_across_the_15cm_blocks(hil_sim, native_build, feet_images, tmp_path, mode):
     scenario = ws.scenario_text("blocks_trot", 14.0, "{type: blocks, block_height_m: 0.15}")
     footd, _, summary, rows = ws.run_walk(hil_sim, native_build, feet_images, tmp_path, scenario, mode,

@@ -1,14 +1,15 @@
 """The walking experiments over several seeds: every walk of sf_paper.walking.WALKS with both
 controllers on each seed, and where each one fell. `make test` runs one seed of each walk;
 a sweep says how far that result carries (on this bench a walk's outcome can turn on the
-seed: measured, the standard V-planks walk walks on seed 2 only, of seeds 1-6).
+seed: measured, the terrain-aware blocks walk walked on 1 of seeds 1-9 with a late touch-down
+reaching 0.12 m down at 0.4 m/s, on 8 of 9 with 0.2 m at 0.8 m/s, seed 1 falling in the first).
 
 A run is reduced to {walk, mode, seed, fell_at_s, tilt20_s, end_s, footd_rc,
 priority0_slack_s, priority0_slack_ticks}: fell_at_s from sf_paper.walking.fall_time_s (None:
 walked to the end), tilt20_s the first time the base tilted more than 20 deg (the start of most
 falls, None if never), end_s the run's simulated length, priority0_slack_* when and how long
 footd's WBC could not meet its hard constraints (sf_paper.walking.priority0_slack: it came
-before 12 of 13 falls on seeds 1-3)."""
+before each of the 15 falls on seeds 1-9, 0.16-4.8 s before it)."""
 import concurrent.futures
 import json
 import pathlib

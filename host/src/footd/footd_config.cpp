@@ -178,6 +178,7 @@ void parse_locomotion(Section loco, FootdConfig &c) {
   att.reject_unknown();
   Section re = loco.section("reactive");
   w.late_max_m = re.num("late_max_m", w.late_max_m, 0.0, 0.3);
+  w.late_speed_mps = re.num("late_speed_mps", w.late_speed_mps, 0.05, 2.0);
   w.contact_lost_s = re.num("contact_lost_s", w.contact_lost_s, 0.0, 1.0);
   w.contact_lost_min_n = re.num("contact_lost_min_n", w.contact_lost_min_n, 0.0, 1000.0);
   w.stumble_lag_m = re.num("stumble_lag_m", w.stumble_lag_m, 0.0, 0.5);

@@ -13,7 +13,11 @@
 // - Legs: the trot schedule (gait.h) with reactive measures (paper, after [30]):
 //     early touch-down: a swinging foot that senses contact past mid-swing becomes a contact;
 //     late touch-down: a foot without contact at the end of its swing keeps moving down
-//                      (up to late_max_m) until it senses one;
+//                      (at late_speed_mps, up to late_max_m) until it senses one; deep and
+//                      fast enough for a blind step down off a 15 cm block: the diagonal pair
+//                      it leaves standing cannot hold the body for long (measured, blocks
+//                      walk: with 0.12 m the foot hung 2 cm above the ground and with 0.4 m/s
+//                      it landed 0.38 s late, the body 0.33 m/s fast against 0.15 commanded);
 //     lost foothold: a loaded stance foot that the WBC gives more than contact_lost_min_n and
 //                    that senses itself free of the ground for contact_lost_s (it slid off an
 //                    edge or a stone) leaves the contact set and reaches down like a late
@@ -51,8 +55,8 @@ struct WalkingSettings {
   double load_s = 0.03;             // touch-down: normal-force bound ramps up over this
   double unload_s = 0.03;           // lift-off: ... ramps down over this before the swing
   double full_load_n = 1000.0;      // bound of a fully loaded foot (not limiting)
-  double late_max_m = 0.12;         // late touch-down: reach this far below the planned foothold
-  double late_speed_mps = 0.4;      // ... at this speed
+  double late_max_m = 0.20;         // late touch-down: reach this far below the planned foothold
+  double late_speed_mps = 0.8;      // ... at this speed (a swing descends its 0.1 m apex in ~0.12 s)
   double min_swing_fraction = 0.7;  // a postponed step's swing lasts at least this much of the nominal
   double late_after_s = 0.04;       // a touch-down this late counts as a late touch-down event
   double touchdown_lead_m = 0.01;   // swing aims this far below the terrain estimate
