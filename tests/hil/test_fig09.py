@@ -46,11 +46,11 @@ def fig09(feet_images):
     return numbers
 
 
-# The standard controller's V-planks walk falls 3.4 s into the trot on seed 1 (issue 12; the
-# strict xfail of tests/hil/test_footd_terrains.py); up to the fall its soles lie on the planks
-# and its feet beat the plane fit with margin (front 0.58 against 24.4 deg, hind 0.24 against
-# 24.6 deg, measured), so it is asserted over that window. (With an earlier WBC the walk
-# stumbled first, front sensed normals 27 deg off, and the feet did not: 26.9 against 22.1 deg.)
+# Both controllers walk the V planks to the end on seed 1 (issue 12); their soles lie on the
+# planks and the feet beat the plane fit with margin (measured: standard front 1.95 against
+# 27.7 deg, hind 0.79 against 21.3; terrain-aware front 1.36 against 25.7, hind 1.10 against
+# 23.3). (With an earlier WBC the standard walk stumbled first, front sensed normals 27 deg
+# off, and the feet did not: 26.9 against 22.1 deg.)
 
 
 @pytest.mark.slow

@@ -26,10 +26,12 @@ SEEDS = tuple(int(s) for s in os.environ.get("SF_PAPER_SEEDS", "1").split(","))
 WALK = "v_planks"
 TROT_S = WALKS[WALK].trot_start_s
 # The aim: terrain-aware <= 0.5 x standard; asserted: lowered with margin (<= 0.7x).
-# Measured on the common window (trot start to the end, or to the standard's fall at 10.37 /
-# 13.44 s on seeds 2 / 3), the stance feet's contact damped (contact_damping_per_s 100): median
-# 0.160 / 0.117 / 0.160 against 0.369 / 0.375 / 0.369 (0.31-0.43x), upper quartile 0.274 /
-# 0.255 / 0.273 against 0.494 / 0.535 / 0.504 (0.48-0.55x: the aim missed on seeds 1 and 3).
+# Measured on the common window (trot start to the end, or to the standard's fall at 7.58 s on
+# seed 2), the stance feet's contact damped (contact_damping_per_s 100), the late touch-down
+# reaching 0.2 m at 0.8 m/s: median 0.162 / 0.065 / 0.162 against 0.356 / 0.377 / 0.361
+# (0.17-0.45x), upper quartile 0.278 / 0.211 / 0.274 against 0.506 / 0.562 / 0.498
+# (0.38-0.55x: the aim missed on seeds 1 and 3). (Reaching 0.12 m at 0.4 m/s the standard fell
+# at 10.37 / 13.44 s on seeds 2 / 3 and walked seed 1: 0.31-0.43x and 0.48-0.55x.)
 # Without the damping the standard fell 3.0-4.9 s into the trot and that short window gave
 # 0.13-0.21x and 0.20-0.36x.
 RATIO_FACTOR_BOUND = 0.7

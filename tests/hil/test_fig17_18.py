@@ -18,11 +18,13 @@ from sf_paper.walk_plots import COLORS, label
 from sf_paper.walking import WALKS, foot_tracks, walk_numbers
 
 TROT_S = WALKS["tube"].trot_start_s
-# Measured (seed 1, swing rows weighted 0.3 in the WBC): both controllers walk the tube to its
-# end; the estimator drift at the end is 2.8 cm standard, 2.4 cm terrain-aware, and
-# terrain-aware slips more (105 slip events over 1 cm, 3.0 m slid over all events, against 38
-# and 1.1 m): the paper's direction (fewer, smaller slips) is not seen, the drift's is within a
-# few mm; measured and plotted, not asserted. (With the swing rows weighted 1.0: 111 and 37
+# Measured (seed 1, the stance feet's contact damped, the late touch-down reaching 0.2 m at
+# 0.8 m/s): both controllers walk the tube to its end; the estimator drift at the end is 0.7 cm
+# standard, 1.7 cm terrain-aware, and terrain-aware slips more (32 slip events over 1 cm, 0.95
+# m slid over all events, against 0 and 0.35 m): the paper's directions (fewer, smaller slips;
+# less drift) are not seen; measured and plotted, not asserted. (Before the contact damping,
+# swing rows weighted 0.3: drift 2.8 / 2.4 cm, 105 events and 3.0 m against 38 and 1.1 m.
+# With the swing rows weighted 1.0: 111 and 37
 # events, drift 2.2 / 2.0 cm; before the stumble reflex: 120 events, 3.4 m, 1.8 cm;
 # before the slip evidence was taken against the other stance feet one by one, terrain-aware
 # fell at 12.88 s with 6.1 cm; before the stand -> trot centring, the drive-aware swing apex and
