@@ -329,44 +329,68 @@ TEST_F(Walking, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
 }
 
 // Late touch-down: a swing foot that finds no ground where the terrain estimate put it (it
-// steps down off a 15 cm block, the blocks walk's step) keeps going down over its foothold at
-// late_speed_mps until it senses the ground, and reaches that step: late_max_m is more than
-// the step and the touch-down lead.
-TEST_F(Walking, ALateTouchDownReachesDownAStepUntilItSensesTheGround) {
-  constexpr double kStepDown_m = 0.15;
-  ASSERT_GT(ws.late_max_m, kStepDown_m + ws.touchdown_lead_m);
+// steps down off a 15 cm block, the blocks walk's step, its planned foothold touchdown_lead_m
+// below the block's top) keeps going down over its foothold at late_speed_mps until it senses
+// the ground, and reaches that step: late_max_m is more than the step below the foothold.
+// Without ground it stops at late_max_m.
+struct LateReach {
+  double late_t0 = -1.0, landed_t = -1.0;
+  double down_m = 0.0, vel_z_mps = 0.0;  // below where it went late, at the last late tick
+};
+
+// LF trots in place and senses no ground after its first swing until its reference is
+// ground_below_m below where it went late (a negative value: never).
+LateReach late_reach(const RobotModel &model, WalkingSettings ws, double ground_below_m) {
   ws.stumble_lag_m = 0.0;  // the model's feet stay where they are
   WalkingController w(ws, 5.0, 9.81);
   w.start(model, 0.0);
   const VelocityCommand cmd{0.0, 0.0, 0.0, true};
   TrotGait ref(ws.gait);
   ref.start(0.0);
-  double late_t0 = -1.0, landed_t = -1.0;
+  LateReach r;
   Eigen::Vector3d late_from = Eigen::Vector3d::Zero();
   bool lf_swung = false, ground_reached = false;
-  for (int k = 0; k < 800 && landed_t < 0.0; ++k) {
+  for (int k = 0; k < 800 && r.landed_t < 0.0; ++k) {
     const double t = k * kDt;
     std::array<bool, kNumLegs> sensed{};
     for (int leg = 0; leg < kNumLegs; ++leg) sensed[leg] = !ref.leg(leg, t).swing;
-    sensed[0] = lf_swung ? ground_reached : !ref.leg(0, t).swing;  // LF: no ground after its first swing
+    sensed[0] = lf_swung ? ground_reached : !ref.leg(0, t).swing;
     const WalkingOutput &o = w.update(model, cmd, sensed, t);
     lf_swung = lf_swung || o.phase[0] == LegPhase::kSwing;
-    if (o.phase[0] == LegPhase::kLate && late_t0 < 0.0) {
-      late_t0 = t;
+    if (o.phase[0] == LegPhase::kLate && r.late_t0 < 0.0) {
+      r.late_t0 = t;
       late_from = o.ref.foot_pos_w[0];
     }
-    if (late_t0 >= 0.0 && o.phase[0] == LegPhase::kLate) {
-      const double down = late_from.z() - o.ref.foot_pos_w[0].z();
-      EXPECT_NEAR(down, std::min(ws.late_speed_mps * (t - late_t0), ws.late_max_m), ws.late_speed_mps * kDt) << t;
+    if (r.late_t0 >= 0.0 && o.phase[0] == LegPhase::kLate) {
+      r.down_m = late_from.z() - o.ref.foot_pos_w[0].z();
+      r.vel_z_mps = o.ref.foot_vel_w[0].z();
+      EXPECT_NEAR(r.down_m, std::min(ws.late_speed_mps * (t - r.late_t0), ws.late_max_m), 1e-9) << t;
       EXPECT_NEAR((o.ref.foot_pos_w[0] - late_from).head<2>().norm(), 0.0, 1e-9) << t;  // over its foothold
-      ground_reached = down >= kStepDown_m;
+      ground_reached = ground_below_m >= 0.0 && r.down_m >= ground_below_m - 1e-9;
     }
-    if (late_t0 >= 0.0 && o.phase[0] == LegPhase::kStance) landed_t = t;
+    if (r.late_t0 >= 0.0 && o.phase[0] == LegPhase::kStance) r.landed_t = t;
   }
-  ASSERT_GE(late_t0, 0.0) << "LF never went late";
-  ASSERT_GE(landed_t, 0.0) << "LF never reached the step's foot";
-  EXPECT_NEAR(landed_t - late_t0, kStepDown_m / ws.late_speed_mps, 2.0 * kDt);
   EXPECT_EQ(w.counters().late_touchdowns, 1u);
+  return r;
+}
+
+TEST_F(Walking, ALateTouchDownReachesDownAStepUntilItSensesTheGround) {
+  const double step_below_foothold_m = 0.15 - ws.touchdown_lead_m;
+  ASSERT_GT(ws.late_max_m, step_below_foothold_m);
+  const LateReach r = late_reach(model, ws, step_below_foothold_m);
+  ASSERT_GE(r.late_t0, 0.0) << "LF never went late";
+  ASSERT_GE(r.landed_t, 0.0) << "LF never reached the step's foot";
+  // It senses the ground on the tick after its reference got there and stands from then.
+  const double reach_s = step_below_foothold_m / ws.late_speed_mps;
+  EXPECT_GE(r.landed_t - r.late_t0, reach_s);
+  EXPECT_LE(r.landed_t - r.late_t0, reach_s + 2.0 * kDt + 1e-9);
+  EXPECT_DOUBLE_EQ(r.vel_z_mps, -ws.late_speed_mps);  // still going down when it landed
+
+  const LateReach none = late_reach(model, ws, -1.0);  // no ground within reach
+  ASSERT_GE(none.late_t0, 0.0);
+  EXPECT_LT(none.landed_t, 0.0);
+  EXPECT_NEAR(none.down_m, ws.late_max_m, 1e-9);
+  EXPECT_EQ(none.vel_z_mps, 0.0);
 }
 
 // Slip from the contact/slip estimator's p_slip: a one-tick spike is no slip; p_slip above
