@@ -301,7 +301,7 @@ TEST_F(Walking, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
   const VelocityCommand cmd{0.0, 0.0, 0.0, true};
   TrotGait ref(ws.gait);
   ref.start(0.0);
-  std::array<double, kNumLegs> landed_t{-1.0, -1.0, -1.0, -1.0};
+  std::array<double, kNumLegs> landed_t_s{-1.0, -1.0, -1.0, -1.0};
   int early_checked = 0;
   for (int k = 0; k < 800; ++k) {
     const double t = k * kDt;
@@ -313,12 +313,12 @@ TEST_F(Walking, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
     const WalkingOutput &o = w.update(model, cmd, sensed, t);
     for (int leg = 0; leg < kNumLegs; ++leg) {
       if (!o.in_contact[leg]) {
-        landed_t[leg] = -1.0;
+        landed_t_s[leg] = -1.0;
         continue;
       }
-      if (landed_t[leg] < 0.0) landed_t[leg] = t;
+      if (landed_t_s[leg] < 0.0) landed_t_s[leg] = t;
       const LegSchedule s = ref.leg(leg, t);
-      if (s.swing && t - landed_t[leg] > ws.load_s + kDt && k > 100) {  // landed early, loaded
+      if (s.swing && t - landed_t_s[leg] > ws.load_s + kDt && k > 100) {  // landed early, loaded
         EXPECT_DOUBLE_EQ(o.max_normal_force_n[leg], ws.full_load_n) << t << " " << leg;
         ++early_checked;
       }
@@ -334,7 +334,7 @@ TEST_F(Walking, AnEarlyTouchDownStandsUntilTheNextScheduledSwing) {
 // the ground, and reaches that step: late_max_m is more than the step below the foothold.
 // Without ground it stops at late_max_m.
 struct LateReach {
-  double late_t0 = -1.0, landed_t = -1.0;
+  double late_t0_s = -1.0, landed_t_s = -1.0;
   double down_m = 0.0, vel_z_mps = 0.0;  // below where it went late, at the last late tick
 };
 
@@ -350,25 +350,25 @@ LateReach late_reach(const RobotModel &model, WalkingSettings ws, double ground_
   LateReach r;
   Eigen::Vector3d late_from = Eigen::Vector3d::Zero();
   bool lf_swung = false, ground_reached = false;
-  for (int k = 0; k < 800 && r.landed_t < 0.0; ++k) {
+  for (int k = 0; k < 800 && r.landed_t_s < 0.0; ++k) {
     const double t = k * kDt;
     std::array<bool, kNumLegs> sensed{};
     for (int leg = 0; leg < kNumLegs; ++leg) sensed[leg] = !ref.leg(leg, t).swing;
     sensed[0] = lf_swung ? ground_reached : !ref.leg(0, t).swing;
     const WalkingOutput &o = w.update(model, cmd, sensed, t);
     lf_swung = lf_swung || o.phase[0] == LegPhase::kSwing;
-    if (o.phase[0] == LegPhase::kLate && r.late_t0 < 0.0) {
-      r.late_t0 = t;
+    if (o.phase[0] == LegPhase::kLate && r.late_t0_s < 0.0) {
+      r.late_t0_s = t;
       late_from = o.ref.foot_pos_w[0];
     }
-    if (r.late_t0 >= 0.0 && o.phase[0] == LegPhase::kLate) {
+    if (r.late_t0_s >= 0.0 && o.phase[0] == LegPhase::kLate) {
       r.down_m = late_from.z() - o.ref.foot_pos_w[0].z();
       r.vel_z_mps = o.ref.foot_vel_w[0].z();
-      EXPECT_NEAR(r.down_m, std::min(ws.late_speed_mps * (t - r.late_t0), ws.late_max_m), 1e-9) << t;
+      EXPECT_NEAR(r.down_m, std::min(ws.late_speed_mps * (t - r.late_t0_s), ws.late_max_m), 1e-9) << t;
       EXPECT_NEAR((o.ref.foot_pos_w[0] - late_from).head<2>().norm(), 0.0, 1e-9) << t;  // over its foothold
       ground_reached = ground_below_m >= 0.0 && r.down_m >= ground_below_m - 1e-9;
     }
-    if (r.late_t0 >= 0.0 && o.phase[0] == LegPhase::kStance) r.landed_t = t;
+    if (r.late_t0_s >= 0.0 && o.phase[0] == LegPhase::kStance) r.landed_t_s = t;
   }
   EXPECT_EQ(w.counters().late_touchdowns, 1u);
   return r;
@@ -378,17 +378,17 @@ TEST_F(Walking, ALateTouchDownReachesDownAStepUntilItSensesTheGround) {
   const double step_below_foothold_m = 0.15 - ws.touchdown_lead_m;
   ASSERT_GT(ws.late_max_m, step_below_foothold_m);
   const LateReach r = late_reach(model, ws, step_below_foothold_m);
-  ASSERT_GE(r.late_t0, 0.0) << "LF never went late";
-  ASSERT_GE(r.landed_t, 0.0) << "LF never reached the step's foot";
+  ASSERT_GE(r.late_t0_s, 0.0) << "LF never went late";
+  ASSERT_GE(r.landed_t_s, 0.0) << "LF never reached the step's foot";
   // It senses the ground on the tick after its reference got there and stands from then.
   const double reach_s = step_below_foothold_m / ws.late_speed_mps;
-  EXPECT_GE(r.landed_t - r.late_t0, reach_s);
-  EXPECT_LE(r.landed_t - r.late_t0, reach_s + 2.0 * kDt + 1e-9);
+  EXPECT_GE(r.landed_t_s - r.late_t0_s, reach_s);
+  EXPECT_LE(r.landed_t_s - r.late_t0_s, reach_s + 2.0 * kDt + 1e-9);
   EXPECT_DOUBLE_EQ(r.vel_z_mps, -ws.late_speed_mps);  // still going down when it landed
 
   const LateReach none = late_reach(model, ws, -1.0);  // no ground within reach
-  ASSERT_GE(none.late_t0, 0.0);
-  EXPECT_LT(none.landed_t, 0.0);
+  ASSERT_GE(none.late_t0_s, 0.0);
+  EXPECT_LT(none.landed_t_s, 0.0);
   EXPECT_NEAR(none.down_m, ws.late_max_m, 1e-9);
   EXPECT_EQ(none.vel_z_mps, 0.0);
 }
