@@ -72,8 +72,9 @@ bench: build ## run the benchmarks; JSON lines on stdout and in out/bench/result
 soak: build ## the full power-cut sweep of a firmware update (1000 cuts, ~15 min): [CUTS=1000]
 	@SF_NATIVE=$(NATIVE) SF_CROSS=$(CROSS) $(PY) tools/perf/bench_update.py --cuts $(or $(CUTS),1000)
 
-walk-sweep: build ## the terrain walks, both controllers, several seeds: where each fell (3 min measured, 24 runs): [SEEDS=1,2,3 JOBS=2]
-	@$(PY) tools/walk_sweep.py --seeds $(SWEEP_SEEDS) --jobs $(or $(JOBS),2)
+walk-sweep: build ## the terrain walks, both controllers, several seeds: where each fell (3 min measured, 24 runs): [SEEDS=1,2,3 JOBS=2 WALKS=stones,... SPEED=1]
+	@$(PY) tools/walk_sweep.py --seeds $(SWEEP_SEEDS) --jobs $(or $(JOBS),2) $(if $(WALKS),--walks $(WALKS)) \
+	  --speed-scale $(or $(SPEED),1)
 
 debug: build ## the bench with one foot's firmware waiting for GDB: [FOOT=LF SCENARIO=v_planks_host PORT=3333 DURATION=s]
 	@$(PY) tools/debug.py --foot $(or $(FOOT),LF) --scenario $(or $(SCENARIO),v_planks_host) \

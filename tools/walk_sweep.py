@@ -17,7 +17,7 @@ import time
 
 from sf_paper import flash_feet
 from sf_paper.sweep import summarise, sweep, table, write
-from sf_paper.walking import WALKS
+from sf_paper.walking import MAX_SPEED_SCALE, WALKS
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 
@@ -39,6 +39,9 @@ def main(argv=None):
     p.add_argument("--walks", default=",".join(WALKS), help=f"comma-separated of {', '.join(WALKS)}")
     p.add_argument("--jobs", type=int, default=2, help="runs at a time (each: a bench and a footd)")
     p.add_argument("--out", type=pathlib.Path, default=ROOT / "out" / "sweep")
+    p.add_argument("--speed-scale", type=float, default=1.0,
+                   help=f"every walk's commanded velocities times this, in [0, {MAX_SPEED_SCALE:g}] "
+                        "(default 1; 0 trots in place on the same terrain)")
     a = p.parse_args(argv)
     walks = [w for w in a.walks.split(",") if w]
     unknown = [w for w in walks if w not in WALKS]
@@ -46,11 +49,14 @@ def main(argv=None):
         p.error(f"unknown walk(s) {', '.join(unknown) or '(none given)'}; known: {', '.join(WALKS)}")
     if a.jobs < 1:
         p.error("--jobs must be at least 1")
+    if not 0.0 <= a.speed_scale <= MAX_SPEED_SCALE:  # also refuses nan
+        p.error(f"--speed-scale must be in [0, {MAX_SPEED_SCALE:g}], not {a.speed_scale:g}")
     feet = flash_feet(a.out / "feet")
     t0 = time.monotonic()
-    print(f"walk sweep: {len(walks)} walks x 2 controllers x seeds {a.seeds}, {a.jobs} at a time", flush=True)
+    speed = "" if a.speed_scale == 1.0 else f", commanded velocities x{a.speed_scale:g}"
+    print(f"walk sweep: {len(walks)} walks x 2 controllers x seeds {a.seeds}{speed}, {a.jobs} at a time", flush=True)
     try:
-        rows = sweep(walks, a.seeds, a.out, feet, a.jobs)
+        rows = sweep(walks, a.seeds, a.out, feet, a.jobs, a.speed_scale)
     except RuntimeError as e:  # the bench or footd could not run
         print(f"walk sweep: {e}", file=sys.stderr)
         return 1

@@ -5,11 +5,12 @@ seed: measured, the terrain-aware blocks walk walked on 1 of seeds 1-9 with a la
 reaching 0.12 m down at 0.4 m/s, on 8 of 9 with 0.2 m at 0.8 m/s, seed 1 falling in the first).
 
 A run is reduced to {walk, mode, seed, fell_at_s, tilt20_s, end_s, footd_rc,
-priority0_slack_s, priority0_slack_ticks}: fell_at_s from sf_paper.walking.fall_time_s (None:
+priority0_slack_s, priority0_slack_ticks, speed_scale}: fell_at_s from sf_paper.walking.fall_time_s (None:
 walked to the end), tilt20_s the first time the base tilted more than 20 deg (the start of most
 falls, None if never), end_s the run's simulated length, priority0_slack_* when and how long
 footd's WBC could not meet its hard constraints (sf_paper.walking.priority0_slack: it came
-before each of the 15 falls on seeds 1-9, 0.16-4.8 s before it)."""
+before each of the 15 falls on seeds 1-9, 0.16-4.8 s before it), speed_scale the factor on
+the walk's commanded velocities (1: the walk as `make test` runs it)."""
 import concurrent.futures
 import json
 import pathlib
@@ -22,24 +23,26 @@ MODES = ("standard", "terrain_aware")
 TILT_WARN_DEG = 20.0
 
 
-def run_one(walk, mode, seed, out_dir, feet):
+def run_one(walk, mode, seed, out_dir, feet, speed_scale=1.0):
     """One walk of the sweep; returns its row."""
-    run = run_walk(walk, mode, pathlib.Path(out_dir) / f"{walk}_{mode}_s{seed}", feet, seed)
+    run = run_walk(walk, mode, pathlib.Path(out_dir) / f"{walk}_{mode}_s{seed}", feet, seed, speed_scale)
     slack_s, slack_ticks = priority0_slack(run.out)
     return {"walk": walk, "mode": mode, "seed": int(seed), "fell_at_s": fall_time_s(run.out),
             "tilt20_s": first_tilt_s(run.out, TILT_WARN_DEG), "end_s": float(run.summary["sim_time_s"]),
-            "footd_rc": run.footd_rc, "priority0_slack_s": slack_s, "priority0_slack_ticks": slack_ticks}
+            "footd_rc": run.footd_rc, "priority0_slack_s": slack_s, "priority0_slack_ticks": slack_ticks,
+            "speed_scale": float(speed_scale)}
 
 
-def sweep(walks, seeds, out_dir, feet, jobs=2):
+def sweep(walks, seeds, out_dir, feet, jobs=2, speed_scale=1.0):
     """Runs every (walk, mode, seed), `jobs` at a time (each run is a bench and a footd
-    process); returns the rows in (walk, mode, seed) order."""
+    process), the walks' commanded velocities times `speed_scale`; returns the rows in
+    (walk, mode, seed) order."""
     for w in walks:
         if w not in WALKS:
             raise ValueError(f"unknown walk {w!r} (known: {', '.join(WALKS)})")
     cases = [(w, m, s) for w in walks for m in MODES for s in seeds]
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, int(jobs))) as pool:
-        futures = [pool.submit(run_one, w, m, s, out_dir, feet) for w, m, s in cases]
+        futures = [pool.submit(run_one, w, m, s, out_dir, feet, speed_scale) for w, m, s in cases]
         return [f.result() for f in futures]
 
 

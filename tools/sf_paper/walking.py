@@ -38,6 +38,21 @@ class Walk:
                 for t, r, vx, vy, wz, w in self.profile]
         return {"locomotion": {"profile": rows, **self.locomotion}}
 
+    def at_speed(self, scale):
+        """The same walk with every commanded velocity (vx, vy, wz) times `scale` (0: trotting
+        in place on the same terrain, for the same time)."""
+        if not 0.0 <= scale <= MAX_SPEED_SCALE:
+            raise ValueError(f"speed scale must be in [0, {MAX_SPEED_SCALE:g}], not {scale!r}")
+        profile = tuple((t, r, vx * scale, vy * scale, wz * scale, w) for t, r, vx, vy, wz, w in self.profile)
+        return dataclasses.replace(self, profile=profile)
+
+
+# Walk.at_speed's (and walk_sweep --speed-scale's) upper bound. The terrains are sized for the
+# walks as they are: at 1x the tube walk covers ~2.1 m of the 2.6 m of tube ahead of its start
+# and the stones walk ~1.1 m of 2.2 m of field, so above ~1.2x and ~1.9x respectively they run
+# off their terrain before the run ends (the sweep then measures the flat floor beyond).
+MAX_SPEED_SCALE = 2.0
+
 
 _HOST = {"controller": {"mode": "host", "host_timeout_s": 20, "kd_nms_per_rad": 8},
          "robot_bus": {"base_noise": {"position_m": 0.0005, "orientation_rad": 0.001,
@@ -92,11 +107,12 @@ FALL_TILT_DEG = 30.0
 FALL_SINK_M = 0.2
 
 
-def run_walk(name, mode, out, feet, seed=1):
-    """Runs walk `name` with controller `mode` on `seed`; returns the BenchRun."""
+def run_walk(name, mode, out, feet, seed=1, speed_scale=1.0):
+    """Runs walk `name` with controller `mode` on `seed`, its commanded velocities times
+    `speed_scale` (Walk.at_speed); returns the BenchRun."""
     if name not in WALKS:
         raise ValueError(f"unknown walk {name!r} (known: {', '.join(WALKS)})")
-    walk = WALKS[name]
+    walk = WALKS[name] if speed_scale == 1.0 else WALKS[name].at_speed(speed_scale)
     scenario = scenario_text(walk.base, **{**walk.overrides, "seed": int(seed)})
     return run_closed_loop(scenario, out, feet, mode, footd_config=walk.footd_config())
 

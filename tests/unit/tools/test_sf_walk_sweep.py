@@ -7,6 +7,7 @@ import sys
 import pytest
 
 from sf_paper.sweep import summarise, table, write
+from sf_paper.walking import MAX_SPEED_SCALE, WALKS
 
 ROWS = [
     {"walk": "tube", "mode": "standard", "seed": 1, "fell_at_s": None, "tilt20_s": None, "end_s": 17.0,
@@ -48,9 +49,28 @@ def test_json_is_written_whole(tmp_path):
                                        (["--seeds", "0"], "distinct positive"),
                                        (["--seeds", "2,2"], "distinct positive"),
                                        (["--walks", "moon"], "unknown walk"),
-                                       (["--jobs", "0"], "at least 1")])
+                                       (["--jobs", "0"], "at least 1"),
+                                       (["--speed-scale", "-0.5"], "--speed-scale must be in"),
+                                       (["--speed-scale", "2.5"], "--speed-scale must be in"),
+                                       (["--speed-scale", "nan"], "--speed-scale must be in")])
 def test_bad_arguments_are_refused_before_anything_runs(root, tmp_path, args, why):
     r = subprocess.run([sys.executable, str(root / "tools" / "walk_sweep.py"), "--out", str(tmp_path), *args],
                        capture_output=True, text=True, timeout=60)
     assert r.returncode == 2 and why in r.stderr, r.stderr
     assert not (tmp_path / "feet").exists()
+
+
+def test_a_walk_at_another_speed_scales_every_commanded_velocity_and_nothing_else():
+    stones = WALKS["stones"]
+    assert any(vx for _, _, vx, _, _, _ in stones.profile)  # it walks forward
+    half = stones.at_speed(0.5)
+    for (t, r, vx, vy, wz, w), (t2, r2, vx2, vy2, wz2, w2) in zip(stones.profile, half.profile):
+        assert (t2, r2, w2) == (t, r, w)
+        assert (vx2, vy2, wz2) == pytest.approx((0.5 * vx, 0.5 * vy, 0.5 * wz))
+    assert half.overrides == stones.overrides and half.locomotion == stones.locomotion
+    in_place = stones.at_speed(0.0).footd_config()["locomotion"]["profile"]
+    assert all(row["vx_mps"] == row["vy_mps"] == row["wz_radps"] == 0.0 for row in in_place)
+    assert [row["walk"] for row in in_place] == [w for *_, w in stones.profile]  # still trots
+    for bad in (-0.1, MAX_SPEED_SCALE + 0.1, float("nan")):
+        with pytest.raises(ValueError, match="speed scale"):
+            stones.at_speed(bad)
