@@ -23,9 +23,14 @@ MODES = ("standard", "terrain_aware")
 TILT_WARN_DEG = 20.0
 
 
+def run_dir(out_dir, walk, mode, seed):
+    """Where a sweep keeps the logs of one run."""
+    return pathlib.Path(out_dir) / f"{walk}_{mode}_s{seed}"
+
+
 def run_one(walk, mode, seed, out_dir, feet, speed_scale=1.0):
     """One walk of the sweep; returns its row."""
-    run = run_walk(walk, mode, pathlib.Path(out_dir) / f"{walk}_{mode}_s{seed}", feet, seed, speed_scale)
+    run = run_walk(walk, mode, run_dir(out_dir, walk, mode, seed), feet, seed, speed_scale)
     slack_s, slack_ticks = priority0_slack(run.out)
     return {"walk": walk, "mode": mode, "seed": int(seed), "fell_at_s": fall_time_s(run.out),
             "tilt20_s": first_tilt_s(run.out, TILT_WARN_DEG), "end_s": float(run.summary["sim_time_s"]),
