@@ -89,6 +89,7 @@ TEST(FootdConfig, LocomotionProfileAndLimits) {
   EXPECT_FALSE(off.locomotion);  // no section: footd only stands
   const FootdConfig c = load_footd_config(
       d.write("footd.yaml", std::string(kValid) + "locomotion:\n"
+                                                  "  height_m: 0.44\n"
                                                   "  gait: {period_s: 0.75, duty: 0.62}\n"
                                                   "  limits: {vx_mps: 0.5}\n"
                                                   "  reactive: {late_max_m: 0.25, late_speed_mps: 0.6}\n"
@@ -98,6 +99,9 @@ TEST(FootdConfig, LocomotionProfileAndLimits) {
                                                   "    - {t_s: 9, walk: false}\n"
                                                   "command: {udp_port: 0}\n"));
   EXPECT_TRUE(c.locomotion);
+  EXPECT_EQ(c.walking.height_m, 0.44);
+  EXPECT_EQ(c.walking.height_rate_mps, WalkingSettings{}.height_rate_mps);
+  EXPECT_EQ(off.walking.height_m, WalkingSettings{}.height_m);  // not the standing height
   EXPECT_EQ(c.walking.gait.period_s, 0.75);
   EXPECT_EQ(c.walking.gait.duty, 0.62);
   EXPECT_EQ(c.velocity_limits.vx_mps, 0.5);
@@ -119,6 +123,9 @@ TEST(FootdConfig, LocomotionProfileAndLimits) {
             std::string::npos);
   EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  reactive: {late_speed_mps: 0}\n")
                 .find("'locomotion.reactive.late_speed_mps' must be in [0.05, 2]"),
+            std::string::npos);
+  EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  height_m: 0.8\n")
+                .find("'locomotion.height_m' must be in [0.25, 0.6]"),
             std::string::npos);
   EXPECT_NE(config_error(std::string(kValid) + "locomotion:\n  gait: {duty: 0.4}\n")
                 .find("'locomotion.gait.duty' must be in"),

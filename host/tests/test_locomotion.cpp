@@ -292,6 +292,44 @@ TEST_F(Walking, ATrotStartsWithTheComOverTheFootholdsCentre) {
   EXPECT_EQ(centred.counters().centre_timeouts, 0u);
 }
 
+// The CoM height reference: from where the stand left the CoM above the terrain plane (the
+// feet's plane: level here) to height_m once a trot starts, at height_rate_mps, and back to the
+// stand's when the trot has ended.
+TEST_F(Walking, TheComHeightMovesToTheWalkingHeightWhileTrottingAtItsRate) {
+  ws.height_m = 0.35;      // the model's stance here has its CoM 0.42 m above the ankles
+  ws.stumble_lag_m = 0.0;  // the model's feet stay where they are: every swing would stumble
+  WalkingController w(ws, 5.0, 9.81);
+  w.start(model, 0.0);
+  double feet_z = 0.0;
+  for (int leg = 0; leg < kNumLegs; ++leg) feet_z += model.leg(leg).ankle_pos_w.z() / kNumLegs;
+  const double stand_m = model.com_w().z() - feet_z;
+  ASSERT_GT(std::abs(stand_m - ws.height_m), 0.02);  // far enough to see the ramp
+  const std::array<bool, kNumLegs> all{true, true, true, true};
+  const double ramp_s = std::abs(stand_m - ws.height_m) / ws.height_rate_mps;
+  double h = w.update(model, VelocityCommand{0.0, 0.0, 0.0, false}, all, 0.0).ref.com_pos_w.z() - feet_z;
+  EXPECT_NEAR(h, stand_m, 1e-9);  // no jump at the take-over
+  // Runs the controller from tick k0 for duration_s on cmd, checking the rate; returns the
+  // next tick and leaves the last height in `h`.
+  const auto run = [&](int k0, double duration_s, const VelocityCommand &cmd) {
+    int k = k0;
+    for (; k * kDt < k0 * kDt + duration_s; ++k) {
+      const double next = w.update(model, cmd, all, k * kDt).ref.com_pos_w.z() - feet_z;
+      EXPECT_LE(std::abs(next - h), ws.height_rate_mps * kDt + 1e-12) << k;
+      h = next;
+    }
+    return k;
+  };
+  int k = run(1, 0.5, VelocityCommand{0.0, 0.0, 0.0, false});
+  EXPECT_NEAR(h, stand_m, 1e-9);  // standing: the stand's height
+  k = run(k, 0.5 * ramp_s, VelocityCommand{0.0, 0.0, 0.0, true});
+  EXPECT_TRUE(w.walking(k * kDt));
+  EXPECT_GT(std::abs(h - ws.height_m), 0.25 * std::abs(stand_m - ws.height_m));  // on its way, not jumped
+  k = run(k, 0.5 * ramp_s + 0.5, VelocityCommand{0.0, 0.0, 0.0, true});
+  EXPECT_NEAR(h, ws.height_m, 1e-9);
+  run(k, ramp_s + 1.5, VelocityCommand{0.0, 0.0, 0.0, false});  // the trot ends, the robot rises
+  EXPECT_NEAR(h, stand_m, 1e-9);
+}
+
 // Early touch-downs: the feet sense the ground from 70 % of their swing on. A foot that lands
 // inside its scheduled swing stands, fully loadable, until its next scheduled swing (it was
 // unloaded at once and held at lambda_min, measured in the sewer tube).

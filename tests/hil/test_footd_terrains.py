@@ -34,11 +34,13 @@ TUBE_PROFILE = [(3.0, 0.0, 0.0, 0.0, 0.0), (4.0, 1.0, 0.2, 0.0, 0.0), (15.0, 0.0
 # Seed 1 here, every walk to its end (`make walk-sweep` runs these scenarios and the paper's
 # walks on other seeds, where some still fall: issue 12 open). A fall: base below 0.35 m,
 # tilted over 30 deg, or sunk 0.2 m below its start (the bench's own fall). Over seeds 1-6, 4
-# walks x 2 controllers, 39 of 48 walk; held-out seeds 7-9: 18 of 24. Still falling on some
-# seeds: the stones (4 of 12 walk on 1-6, 3 of 6 on 7-9, 7 of 40 on 10-29; trotting in place
-# on the same fields 15 of 18 on 1-9: host/README.md), the standard V-planks walk (5 of 6,
-# 1 of 3) and the terrain-aware blocks walk (6 of 6, 2 of 3). What got them here, each
-# measured over the same seeds: every loaded stance foot's contact constraint damped
+# walks x 2 controllers, 43 of 48 walk; held-out seeds 7-9: 21 of 24. Still falling on some
+# seeds: the stones (7 of 12 walk on 1-6, 4 of 6 on 7-9, 16 of 40 on 10-29: host/README.md)
+# and the standard blocks walk (6 of 6, 2 of 3). What got them here, each measured over the
+# same seeds: the CoM 0.42 m above the terrain plane while trotting, not at the standing
+# height, 0.46 m (locomotion.height_m: the stones 11 of 18 on 1-9 and 16 of 40 on 10-29,
+# against 7 and 7; the other walks 53 of 54 on 1-9); every loaded stance foot's
+# contact constraint damped
 # (locomotion.reactive.contact_damping_per_s 100; 21 of 48 walked without); the blocks reach 5
 # cm into the ground (a sole pressed into a block's face at ground level was squeezed between
 # the block's bottom face and the ground with 0.1-1.6 MN, a MuJoCo box-box artefact,

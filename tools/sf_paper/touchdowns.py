@@ -11,7 +11,7 @@ A touch-down before a fall is one within BEFORE_FALL_S of the run's fall (walks.
 fell_at_s); touch-downs after the fall are left out.
 
 Why: on the stones, is it the steep footholds that the walks fall on? Measured (make
-walk-sweep WALKS=stones, seeds 1-9, 18 runs, 11 falls): of the touch-downs on 40-50 deg, 8
+walk-sweep WALKS=stones, seeds 1-9, 18 runs, 11 falls, the CoM walking at 0.46 m): of the touch-downs on 40-50 deg, 8
 of 25 came in the last second before a fall, of those on 0-30 deg 5-10 %, and of those whose
 sole had left the surface again 50 ms on, 24 of 41. The sole does not lie on a stone's
 surface (13-18 deg off its normal, the slip detector's tilt), so the normal the foot senses

@@ -152,7 +152,8 @@ PdGains parse_gains(Section s, PdGains def) {
 
 void parse_locomotion(Section loco, FootdConfig &c) {
   WalkingSettings &w = c.walking;
-  w.height_m = c.standing.height_m;
+  w.height_m = loco.num("height_m", w.height_m, 0.25, 0.6);
+  w.height_rate_mps = loco.num("height_rate_mps", w.height_rate_mps, 0.005, 0.5);
   Section gait = loco.section("gait");
   w.gait.period_s = gait.num("period_s", w.gait.period_s, 0.3, 2.0);
   w.gait.duty = gait.num("duty", w.gait.duty, 0.51, 0.9);

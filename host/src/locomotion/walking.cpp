@@ -56,6 +56,8 @@ void WalkingController::start(const RobotModel &model, const WbcReference &stand
   for (Leg &l : legs_) l.nominal_b = r_yaw_t * (l.foothold.head<2>() - centre);
   walk_requested_s_ = -1.0;
   fit_terrain();
+  stand_height_m_ = stand.com_pos_w.z() - terrain_z(com_xy_);
+  height_m_ = stand_height_m_;
   last_t_s_ = t_s;
   started_ = true;
 }
@@ -146,6 +148,10 @@ void WalkingController::integrate_base(const RobotModel &model, const VelocityCo
   const double a = std::clamp(dt_s / std::max(s_.attitude_tau_s, 1e-3), 0.0, 1.0);
   pitch_ += a * (pitch_target - pitch_);
   roll_ += a * (roll_target - roll_);
+  // Height: the walking height while trotting, the stand's while standing.
+  const double height_goal_m = gait_.walking(last_t_s_) ? s_.height_m : stand_height_m_;
+  const double max_dz = s_.height_rate_mps * dt_s;
+  height_m_ += std::clamp(height_goal_m - height_m_, -max_dz, max_dz);
 }
 
 Eigen::Vector3d WalkingController::plan_foothold(int leg, const RobotModel &model, double remaining_s) const {
@@ -159,7 +165,7 @@ Eigen::Vector3d WalkingController::plan_foothold(int leg, const RobotModel &mode
   const Eigen::Vector2d v_hip_cmd = v_cmd_w_ + wz_cmd_ * Eigen::Vector2d(-r_w.y(), r_w.x());
   const Eigen::Vector2d v_err = model.com_vel_w().head<2>() - v_cmd_w_;
   Eigen::Vector3d p = raibert_foothold(Eigen::Vector3d(hip.x(), hip.y(), 0.0), v_hip_cmd, v_hip_cmd + v_err,
-                                       gait_.stance_duration_s(), s_.height_m, gravity_, s_.foothold);
+                                       gait_.stance_duration_s(), height_m_, gravity_, s_.foothold);
   p.z() = terrain_z(p.head<2>()) - s_.touchdown_lead_m;
   return p;
 }
@@ -375,7 +381,7 @@ const WalkingOutput &WalkingController::update(const RobotModel &model, const Ve
   last_t_s_ = t_s;
   integrate_base(model, cmd, dt);
   WbcReference &r = out_.ref;
-  r.com_pos_w = Eigen::Vector3d(com_xy_.x(), com_xy_.y(), terrain_z(com_xy_) + s_.height_m);
+  r.com_pos_w = Eigen::Vector3d(com_xy_.x(), com_xy_.y(), terrain_z(com_xy_) + height_m_);
   r.com_vel_w = Eigen::Vector3d(v_cmd_w_.x(), v_cmd_w_.y(), terrain_.x() * v_cmd_w_.x() + terrain_.y() * v_cmd_w_.y());
   r.com_acc_w.setZero();
   r.base_quat_wb = Eigen::AngleAxisd(yaw_, Eigen::Vector3d::UnitZ()) *

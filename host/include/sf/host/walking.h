@@ -3,7 +3,8 @@
 //
 // - Base reference: the CoM's xy and the yaw integrate the command in the yaw frame (kept
 //   within a leash of the measured CoM / yaw, so a blocked robot does not wind it up); the
-//   CoM height is the standing height above the terrain plane, and roll / pitch follow it
+//   CoM height is height_m above the terrain plane (from the standing height, rate-limited),
+//   and roll / pitch follow it
 //   (low-pass), the plane being fitted through the last stance foothold of every foot.
 // - Stand -> trot: a trot balances on its diagonals, which cross at the footholds' centre, so
 //   the CoM first moves over that centre (a standing robot may carry it anywhere inside its
@@ -51,7 +52,15 @@ struct WalkingSettings {
   GaitSettings gait;
   FootholdSettings foothold;
   SwingSettings swing;
-  double height_m = 0.46;           // CoM above the terrain plane
+  // CoM above the terrain plane while trotting (reached from the stand's height at
+  // height_rate_mps when a trot starts, and back to it when the trot ends). Measured on the
+  // stones (both controllers): at the standing height, 0.46 m, 7 of 18 walks on seeds 1-9 and
+  // 7 of 40 on held-out seeds 10-29 went to the end, at 0.42 m 11 and 16. Lower still the
+  // stones walk no better and the stance feet slide on the tube's staves: the standard tube
+  // walk's estimator drift (test_fig17_18, bound 5 cm) is 0.7 cm at 0.46 m, 2.3 at 0.44, 4.3 at
+  // 0.42, 6.1 at 0.40 (host/README.md).
+  double height_m = 0.42;
+  double height_rate_mps = 0.1;
   double load_s = 0.03;             // touch-down: normal-force bound ramps up over this
   double unload_s = 0.03;           // lift-off: ... ramps down over this before the swing
   double full_load_n = 1000.0;      // bound of a fully loaded foot (not limiting)
@@ -190,6 +199,8 @@ class WalkingController {
   Eigen::Vector2d com_xy_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d stand_offset_b_ = Eigen::Vector2d::Zero();  // CoM from the footholds' centre
   double yaw_ = 0.0, roll_ = 0.0, pitch_ = 0.0;
+  double stand_height_m_ = 0.0;                        // CoM above the terrain plane as the stand left it
+  double height_m_ = 0.0;                              // CoM height reference above the terrain plane, rate-limited
   Eigen::Vector3d terrain_ = Eigen::Vector3d::Zero();  // z = a x + b y + c
   Eigen::Vector2d v_cmd_w_ = Eigen::Vector2d::Zero();
   double wz_cmd_ = 0.0;
