@@ -11,8 +11,8 @@ A touch-down before a fall is one within BEFORE_FALL_S of the run's fall (walks.
 fell_at_s); touch-downs after the fall are left out.
 
 Why: on the stones, is it the steep footholds that the walks fall on? Measured (make
-walk-sweep WALKS=stones, seeds 1-9, 18 runs, 11 falls, the CoM walking at 0.46 m): of the touch-downs on 40-50 deg, 8
-of 25 came in the last second before a fall, of those on 0-30 deg 5-10 %, and of those whose
+walk-sweep WALKS=stones, seeds 1-9, 18 runs, 11 falls, the CoM walking at 0.46 m): of the
+touch-downs on 40-50 deg, 8 of 25 came in the last second before a fall, of those on 0-30 deg 5-10 %, and of those whose
 sole had left the surface again 50 ms on, 24 of 41. The sole does not lie on a stone's
 surface (13-18 deg off its normal, the slip detector's tilt), so the normal the foot senses
 (its sole's, 3.5 deg from the sole's true tilt while walking) and the stone's agree poorly
@@ -57,7 +57,7 @@ def touchdowns(out, after_s=AFTER_S):
             tilt = None
             if tr[f"{leg}_contact"][j] > 0.5:
                 tilt = float(np.degrees(np.arccos(np.clip(tr[f"{leg}_nz"][j], -1.0, 1.0))))
-            window = (t_tr >= t) & (t_tr < t + SLIDE_OVER_S)
+            window = slice(int(np.searchsorted(t_tr, t)), int(np.searchsorted(t_tr, t + SLIDE_OVER_S)))
             slide_m = float(np.sum(slip[window] * dt_tr[window]))
             found.append({"leg": leg, "t_s": t, "tilt_deg": tilt, "slide_m": slide_m})
     return found

@@ -3,9 +3,9 @@
 //
 // - Base reference: the CoM's xy and the yaw integrate the command in the yaw frame (kept
 //   within a leash of the measured CoM / yaw, so a blocked robot does not wind it up); the
-//   CoM height is height_m above the terrain plane (from the standing height, rate-limited),
-//   and roll / pitch follow it
-//   (low-pass), the plane being fitted through the last stance foothold of every foot.
+//   CoM height is height_m above the terrain plane while trotting, the stand's while standing
+//   (rate-limited between them), and roll / pitch follow that plane (low-pass), the plane
+//   being fitted through the last stance foothold of every foot.
 // - Stand -> trot: a trot balances on its diagonals, which cross at the footholds' centre, so
 //   the CoM first moves over that centre (a standing robot may carry it anywhere inside its
 //   feet: on 15 cm blocks the stand put 2/3 of the weight on the low feet, and each diagonal
